@@ -1,0 +1,30 @@
+# One static library per module (one folder each); sources are picked up by glob.
+function(lantern_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  if(NOT srcs AND NOT M_UNPARSED_ARGUMENTS)
+    return()
+  endif()
+  add_library(lantern_${name} STATIC ${srcs} ${M_UNPARSED_ARGUMENTS})
+  target_include_directories(lantern_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(lantern_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+set(cornell_cpp "${CMAKE_CURRENT_BINARY_DIR}/cornell_box_json.cpp")
+add_custom_command(
+  OUTPUT "${cornell_cpp}"
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/scenes/cornell-box.json
+          -DOUTPUT=${cornell_cpp} -DSYMBOL=cornell_box_json
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS "${CMAKE_SOURCE_DIR}/scenes/cornell-box.json" "${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake"
+  VERBATIM)
+
+lantern_module(core DEPS glm::glm Threads::Threads lantern_shaders)
+lantern_module(scene "${cornell_cpp}" DEPS lantern_core tinygltf::tinygltf)
+target_include_directories(lantern_scene PRIVATE /usr/include/stb)
+lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
+target_include_directories(lantern_io PRIVATE /usr/include/stb)
+lantern_module(bvh DEPS lantern_scene)
+lantern_module(vk DEPS lantern_core Vulkan::Vulkan)
+lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_shaders)
+lantern_module(cpu DEPS lantern_bvh lantern_scene embree TBB::tbb)

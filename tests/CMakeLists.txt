@@ -1,0 +1,34 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test executable per engine module (tests/<module>/*.cpp), sharing a Catch2 main and
+# the helpers in support.h.
+add_library(lantern_test_main STATIC main.cpp support.cpp)
+target_link_libraries(lantern_test_main PUBLIC Catch2::Catch2 lantern_core)
+target_include_directories(lantern_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(lantern_test_main PUBLIC
+  LANTERN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  LANTERN_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  LANTERN_CLI_PATH="$<TARGET_FILE:lantern>")
+
+function(lantern_test module)
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${module} ${srcs})
+  target_link_libraries(test_${module} PRIVATE lantern_test_main ${ARGN})
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
+    PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1")
+endfunction()
+
+lantern_test(core lantern_core)
+lantern_test(scene lantern_scene)
+lantern_test(io lantern_io)
+lantern_test(bvh lantern_bvh)
+lantern_test(gpu lantern_gpu lantern_cpu lantern_io)
+lantern_test(cpu lantern_cpu lantern_io)
+lantern_test(cli lantern_scene lantern_io)
+if(TARGET test_cli)
+  add_dependencies(test_cli lantern)
+endif()
