@@ -23,4 +23,4 @@ add_custom_target(lantern_spirv DEPENDS ${spv_headers})
 add_library(lantern_shaders INTERFACE)
 add_dependencies(lantern_shaders lantern_spirv)
 target_include_directories(lantern_shaders INTERFACE
-  "${CMAKE_CURRENT_BINARY_DIR}/include" "${CMAKE_SOURCE_DIR}")
+  "${CMAKE_CURRENT_BINARY_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}")

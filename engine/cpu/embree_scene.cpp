@@ -1,0 +1,202 @@
+#include "cpu/embree_scene.h"
+
+#include "core/error.h"
+#include "shared/intersect.h"
+
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace lantern::cpu {
+
+namespace {
+
+const unsigned kTriangleGeometry = 0;
+const unsigned kSphereGeometry = 1;
+
+struct SphereGeometry {
+    const shader::GpuPrimitive* spheres; // the FlatScene's sphere primitives
+};
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* g = static_cast<const SphereGeometry*>(args->geometryUserPtr);
+    const shader::GpuPrimitive& p = g->spheres[args->primID];
+    float r = p.p1.x;
+    args->bounds_o->lower_x = p.p0.x - r;
+    args->bounds_o->lower_y = p.p0.y - r;
+    args->bounds_o->lower_z = p.p0.z - r;
+    args->bounds_o->upper_x = p.p0.x + r;
+    args->bounds_o->upper_y = p.p0.y + r;
+    args->bounds_o->upper_z = p.p0.z + r;
+}
+
+bool sphere_hit(const SphereGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i,
+                float& t) {
+    const shader::GpuPrimitive& p = g->spheres[prim];
+    glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    float t_max = RTCRayN_tfar(ray, n, i);
+    return shader::intersect_sphere(o, d, glm::vec3(p.p0), p.p1.x, t_max, t) &&
+           t >= RTCRayN_tnear(ray, n, i);
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto* g = static_cast<const SphereGeometry*>(args->geometryUserPtr);
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        float t;
+        if (!sphere_hit(g, args->primID, ray, args->N, i, t)) continue;
+        RTCRayN_tfar(ray, args->N, i) = t;
+        RTCHitN_u(hit, args->N, i) = 0.0f;
+        RTCHitN_v(hit, args->N, i) = 0.0f;
+        RTCHitN_primID(hit, args->N, i) = args->primID;
+        RTCHitN_geomID(hit, args->N, i) = args->geomID;
+        RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+    }
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+    const auto* g = static_cast<const SphereGeometry*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        float t;
+        if (sphere_hit(g, args->primID, args->ray, args->N, i, t))
+            RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+    }
+}
+
+} // namespace
+
+EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
+    auto t0 = std::chrono::steady_clock::now();
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) throw DeviceError("Embree: rtcNewDevice failed");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+    if (flat.triangle_count > 0) {
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+            3 * size_t(flat.triangle_count)));
+        auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+            flat.triangle_count));
+        for (uint32_t t = 0; t < flat.triangle_count; ++t) {
+            const shader::GpuPrimitive& p = flat.primitives[t];
+            const glm::vec4* v[3] = {&p.p0, &p.p1, &p.p2};
+            for (int k = 0; k < 3; ++k) {
+                vertices[9 * t + 3 * k + 0] = v[k]->x;
+                vertices[9 * t + 3 * k + 1] = v[k]->y;
+                vertices[9 * t + 3 * k + 2] = v[k]->z;
+                indices[3 * t + k] = 3 * t + k;
+            }
+        }
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(scene_, geom, kTriangleGeometry);
+        rtcReleaseGeometry(geom);
+    }
+    if (flat.sphere_count > 0) {
+        auto* user = new SphereGeometry{flat.primitives.data() + flat.triangle_count};
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, flat.sphere_count);
+        rtcSetGeometryUserData(geom, user);
+        rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, sphere_intersect);
+        rtcSetGeometryOccludedFunction(geom, sphere_occluded);
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(scene_, geom, kSphereGeometry);
+        rtcReleaseGeometry(geom);
+        sphere_user_ = user;
+    }
+    rtcCommitScene(scene_);
+    RTCError error = rtcGetDeviceError(device_);
+    if (error != RTC_ERROR_NONE) {
+        release();
+        throw DeviceError("Embree failed to build the scene (error " + std::to_string(int(error)) +
+                          ")");
+    }
+    build_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+EmbreeScene::~EmbreeScene() { release(); }
+
+void EmbreeScene::release() {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+    delete static_cast<SphereGeometry*>(sphere_user_);
+    scene_ = nullptr;
+    device_ = nullptr;
+    sphere_user_ = nullptr;
+}
+
+bool EmbreeScene::closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim,
+                          float& u, float& v) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = o.x;
+    rh.ray.org_y = o.y;
+    rh.ray.org_z = o.z;
+    rh.ray.dir_x = d.x;
+    rh.ray.dir_y = d.y;
+    rh.ray.dir_z = d.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = t_max;
+    rh.ray.mask = 0xffffffffu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    t = rh.ray.tfar;
+    u = rh.hit.u;
+    v = rh.hit.v;
+    prim = rh.hit.geomID == kTriangleGeometry ? rh.hit.primID : flat_.triangle_count + rh.hit.primID;
+    return true;
+}
+
+bool EmbreeScene::occluded(glm::vec3 o, glm::vec3 d, float t_max) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = o.x;
+    ray.org_y = o.y;
+    ray.org_z = o.z;
+    ray.dir_x = d.x;
+    ray.dir_y = d.y;
+    ray.dir_z = d.z;
+    ray.tnear = 0.0f;
+    ray.tfar = t_max;
+    ray.mask = 0xffffffffu;
+    rtcOccluded1(scene_, &context, &ray);
+    return ray.tfar < 0.0f;
+}
+
+std::vector<shader::GpuHit> EmbreeScene::trace(const std::vector<shader::GpuRay>& rays,
+                                               bool any_hit) const {
+    std::vector<shader::GpuHit> hits(rays.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 1024),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t i = r.begin(); i != r.end(); ++i) {
+                              const shader::GpuRay& ray = rays[i];
+                              glm::vec3 o(ray.origin_tmin), d(ray.direction_tmax);
+                              float t_max = ray.direction_tmax.w;
+                              shader::GpuHit h{t_max, shader::INVALID_ID, 0.0f, 0.0f};
+                              if (any_hit) {
+                                  if (occluded(o, d, t_max)) h.prim = 0;
+                              } else {
+                                  closest(o, d, t_max, h.t, h.prim, h.u, h.v);
+                              }
+                              hits[i] = h;
+                          }
+                      });
+    return hits;
+}
+
+} // namespace lantern::cpu

@@ -1,0 +1,40 @@
+// The reference's ray queries: the flattened scene in Embree (triangles as Embree
+// triangles, spheres as user geometry calling shared/intersect.h). Primitive ids are the
+// global ids of FlatScene, like the GPU's.
+#pragma once
+
+#include "scene/flat_scene.h"
+
+#include <embree3/rtcore.h>
+
+#include <vector>
+
+namespace lantern::cpu {
+
+class EmbreeScene {
+  public:
+    explicit EmbreeScene(const FlatScene& flat); // keeps a reference to flat
+    ~EmbreeScene();
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    bool closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim, float& u,
+                 float& v) const;
+    bool occluded(glm::vec3 o, glm::vec3 d, float t_max) const;
+
+    // A batch on all cores (tbb). Same semantics as gpu::RayTracer::trace.
+    std::vector<shader::GpuHit> trace(const std::vector<shader::GpuRay>& rays, bool any_hit) const;
+
+    double build_ms() const { return build_ms_; }
+    const FlatScene& flat() const { return flat_; }
+
+  private:
+    void release();
+    const FlatScene& flat_;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+    void* sphere_user_ = nullptr; // the spheres' user-geometry data
+    double build_ms_ = 0.0;
+};
+
+} // namespace lantern::cpu

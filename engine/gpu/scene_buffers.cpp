@@ -1,0 +1,31 @@
+#include "gpu/scene_buffers.h"
+
+#include <chrono>
+
+namespace lantern::gpu {
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat)
+    : frame_(make_frame_params(scene, flat)) {
+    auto t0 = std::chrono::steady_clock::now();
+    Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
+    GpuBvh gpu_bvh = make_gpu_bvh2(bvh, flat.primitives);
+    stats_.build_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats_.canonical_nodes = bvh.nodes.size();
+    stats_.gpu_nodes = gpu_bvh.nodes.size();
+    stats_.depth = bvh.depth;
+    stats_.sah_cost = bvh_sah_cost(bvh);
+
+    nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");
+    primitives_ = vk::make_buffer(ctx, gpu_bvh.primitives, "the primitives");
+    materials_ = vk::make_buffer(ctx, flat.materials, "the materials");
+    emitters_ = vk::make_buffer(ctx, flat.emitters, "the emitters");
+    point_lights_ = vk::make_buffer(ctx, flat.point_lights, "the point lights");
+    frame_buffer_ = vk::make_buffer(ctx, std::vector<shader::FrameParams>{frame_}, "the frame");
+}
+
+std::vector<const vk::Buffer*> SceneBuffers::bindings() const {
+    return {&nodes_, &primitives_, &materials_, &emitters_, &point_lights_, &frame_buffer_};
+}
+
+} // namespace lantern::gpu

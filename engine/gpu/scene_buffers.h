@@ -1,0 +1,36 @@
+// The scene on the device: BVH2 nodes, primitives in leaf order, materials, emitters,
+// point lights and the frame parameters, bound at the bindings of shared/bindings.h.
+#pragma once
+
+#include "bvh/gpu_layout.h"
+#include "scene/flat_scene.h"
+#include "vk/buffer.h"
+
+#include <vector>
+
+namespace lantern::gpu {
+
+struct BvhStats {
+    size_t canonical_nodes = 0;
+    size_t gpu_nodes = 0;
+    uint32_t depth = 0;
+    double sah_cost = 0.0;
+    double build_ms = 0.0;
+};
+
+class SceneBuffers {
+  public:
+    SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat);
+
+    // Buffers for bindings 0 .. SCENE_BINDING_COUNT-1, in order.
+    std::vector<const vk::Buffer*> bindings() const;
+    const shader::FrameParams& frame() const { return frame_; }
+    const BvhStats& bvh_stats() const { return stats_; }
+
+  private:
+    shader::FrameParams frame_;
+    BvhStats stats_;
+    vk::Buffer nodes_, primitives_, materials_, emitters_, point_lights_, frame_buffer_;
+};
+
+} // namespace lantern::gpu

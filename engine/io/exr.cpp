@@ -1,0 +1,290 @@
+#include "io/exr.h"
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTestFile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace lantern {
+namespace {
+
+constexpr size_t float_size = sizeof(float);
+
+// OpenEXR's FrameBuffer takes non-const pointers for reading and writing alike; when
+// writing it only reads through them.
+char* as_slice_base(const float* data) {
+    return reinterpret_cast<char*>(const_cast<float*>(data));
+}
+
+std::string full_channel_name(const ImageLayer& layer, const std::string& channel) {
+    return layer.name.empty() ? channel : layer.name + "." + channel;
+}
+
+void check_layers(const Image& rgb, const std::vector<ImageLayer>& layers) {
+    std::set<std::string> names = {"R", "G", "B"};
+    for (const ImageLayer& layer : layers) {
+        const std::string label = "EXR layer '" + layer.name + "'";
+        if (layer.channels.empty()) throw std::invalid_argument(label + " has no channels");
+        if (layer.data.size() != layer.channels.size() * rgb.pixel_count()) {
+            throw std::invalid_argument(label + " holds " + std::to_string(layer.data.size()) +
+                                        " floats, expected " +
+                                        std::to_string(layer.channels.size() * rgb.pixel_count()));
+        }
+        for (const std::string& channel : layer.channels) {
+            // A '.' would move the split point read_exr uses and so rename the layer.
+            if (channel.empty() || channel.find('.') != std::string::npos) {
+                throw std::invalid_argument(label + ": invalid channel name '" + channel + "'");
+            }
+            if (!names.insert(full_channel_name(layer, channel)).second) {
+                throw std::invalid_argument("EXR channel '" + full_channel_name(layer, channel) +
+                                            "' appears twice");
+            }
+        }
+    }
+}
+
+void add_metadata(Imf::Header& header, const ImageMetadata& meta) {
+    auto check_key = [&](const std::string& key) {
+        if (key.empty()) throw std::invalid_argument("EXR metadata key is empty");
+        if (header.find(key) != header.end()) {
+            throw std::invalid_argument("EXR metadata key '" + key +
+                                        "' clashes with a standard attribute");
+        }
+    };
+    for (const auto& [key, value] : meta.strings) {
+        check_key(key);
+        header.insert(key, Imf::StringAttribute(value));
+    }
+    for (const auto& [key, value] : meta.ints) {
+        check_key(key);
+        if (value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max()) {
+            header.insert(key, Imf::IntAttribute(int(value)));
+        } else {
+            header.insert(key, Imf::StringAttribute(std::to_string(value)));
+        }
+    }
+}
+
+// The data to hand to OpenEXR: `data` itself when it is all finite (the common case, no
+// copy), otherwise a sanitized copy kept alive in `scratch`.
+const float* finite_view(const std::vector<float>& data, std::vector<float>& scratch) {
+    if (std::all_of(data.begin(), data.end(), [](float v) { return std::isfinite(v); })) {
+        return data.data();
+    }
+    scratch = data;
+    for (float& v : scratch) {
+        if (!std::isfinite(v)) v = 0.0f;
+    }
+    return scratch.data();
+}
+
+int channel_rank(const std::string& channel) {
+    static const std::map<std::string, int> ranks = {{"R", 0}, {"G", 1}, {"B", 2}, {"A", 3},
+                                                     {"X", 4}, {"Y", 5}, {"Z", 6}};
+    auto it = ranks.find(channel);
+    return it == ranks.end() ? int(ranks.size()) : it->second;
+}
+
+bool channel_before(const std::string& a, const std::string& b) {
+    int ra = channel_rank(a), rb = channel_rank(b);
+    return ra != rb ? ra < rb : a < b;
+}
+
+[[noreturn]] void input_error(const std::string& path, const std::string& message) {
+    throw InputError(path, "", 0, 0, message);
+}
+
+void check_readable(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) input_error(path, "file does not exist");
+    if (fs::is_directory(path, ec)) input_error(path, "is a directory, not an OpenEXR file");
+    if (!std::ifstream(path, std::ios::binary)) input_error(path, "cannot open file for reading");
+    bool tiled = false, deep = false;
+    if (!Imf::isOpenExrFile(path.c_str(), tiled, deep)) input_error(path, "not an OpenEXR file");
+    if (deep) input_error(path, "deep OpenEXR images are not supported");
+}
+
+struct ChannelGroup {
+    std::vector<std::string> channels;      // short names, canonical order
+    std::vector<std::string> full_names;    // as in the file, same order
+};
+
+ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    const int64_t width = int64_t(window.max.x) - window.min.x + 1;
+    const int64_t height = int64_t(window.max.y) - window.min.y + 1;
+    // Guards against corrupt headers turning into huge allocations.
+    constexpr int64_t max_side = 1 << 20;
+    if (width <= 0 || height <= 0 || width > max_side || height > max_side ||
+        width * height > (int64_t(1) << 30)) {
+        input_error(path, "unsupported data window size " + std::to_string(width) + "x" +
+                              std::to_string(height));
+    }
+
+    bool has_r = false, has_g = false, has_b = false;
+    std::map<std::string, ChannelGroup> groups;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+        const std::string name = it.name();
+        if (it.channel().xSampling != 1 || it.channel().ySampling != 1) {
+            input_error(path, "subsampled channel '" + name + "' is not supported");
+        }
+        if (name == "R" || name == "G" || name == "B") {
+            has_r |= name == "R";
+            has_g |= name == "G";
+            has_b |= name == "B";
+            continue;
+        }
+        size_t dot = name.rfind('.');
+        std::string layer = dot == std::string::npos ? "" : name.substr(0, dot);
+        std::string channel = dot == std::string::npos ? name : name.substr(dot + 1);
+        ChannelGroup& group = groups[layer];
+        group.channels.push_back(channel);
+        group.full_names.push_back(name);
+    }
+    if (!has_r || !has_g || !has_b) {
+        input_error(path, "missing channel(s)" + std::string(has_r ? "" : " R") +
+                              (has_g ? "" : " G") + (has_b ? "" : " B") +
+                              "; an RGB image is required");
+    }
+
+    ExrFile out;
+    out.rgb = make_image(uint32_t(width), uint32_t(height));
+    Imf::FrameBuffer frame;
+    const size_t rgb_row = 3 * float_size * size_t(width);
+    const char* rgb_names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        frame.insert(rgb_names[c], Imf::Slice::Make(Imf::FLOAT, out.rgb.rgb.data() + c, window,
+                                                    3 * float_size, rgb_row));
+    }
+
+    out.layers.reserve(groups.size());
+    for (auto& [layer_name, group] : groups) {
+        // Sort the (short, full) name pairs together into canonical order.
+        std::vector<size_t> order(group.channels.size());
+        for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+            return channel_before(group.channels[a], group.channels[b]);
+        });
+        ImageLayer layer;
+        layer.name = layer_name;
+        std::vector<std::string> full_names;
+        for (size_t i : order) {
+            layer.channels.push_back(group.channels[i]);
+            full_names.push_back(group.full_names[i]);
+        }
+        out.layers.push_back(std::move(layer));
+        group.full_names = std::move(full_names);
+    }
+    // Slices point into layer data, so insert them only once out.layers stops growing.
+    size_t layer_index = 0;
+    for (auto& [layer_name, group] : groups) {
+        ImageLayer& layer = out.layers[layer_index++];
+        const size_t n = layer.channels.size();
+        layer.data.assign(n * size_t(width) * size_t(height), 0.0f);
+        for (size_t c = 0; c < n; ++c) {
+            frame.insert(group.full_names[c],
+                         Imf::Slice::Make(Imf::FLOAT, layer.data.data() + c, window,
+                                          n * float_size, n * float_size * size_t(width)));
+        }
+    }
+
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+
+    for (auto it = header.begin(); it != header.end(); ++it) {
+        const Imf::Attribute& attribute = it.attribute();
+        if (auto* s = dynamic_cast<const Imf::StringAttribute*>(&attribute)) {
+            out.meta.strings[it.name()] = s->value();
+        } else if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&attribute)) {
+            out.meta.ints[it.name()] = i->value();
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+void write_exr(const std::string& path, const Image& rgb,
+               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta) {
+    check_image(rgb, "EXR image for " + path);
+    if (rgb.width == 0 || rgb.height == 0) {
+        throw std::invalid_argument("cannot write an empty image to " + path);
+    }
+    if (rgb.width > uint32_t(std::numeric_limits<int>::max()) ||
+        rgb.height > uint32_t(std::numeric_limits<int>::max())) {
+        throw std::invalid_argument("image too large for OpenEXR: " + path);
+    }
+    check_layers(rgb, extra_layers);
+
+    Imf::Header header(int(rgb.width), int(rgb.height));
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.lineOrder() = Imf::INCREASING_Y;
+    add_metadata(header, meta);
+
+    Imf::FrameBuffer frame;
+    const size_t width = rgb.width;
+    std::vector<std::vector<float>> scratch(1 + extra_layers.size());
+    const float* rgb_data = finite_view(rgb.rgb, scratch[0]);
+    const char* rgb_names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        header.channels().insert(rgb_names[c], Imf::Channel(Imf::FLOAT));
+        frame.insert(rgb_names[c], Imf::Slice(Imf::FLOAT, as_slice_base(rgb_data + c),
+                                              3 * float_size, 3 * float_size * width));
+    }
+    for (size_t l = 0; l < extra_layers.size(); ++l) {
+        const ImageLayer& layer = extra_layers[l];
+        const float* data = finite_view(layer.data, scratch[l + 1]);
+        const size_t n = layer.channels.size();
+        for (size_t c = 0; c < n; ++c) {
+            const std::string name = full_channel_name(layer, layer.channels[c]);
+            header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+            frame.insert(name, Imf::Slice(Imf::FLOAT, as_slice_base(data + c), n * float_size,
+                                          n * float_size * width));
+        }
+    }
+
+    write_atomically(path, [&](const std::string& temp_path) {
+        try {
+            // Scoped so that the destructor finishes the file (offset table) before the
+            // rename makes it visible.
+            Imf::OutputFile file(temp_path.c_str(), header);
+            file.setFrameBuffer(frame);
+            file.writePixels(int(rgb.height));
+        } catch (const std::exception& e) {
+            throw std::runtime_error("cannot write OpenEXR file " + path + ": " + e.what());
+        }
+    });
+}
+
+ExrFile read_exr(const std::string& path) {
+    check_readable(path);
+    try {
+        Imf::InputFile file(path.c_str());
+        return read_opened(path, file);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        input_error(path, std::string("cannot read OpenEXR file: ") + e.what());
+    }
+}
+
+} // namespace lantern

@@ -1,0 +1,38 @@
+// OpenEXR output of renders and input of references: 32-bit float scanlines, ZIP
+// compressed (lossless, so floats survive a round trip bit for bit).
+#pragma once
+
+#include "io/image.h"
+#include "io/metadata.h"
+
+#include <string>
+#include <vector>
+
+namespace lantern {
+
+// Writes channels R, G, B from `rgb` plus every extra layer as "<name>.<channel>"
+// ("albedo.R", "N.X"), or just "<channel>" for a layer with an empty name ("Z"), and the
+// metadata as header attributes (see metadata.h). NaN and ±Inf are written as 0. The file
+// is replaced atomically (see atomic_file.h).
+// Throws std::invalid_argument for inconsistent input (buffer sizes, empty or duplicate
+// channel names, a channel name with a '.', a metadata key that clashes with a standard
+// EXR attribute), InputError when the output directory is missing, and std::runtime_error
+// naming the path when OpenEXR fails.
+void write_exr(const std::string& path, const Image& rgb,
+               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta);
+
+struct ExrFile {
+    Image rgb;
+    std::vector<ImageLayer> layers; // sorted by name; "" (top-level channels) first
+    ImageMetadata meta;             // every string and int attribute of the header
+};
+
+// Reads R, G, B (any pixel type, converted to float) into `rgb`. Every other channel joins
+// the layer named by its prefix before the last '.', or the unnamed layer when it has no
+// '.'. EXR keeps channels sorted by name, so within a layer they come back in a canonical
+// order: R, G, B, A, then X, Y, Z, then the rest alphabetically. Values are returned as
+// stored (no sanitizing). Throws InputError(path, ...) when the file cannot be opened, is
+// not a readable flat OpenEXR image, or lacks R, G or B.
+ExrFile read_exr(const std::string& path);
+
+} // namespace lantern

@@ -1,0 +1,111 @@
+#include "scene/flat_scene.h"
+
+#include "shared/surface.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace lantern {
+
+using shader::GpuPrimitive;
+
+namespace {
+
+float uint_bits(uint32_t value) { return glm::uintBitsToFloat(value); }
+
+GpuPrimitive make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, uint32_t material,
+                           uint32_t id) {
+    GpuPrimitive p;
+    p.p0 = glm::vec4(a, uint_bits(shader::PRIM_TRIANGLE));
+    p.p1 = glm::vec4(b, uint_bits(material));
+    p.p2 = glm::vec4(c, uint_bits(id));
+    return p;
+}
+
+GpuPrimitive make_sphere(const Sphere& s, uint32_t id) {
+    GpuPrimitive p;
+    p.p0 = glm::vec4(s.center, uint_bits(shader::PRIM_SPHERE));
+    p.p1 = glm::vec4(s.radius, 0.0f, 0.0f, uint_bits(s.material));
+    p.p2 = glm::vec4(0.0f, 0.0f, 0.0f, uint_bits(id));
+    return p;
+}
+
+float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+} // namespace
+
+FlatScene flatten_scene(const Scene& scene) {
+    FlatScene flat;
+    for (const Material& m : scene.materials) {
+        shader::GpuMaterial g;
+        g.albedo = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
+        g.emission = glm::vec4(m.emission, m.two_sided ? 1.0f : 0.0f);
+        flat.materials.push_back(g);
+    }
+    for (const TriangleMesh& mesh : scene.meshes) {
+        for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+            uint32_t material =
+                mesh.triangle_materials.empty() ? mesh.material : mesh.triangle_materials[t];
+            flat.primitives.push_back(make_triangle(
+                mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                mesh.positions[mesh.indices[3 * t + 2]], material,
+                uint32_t(flat.primitives.size())));
+        }
+    }
+    flat.triangle_count = uint32_t(flat.primitives.size());
+    for (const Sphere& s : scene.spheres)
+        flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
+    flat.sphere_count = uint32_t(scene.spheres.size());
+
+    // Emitters are picked in proportion to their power (area × luminance of emission).
+    double total = 0.0;
+    std::vector<double> power;
+    for (const GpuPrimitive& p : flat.primitives) {
+        glm::vec3 le = glm::vec3(flat.materials[shader::prim_material(p)].emission);
+        float weight = luminance(le) * shader::primitive_area(p);
+        if (!(weight > 0.0f)) continue;
+        shader::GpuEmitter e;
+        e.prim = p;
+        e.info = glm::vec4(shader::primitive_area(p), 0.0f, 0.0f, 0.0f);
+        flat.emitters.push_back(e);
+        power.push_back(weight);
+        total += weight;
+    }
+    double cumulative = 0.0;
+    for (size_t i = 0; i < flat.emitters.size(); ++i) {
+        cumulative += power[i];
+        flat.emitters[i].info.y = float(power[i] / total);
+        flat.emitters[i].info.z = float(cumulative / total);
+    }
+    if (!flat.emitters.empty()) flat.emitters.back().info.z = 1.0f; // no gap from rounding
+
+    for (const PointLight& l : scene.point_lights) {
+        shader::GpuPointLight g;
+        g.position = glm::vec4(l.position, 1.0f);
+        g.intensity = glm::vec4(l.intensity, 0.0f);
+        flat.point_lights.push_back(g);
+    }
+    return flat;
+}
+
+shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat) {
+    const Camera& c = scene.camera;
+    glm::vec3 forward = glm::normalize(c.direction);
+    glm::vec3 side = glm::normalize(glm::cross(forward, c.up));
+    glm::vec3 up = glm::cross(side, forward);
+    shader::FrameParams f{};
+    f.camera_position = glm::vec4(c.position, c.plane_distance);
+    f.camera_direction = glm::vec4(forward, c.aperture_radius);
+    f.camera_up = glm::vec4(up, c.focus_distance);
+    f.camera_side = glm::vec4(side, 0.0f);
+    f.background = glm::vec4(scene.background, 0.0f);
+    f.width = scene.film.width;
+    f.height = scene.film.height;
+    f.seed = scene.film.seed;
+    f.max_depth = scene.max_depth;
+    f.emitter_count = uint32_t(flat.emitters.size());
+    f.point_light_count = uint32_t(flat.point_lights.size());
+    f.primitive_count = uint32_t(flat.primitives.size());
+    return f;
+}
+
+} // namespace lantern

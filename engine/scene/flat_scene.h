@@ -1,0 +1,28 @@
+// The Scene IR flattened into the arrays both backends trace and shade: one primitive list
+// (all triangles in mesh order, then all spheres; a primitive's index here is its global
+// id), the materials, the emitters for next-event estimation and the point lights, in the
+// GPU's struct layouts (shaders/shared/scene_data.h).
+#pragma once
+
+#include "scene/scene.h"
+#include "shared/scene_data.h"
+
+#include <vector>
+
+namespace lantern {
+
+struct FlatScene {
+    std::vector<shader::GpuPrimitive> primitives;
+    std::vector<shader::GpuMaterial> materials;
+    std::vector<shader::GpuEmitter> emitters;
+    std::vector<shader::GpuPointLight> point_lights;
+    uint32_t triangle_count = 0;
+    uint32_t sphere_count = 0;
+};
+
+FlatScene flatten_scene(const Scene& scene);
+
+// The frame parameters of a scene (camera basis, film size, depth, light counts).
+shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat);
+
+} // namespace lantern

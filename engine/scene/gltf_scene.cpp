@@ -1,0 +1,59 @@
+// A glTF file rendered on its own: whatever the file lacks (a camera, any light) is made up
+// so that any model gives a sensible picture without a scene file.
+#include "scene/gltf.h"
+#include "scene/loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lantern {
+
+namespace {
+
+// Looks at the bounding box from above and to the side, far enough that its bounding
+// sphere fits the vertical field of view.
+Camera frame_bounds(const std::vector<TriangleMesh>& meshes) {
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(-std::numeric_limits<float>::max());
+    for (const TriangleMesh& mesh : meshes) {
+        for (const glm::vec3& p : mesh.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.5f * glm::length(hi - lo);
+    if (!(radius > 0.0f)) radius = 1.0f;
+    const float vfov = 40.0f;
+    float distance = radius / std::sin(glm::radians(vfov * 0.5f));
+    glm::vec3 from = glm::normalize(glm::vec3(0.3f, 0.35f, 1.0f));
+    return camera_look_at(centre + from * distance, centre, glm::vec3(0.0f, 1.0f, 0.0f), vfov);
+}
+
+} // namespace
+
+Scene load_gltf_scene(const std::string& path) {
+    GltfContent content = import_gltf(path);
+    Scene scene;
+    scene.source = path;
+    scene.materials = std::move(content.materials);
+    scene.meshes = std::move(content.meshes);
+    scene.point_lights = std::move(content.point_lights);
+    if (content.camera) {
+        scene.camera = *content.camera;
+        if (content.camera_aspect_ratio > 0.0f) {
+            // Keep the default height and let the file's aspect ratio choose the width.
+            float width = std::round(float(scene.film.height) * content.camera_aspect_ratio);
+            scene.film.width = uint32_t(std::clamp(width, 1.0f, 16384.0f));
+        }
+    } else {
+        scene.camera = frame_bounds(scene.meshes);
+    }
+    // A model without light would render black; a white sky shows its shape.
+    if (!scene.has_emitters()) scene.background = glm::vec3(1.0f);
+    return scene;
+}
+
+} // namespace lantern

@@ -1,0 +1,187 @@
+#include "scene/json_scene.h"
+
+#include "core/error.h"
+#include "scene/file.h"
+#include "scene/gltf.h"
+#include "scene/transform.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace lantern::scene_json {
+
+namespace {
+
+constexpr const char* shape_types = "sphere, quad, triangle, mesh";
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+class ShapeReader {
+public:
+    ShapeReader(const std::string& base_dir, Scene& scene)
+        : base_dir_(base_dir), scene_(scene), named_materials_(scene.materials.size()) {}
+
+    void read(const JsonField& shape) {
+        shape.require_object();
+        JsonField type = shape.get("type");
+        const std::string& t = type.as_string();
+        if (t == "sphere") {
+            shape.expect_keys({"type", "name", "material", "transform", "center", "radius"});
+            read_sphere(shape);
+        } else if (t == "quad") {
+            shape.expect_keys({"type", "name", "material", "transform", "corners"});
+            add_polygon(shape, shape.get("corners"), 4, {0, 1, 2, 0, 2, 3});
+        } else if (t == "triangle") {
+            shape.expect_keys({"type", "name", "material", "transform", "vertices"});
+            add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2});
+        } else if (t == "mesh") {
+            shape.expect_keys({"type", "name", "material", "transform", "file"});
+            read_mesh(shape);
+        } else {
+            type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
+        }
+    }
+
+private:
+    const std::string& base_dir_;
+    Scene& scene_;
+    size_t named_materials_; // materials from the "materials" section, the only ones names can refer to
+    // A model referenced by several shapes is read once and shares its materials.
+    std::map<std::string, GltfContent> models_;
+    std::map<std::string, uint32_t> model_material_offsets_;
+
+    uint32_t material(const JsonField& field) const {
+        const std::string& name = field.as_string();
+        for (size_t i = 0; i < named_materials_; ++i) {
+            if (scene_.materials[i].name == name) return uint32_t(i);
+        }
+        std::string defined;
+        const size_t shown = 12;
+        for (size_t i = 0; i < named_materials_ && i < shown; ++i)
+            defined += (i ? ", " : "") + scene_.materials[i].name;
+        if (named_materials_ > shown) defined += ", ...";
+        field.fail("unknown material '" + name + "' (" +
+                   (defined.empty() ? std::string("no materials are defined") : "defined: " + defined) +
+                   ")");
+    }
+
+    std::string mesh_name(const JsonField& shape) const {
+        if (auto f = shape.find("name")) return f->as_string();
+        return shape.path();
+    }
+
+    std::vector<glm::vec3> read_points(const JsonField& field, size_t n) const {
+        if (field.size() != n)
+            field.fail("expected an array of " + std::to_string(n) + " points but found " +
+                       std::to_string(field.size()) + " elements");
+        std::vector<glm::vec3> points;
+        for (size_t i = 0; i < n; ++i) points.push_back(field.at(i).as_vec3());
+        return points;
+    }
+
+    void read_sphere(const JsonField& shape) {
+        if (auto f = shape.find("name")) f->as_string(); // accepted for readability, not kept
+        Sphere sphere;
+        sphere.material = material(shape.get("material"));
+        sphere.center = shape.get("center").as_vec3();
+        sphere.radius = shape.get("radius").as_float_min(0.0f, false);
+        if (auto f = shape.find("transform")) {
+            glm::mat4 m = read_transform(*f);
+            float scale = 1.0f;
+            if (!is_similarity(m, &scale))
+                f->fail("spheres accept only a uniform scale, rotation and translation");
+            sphere.center = glm::vec3(m * glm::vec4(sphere.center, 1.0f));
+            sphere.radius *= scale;
+            if (!finite(sphere.center) || !std::isfinite(sphere.radius))
+                f->fail("the transformed sphere is not finite");
+        }
+        scene_.spheres.push_back(sphere);
+    }
+
+    void add_polygon(const JsonField& shape, const JsonField& points, size_t n,
+                     std::vector<uint32_t> indices) {
+        TriangleMesh mesh;
+        mesh.name = mesh_name(shape);
+        mesh.material = material(shape.get("material"));
+        mesh.positions = read_points(points, n);
+        mesh.indices = std::move(indices);
+        if (auto f = shape.find("transform")) {
+            if (!transform_mesh(mesh, read_transform(*f)))
+                f->fail("transformed positions are not finite");
+        }
+        scene_.meshes.push_back(std::move(mesh));
+    }
+
+    void read_mesh(const JsonField& shape) {
+        JsonField file = shape.get("file");
+        const std::string& name = file.as_string();
+        if (name.empty()) file.fail("expected a file name but found an empty string");
+        std::string ext = lowercase_extension(name);
+        if (ext != ".gltf" && ext != ".glb")
+            file.fail("expected a .gltf or .glb file but found '" + name + "'");
+        fs::path resolved = fs::path(name).is_absolute() ? fs::path(name) : fs::path(base_dir_) / name;
+        std::string resolved_str = resolved.lexically_normal().string();
+        std::error_code ec;
+        if (!fs::is_regular_file(resolved, ec))
+            file.fail("model file '" + name + "' not found (looked for " + resolved_str + ")");
+
+        // Read everything that can fail before touching the scene.
+        std::optional<uint32_t> override_material;
+        if (auto f = shape.find("material")) override_material = material(*f);
+        glm::mat4 m(1.0f);
+        auto transform = shape.find("transform");
+        if (transform) m = read_transform(*transform);
+
+        std::string key = fs::weakly_canonical(resolved, ec).string();
+        if (ec) key = resolved_str;
+        auto it = models_.find(key);
+        if (it == models_.end()) {
+            try {
+                it = models_.emplace(key, import_gltf(resolved_str)).first;
+            } catch (const InputError& e) {
+                // Keep both places: where the scene refers to the model, and what is wrong in it.
+                file.fail(std::string("cannot import model: ") + e.what());
+            }
+        }
+        const GltfContent& model = it->second;
+
+        uint32_t offset = 0;
+        if (!override_material) {
+            auto known = model_material_offsets_.find(key);
+            if (known == model_material_offsets_.end()) {
+                offset = uint32_t(scene_.materials.size());
+                scene_.materials.insert(scene_.materials.end(), model.materials.begin(),
+                                        model.materials.end());
+                model_material_offsets_.emplace(key, offset);
+            } else {
+                offset = known->second;
+            }
+        }
+        std::string prefix = shape.find("name") ? shape.find("name")->as_string() + "/" : "";
+        for (const TriangleMesh& source : model.meshes) {
+            TriangleMesh mesh = source;
+            mesh.name = prefix + source.name;
+            if (override_material) {
+                mesh.material = *override_material;
+                mesh.triangle_materials.clear();
+            } else {
+                mesh.material += offset;
+                for (uint32_t& tm : mesh.triangle_materials) tm += offset;
+            }
+            if (!transform_mesh(mesh, m) && transform) transform->fail("transformed positions are not finite");
+            scene_.meshes.push_back(std::move(mesh));
+        }
+    }
+};
+
+} // namespace
+
+void read_shapes(const JsonField& field, const std::string& base_dir, Scene& scene) {
+    ShapeReader reader(base_dir, scene);
+    for (size_t i = 0; i < field.size(); ++i) reader.read(field.at(i));
+}
+
+} // namespace lantern::scene_json

@@ -1,0 +1,53 @@
+#include "scene/loader.h"
+
+#include "core/error.h"
+#include "scene/file.h"
+#include "scene/json.h"
+#include "scene/json_field.h"
+#include "scene/json_scene.h"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace lantern {
+
+// Generated at build time from scenes/cornell-box.json.
+extern const char* const cornell_box_json;
+
+Scene load_scene_file(const std::string& path) {
+    std::string ext = lowercase_extension(path);
+    if (ext == ".gltf" || ext == ".glb") return load_gltf_scene(path);
+    if (ext != ".json")
+        throw InputError(path, "", 0, 0,
+                         "unknown scene file type '" + ext + "' (expected .json, .gltf or .glb)");
+    std::string text = read_whole_file(path);
+    return load_scene_json(text, path, fs::path(path).parent_path().string());
+}
+
+Scene load_scene_json(const std::string& text, const std::string& source,
+                      const std::string& base_dir) {
+    JsonValue document = parse_json(text, source);
+    JsonField root = JsonField::root(document, source);
+    root.expect_keys({"description", "camera", "film", "integrator", "background", "materials",
+                      "shapes", "lights"});
+
+    Scene scene;
+    scene.source = source;
+    if (auto f = root.find("description")) f->as_string();
+    if (auto f = root.find("camera")) scene.camera = scene_json::read_camera(*f);
+    if (auto f = root.find("film")) scene.film = scene_json::read_film(*f);
+    if (auto f = root.find("integrator")) scene_json::read_integrator(*f, scene);
+    if (auto f = root.find("background")) scene.background = f->as_color();
+    // Materials first, whatever the order in the file: shapes refer to them by name.
+    if (auto f = root.find("materials")) scene_json::read_materials(*f, scene);
+    if (auto f = root.find("shapes")) scene_json::read_shapes(*f, base_dir, scene);
+    if (auto f = root.find("lights")) scene_json::read_lights(*f, scene);
+    return scene;
+}
+
+Scene builtin_cornell_box() {
+    return load_scene_json(cornell_box_json, "scenes/cornell-box.json (built in)", "");
+}
+
+} // namespace lantern

@@ -1,0 +1,50 @@
+#include "scene/scene.h"
+
+#include <cmath>
+
+namespace lantern {
+
+Camera camera_look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float vfov_degrees) {
+    Camera camera;
+    camera.position = eye;
+    camera.direction = glm::normalize(target - eye);
+    camera.up = up;
+    // The viewing plane has half-height 1, so its distance fixes the field of view.
+    camera.plane_distance = 1.0f / std::tan(glm::radians(vfov_degrees) * 0.5f);
+    // Looking at something usually means wanting it sharp once a lens is added.
+    camera.focus_distance = glm::length(target - eye);
+    return camera;
+}
+
+float camera_vfov_degrees(const Camera& camera) {
+    return glm::degrees(2.0f * std::atan(1.0f / camera.plane_distance));
+}
+
+size_t Scene::triangle_count() const {
+    size_t n = 0;
+    for (const TriangleMesh& mesh : meshes) n += mesh.triangle_count();
+    return n;
+}
+
+bool Scene::has_emitters() const {
+    if (!point_lights.empty()) return true;
+    if (background != glm::vec3(0.0f)) return true;
+    auto emits = [&](uint32_t material) {
+        return material < materials.size() && materials[material].emission != glm::vec3(0.0f);
+    };
+    for (const Sphere& sphere : spheres) {
+        if (emits(sphere.material)) return true;
+    }
+    for (const TriangleMesh& mesh : meshes) {
+        if (mesh.triangle_materials.empty()) {
+            if (mesh.triangle_count() > 0 && emits(mesh.material)) return true;
+        } else {
+            for (uint32_t m : mesh.triangle_materials) {
+                if (emits(m)) return true;
+            }
+        }
+    }
+    return false;
+}
+
+} // namespace lantern

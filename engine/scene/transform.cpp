@@ -1,0 +1,61 @@
+#include "scene/transform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace lantern {
+
+glm::mat4 euler_rotation_degrees(glm::vec3 degrees) {
+    glm::vec3 r = glm::radians(degrees);
+    float cx = std::cos(r.x), sx = std::sin(r.x);
+    float cy = std::cos(r.y), sy = std::sin(r.y);
+    float cz = std::cos(r.z), sz = std::sin(r.z);
+    // GLM matrices are column-major: m[column][row].
+    glm::mat4 rx(1.0f), ry(1.0f), rz(1.0f);
+    rx[1][1] = cx, rx[1][2] = sx, rx[2][1] = -sx, rx[2][2] = cx;
+    ry[0][0] = cy, ry[0][2] = -sy, ry[2][0] = sy, ry[2][2] = cy;
+    rz[0][0] = cz, rz[0][1] = sz, rz[1][0] = -sz, rz[1][1] = cz;
+    return rz * ry * rx;
+}
+
+glm::mat4 compose_trs(glm::vec3 translate, const glm::mat4& rotate, glm::vec3 scale) {
+    glm::mat4 s(1.0f);
+    s[0][0] = scale.x, s[1][1] = scale.y, s[2][2] = scale.z;
+    glm::mat4 t(1.0f);
+    t[3] = glm::vec4(translate, 1.0f);
+    return t * rotate * s;
+}
+
+bool is_similarity(const glm::mat4& m, float* scale) {
+    glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+    float l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+    float l = std::max({l0, l1, l2});
+    if (!(l > 0.0f)) return false;
+    // Tolerances are relative: user-typed matrices have a handful of significant digits.
+    const float tol = 1e-4f;
+    auto close = [&](float a, float b) { return std::abs(a - b) <= tol * l; };
+    if (!close(l0, l1) || !close(l1, l2) || !close(l0, l2)) return false;
+    float l_sq = l * l;
+    if (std::abs(glm::dot(c0, c1)) > tol * l_sq || std::abs(glm::dot(c0, c2)) > tol * l_sq ||
+        std::abs(glm::dot(c1, c2)) > tol * l_sq)
+        return false;
+    if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f) return false;
+    if (scale) *scale = (l0 + l1 + l2) / 3.0f;
+    return true;
+}
+
+bool transform_mesh(TriangleMesh& mesh, const glm::mat4& m) {
+    bool finite = true;
+    for (glm::vec3& p : mesh.positions) {
+        p = glm::vec3(m * glm::vec4(p, 1.0f));
+        finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    }
+    if (glm::determinant(glm::mat3(m)) < 0.0f) {
+        for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+            std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
+    }
+    return finite;
+}
+
+} // namespace lantern

@@ -1,0 +1,79 @@
+// The thin Vulkan layer's root: instance, the chosen physical device, a logical device with
+// one compute queue, a command pool, and (when asked) the Khronos validation layer with a
+// debug-utils messenger that records every warning and error it reports.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace lantern::vk {
+
+struct DeviceInfo {
+    uint32_t index = 0;
+    std::string name;
+    std::string type; // "discrete", "integrated", "virtual", "cpu", "other"
+    std::string driver;
+    std::string api_version;
+    bool has_compute = false;
+};
+
+struct ContextOptions {
+    // "" → $LANTERN_DEVICE → the best device (discrete > integrated > virtual > CPU).
+    // A number picks by index (as listed by `lantern devices`), text by name substring.
+    std::string device;
+    // Enable the validation layer. Also enabled by LANTERN_VALIDATION=1.
+    bool validation = false;
+};
+
+class Context {
+  public:
+    explicit Context(const ContextOptions& options = {});
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    // Every device the loader sees, without creating a logical device.
+    static std::vector<DeviceInfo> list_devices();
+
+    VkDevice device() const { return device_; }
+    VkPhysicalDevice physical_device() const { return physical_; }
+    VkQueue queue() const { return queue_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const DeviceInfo& info() const { return info_; }
+    bool validation_enabled() const { return validation_; }
+
+    uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted,
+                              VkMemoryPropertyFlags fallback) const;
+
+    // Records commands into a fresh command buffer, submits them and waits.
+    void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
+
+    // Validation messages (warnings and errors) seen so far; info/verbose are ignored.
+    std::vector<std::string> validation_messages() const;
+    void clear_validation_messages();
+    void add_validation_message(const std::string& message);
+
+  private:
+    void release();
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queue_family_ = 0;
+    VkCommandPool command_pool_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    DeviceInfo info_;
+    bool validation_ = false;
+    mutable std::mutex messages_mutex_;
+    std::vector<std::string> messages_;
+};
+
+} // namespace lantern::vk

@@ -1,0 +1,9 @@
+// The scene buffers every ray-tracing kernel binds (numbers in shared/bindings.h).
+#include "shared/scene_data.h"
+#include "shared/bvh_node.h"
+layout(std430, binding = BINDING_BVH_NODES) readonly buffer NodeBuffer { GpuBvhNode nodes[]; };
+layout(std430, binding = BINDING_PRIMITIVES) readonly buffer PrimitiveBuffer { GpuPrimitive primitives[]; };
+layout(std430, binding = BINDING_MATERIALS) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
+layout(std430, binding = BINDING_EMITTERS) readonly buffer EmitterBuffer { GpuEmitter emitters[]; };
+layout(std430, binding = BINDING_POINT_LIGHTS) readonly buffer PointLightBuffer { GpuPointLight point_lights[]; };
+layout(std430, binding = BINDING_FRAME) readonly buffer FrameBuffer { FrameParams frame; };

@@ -1,0 +1,14 @@
+#ifndef LANTERN_SHARED_CONSTANTS_H
+#define LANTERN_SHARED_CONSTANTS_H
+#include "shared/prelude.h"
+
+SHARED_BEGIN
+
+const float PI = 3.14159265358979f;
+const float INV_PI = 0.318309886183791f;
+const float TWO_PI = 6.28318530717959f;
+const float FLOAT_MAX = 3.402823466e+38f;
+const uint INVALID_ID = 0xffffffffu;
+
+SHARED_END
+#endif
