@@ -22,7 +22,7 @@ function(lantern_test module)
     PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1")
 endfunction()
 
-lantern_test(core lantern_core)
+lantern_test(core lantern_core lantern_scene)
 lantern_test(scene lantern_scene)
 lantern_test(io lantern_io)
 lantern_test(bvh lantern_bvh)

@@ -1,5 +1,6 @@
 #include "scene/flat_scene.h"
 
+#include "shared/camera.h"
 #include "shared/surface.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -106,6 +107,21 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
     return f;
+}
+
+std::vector<shader::GpuRay> camera_rays(const shader::FrameParams& frame) {
+    std::vector<shader::GpuRay> rays;
+    rays.reserve(size_t(frame.width) * frame.height);
+    for (uint32_t y = 0; y < frame.height; ++y)
+        for (uint32_t x = 0; x < frame.width; ++x) {
+            glm::vec3 o, d;
+            shader::camera_ray(frame, glm::vec2(x + 0.5f, y + 0.5f), glm::vec2(0.5f), o, d);
+            shader::GpuRay r;
+            r.origin_tmin = glm::vec4(o, 0.0f);
+            r.direction_tmax = glm::vec4(d, shader::FLOAT_MAX);
+            rays.push_back(r);
+        }
+    return rays;
 }
 
 } // namespace lantern

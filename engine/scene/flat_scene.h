@@ -25,4 +25,7 @@ FlatScene flatten_scene(const Scene& scene);
 // The frame parameters of a scene (camera basis, film size, depth, light counts).
 shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat);
 
+// One ray through the centre of every pixel (row-major, top row first), t in (0, inf).
+std::vector<shader::GpuRay> camera_rays(const shader::FrameParams& frame);
+
 } // namespace lantern

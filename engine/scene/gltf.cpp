@@ -34,11 +34,23 @@ std::string trim(std::string s) {
     return s;
 }
 
-void warn(const std::string& path, const std::string& message) {
-    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), message.c_str());
-}
+// Problems we can live with; the caller decides whether they are printed or collected.
+class Warnings {
+public:
+    Warnings(const std::string& path, std::vector<std::string>* sink) : path_(path), sink_(sink) {}
+    void operator()(const std::string& message) const {
+        if (sink_)
+            sink_->push_back(message);
+        else
+            std::fprintf(stderr, "warning: %s: %s\n", path_.c_str(), message.c_str());
+    }
 
-tinygltf::Model load_model(const std::string& path) {
+private:
+    const std::string& path_;
+    std::vector<std::string>* sink_;
+};
+
+tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
     std::string bytes = read_whole_file(path);
     if (bytes.size() > std::numeric_limits<unsigned int>::max())
         throw InputError(path, "", 0, 0, "file is too large for a glTF (over 4 GiB)");
@@ -67,7 +79,7 @@ tinygltf::Model load_model(const std::string& path) {
         throw InputError(path, "", 0, 0,
                          "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
     }
-    if (!trim(warnings).empty()) warn(path, trim(warnings));
+    if (!trim(warnings).empty()) warn(trim(warnings));
     return model;
 }
 
@@ -85,8 +97,8 @@ struct AccessorData {
 
 class Importer {
 public:
-    Importer(const tinygltf::Model& model, const std::string& path)
-        : model_(model), path_(path), prefix_(fs::path(path).filename().string()),
+    Importer(const tinygltf::Model& model, const std::string& path, const Warnings& warn)
+        : model_(model), path_(path), warn_(warn), prefix_(fs::path(path).filename().string()),
           material_map_(model.materials.size(), -1) {}
 
     GltfContent run() {
@@ -104,6 +116,7 @@ public:
 private:
     const tinygltf::Model& model_;
     const std::string& path_;
+    const Warnings& warn_;
     std::string prefix_;
     std::vector<int> material_map_; // glTF material -> index in content_.materials
     int default_material_ = -1;
@@ -211,7 +224,7 @@ private:
         if (camera.type != "perspective") return; // orthographic: keep looking
         double yfov = camera.perspective.yfov;
         if (!(yfov > 0.0 && yfov < glm::pi<double>())) {
-            warn(path_, "ignoring camera " + std::to_string(node.camera) +
+            warn_("ignoring camera " + std::to_string(node.camera) +
                             " with a vertical field of view outside (0, pi)");
             return;
         }
@@ -221,7 +234,7 @@ private:
         glm::vec3 direction = basis * glm::vec3(0.0f, 0.0f, -1.0f);
         glm::vec3 up = basis * glm::vec3(0.0f, 1.0f, 0.0f);
         if (!(glm::length(direction) > 0.0f) || !(glm::length(glm::cross(direction, up)) > 0.0f)) {
-            warn(path_, "ignoring camera " + std::to_string(node.camera) + " with a degenerate transform");
+            warn_("ignoring camera " + std::to_string(node.camera) + " with a degenerate transform");
             return;
         }
         c.position = glm::vec3(world[3]);
@@ -240,7 +253,7 @@ private:
         const tinygltf::Light& light = model_.lights[size_t(index)];
         std::string name = light.name.empty() ? "light " + std::to_string(index) : "'" + light.name + "'";
         if (light.type != "point") {
-            warn(path_, "ignoring " + light.type + " light " + name + " (only point lights are supported)");
+            warn_("ignoring " + light.type + " light " + name + " (only point lights are supported)");
             return;
         }
         glm::vec3 color(1.0f);
@@ -395,7 +408,7 @@ private:
             std::string where = "meshes[" + std::to_string(mesh_index) + "].primitives[" +
                                 std::to_string(p) + "]";
             if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) {
-                warn(path_, "skipping " + where + " with mode " + std::to_string(prim.mode) +
+                warn_("skipping " + where + " with mode " + std::to_string(prim.mode) +
                                 " (only triangles are supported)");
                 ++skipped_primitives_;
                 continue;
@@ -433,9 +446,10 @@ private:
 
 } // namespace
 
-GltfContent import_gltf(const std::string& path) {
-    tinygltf::Model model = load_model(path);
-    return Importer(model, path).run();
+GltfContent import_gltf(const std::string& path, std::vector<std::string>* warnings) {
+    Warnings warn(path, warnings);
+    tinygltf::Model model = load_model(path, warn);
+    return Importer(model, path, warn).run();
 }
 
 } // namespace lantern

@@ -26,7 +26,7 @@ struct GltfContent {
 };
 
 // Imports the default scene (else scene 0, else every root node). Warnings (skipped
-// primitive modes, unsupported light types) go to stderr.
-GltfContent import_gltf(const std::string& path);
+// primitive modes, unsupported light types) go to stderr, or into `warnings` when given.
+GltfContent import_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 } // namespace lantern

@@ -101,13 +101,16 @@ void JsonField::expect_keys(std::initializer_list<const char*> allowed) const {
                                  [&](const char* name) { return member.key == name; });
         if (known) continue;
         // A near miss is almost always a typo; saying which key was meant saves a lookup.
+        // Shortened names ("depth" for "max_depth") count as near misses too.
         std::string suggestion;
         size_t best = std::numeric_limits<size_t>::max();
         for (const char* name : allowed) {
-            size_t d = edit_distance(member.key, name);
+            std::string candidate = name;
+            bool contained = member.key.size() >= 3 && candidate.find(member.key) != std::string::npos;
+            size_t d = contained ? 0 : edit_distance(member.key, candidate);
             if (d < best) {
                 best = d;
-                suggestion = name;
+                suggestion = candidate;
             }
         }
         std::string message = "unknown key '" + member.key + "'";

@@ -116,6 +116,13 @@ private:
     }
 
     void read_mesh(const JsonField& shape) {
+        // Read everything that can fail before touching the file system or the scene.
+        std::optional<uint32_t> override_material;
+        if (auto f = shape.find("material")) override_material = material(*f);
+        glm::mat4 m(1.0f);
+        auto transform = shape.find("transform");
+        if (transform) m = read_transform(*transform);
+
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
         if (name.empty()) file.fail("expected a file name but found an empty string");
@@ -128,12 +135,6 @@ private:
         if (!fs::is_regular_file(resolved, ec))
             file.fail("model file '" + name + "' not found (looked for " + resolved_str + ")");
 
-        // Read everything that can fail before touching the scene.
-        std::optional<uint32_t> override_material;
-        if (auto f = shape.find("material")) override_material = material(*f);
-        glm::mat4 m(1.0f);
-        auto transform = shape.find("transform");
-        if (transform) m = read_transform(*transform);
 
         std::string key = fs::weakly_canonical(resolved, ec).string();
         if (ec) key = resolved_str;
