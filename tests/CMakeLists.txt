@@ -18,7 +18,7 @@ function(lantern_test module)
   endif()
   add_executable(test_${module} ${srcs})
   target_link_libraries(test_${module} PRIVATE lantern_test_main ${ARGN})
-  catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
     PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1")
 endfunction()
 

@@ -16,7 +16,8 @@ namespace lantern {
 
 std::string read_whole_file(const std::string& path) {
     std::error_code ec;
-    if (fs::is_directory(path, ec)) throw InputError(path, "", 0, 0, "cannot open file (it is a directory)");
+    if (fs::is_directory(path, ec))
+        throw InputError(path, "", 0, 0, "cannot open file (it is a directory)");
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw InputError(path, "", 0, 0,

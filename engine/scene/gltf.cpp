@@ -30,13 +30,14 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 }
 
 std::string trim(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' '))
+        s.pop_back();
     return s;
 }
 
 // Problems we can live with; the caller decides whether they are printed or collected.
 class Warnings {
-public:
+  public:
     Warnings(const std::string& path, std::vector<std::string>* sink) : path_(path), sink_(sink) {}
     void operator()(const std::string& message) const {
         if (sink_)
@@ -45,7 +46,7 @@ public:
             std::fprintf(stderr, "warning: %s: %s\n", path_.c_str(), message.c_str());
     }
 
-private:
+  private:
     const std::string& path_;
     std::vector<std::string>* sink_;
 };
@@ -96,7 +97,7 @@ struct AccessorData {
 };
 
 class Importer {
-public:
+  public:
     Importer(const tinygltf::Model& model, const std::string& path, const Warnings& warn)
         : model_(model), path_(path), warn_(warn), prefix_(fs::path(path).filename().string()),
           material_map_(model.materials.size(), -1) {}
@@ -113,7 +114,7 @@ public:
         return std::move(content_);
     }
 
-private:
+  private:
     const tinygltf::Model& model_;
     const std::string& path_;
     const Warnings& warn_;
@@ -129,8 +130,8 @@ private:
 
     std::vector<int> root_nodes() const {
         int scene = model_.defaultScene;
-        if (scene >= int(model_.scenes.size())) fail("scene", "scene " + std::to_string(scene) +
-                                                                   " does not exist");
+        if (scene >= int(model_.scenes.size()))
+            fail("scene", "scene " + std::to_string(scene) + " does not exist");
         if (scene < 0 && !model_.scenes.empty()) scene = 0;
         if (scene >= 0) return model_.scenes[size_t(scene)].nodes;
         // No scenes at all: every node that is nobody's child is a root.
@@ -154,7 +155,8 @@ private:
         if (!node.matrix.empty()) {
             if (node.matrix.size() != 16) fail(where + ".matrix", "expected 16 numbers");
             glm::mat4 m;
-            for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = float(node.matrix[size_t(i)]);
+            for (int i = 0; i < 16; ++i)
+                m[i / 4][i % 4] = float(node.matrix[size_t(i)]);
             return m;
         }
         glm::vec3 t(0.0f), s(1.0f);
@@ -166,8 +168,8 @@ private:
         if (!node.rotation.empty()) {
             if (node.rotation.size() != 4) fail(where + ".rotation", "expected 4 numbers");
             // glTF stores x, y, z, w; GLM's constructor takes w first.
-            q = glm::quat(float(node.rotation[3]), float(node.rotation[0]),
-                          float(node.rotation[1]), float(node.rotation[2]));
+            q = glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                          float(node.rotation[2]));
             if (!(glm::length(q) > 0.0f)) fail(where + ".rotation", "quaternion is zero");
             q = glm::normalize(q);
         }
@@ -184,7 +186,8 @@ private:
     void walk(const std::vector<int>& roots) {
         std::vector<bool> visited(model_.nodes.size(), false);
         std::vector<std::pair<int, glm::mat4>> stack;
-        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+            stack.emplace_back(*it, glm::mat4(1.0f));
         while (!stack.empty()) {
             auto [index, parent] = stack.back();
             stack.pop_back();
@@ -225,7 +228,7 @@ private:
         double yfov = camera.perspective.yfov;
         if (!(yfov > 0.0 && yfov < glm::pi<double>())) {
             warn_("ignoring camera " + std::to_string(node.camera) +
-                            " with a vertical field of view outside (0, pi)");
+                  " with a vertical field of view outside (0, pi)");
             return;
         }
         Camera c;
@@ -234,7 +237,8 @@ private:
         glm::vec3 direction = basis * glm::vec3(0.0f, 0.0f, -1.0f);
         glm::vec3 up = basis * glm::vec3(0.0f, 1.0f, 0.0f);
         if (!(glm::length(direction) > 0.0f) || !(glm::length(glm::cross(direction, up)) > 0.0f)) {
-            warn_("ignoring camera " + std::to_string(node.camera) + " with a degenerate transform");
+            warn_("ignoring camera " + std::to_string(node.camera) +
+                  " with a degenerate transform");
             return;
         }
         c.position = glm::vec3(world[3]);
@@ -243,7 +247,8 @@ private:
         c.plane_distance = float(1.0 / std::tan(yfov * 0.5));
         content_.camera = c;
         double aspect = camera.perspective.aspectRatio;
-        content_.camera_aspect_ratio = (aspect > 0.0 && std::isfinite(aspect)) ? float(aspect) : 0.0f;
+        content_.camera_aspect_ratio =
+            (aspect > 0.0 && std::isfinite(aspect)) ? float(aspect) : 0.0f;
     }
 
     void add_light(int index, const std::string& where, const glm::mat4& world) {
@@ -251,9 +256,11 @@ private:
             fail(where + ".extensions.KHR_lights_punctual.light",
                  "light " + std::to_string(index) + " does not exist");
         const tinygltf::Light& light = model_.lights[size_t(index)];
-        std::string name = light.name.empty() ? "light " + std::to_string(index) : "'" + light.name + "'";
+        std::string name =
+            light.name.empty() ? "light " + std::to_string(index) : "'" + light.name + "'";
         if (light.type != "point") {
-            warn_("ignoring " + light.type + " light " + name + " (only point lights are supported)");
+            warn_("ignoring " + light.type + " light " + name +
+                  " (only point lights are supported)");
             return;
         }
         glm::vec3 color(1.0f);
@@ -275,12 +282,11 @@ private:
                             std::to_string(model_.accessors.size()) + " accessors)");
         const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
         if (acc.sparse.isSparse) fail(where, acc_name + " is sparse, which is not supported");
-        if (acc.type != type)
-            fail(where, "expected " + acc_name + " to have type " + type_name);
+        if (acc.type != type) fail(where, "expected " + acc_name + " to have type " + type_name);
         if (std::find(component_types.begin(), component_types.end(), acc.componentType) ==
             component_types.end())
-            fail(where, acc_name + " has unsupported component type " +
-                            std::to_string(acc.componentType));
+            fail(where,
+                 acc_name + " has unsupported component type " + std::to_string(acc.componentType));
         if (acc.bufferView < 0 || size_t(acc.bufferView) >= model_.bufferViews.size())
             fail(where, acc_name + " has no valid bufferView");
         const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
@@ -295,7 +301,8 @@ private:
                             std::to_string(buffer.data.size()) + " bytes");
 
         size_t components = size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
-        size_t component_size = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
+        size_t component_size =
+            size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
         size_t element = components * component_size;
         size_t stride = view.byteStride == 0 ? element : view.byteStride;
         if (stride < element)
@@ -307,7 +314,8 @@ private:
         data.component_type = acc.componentType;
         if (acc.count == 0) return data;
         // The last element must end inside the view; written to avoid overflow.
-        bool fits = acc.byteOffset <= view.byteLength && element <= view.byteLength - acc.byteOffset &&
+        bool fits = acc.byteOffset <= view.byteLength &&
+                    element <= view.byteLength - acc.byteOffset &&
                     (acc.count - 1) <= (view.byteLength - acc.byteOffset - element) / stride;
         if (!fits)
             fail(where, acc_name + " (" + std::to_string(acc.count) + " elements of " +
@@ -319,8 +327,8 @@ private:
     }
 
     std::vector<glm::vec3> read_positions(int index, const std::string& where) const {
-        AccessorData data = accessor(index, where, TINYGLTF_TYPE_VEC3, "VEC3",
-                                     {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        AccessorData data =
+            accessor(index, where, TINYGLTF_TYPE_VEC3, "VEC3", {TINYGLTF_COMPONENT_TYPE_FLOAT});
         std::vector<glm::vec3> positions(data.count);
         for (size_t i = 0; i < data.count; ++i) {
             float xyz[3];
@@ -333,10 +341,10 @@ private:
     }
 
     std::vector<uint32_t> read_indices(int index, const std::string& where) const {
-        AccessorData data = accessor(index, where, TINYGLTF_TYPE_SCALAR, "SCALAR",
-                                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+        AccessorData data =
+            accessor(index, where, TINYGLTF_TYPE_SCALAR, "SCALAR",
+                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
         std::vector<uint32_t> indices(data.count);
         for (size_t i = 0; i < data.count; ++i) {
             const unsigned char* p = data.first + i * data.stride;
@@ -405,16 +413,17 @@ private:
         const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
         for (size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = mesh.primitives[p];
-            std::string where = "meshes[" + std::to_string(mesh_index) + "].primitives[" +
-                                std::to_string(p) + "]";
+            std::string where =
+                "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "]";
             if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) {
                 warn_("skipping " + where + " with mode " + std::to_string(prim.mode) +
-                                " (only triangles are supported)");
+                      " (only triangles are supported)");
                 ++skipped_primitives_;
                 continue;
             }
             auto position = prim.attributes.find("POSITION");
-            if (position == prim.attributes.end()) fail(where, "primitive has no POSITION attribute");
+            if (position == prim.attributes.end())
+                fail(where, "primitive has no POSITION attribute");
 
             TriangleMesh out;
             out.positions = read_positions(position->second, where + ".attributes.POSITION");
@@ -422,20 +431,22 @@ private:
                 out.indices = read_indices(prim.indices, where + ".indices");
             } else {
                 out.indices.resize(out.positions.size());
-                for (size_t i = 0; i < out.indices.size(); ++i) out.indices[i] = uint32_t(i);
+                for (size_t i = 0; i < out.indices.size(); ++i)
+                    out.indices[i] = uint32_t(i);
             }
             if (out.indices.size() % 3 != 0)
-                fail(where, std::to_string(out.indices.size()) +
-                                " indices do not make whole triangles");
+                fail(where,
+                     std::to_string(out.indices.size()) + " indices do not make whole triangles");
             for (size_t i = 0; i < out.indices.size(); ++i) {
                 if (out.indices[i] >= out.positions.size())
-                    fail(where + ".indices", "index " + std::to_string(i) + " is " +
-                                                 std::to_string(out.indices[i]) + ", but there are only " +
-                                                 std::to_string(out.positions.size()) + " vertices");
+                    fail(where + ".indices",
+                         "index " + std::to_string(i) + " is " + std::to_string(out.indices[i]) +
+                             ", but there are only " + std::to_string(out.positions.size()) +
+                             " vertices");
             }
-            if (!transform_mesh(out, world))
-                fail(where, "transformed positions are not finite");
-            std::string mesh_name = mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;
+            if (!transform_mesh(out, world)) fail(where, "transformed positions are not finite");
+            std::string mesh_name =
+                mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;
             out.name = prefix_ + "/" + mesh_name;
             if (mesh.primitives.size() > 1) out.name += "#" + std::to_string(p);
             out.material = material_index(prim.material, where + ".material");

@@ -12,12 +12,18 @@ namespace lantern {
 
 const char* json_type_name(JsonType type) {
     switch (type) {
-    case JsonType::null: return "null";
-    case JsonType::boolean: return "boolean";
-    case JsonType::number: return "number";
-    case JsonType::string: return "string";
-    case JsonType::array: return "array";
-    case JsonType::object: return "object";
+    case JsonType::null:
+        return "null";
+    case JsonType::boolean:
+        return "boolean";
+    case JsonType::number:
+        return "number";
+    case JsonType::string:
+        return "string";
+    case JsonType::array:
+        return "array";
+    case JsonType::object:
+        return "object";
     }
     return "value";
 }
@@ -46,7 +52,9 @@ namespace {
 // Deep enough for any scene; shallow enough that hostile input cannot exhaust the stack.
 constexpr int max_depth = 256;
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
 
 int hex_value(char c) {
     if (c >= '0' && c <= '9') return c - '0';
@@ -80,7 +88,7 @@ std::string hex4(uint32_t v) {
 }
 
 class Parser {
-public:
+  public:
     Parser(const std::string& text, const std::string& source) : text_(text), source_(source) {}
 
     JsonValue parse_document() {
@@ -89,12 +97,12 @@ public:
         skip_whitespace();
         JsonValue root = parse_value(0);
         skip_whitespace();
-        if (!at_end()) fail("expected end of input after the top-level value but found " +
-                            describe_here());
+        if (!at_end())
+            fail("expected end of input after the top-level value but found " + describe_here());
         return root;
     }
 
-private:
+  private:
     const std::string& text_;
     const std::string& source_;
     size_t pos_ = 0;
@@ -181,14 +189,17 @@ private:
         if (matches("true", 4)) {
             value.type = JsonType::boolean;
             value.boolean = true;
-            for (int i = 0; i < 4; ++i) advance();
+            for (int i = 0; i < 4; ++i)
+                advance();
         } else if (matches("false", 5)) {
             value.type = JsonType::boolean;
             value.boolean = false;
-            for (int i = 0; i < 5; ++i) advance();
+            for (int i = 0; i < 5; ++i)
+                advance();
         } else if (matches("null", 4)) {
             value.type = JsonType::null;
-            for (int i = 0; i < 4; ++i) advance();
+            for (int i = 0; i < 4; ++i)
+                advance();
         } else {
             return false;
         }
@@ -207,7 +218,8 @@ private:
         bool after_comma = false;
         for (;;) {
             if (peek() != '"' || at_end()) {
-                fail(std::string(after_comma ? "expected a string key" : "expected a string key or '}'") +
+                fail(std::string(after_comma ? "expected a string key"
+                                             : "expected a string key or '}'") +
                      " but found " + describe_here());
             }
             JsonMember member;
@@ -303,19 +315,37 @@ private:
             if (at_end()) fail("expected an escape character after '\\' but found end of input");
             char e = text_[pos_];
             switch (e) {
-            case '"': out += '"'; break;
-            case '\\': out += '\\'; break;
-            case '/': out += '/'; break;
-            case 'b': out += '\b'; break;
-            case 'f': out += '\f'; break;
-            case 'n': out += '\n'; break;
-            case 'r': out += '\r'; break;
-            case 't': out += '\t'; break;
-            case 'u': break;
+            case '"':
+                out += '"';
+                break;
+            case '\\':
+                out += '\\';
+                break;
+            case '/':
+                out += '/';
+                break;
+            case 'b':
+                out += '\b';
+                break;
+            case 'f':
+                out += '\f';
+                break;
+            case 'n':
+                out += '\n';
+                break;
+            case 'r':
+                out += '\r';
+                break;
+            case 't':
+                out += '\t';
+                break;
+            case 'u':
+                break;
             default:
-                fail("expected an escape (one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u) but found " +
-                     (std::isprint(static_cast<unsigned char>(e)) ? "'\\" + std::string(1, e) + "'"
-                                                                  : describe_here()));
+                fail(
+                    "expected an escape (one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u) but found " +
+                    (std::isprint(static_cast<unsigned char>(e)) ? "'\\" + std::string(1, e) + "'"
+                                                                 : describe_here()));
             }
             if (e != 'u') {
                 advance();
@@ -327,7 +357,8 @@ private:
             if (cp >= 0xDC00 && cp <= 0xDFFF) {
                 fail_at(esc_line, esc_column,
                         "expected a character or a high surrogate but found the unpaired low "
-                        "surrogate \\u" + hex4(cp));
+                        "surrogate \\u" +
+                            hex4(cp));
             }
             if (cp >= 0xD800 && cp <= 0xDBFF) {
                 // Characters beyond the BMP arrive as a UTF-16 pair: \uD83D\uDE00.
@@ -362,13 +393,15 @@ private:
                 fail("expected '.', 'e' or the end of the number but found '" +
                      std::string(1, peek()) + "' (numbers cannot have leading zeros)");
         } else {
-            while (!at_end() && is_digit(peek())) advance();
+            while (!at_end() && is_digit(peek()))
+                advance();
         }
         if (peek() == '.' && !at_end()) {
             advance();
             if (at_end() || !is_digit(peek()))
                 fail("expected a digit after '.' but found " + describe_here());
-            while (!at_end() && is_digit(peek())) advance();
+            while (!at_end() && is_digit(peek()))
+                advance();
         }
         if (!at_end() && (peek() == 'e' || peek() == 'E')) {
             has_exponent = true;
@@ -379,7 +412,8 @@ private:
             }
             if (at_end() || !is_digit(peek()))
                 fail("expected a digit in the exponent but found " + describe_here());
-            while (!at_end() && is_digit(peek())) advance();
+            while (!at_end() && is_digit(peek()))
+                advance();
         }
         const char* first = text_.data() + start;
         const char* last = text_.data() + pos_;

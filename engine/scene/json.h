@@ -23,8 +23,8 @@ struct JsonValue {
 
     bool boolean = false;
     double number = 0.0;
-    std::string string;             // decoded (escapes resolved), UTF-8
-    std::vector<JsonValue> items;   // array elements
+    std::string string;              // decoded (escapes resolved), UTF-8
+    std::vector<JsonValue> items;    // array elements
     std::vector<JsonMember> members; // object members, in document order (keys are unique)
 
     bool is_null() const { return type == JsonType::null; }
@@ -47,7 +47,7 @@ struct JsonValue {
 
 struct JsonMember {
     std::string key;
-    int line = 0;   // position of the key's opening quote
+    int line = 0; // position of the key's opening quote
     int column = 0;
     JsonValue value;
 };

@@ -62,7 +62,8 @@ Camera read_camera(const JsonField& field) {
         camera.plane_distance = 1.0f / std::tan(glm::radians(fov) * 0.5f);
     }
 
-    if (auto f = field.find("aperture_radius")) camera.aperture_radius = f->as_float_min(0.0f, true);
+    if (auto f = field.find("aperture_radius"))
+        camera.aperture_radius = f->as_float_min(0.0f, true);
     camera.focus_distance = default_focus;
     if (auto f = field.find("focus_distance")) camera.focus_distance = f->as_float_min(0.0f, false);
     return camera;

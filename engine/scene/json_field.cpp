@@ -23,7 +23,8 @@ bool is_identifier(const std::string& key) {
 
 size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
     for (size_t i = 1; i <= a.size(); ++i) {
         size_t diagonal = row[0];
         row[0] = i;
@@ -79,8 +80,8 @@ void JsonField::fail(const std::string& message) const {
     throw InputError(*source_, path_, value_->line, value_->column, message);
 }
 
-void JsonField::fail_type(const char* expected) const {
-    fail(std::string("expected ") + expected + " but found " + with_article(value_->type_name()));
+void JsonField::fail_type(const std::string& expected) const {
+    fail("expected " + expected + " but found " + with_article(value_->type_name()));
 }
 
 void JsonField::require_object() const {
@@ -106,7 +107,8 @@ void JsonField::expect_keys(std::initializer_list<const char*> allowed) const {
         size_t best = std::numeric_limits<size_t>::max();
         for (const char* name : allowed) {
             std::string candidate = name;
-            bool contained = member.key.size() >= 3 && candidate.find(member.key) != std::string::npos;
+            bool contained =
+                member.key.size() >= 3 && candidate.find(member.key) != std::string::npos;
             size_t d = contained ? 0 : edit_distance(member.key, candidate);
             if (d < best) {
                 best = d;

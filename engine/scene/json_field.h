@@ -15,7 +15,7 @@
 namespace lantern {
 
 class JsonField {
-public:
+  public:
     JsonField(const JsonValue& value, std::string path, const std::string* source)
         : value_(&value), path_(std::move(path)), source_(source) {}
 
@@ -31,6 +31,8 @@ public:
     int column() const { return value_->column; }
 
     [[noreturn]] void fail(const std::string& message) const;
+    // "expected <expected> but found a string" (or whatever this value is).
+    [[noreturn]] void fail_type(const std::string& expected) const;
 
     // --- objects ---
     void require_object() const;
@@ -58,16 +60,15 @@ public:
     uint64_t as_integer(uint64_t min, uint64_t max) const;
 
     // --- vectors ---
-    glm::vec3 as_vec3() const;                      // [x, y, z]
+    glm::vec3 as_vec3() const;                           // [x, y, z]
     glm::vec3 as_vec3_range(float min, float max) const; // each component within [min, max]
-    glm::vec3 as_color() const;                     // [r, g, b], each >= 0
+    glm::vec3 as_color() const;                          // [r, g, b], each >= 0
 
-private:
+  private:
     const JsonValue* value_;
     std::string path_;
     const std::string* source_;
 
-    [[noreturn]] void fail_type(const char* expected) const;
     void require_length(size_t n, const char* what) const;
 };
 

@@ -16,8 +16,8 @@ void read_lights(const JsonField& field, Scene& scene) {
         light.position = l.get("position").as_vec3();
         if (auto f = l.find("intensity")) {
             // A single number is a white light, the common case.
-            light.intensity = f->value().is_number() ? glm::vec3(f->as_float_min(0.0f, true))
-                                                     : f->as_color();
+            light.intensity =
+                f->value().is_number() ? glm::vec3(f->as_float_min(0.0f, true)) : f->as_color();
         }
         scene.point_lights.push_back(light);
     }

@@ -11,7 +11,8 @@ void read_materials(const JsonField& field, Scene& scene) {
         // The type decides which keys are valid, so it is checked first.
         JsonField type = m.get("type");
         if (type.as_string() != "diffuse")
-            type.fail("unknown material type '" + type.as_string() + "' (expected one of: diffuse)");
+            type.fail("unknown material type '" + type.as_string() +
+                      "' (expected one of: diffuse)");
         m.expect_keys({"type", "albedo", "emission", "two_sided"});
 
         Material material;

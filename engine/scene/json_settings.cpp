@@ -42,9 +42,7 @@ void read_integrator(const JsonField& field, Scene& scene) {
         read_type(field);
         return;
     }
-    if (!field.value().is_object())
-        field.fail(std::string("expected a string or an object but found a ") +
-                   field.value().type_name());
+    if (!field.value().is_object()) field.fail_type("a string or an object");
     field.expect_keys({"type", "max_depth"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));

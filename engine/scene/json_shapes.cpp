@@ -17,10 +17,12 @@ namespace {
 
 constexpr const char* shape_types = "sphere, quad, triangle, mesh";
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 class ShapeReader {
-public:
+  public:
     ShapeReader(const std::string& base_dir, Scene& scene)
         : base_dir_(base_dir), scene_(scene), named_materials_(scene.materials.size()) {}
 
@@ -45,10 +47,11 @@ public:
         }
     }
 
-private:
+  private:
     const std::string& base_dir_;
     Scene& scene_;
-    size_t named_materials_; // materials from the "materials" section, the only ones names can refer to
+    size_t named_materials_; // materials from the "materials" section, the only ones names can
+                             // refer to
     // A model referenced by several shapes is read once and shares its materials.
     std::map<std::string, GltfContent> models_;
     std::map<std::string, uint32_t> model_material_offsets_;
@@ -63,9 +66,10 @@ private:
         for (size_t i = 0; i < named_materials_ && i < shown; ++i)
             defined += (i ? ", " : "") + scene_.materials[i].name;
         if (named_materials_ > shown) defined += ", ...";
-        field.fail("unknown material '" + name + "' (" +
-                   (defined.empty() ? std::string("no materials are defined") : "defined: " + defined) +
-                   ")");
+        field.fail(
+            "unknown material '" + name + "' (" +
+            (defined.empty() ? std::string("no materials are defined") : "defined: " + defined) +
+            ")");
     }
 
     std::string mesh_name(const JsonField& shape) const {
@@ -78,7 +82,8 @@ private:
             field.fail("expected an array of " + std::to_string(n) + " points but found " +
                        std::to_string(field.size()) + " elements");
         std::vector<glm::vec3> points;
-        for (size_t i = 0; i < n; ++i) points.push_back(field.at(i).as_vec3());
+        for (size_t i = 0; i < n; ++i)
+            points.push_back(field.at(i).as_vec3());
         return points;
     }
 
@@ -129,12 +134,12 @@ private:
         std::string ext = lowercase_extension(name);
         if (ext != ".gltf" && ext != ".glb")
             file.fail("expected a .gltf or .glb file but found '" + name + "'");
-        fs::path resolved = fs::path(name).is_absolute() ? fs::path(name) : fs::path(base_dir_) / name;
+        fs::path resolved =
+            fs::path(name).is_absolute() ? fs::path(name) : fs::path(base_dir_) / name;
         std::string resolved_str = resolved.lexically_normal().string();
         std::error_code ec;
         if (!fs::is_regular_file(resolved, ec))
             file.fail("model file '" + name + "' not found (looked for " + resolved_str + ")");
-
 
         std::string key = fs::weakly_canonical(resolved, ec).string();
         if (ec) key = resolved_str;
@@ -170,9 +175,11 @@ private:
                 mesh.triangle_materials.clear();
             } else {
                 mesh.material += offset;
-                for (uint32_t& tm : mesh.triangle_materials) tm += offset;
+                for (uint32_t& tm : mesh.triangle_materials)
+                    tm += offset;
             }
-            if (!transform_mesh(mesh, m) && transform) transform->fail("transformed positions are not finite");
+            if (!transform_mesh(mesh, m) && transform)
+                transform->fail("transformed positions are not finite");
             scene_.meshes.push_back(std::move(mesh));
         }
     }
@@ -182,7 +189,8 @@ private:
 
 void read_shapes(const JsonField& field, const std::string& base_dir, Scene& scene) {
     ShapeReader reader(base_dir, scene);
-    for (size_t i = 0; i < field.size(); ++i) reader.read(field.at(i));
+    for (size_t i = 0; i < field.size(); ++i)
+        reader.read(field.at(i));
 }
 
 } // namespace lantern::scene_json

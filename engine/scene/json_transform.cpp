@@ -27,7 +27,8 @@ glm::mat4 read_transform(const JsonField& field) {
         if (f->size() != 16)
             f->fail("expected an array of 16 numbers (column-major) but found " +
                     std::to_string(f->size()) + " elements");
-        for (size_t i = 0; i < 16; ++i) m[i / 4][i % 4] = f->at(i).as_float();
+        for (size_t i = 0; i < 16; ++i)
+            m[i / 4][i % 4] = f->at(i).as_float();
         if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f)
             f->fail("expected an affine matrix (its last row must be 0, 0, 0, 1)");
     } else {

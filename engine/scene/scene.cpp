@@ -22,7 +22,8 @@ float camera_vfov_degrees(const Camera& camera) {
 
 size_t Scene::triangle_count() const {
     size_t n = 0;
-    for (const TriangleMesh& mesh : meshes) n += mesh.triangle_count();
+    for (const TriangleMesh& mesh : meshes)
+        n += mesh.triangle_count();
     return n;
 }
 

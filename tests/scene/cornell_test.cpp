@@ -2,6 +2,8 @@
 
 #include "scene_test_util.h"
 
+#include <filesystem>
+
 using namespace lantern;
 using lantern::test::source_path;
 
@@ -98,4 +100,18 @@ TEST_CASE("cornell box: the built-in scene equals the file", "[cornell]") {
     Scene builtin = builtin_cornell_box();
     CHECK(builtin.source == "scenes/cornell-box.json (built in)");
     check_same_scene(builtin, file);
+}
+
+TEST_CASE("scenes: every scene shipped under scenes/ loads", "[cornell][scenes]") {
+    namespace fs = std::filesystem;
+    size_t count = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(source_path("scenes"))) {
+        std::string ext = entry.path().extension().string();
+        if (ext != ".json" && ext != ".gltf" && ext != ".glb") continue;
+        INFO(entry.path().string());
+        Scene s = load_scene_file(entry.path().string());
+        CHECK(s.has_emitters());
+        ++count;
+    }
+    CHECK(count >= 1);
 }

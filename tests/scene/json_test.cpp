@@ -7,7 +7,9 @@ using lantern::test::expect_input_error;
 
 namespace {
 
-JsonValue parse(const std::string& text) { return parse_json(text, "test.json"); }
+JsonValue parse(const std::string& text) {
+    return parse_json(text, "test.json");
+}
 
 struct SyntaxCase {
     const char* text;
@@ -19,7 +21,8 @@ struct SyntaxCase {
 } // namespace
 
 TEST_CASE("json: scalars, arrays and objects", "[json]") {
-    JsonValue v = parse(R"({"n": null, "t": true, "f": false, "x": -1.5e2, "s": "hi", "a": [1, [2]], "o": {}})");
+    JsonValue v = parse(
+        R"({"n": null, "t": true, "f": false, "x": -1.5e2, "s": "hi", "a": [1, [2]], "o": {}})");
     REQUIRE(v.is_object());
     CHECK(v.size() == 7);
     CHECK(v.find("n")->is_null());
@@ -122,7 +125,8 @@ TEST_CASE("json: syntax errors give the position and what was expected", "[json]
         {"\"\\u12G4\"", 1, 6, "expected 4 hex digits after \\u but found 'G4'"},
         {"\"\\udc00\"", 1, 2, "unpaired low surrogate \\uDC00"},
         {"\"\\ud800x\"", 1, 8, "expected a low surrogate"},
-        {"\"\\ud800\\u0041\"", 1, 2, "expected a low surrogate (\\uDC00-\\uDFFF) after \\uD800 but found \\u0041"},
+        {"\"\\ud800\\u0041\"", 1, 2,
+         "expected a low surrogate (\\uDC00-\\uDFFF) after \\uD800 but found \\u0041"},
         {"{\"a\": 1, \"a\": 2}", 1, 10, "duplicate key 'a' (first at line 1, column 2)"},
         {"[1] 2", 1, 5, "expected end of input after the top-level value but found '2'"},
         {"{\n  \"a\": [1,\n    2,,\n  ]\n}", 3, 7, "expected a value but found ','"},
@@ -138,9 +142,8 @@ TEST_CASE("json: syntax errors give the position and what was expected", "[json]
         CHECK(e.line == c.line);
         CHECK(e.column == c.column);
         CHECK_THAT(e.what_is_wrong, Catch::Contains(c.message));
-        CHECK_THAT(std::string(e.what()),
-                   Catch::StartsWith("test.json:" + std::to_string(c.line) + ":" +
-                                     std::to_string(c.column) + ": "));
+        CHECK_THAT(std::string(e.what()), Catch::StartsWith("test.json:" + std::to_string(c.line) +
+                                                            ":" + std::to_string(c.column) + ": "));
     }
 }
 

@@ -14,7 +14,8 @@ Scene load(const std::string& text, const std::string& base_dir = "") {
 }
 
 void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")");
+    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
+             << ")");
     CHECK(a.x == Approx(b.x).margin(margin));
     CHECK(a.y == Approx(b.y).margin(margin));
     CHECK(a.z == Approx(b.z).margin(margin));
@@ -25,7 +26,8 @@ TriangleMesh transformed_triangle(const std::string& transform) {
     Scene s = load(R"({"materials": {"m": {"type": "diffuse"}},
                        "shapes": [{"type": "triangle", "material": "m",
                                    "vertices": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
-                                   "transform": )" + transform + "}]}");
+                                   "transform": )" +
+                   transform + "}]}");
     REQUIRE(s.meshes.size() == 1);
     return s.meshes[0];
 }
@@ -167,8 +169,8 @@ TEST_CASE("loader: transforms", "[loader][transform]") {
     SECTION("a column-major matrix, like glTF") {
         TriangleMesh m = transformed_triangle(
             R"({"matrix": [0, 1, 0, 0,  -1, 0, 0, 0,  0, 0, 1, 0,  7, 8, 9, 1]})");
-        check_near(m.positions[0], {7, 9, 9});  // (1,0,0) -> first column + translation
-        check_near(m.positions[1], {6, 8, 9});  // (0,1,0) -> second column + translation
+        check_near(m.positions[0], {7, 9, 9}); // (1,0,0) -> first column + translation
+        check_near(m.positions[1], {6, 8, 9}); // (0,1,0) -> second column + translation
         CHECK(m.indices == std::vector<uint32_t>{0, 1, 2});
     }
     SECTION("a mirror keeps the front face in front by flipping the winding") {

@@ -1,0 +1,293 @@
+#include "scene/gltf.h"
+#include "scene/loader.h"
+
+#include "scene_test_util.h"
+
+#include <cmath>
+#include <filesystem>
+
+using namespace lantern;
+using lantern::test::expect_input_error;
+using lantern::test::read_file;
+using lantern::test::scene_fixture;
+using lantern::test::shared_data_path;
+using lantern::test::write_file;
+
+namespace {
+
+void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
+    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
+             << ")");
+    CHECK(a.x == Approx(b.x).margin(margin));
+    CHECK(a.y == Approx(b.y).margin(margin));
+    CHECK(a.z == Approx(b.z).margin(margin));
+}
+
+// The framing rule for models without a camera, restated independently.
+void check_framed(const Scene& s, glm::vec3 lo, glm::vec3 hi) {
+    glm::vec3 centre = 0.5f * (lo + hi);
+    float distance = 0.5f * glm::length(hi - lo) / std::sin(glm::radians(20.0f));
+    glm::vec3 from = glm::normalize(glm::vec3(0.3f, 0.35f, 1.0f));
+    check_near(s.camera.position, centre + from * distance, 1e-4f);
+    check_near(s.camera.direction, -from);
+    check_near(s.camera.up, {0, 1, 0});
+    CHECK(camera_vfov_degrees(s.camera) == Approx(40.0f));
+}
+
+// A glTF whose only primitive is a line strip (mode 3), with the quad fixture's buffer.
+const char* lines_only_gltf = R"({
+  "asset": {"version": "2.0"},
+  "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 3}]}],
+  "buffers": [{"byteLength": 60, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAAAAABAAIAAAACAAMA"}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"}]
+})";
+
+} // namespace
+
+TEST_CASE("gltf: node transforms, materials, lights and skipped primitives", "[gltf]") {
+    std::vector<std::string> warnings;
+    GltfContent c = import_gltf(scene_fixture("quad.gltf"), &warnings);
+    REQUIRE(warnings.size() == 2);
+    CHECK_THAT(warnings[0], Catch::Contains("skipping meshes[0].primitives[1] with mode 1"));
+    CHECK_THAT(warnings[1], Catch::Contains("ignoring spot light 'spot'"));
+    // Mesh 0 has a triangle primitive and a line primitive (skipped with a warning);
+    // mesh 1 is a non-indexed triangle under a mirroring matrix.
+    REQUIRE(c.meshes.size() == 2);
+    const TriangleMesh& quad = c.meshes[0];
+    CHECK(quad.name == "quad.gltf/quad#0");
+    REQUIRE(quad.positions.size() == 4);
+    // parent translation (0,1,0) · child rotation 90° about Z · scale 2
+    check_near(quad.positions[0], {0, 1, 0});
+    check_near(quad.positions[1], {0, 3, 0});
+    check_near(quad.positions[2], {-2, 3, 0});
+    check_near(quad.positions[3], {-2, 1, 0});
+    CHECK(quad.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3});
+
+    const TriangleMesh& mirrored = c.meshes[1];
+    CHECK(mirrored.name == "quad.gltf/triangle");
+    check_near(mirrored.positions[0], {10, 0, 0});
+    check_near(mirrored.positions[1], {9, 0, 0});
+    check_near(mirrored.positions[2], {9, 1, 0});
+    CHECK(mirrored.indices == std::vector<uint32_t>{0, 2, 1}); // the front stays in front
+
+    REQUIRE(c.materials.size() == 2);
+    CHECK(c.materials[quad.material].name == "quad.gltf/glow");
+    CHECK(c.materials[quad.material].albedo == glm::vec3(0.5f, 0.25f, 1.0f));  // clamped
+    CHECK(c.materials[quad.material].emission == glm::vec3(4.0f, 2.0f, 0.0f)); // x emissiveStrength
+    CHECK(c.materials[mirrored.material].name == "quad.gltf/default");
+    CHECK(c.materials[mirrored.material].albedo == glm::vec3(0.8f));
+    CHECK(c.materials[mirrored.material].emission == glm::vec3(0.0f));
+
+    // The point light is kept, the spot light ignored with a warning.
+    REQUIRE(c.point_lights.size() == 1);
+    check_near(c.point_lights[0].position, {0, 5, 0});
+    check_near(c.point_lights[0].intensity, {8, 4, 2});
+    CHECK_FALSE(c.camera);
+}
+
+TEST_CASE("gltf: a .glb holds the same model as its .gltf twin", "[gltf]") {
+    std::vector<std::string> quiet;
+    GltfContent text = import_gltf(scene_fixture("quad.gltf"), &quiet);
+    GltfContent binary = import_gltf(scene_fixture("quad.glb"), &quiet);
+    REQUIRE(binary.meshes.size() == text.meshes.size());
+    for (size_t i = 0; i < text.meshes.size(); ++i) {
+        CHECK(binary.meshes[i].positions == text.meshes[i].positions);
+        CHECK(binary.meshes[i].indices == text.meshes[i].indices);
+    }
+    CHECK(binary.materials[0].name == "quad.glb/glow");
+}
+
+TEST_CASE("gltf: a model as a whole scene gets a framing camera", "[gltf]") {
+    Scene s = load_scene_file(scene_fixture("quad.gltf"));
+    CHECK(s.source == scene_fixture("quad.gltf"));
+    CHECK(s.triangle_count() == 3);
+    check_framed(s, {-2, 0, 0}, {10, 3, 0});
+    // It has a point light and an emitter, so no sky is added.
+    CHECK(s.background == glm::vec3(0.0f));
+    CHECK(s.point_lights.size() == 1);
+}
+
+TEST_CASE("gltf: Khronos Box sample", "[gltf][shared]") {
+    std::string path = shared_data_path("gltf/Box.gltf");
+    SKIP_WITHOUT(path);
+    Scene s = load_gltf_scene(path);
+    CHECK(s.meshes.size() == 1);
+    CHECK(s.triangle_count() == 12);
+    REQUIRE(s.materials.size() == 1);
+    CHECK(s.materials[0].name == "Box.gltf/material0");
+    check_near(s.materials[0].albedo, {0.8f, 0.0f, 0.0f});
+    check_framed(s, glm::vec3(-0.5f), glm::vec3(0.5f));
+    CHECK(s.background == glm::vec3(1.0f)); // nothing emits: a white sky
+    CHECK(s.film.width == 256);
+}
+
+TEST_CASE("gltf: Khronos Cameras sample uses its perspective camera", "[gltf][shared]") {
+    std::string path = shared_data_path("gltf/Cameras.gltf");
+    SKIP_WITHOUT(path);
+    Scene s = load_scene_file(path);
+    CHECK(s.triangle_count() == 2);
+    check_near(s.camera.position, {0.5f, 0.5f, 3.0f});
+    check_near(s.camera.direction, {0, 0, -1});
+    check_near(s.camera.up, {0, 1, 0});
+    CHECK(s.camera.plane_distance == Approx(1.0 / std::tan(0.35)));
+    CHECK(s.film.width == 256); // aspectRatio 1
+    CHECK(s.film.height == 256);
+    CHECK(s.background == glm::vec3(1.0f));
+}
+
+TEST_CASE("gltf: the Stanford bunny", "[gltf][shared]") {
+    std::string path = shared_data_path("meshes/bunny.glb");
+    SKIP_WITHOUT(path);
+    Scene s = load_scene_file(path);
+    CHECK(s.triangle_count() == 69451);
+    REQUIRE(s.materials.size() == 1);
+    check_near(s.materials[0].albedo, glm::vec3(0.8f));
+    CHECK(s.background == glm::vec3(1.0f));
+    check_framed(s, {-0.0946899f, 0.0329874f, -0.0618736f}, {0.0610091f, 0.187321f, 0.0587997f});
+}
+
+TEST_CASE("gltf: broken files give InputErrors naming the file", "[gltf][errors]") {
+    std::string dir = lantern::test::temp_dir("scene-gltf");
+    auto error_of = [](const std::string& path) {
+        InputError e = expect_input_error([&] { load_scene_file(path); });
+        CHECK(e.file == path);
+        CHECK_THAT(std::string(e.what()), Catch::StartsWith(path + ": "));
+        return e;
+    };
+
+    SECTION("an accessor larger than its bufferView") {
+        InputError e = error_of(scene_fixture("bad-accessor.gltf"));
+        CHECK(e.json_path == "meshes[0].primitives[0].attributes.POSITION");
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("accessor 0 (100 elements"));
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("does not fit in bufferView 0 of 48 bytes"));
+    }
+    SECTION("an index past the last vertex") {
+        InputError e = error_of(scene_fixture("bad-index.gltf"));
+        CHECK(e.json_path == "meshes[0].primitives[0].indices");
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("index 5 is 7, but there are only 4 vertices"));
+    }
+    SECTION("nothing but lines") {
+        std::string path = dir + "/lines.gltf";
+        write_file(path, lines_only_gltf);
+        CHECK_THAT(error_of(path).what_is_wrong, Catch::Contains("no triangles to import"));
+    }
+    SECTION("a truncated .glb") {
+        std::string glb = read_file(scene_fixture("quad.glb"));
+        REQUIRE(glb.size() > 100);
+        std::string path = dir + "/truncated.glb";
+        // Cut anywhere, including inside the header and the chunks.
+        for (size_t n = 0; n < glb.size(); n += (n < 40 ? 1 : 37)) {
+            INFO("cut at " << n << " bytes");
+            write_file(path, glb.substr(0, n));
+            error_of(path);
+        }
+    }
+    SECTION("garbage bytes") {
+        std::string garbage;
+        uint32_t x = 12345;
+        for (int i = 0; i < 4096; ++i) {
+            x = x * 1664525u + 1013904223u;
+            garbage += char(x >> 24);
+        }
+        write_file(dir + "/garbage.glb", garbage);
+        CHECK_THAT(error_of(dir + "/garbage.glb").what_is_wrong,
+                   Catch::Contains("not a binary glTF"));
+        write_file(dir + "/garbage.gltf", garbage);
+        CHECK_THAT(error_of(dir + "/garbage.gltf").what_is_wrong,
+                   Catch::Contains("cannot read glTF"));
+        write_file(dir + "/magic.glb", "glTF" + garbage);
+        error_of(dir + "/magic.glb");
+        write_file(dir + "/empty.gltf", "");
+        error_of(dir + "/empty.gltf");
+    }
+    SECTION("a missing file") {
+        CHECK_THAT(error_of(dir + "/nothing.glb").what_is_wrong,
+                   Catch::Contains("cannot open file"));
+    }
+    std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// Imports a corrupted file: it must give a consistent model or an InputError, nothing else.
+// Returns whether it loaded.
+bool import_survives(const std::string& path, const std::string& bytes) {
+    write_file(path, bytes);
+    try {
+        std::vector<std::string> warnings;
+        GltfContent c = import_gltf(path, &warnings);
+        for (const TriangleMesh& m : c.meshes) {
+            REQUIRE(m.material < c.materials.size());
+            REQUIRE(m.indices.size() % 3 == 0);
+            for (uint32_t index : m.indices)
+                REQUIRE(index < m.positions.size());
+            for (glm::vec3 p : m.positions)
+                REQUIRE(std::isfinite(p.x + p.y + p.z));
+        }
+        return true;
+    } catch (const InputError&) {
+        return false;
+    }
+}
+
+struct Lcg {
+    uint32_t x;
+    uint32_t next() { return x = x * 1664525u + 1013904223u; }
+};
+
+} // namespace
+
+TEST_CASE("gltf: corrupted files never crash the importer", "[gltf][errors]") {
+    std::string dir = lantern::test::temp_dir("scene-fuzz");
+    std::string glb = read_file(scene_fixture("quad.glb"));
+    const size_t bin_size = 60; // the fixture's BIN chunk: positions, then indices
+    REQUIRE(glb.size() > bin_size + 20);
+    Lcg rng{777};
+
+    SECTION("bytes flipped anywhere after the magic") {
+        for (int i = 0; i < 200; ++i) {
+            std::string bytes = glb;
+            for (int k = 0; k < 3; ++k)
+                bytes[12 + rng.next() % (bytes.size() - 12)] = char(rng.next() >> 24);
+            import_survives(dir + "/any.glb", bytes);
+        }
+    }
+    SECTION("bytes flipped in the vertex and index data") {
+        int loaded = 0;
+        for (int i = 0; i < 200; ++i) {
+            std::string bytes = glb;
+            bytes[bytes.size() - bin_size + rng.next() % bin_size] = char(rng.next() >> 24);
+            loaded += import_survives(dir + "/bin.glb", bytes);
+        }
+        CHECK(loaded > 0);
+        CHECK(loaded < 200);
+    }
+    SECTION("every number in the JSON replaced by awkward values") {
+        // Counts, offsets, strides, indices and enums set to values around the limits.
+        const char* values[] = {"0",  "1",  "3",    "-1",   "47",
+                                "49", "61", "5121", "5125", "4294967295"};
+        std::string text = read_file(scene_fixture("quad.gltf"));
+        std::string path = dir + "/numbers.gltf";
+        int loaded = 0, rejected = 0;
+        for (size_t i = 0; i < text.size(); ++i) {
+            bool starts = (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '-') &&
+                          i > 0 && (text[i - 1] == ' ' || text[i - 1] == '[');
+            if (!starts) continue;
+            size_t end = i;
+            while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                                         text[end] == '.' || text[end] == '-'))
+                ++end;
+            for (const char* v : values) {
+                INFO("number at offset " << i << " set to " << v);
+                bool ok = import_survives(path, text.substr(0, i) + v + text.substr(end));
+                (ok ? loaded : rejected) += 1;
+            }
+        }
+        CHECK(loaded > 0);
+        CHECK(rejected > 0);
+    }
+    std::filesystem::remove_all(dir);
+}
