@@ -32,3 +32,7 @@ lantern_test(cli lantern_scene lantern_io)
 if(TARGET test_cli)
   add_dependencies(test_cli lantern)
 endif()
+
+# A short benchmark run: asserts that every section validates (never speed).
+add_test(NAME bench/quick COMMAND lantern bench --quick)
+set_tests_properties(bench/quick PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1")

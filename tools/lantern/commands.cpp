@@ -2,9 +2,10 @@
 
 #include "progress.h"
 
+#include "bench.h"
+#include "integrators.h"
+
 #include "core/error.h"
-#include "cpu/path_tracer.h"
-#include "gpu/path_tracer.h"
 #include "io/exr.h"
 #include "io/png.h"
 #include "io/sanitize.h"
@@ -22,8 +23,6 @@ namespace fs = std::filesystem;
 namespace lantern::cli {
 
 namespace {
-
-const char* kIntegrators[] = {"path"};
 
 std::atomic<bool> g_interrupted{false};
 
@@ -44,14 +43,6 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.seed >= 0) scene.film.seed = uint32_t(a.seed);
     if (a.max_depth > 0) scene.max_depth = a.max_depth;
     if (!a.integrator.empty()) scene.integrator = a.integrator;
-    bool known = false;
-    std::string list;
-    for (const char* name : kIntegrators) {
-        known |= scene.integrator == name;
-        list += std::string(list.empty() ? "" : ", ") + name;
-    }
-    if (!known)
-        throw InputError("unknown integrator '" + scene.integrator + "' (available: " + list + ")");
 }
 
 struct OutputPaths {
@@ -93,6 +84,9 @@ ToneMap parse_tonemap(const std::string& s) {
 int run_render(const RenderArgs& a) {
     Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
     apply_overrides(a, scene);
+    const IntegratorEntry& integrator = find_integrator(scene.integrator);
+    if (a.backend != "gpu" && a.backend != "embree")
+        throw InputError("--backend '" + a.backend + "': expected gpu or embree");
     OutputPaths out = output_paths(a);
     PngOptions png_options;
     png_options.exposure = a.exposure;
@@ -106,25 +100,19 @@ int run_render(const RenderArgs& a) {
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
     std::signal(SIGINT, on_sigint);
 
-    Image image;
-    RenderStats stats;
-    std::string device_name;
+    std::string device_name = "Embree CPU reference";
     std::unique_ptr<vk::Context> ctx;
-    if (a.backend == "gpu") {
+    Backend backend = a.backend == "gpu" ? Backend::gpu : Backend::embree;
+    if (backend == Backend::gpu) {
         vk::ContextOptions co;
         co.device = a.device;
         co.validation = a.validate;
         ctx = std::make_unique<vk::Context>(co);
         device_name = ctx->info().name;
-        gpu::PathTracer tracer(*ctx, scene);
-        image = tracer.render(options, &stats);
-    } else if (a.backend == "embree") {
-        device_name = "Embree CPU reference";
-        cpu::PathTracer tracer(scene);
-        image = tracer.render(options, &stats);
-    } else {
-        throw InputError("--backend '" + a.backend + "': expected gpu or embree");
     }
+    RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
+    Image& image = result.beauty;
+    const RenderStats& stats = result.stats;
     bar.finish();
     std::signal(SIGINT, SIG_DFL);
     if (stats.samples_per_pixel == 0) {
@@ -133,6 +121,7 @@ int run_render(const RenderArgs& a) {
     }
 
     size_t bad = sanitize_nonfinite(image.rgb);
+    for (ImageLayer& layer : result.layers) bad += sanitize_nonfinite(layer.data);
     ImageMetadata meta;
     meta.ints["lantern:spp"] = stats.samples_per_pixel;
     meta.ints["lantern:seed"] = scene.film.seed;
@@ -140,7 +129,7 @@ int run_render(const RenderArgs& a) {
     meta.strings["lantern:device"] = device_name;
     meta.strings["lantern:backend"] = a.backend;
     meta.strings["lantern:integrator"] = scene.integrator;
-    if (!out.exr.empty()) write_exr(out.exr, image, {}, meta);
+    if (!out.exr.empty()) write_exr(out.exr, image, result.layers, meta);
     if (!out.png.empty()) write_png(out.png, image, png_options);
 
     if (!a.quiet) {
@@ -215,7 +204,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "LANTERN_DEVICE [default: discrete > integrated > CPU]");
     r->add_option("--backend", a.backend, "gpu (Vulkan compute) or embree (CPU reference)")
         ->check(CLI::IsMember({"gpu", "embree"}));
-    r->add_option("--integrator", a.integrator, "Integrator: path [default: the scene's]");
+    std::string integrator_help = "Integrator [default: the scene's]:";
+    for (const auto& e : integrators())
+        integrator_help += std::string("\n  ") + e.name + ": " + e.description;
+    r->add_option("--integrator", a.integrator, integrator_help);
     r->add_option("--exposure", a.exposure, "PNG exposure in stops [default: 0]");
     r->add_option("--tonemap", a.tonemap, "PNG tone mapping: clamp or filmic [default: clamp]")
         ->check(CLI::IsMember({"clamp", "filmic"}));
@@ -230,8 +222,34 @@ void add_devices_command(CLI::App& app) {
     app.add_subcommand("devices", "List the Vulkan devices Lantern can use, marking the default");
 }
 
-int run_selected(CLI::App& app, const RenderArgs& render_args) {
+void add_bench_command(CLI::App& app, BenchArgs& a) {
+    std::string help = "Measure every GPU stage against Embree on this machine (medians of "
+                       "several runs; GPU results are validated before they are timed). Sections:";
+    for (const auto& s : bench_sections()) help += std::string("\n  ") + s.name + ": " + s.description;
+    CLI::App* b = app.add_subcommand("bench", help);
+    b->add_option("scenes", a.scenes, "Extra scene files to include where a section takes scenes");
+    b->add_option("--runs", a.runs, "Timed runs per measurement [default: 5]")->check(CLI::Range(1u, 1000u));
+    b->add_option("--warmup", a.warmup, "Untimed runs first [default: 1]")->check(CLI::Range(0u, 100u));
+    b->add_flag("--quick", a.quick, "Small sizes, one run: checks that everything validates");
+    b->add_option("--only", a.only, "Run only sections whose name contains this");
+    b->add_option("--json", a.json_path, "Also write the results as JSON to this file");
+    b->add_option("--device", a.device, "Vulkan device (as for render)");
+    b->add_flag("--validate", a.validate, "Enable the Khronos validation layer");
+}
+
+int run_selected(CLI::App& app, const RenderArgs& render_args, const BenchArgs& bench_args) {
     if (app.got_subcommand("render")) return report_errors([&] { return run_render(render_args); });
+    if (app.got_subcommand("bench"))
+        return report_errors([&] {
+            BenchOptions o;
+            o.runs = bench_args.quick ? 1 : bench_args.runs;
+            o.warmup = bench_args.quick ? 0 : bench_args.warmup;
+            o.quick = bench_args.quick;
+            o.scenes = bench_args.scenes;
+            o.only = bench_args.only;
+            o.json_path = bench_args.json_path;
+            return run_bench(o, bench_args.device, bench_args.validate);
+        });
     if (app.got_subcommand("devices")) return report_errors(run_devices);
     return 2;
 }

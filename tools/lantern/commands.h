@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace lantern::cli {
 
@@ -23,8 +24,20 @@ struct RenderArgs {
     bool quiet = false;
 };
 
+struct BenchArgs {
+    uint32_t runs = 5;
+    uint32_t warmup = 1;
+    bool quick = false;
+    std::vector<std::string> scenes;
+    std::string only;
+    std::string json_path;
+    std::string device;
+    bool validate = false;
+};
+
 void add_render_command(CLI::App& app, RenderArgs& args);
+void add_bench_command(CLI::App& app, BenchArgs& args);
 void add_devices_command(CLI::App& app);
-int run_selected(CLI::App& app, const RenderArgs& render_args);
+int run_selected(CLI::App& app, const RenderArgs& render_args, const BenchArgs& bench_args);
 
 } // namespace lantern::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     app.set_help_all_flag("--help-all", "Print the help of every subcommand");
     lantern::cli::RenderArgs render_args;
     lantern::cli::add_render_command(app, render_args);
+    lantern::cli::BenchArgs bench_args;
+    lantern::cli::add_bench_command(app, bench_args);
     lantern::cli::add_devices_command(app);
     try {
         app.parse(argc, argv);
@@ -26,5 +28,5 @@ int main(int argc, char** argv) {
         app.exit(e);
         return 2;
     }
-    return lantern::cli::run_selected(app, render_args);
+    return lantern::cli::run_selected(app, render_args, bench_args);
 }

@@ -1,0 +1,158 @@
+#include "bench.h"
+
+#include "core/error.h"
+#include "cpu/path_tracer.h"
+#include "gpu/path_tracer.h"
+#include "scene/loader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+
+namespace lantern::cli {
+
+namespace {
+
+// Path-traced samples per second on the Cornell box, GPU vs the Embree backend.
+void bench_pathtrace(BenchEnv& env) {
+    Scene scene = builtin_cornell_box();
+    uint32_t size = env.options.quick ? 32 : 256;
+    scene.film.width = scene.film.height = size;
+    RenderOptions ro;
+    ro.spp = env.options.quick ? 2 : 16;
+    const double samples = double(size) * size * ro.spp;
+
+    gpu::PathTracer gpu_tracer(env.ctx, scene);
+    cpu::PathTracer cpu_tracer(scene);
+    double gpu_wall = median_of_runs(env.options, [&] {
+        RenderStats s;
+        gpu_tracer.render(ro, &s);
+        return s.seconds;
+    });
+    double gpu_kernel = median_of_runs(env.options, [&] {
+        RenderStats s;
+        gpu_tracer.render(ro, &s);
+        return s.device_ms * 1e-3;
+    });
+    double cpu_wall = median_of_runs(env.options, [&] {
+        RenderStats s;
+        cpu_tracer.render(ro, &s);
+        return s.seconds;
+    });
+    const std::string name = "cornell-box " + std::to_string(size) + "x" + std::to_string(size) + " " +
+                             std::to_string(ro.spp) + " spp";
+    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall)", samples / gpu_wall * 1e-6, "Msamples/s"});
+    if (gpu_kernel > 0.0)
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel)", samples / gpu_kernel * 1e-6, "Msamples/s"});
+    env.report.add({"pathtrace", name, "Msamples/s", "embree", samples / cpu_wall * 1e-6, "Msamples/s"});
+    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu (wall) / embree", cpu_wall / gpu_wall, "×"});
+}
+
+std::string today() {
+    std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+    return buf;
+}
+
+} // namespace
+
+const std::vector<BenchSection>& bench_sections() {
+    static const std::vector<BenchSection> table = {
+        {"pathtrace", "path-traced samples per second, Cornell box, GPU vs Embree backend",
+         bench_pathtrace},
+    };
+    return table;
+}
+
+double median_of_runs(const BenchOptions& options, const std::function<double()>& f) {
+    for (uint32_t i = 0; i < options.warmup; ++i) f();
+    std::vector<double> v;
+    for (uint32_t i = 0; i < std::max(options.runs, 1u); ++i) v.push_back(f());
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void BenchReport::fail(const std::string& section, const std::string& what) {
+    failures_.push_back(section + ": " + what);
+    std::fprintf(stderr, "bench: VALIDATION FAILED in %s: %s (not reported)\n", section.c_str(),
+                 what.c_str());
+}
+
+void BenchReport::print_table() const {
+    size_t w_scene = 5, w_metric = 6, w_variant = 7;
+    for (const auto& r : rows_) {
+        w_scene = std::max(w_scene, r.scene.size());
+        w_metric = std::max(w_metric, r.metric.size());
+        w_variant = std::max(w_variant, r.variant.size());
+    }
+    std::string last_section;
+    for (const auto& r : rows_) {
+        if (r.section != last_section) {
+            std::printf("\n== %s ==\n%-*s  %-*s  %-*s  %12s\n", r.section.c_str(), int(w_scene),
+                        "scene", int(w_metric), "metric", int(w_variant), "variant", "value");
+            last_section = r.section;
+        }
+        std::printf("%-*s  %-*s  %-*s  %12.4g %s\n", int(w_scene), r.scene.c_str(), int(w_metric),
+                    r.metric.c_str(), int(w_variant), r.variant.c_str(), r.value, r.unit.c_str());
+    }
+    std::fflush(stdout);
+}
+
+void BenchReport::write_json(const std::string& path, const vk::Context* ctx) const {
+    nlohmann::json j;
+    j["date"] = today();
+    j["commit"] = LANTERN_COMMIT;
+    if (ctx) {
+        j["device"] = ctx->info().name;
+        j["device_type"] = ctx->info().type;
+        j["driver"] = ctx->info().driver;
+    }
+    j["rows"] = nlohmann::json::array();
+    for (const auto& r : rows_)
+        j["rows"].push_back({{"section", r.section},
+                             {"scene", r.scene},
+                             {"metric", r.metric},
+                             {"variant", r.variant},
+                             {"value", r.value},
+                             {"unit", r.unit}});
+    j["failures"] = failures_;
+    std::ofstream f(path);
+    if (!f) throw InputError("--json '" + path + "': cannot open for writing");
+    f << j.dump(2) << "\n";
+}
+
+int run_bench(const BenchOptions& options, const std::string& device, bool validate) {
+    vk::ContextOptions co;
+    co.device = device;
+    co.validation = validate;
+    vk::Context ctx(co);
+    std::fprintf(stderr, "bench: device %s (%s), %u runs after %u warm-up, median reported\n",
+                 ctx.info().name.c_str(), ctx.info().driver.c_str(), options.runs, options.warmup);
+    BenchReport report;
+    BenchEnv env{ctx, options, report};
+    bool any = false;
+    for (const auto& section : bench_sections()) {
+        if (!options.only.empty() && std::string(section.name).find(options.only) == std::string::npos)
+            continue;
+        any = true;
+        std::fprintf(stderr, "bench: %s — %s\n", section.name, section.description);
+        section.run(env);
+    }
+    if (!any) throw InputError("--only '" + options.only + "' matches no bench section");
+    report.print_table();
+    if (!options.json_path.empty()) report.write_json(options.json_path, &ctx);
+    if (ctx.validation_enabled() && !ctx.validation_messages().empty()) {
+        for (const auto& m : ctx.validation_messages()) std::fprintf(stderr, "bench: validation: %s\n", m.c_str());
+        return 1;
+    }
+    return report.failures().empty() ? 0 : 1;
+}
+
+} // namespace lantern::cli

@@ -1,0 +1,71 @@
+// `lantern bench`: measures GPU stages against the Embree reference on the same machine, in
+// one run, and reports medians and ratios (a table on stdout, JSON with --json FILE).
+//
+// The benchmark is a table of sections (bench.cpp); each section is a function that runs
+// its measurements and adds rows to the report. A section must validate what it times
+// against the reference first and must not report a GPU result that failed validation.
+#pragma once
+
+#include "vk/context.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lantern::cli {
+
+struct BenchOptions {
+    uint32_t runs = 5;    // timed runs per measurement; the median is reported
+    uint32_t warmup = 1;  // untimed runs first
+    bool quick = false;   // small sizes, for the ctest smoke run (asserts validity, not speed)
+    std::vector<std::string> scenes; // extra scene files given on the command line
+    std::string only;     // run only the sections whose name contains this
+    std::string json_path;
+    std::string shared_dir; // where ../shared/data lives ("" → next to the source tree)
+};
+
+struct BenchRow {
+    std::string section;
+    std::string scene;
+    std::string metric;  // e.g. "primary Mrays/s"
+    std::string variant; // e.g. "gpu bvh2", "embree"
+    double value = 0.0;
+    std::string unit;
+};
+
+class BenchReport {
+  public:
+    void add(BenchRow row) { rows_.push_back(std::move(row)); }
+    // A failed validation: recorded, printed, and it makes `lantern bench` exit 1.
+    void fail(const std::string& section, const std::string& what);
+    const std::vector<BenchRow>& rows() const { return rows_; }
+    const std::vector<std::string>& failures() const { return failures_; }
+    void print_table() const;
+    void write_json(const std::string& path, const vk::Context* ctx) const;
+
+  private:
+    std::vector<BenchRow> rows_;
+    std::vector<std::string> failures_;
+};
+
+struct BenchEnv {
+    vk::Context& ctx;
+    const BenchOptions& options;
+    BenchReport& report;
+};
+
+struct BenchSection {
+    const char* name;
+    const char* description;
+    std::function<void(BenchEnv&)> run;
+};
+
+const std::vector<BenchSection>& bench_sections();
+
+// Runs `f` warmup + runs times and returns the median of the timed runs' results (f returns
+// the time it measured, in whatever unit the caller uses).
+double median_of_runs(const BenchOptions& options, const std::function<double()>& f);
+
+int run_bench(const BenchOptions& options, const std::string& device, bool validate);
+
+} // namespace lantern::cli
