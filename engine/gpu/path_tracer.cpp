@@ -27,8 +27,11 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats) {
     const uint32_t w = frame.width, h = frame.height;
     vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
     accum.fill_zero();
+    vk::Buffer aov(ctx_, VkDeviceSize(w) * h * 2 * sizeof(glm::vec4), "the AOV accumulation");
+    aov.fill_zero();
     auto bindings = buffers_->bindings();
     bindings.push_back(&accum);
+    bindings.push_back(&aov);
     pipeline_->bind(bindings);
 
     const uint32_t per_pass = samples_per_pass(w, h, options.spp, dispatch_budget);

@@ -22,10 +22,15 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene
     emitters_ = vk::make_buffer(ctx, flat.emitters, "the emitters");
     point_lights_ = vk::make_buffer(ctx, flat.point_lights, "the point lights");
     frame_buffer_ = vk::make_buffer(ctx, std::vector<shader::FrameParams>{frame_}, "the frame");
+    textures_ = vk::make_buffer(ctx, flat.textures, "the texture descriptors");
+    texels_ = vk::make_buffer(ctx, flat.texels, "the texels");
+    shading_ = vk::make_buffer(ctx, flat.shading, "the triangle shading attributes");
+    env_cdf_ = vk::make_buffer(ctx, flat.env_cdf, "the environment sampling tables");
 }
 
 std::vector<const vk::Buffer*> SceneBuffers::bindings() const {
-    return {&nodes_, &primitives_, &materials_, &emitters_, &point_lights_, &frame_buffer_};
+    return {&nodes_,        &primitives_, &materials_, &emitters_, &point_lights_,
+            &frame_buffer_, &textures_,   &texels_,    &shading_,  &env_cdf_};
 }
 
 } // namespace lantern::gpu

@@ -31,6 +31,7 @@ class SceneBuffers {
     shader::FrameParams frame_;
     BvhStats stats_;
     vk::Buffer nodes_, primitives_, materials_, emitters_, point_lights_, frame_buffer_;
+    vk::Buffer textures_, texels_, shading_, env_cdf_;
 };
 
 } // namespace lantern::gpu

@@ -38,8 +38,14 @@ FlatScene flatten_scene(const Scene& scene) {
     FlatScene flat;
     for (const Material& m : scene.materials) {
         shader::GpuMaterial g;
-        g.albedo = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
+        g.base_color = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
         g.emission = glm::vec4(m.emission, m.two_sided ? 1.0f : 0.0f);
+        g.params = glm::vec4(0.5f, 0.0f, 1.5f, 0.0f);
+        g.params2 = glm::vec4(0.0f, 32.0f, 0.0f, 1.0f);
+        g.specular_color = glm::vec4(1.0f);
+        g.gooch_cool = glm::vec4(0.0f, 0.0f, 0.6f, 0.3f);
+        g.gooch_warm = glm::vec4(0.6f, 0.0f, 0.0f, 0.3f);
+        g.textures = glm::vec4(uint_bits(shader::NO_TEXTURE));
         flat.materials.push_back(g);
     }
     for (const TriangleMesh& mesh : scene.meshes) {
@@ -56,6 +62,7 @@ FlatScene flatten_scene(const Scene& scene) {
     for (const Sphere& s : scene.spheres)
         flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
     flat.sphere_count = uint32_t(scene.spheres.size());
+    flat.shading.assign(flat.primitives.size(), shader::GpuTriangleShading{});
 
     // Emitters are picked in proportion to their power (area × luminance of emission).
     double total = 0.0;
@@ -81,8 +88,9 @@ FlatScene flatten_scene(const Scene& scene) {
 
     for (const PointLight& l : scene.point_lights) {
         shader::GpuPointLight g;
-        g.position = glm::vec4(l.position, 1.0f);
+        g.position = glm::vec4(l.position, uint_bits(shader::LIGHT_POINT));
         g.intensity = glm::vec4(l.intensity, 0.0f);
+        g.direction = glm::vec4(0.0f, -1.0f, 0.0f, -1.0f);
         flat.point_lights.push_back(g);
     }
     return flat;
@@ -99,6 +107,8 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.camera_up = glm::vec4(up, c.focus_distance);
     f.camera_side = glm::vec4(side, 0.0f);
     f.background = glm::vec4(scene.background, 0.0f);
+    f.environment = glm::vec4(uint_bits(shader::NO_TEXTURE), 1.0f, uint_bits(flat.env_cdf_width),
+                              uint_bits(flat.env_cdf_height));
     f.width = scene.film.width;
     f.height = scene.film.height;
     f.seed = scene.film.seed;
@@ -106,6 +116,7 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.emitter_count = uint32_t(flat.emitters.size());
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
+    f.integrator = shader::INTEGRATOR_PATH;
     return f;
 }
 

@@ -16,6 +16,11 @@ struct FlatScene {
     std::vector<shader::GpuMaterial> materials;
     std::vector<shader::GpuEmitter> emitters;
     std::vector<shader::GpuPointLight> point_lights;
+    std::vector<shader::GpuTexture> textures;
+    std::vector<glm::vec4> texels;                    // every image texture's texels
+    std::vector<shader::GpuTriangleShading> shading;  // per primitive (global id)
+    std::vector<float> env_cdf;                       // environment-map sampling tables
+    uint32_t env_cdf_width = 0, env_cdf_height = 0;
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
 };

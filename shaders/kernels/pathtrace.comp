@@ -16,6 +16,7 @@ layout(local_size_x = PATHTRACE_GROUP_X, local_size_y = PATHTRACE_GROUP_Y) in;
 
 #include "kernels/scene_bindings.glsl"
 layout(std430, binding = BINDING_ACCUM) buffer AccumBuffer { vec4 accum[]; };
+layout(std430, binding = BINDING_AOV) buffer AovBuffer { vec4 aov[]; };
 layout(push_constant) uniform PushConstants { PassParams pass; };
 
 #include "common/bvh_traverse.glsl"

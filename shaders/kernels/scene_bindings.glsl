@@ -7,3 +7,7 @@ layout(std430, binding = BINDING_MATERIALS) readonly buffer MaterialBuffer { Gpu
 layout(std430, binding = BINDING_EMITTERS) readonly buffer EmitterBuffer { GpuEmitter emitters[]; };
 layout(std430, binding = BINDING_POINT_LIGHTS) readonly buffer PointLightBuffer { GpuPointLight point_lights[]; };
 layout(std430, binding = BINDING_FRAME) readonly buffer FrameBuffer { FrameParams frame; };
+layout(std430, binding = BINDING_TEXTURES) readonly buffer TextureBuffer { GpuTexture textures[]; };
+layout(std430, binding = BINDING_TEXELS) readonly buffer TexelBuffer { vec4 texels[]; };
+layout(std430, binding = BINDING_SHADING) readonly buffer ShadingBuffer { GpuTriangleShading shading[]; };
+layout(std430, binding = BINDING_ENV_CDF) readonly buffer EnvCdfBuffer { float env_cdf[]; };

@@ -9,18 +9,23 @@
 #define BINDING_EMITTERS 3
 #define BINDING_POINT_LIGHTS 4
 #define BINDING_FRAME 5
-#define SCENE_BINDING_COUNT 6
+#define BINDING_TEXTURES 6 // GpuTexture descriptors
+#define BINDING_TEXELS 7   // vec4 texels of every image texture
+#define BINDING_SHADING 8  // GpuTriangleShading per global primitive id
+#define BINDING_ENV_CDF 9  // environment-map sampling tables
+#define SCENE_BINDING_COUNT 10
 
 // Path tracer
-#define BINDING_ACCUM 6
-#define PATHTRACE_BINDING_COUNT 7
+#define BINDING_ACCUM 10 // vec4 per pixel: radiance sum, sample count
+#define BINDING_AOV 11   // 2 vec4 per pixel: albedo sum, (normal sum, depth sum)
+#define PATHTRACE_BINDING_COUNT 12
 #define PATHTRACE_GROUP_X 8
 #define PATHTRACE_GROUP_Y 8
 
 // Ray batches
-#define BINDING_RAYS 6
-#define BINDING_HITS 7
-#define TRACE_BINDING_COUNT 8
+#define BINDING_RAYS 10
+#define BINDING_HITS 11
+#define TRACE_BINDING_COUNT 12
 #define TRACE_GROUP_SIZE 64
 
 #endif

@@ -77,7 +77,7 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key) {
         if (bounce == 0u) radiance += throughput * emitted_radiance(material, s.normal, -dir);
         // Surfaces reflect on both sides: shade with the normal facing the incoming ray.
         vec3 n = dot(s.normal, dir) < 0.0f ? s.normal : -s.normal;
-        vec3 albedo = vec3(material.albedo);
+        vec3 albedo = vec3(material.base_color);
         vec3 p = offset_origin(s.position, n);
         radiance += throughput * albedo * INV_PI * direct_irradiance(p, n, key, bounce);
 
