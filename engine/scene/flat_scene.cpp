@@ -30,8 +30,6 @@ GpuPrimitive make_sphere(const Sphere& s, uint32_t id) {
     return p;
 }
 
-float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
-
 } // namespace
 
 FlatScene flatten_scene(const Scene& scene) {
@@ -69,7 +67,7 @@ FlatScene flatten_scene(const Scene& scene) {
     std::vector<double> power;
     for (const GpuPrimitive& p : flat.primitives) {
         glm::vec3 le = glm::vec3(flat.materials[shader::prim_material(p)].emission);
-        float weight = luminance(le) * shader::primitive_area(p);
+        float weight = shader::luminance(le) * shader::primitive_area(p);
         if (!(weight > 0.0f)) continue;
         shader::GpuEmitter e;
         e.prim = p;
@@ -117,6 +115,9 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
     f.integrator = shader::INTEGRATOR_PATH;
+    f.lights = glm::vec4(0.0f);
+    for (const shader::GpuEmitter& e : flat.emitters)
+        f.lights.x += e.info.x * shader::luminance(glm::vec3(flat.materials[shader::prim_material(e.prim)].emission));
     return f;
 }
 

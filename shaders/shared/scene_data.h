@@ -101,7 +101,7 @@ STATIC_ASSERT_SIZE(GpuPointLight, 48);
 const uint INTEGRATOR_PATH = 0u;
 const uint INTEGRATOR_WHITTED = 1u;
 
-// 128 bytes: what a kernel needs to know about the frame.
+// 144 bytes: what a kernel needs to know about the frame.
 struct FrameParams {
     vec4 camera_position;  // w: distance to the viewing plane (half-height 1)
     vec4 camera_direction; // unit; w: thin-lens aperture radius
@@ -119,8 +119,10 @@ struct FrameParams {
     uint point_light_count;
     uint primitive_count;
     uint integrator;
+    vec4 lights; // x: total emitter power (sum of area × luminance of emission, the
+                 // normaliser of the emitter pick probability); yzw: unused
 };
-STATIC_ASSERT_SIZE(FrameParams, 128);
+STATIC_ASSERT_SIZE(FrameParams, 144);
 
 // 16 bytes of push constants per dispatch of the path tracer: a tile of the image and a
 // range of sample indices.
