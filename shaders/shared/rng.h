@@ -19,6 +19,8 @@ const uint DIM_LIGHT_V = 6u;
 const uint DIM_BSDF_U = 7u;
 const uint DIM_BSDF_V = 8u;
 const uint DIM_ROULETTE = 9u;
+const uint DIM_BSDF_PICK = 10u;  // which lobe (reflect / refract, diffuse / specular)
+const uint DIM_LIGHT_KIND = 11u; // emitters or the environment map
 
 // A 32-bit finaliser with full avalanche (MurmurHash3's fmix32 constants).
 INLINE uint mix_bits(uint h) {

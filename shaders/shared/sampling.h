@@ -58,5 +58,12 @@ INLINE vec2 sample_triangle_barycentrics(vec2 u) {
     return vec2(1.0f - su, u.y * su);
 }
 
+// Veach's power heuristic (beta = 2) for multiple importance sampling.
+INLINE float power_heuristic(float pdf_a, float pdf_b) {
+    float a = pdf_a * pdf_a;
+    float b = pdf_b * pdf_b;
+    return a + b > 0.0f ? a / (a + b) : 0.0f;
+}
+
 SHARED_END
 #endif

@@ -10,6 +10,7 @@ SHARED_BEGIN
 struct SurfacePoint {
     vec3 position;
     vec3 normal; // geometric, unit; for triangles the winding normal, for spheres outward
+    vec2 bary;   // triangles: barycentric weights of vertices 1 and 2
 };
 
 INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t, float u,
@@ -21,12 +22,14 @@ INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t
         s.normal = normalize(origin + t * dir - center);
         // Re-project onto the sphere: more precise than the ray's point for offsetting.
         s.position = center + radius * s.normal;
+        s.bary = vec2(0.0f);
     } else {
         vec3 v0 = vec3(p.p0);
         vec3 v1 = vec3(p.p1);
         vec3 v2 = vec3(p.p2);
         s.position = (1.0f - u - v) * v0 + u * v1 + v * v2;
         s.normal = normalize(cross(v1 - v0, v2 - v0));
+        s.bary = vec2(u, v);
     }
     return s;
 }
@@ -42,6 +45,7 @@ INLINE SurfacePoint sample_primitive(GpuPrimitive p, vec2 u) {
     if (prim_kind(p) == PRIM_SPHERE) {
         s.normal = sample_uniform_sphere(u);
         s.position = vec3(p.p0) + p.p1.x * s.normal;
+        s.bary = vec2(0.0f);
     } else {
         vec2 b = sample_triangle_barycentrics(u);
         vec3 v0 = vec3(p.p0);
@@ -49,6 +53,7 @@ INLINE SurfacePoint sample_primitive(GpuPrimitive p, vec2 u) {
         vec3 v2 = vec3(p.p2);
         s.position = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
         s.normal = normalize(cross(v1 - v0, v2 - v0));
+        s.bary = b;
     }
     return s;
 }
