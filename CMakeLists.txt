@@ -21,12 +21,25 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 option(LANTERN_BUILD_TESTS "Build the Catch2 test suite" ON)
+# libFuzzer targets under fuzz/ (needs clang: CC=clang CXX=clang++); everything is built
+# with coverage instrumentation and AddressSanitizer. tools/fuzz-smoke.sh runs them.
+option(LANTERN_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(LANTERN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LANTERN_FUZZ needs clang (configure with CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=address,fuzzer-no-link -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(tools)
+if(LANTERN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LANTERN_BUILD_TESTS)
   enable_testing()

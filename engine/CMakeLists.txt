@@ -20,11 +20,14 @@ add_custom_command(
   VERBATIM)
 
 lantern_module(core DEPS glm::glm Threads::Threads lantern_shaders)
-lantern_module(scene "${cornell_cpp}" DEPS lantern_core TinyGLTF::TinyGLTF)
+lantern_module(scene "${cornell_cpp}" DEPS lantern_core lantern_io TinyGLTF::TinyGLTF)
 target_include_directories(lantern_scene PRIVATE /usr/include/stb)
+# stb_image (libstb-dev) decodes textures; tinygltf links it too, but only for itself.
+target_link_libraries(lantern_scene PRIVATE stb)
 lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
 target_include_directories(lantern_io PRIVATE /usr/include/stb)
-lantern_module(bvh DEPS lantern_scene)
+lantern_module(bvh DEPS lantern_scene TBB::tbb)
 lantern_module(vk DEPS lantern_core Vulkan::Vulkan)
-lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders)
-lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb)
+lantern_module(radiosity DEPS lantern_scene)
+lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders lantern_radiosity)
+lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb lantern_radiosity)

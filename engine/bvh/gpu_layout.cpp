@@ -1,5 +1,7 @@
 #include "bvh/gpu_layout.h"
 
+#include "core/error.h"
+
 #include <stdexcept>
 
 namespace lantern {
@@ -10,8 +12,28 @@ using shader::GpuPrimitive;
 const char* layout_name(BvhLayout layout) {
     switch (layout) {
     case BvhLayout::bvh2: return "bvh2";
+    case BvhLayout::bvh8q: return "bvh8q";
     }
     return "?";
+}
+
+const std::vector<BvhLayout>& all_layouts() {
+    static const std::vector<BvhLayout> layouts = {BvhLayout::bvh2, BvhLayout::bvh8q};
+    return layouts;
+}
+
+BvhLayout parse_layout(const std::string& name, const std::string& what) {
+    for (BvhLayout l : all_layouts())
+        if (name == layout_name(l)) return l;
+    throw InputError(what + " '" + name + "': expected bvh2 or bvh8q");
+}
+
+GpuBvh make_gpu_bvh(BvhLayout layout, const Bvh& bvh, const std::vector<GpuPrimitive>& prims) {
+    switch (layout) {
+    case BvhLayout::bvh2: return make_gpu_bvh2(bvh, prims);
+    case BvhLayout::bvh8q: return make_gpu_bvh8q(bvh, prims);
+    }
+    throw std::logic_error("unknown BVH layout");
 }
 
 std::vector<Aabb> primitive_bounds(const std::vector<GpuPrimitive>& prims) {

@@ -1,6 +1,10 @@
 #include "core/render.h"
 
+#include "core/error.h"
+
 #include <algorithm>
+#include <chrono>
+#include <string>
 
 namespace lantern {
 
@@ -8,6 +12,53 @@ uint32_t samples_per_pass(uint32_t width, uint32_t height, uint32_t spp, uint64_
     uint64_t tile_pixels = uint64_t(std::min(width, kTileSize)) * std::min(height, kTileSize);
     return uint32_t(std::clamp<uint64_t>(budget / std::max<uint64_t>(tile_pixels, 1), 1,
                                          std::max(spp, 1u)));
+}
+
+PixelRect resolve_crop(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height) {
+    const PixelRect& c = options.crop;
+    if (c.width == 0 || c.height == 0) return PixelRect{0, 0, frame_width, frame_height};
+    if (uint64_t(c.x) + c.width > frame_width || uint64_t(c.y) + c.height > frame_height)
+        throw InputError("crop " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                         " at (" + std::to_string(c.x) + "," + std::to_string(c.y) +
+                         ") reaches outside the " + std::to_string(frame_width) + "x" +
+                         std::to_string(frame_height) + " frame");
+    return c;
+}
+
+void run_passes(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height,
+                const std::function<void(uint32_t begin, uint32_t count, uint32_t index)>& pass,
+                RenderStats& stats) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    const uint32_t per_pass =
+        options.samples_per_pass > 0
+            ? std::min(options.samples_per_pass, std::max(options.spp, 1u))
+            : samples_per_pass(frame_width, frame_height, options.spp, options.dispatch_budget);
+    stats.samples_per_pass = per_pass;
+    uint32_t done = 0;
+    double longest_pass = 0.0;
+    while (done < options.spp) {
+        if (options.cancel && options.cancel->load()) {
+            stats.cancelled = true;
+            break;
+        }
+        const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
+        // Predicting with the longest pass so far keeps a render from overrunning its time
+        // by more than the variation between passes.
+        if (options.time_limit_s > 0.0 && done > 0 && elapsed + longest_pass > options.time_limit_s) {
+            stats.timed_out = true;
+            break;
+        }
+        const uint32_t count = std::min(per_pass, options.spp - done);
+        const auto pass_start = clock::now();
+        pass(options.sample_offset + done, count, stats.passes);
+        longest_pass = std::max(longest_pass,
+                                std::chrono::duration<double>(clock::now() - pass_start).count());
+        stats.passes++;
+        done += count;
+        stats.samples_per_pixel = done;
+        if (options.progress) options.progress(done, options.spp);
+    }
 }
 
 } // namespace lantern

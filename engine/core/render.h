@@ -1,4 +1,5 @@
-// What every renderer (GPU driver or Embree reference) is asked and reports.
+// What every renderer (GPU driver or Embree reference) is asked and reports, and the pass
+// loop they share so that both split a render into the same passes in the same order.
 #pragma once
 
 #include <atomic>
@@ -10,27 +11,68 @@ namespace lantern {
 // Called after each pass with the samples per pixel done so far and the total asked for.
 using ProgressFn = std::function<void(uint32_t done, uint32_t total)>;
 
-struct RenderOptions {
-    uint32_t spp = 16;
-    uint32_t sample_offset = 0;                 // first sample index (runs merge exactly)
-    ProgressFn progress;                        // may be empty
-    const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
-};
+// A rectangle of the frame in pixels (x right, y down from the top-left corner).
+struct PixelRect {
+    uint32_t x = 0;
+    uint32_t y = 0;
+    uint32_t width = 0;
+    uint32_t height = 0;
 
-struct RenderStats {
-    uint32_t samples_per_pixel = 0; // samples actually rendered (fewer if cancelled)
-    double seconds = 0.0;           // wall clock, including transfers
-    double device_ms = 0.0;         // GPU timestamps summed over passes (0 on the CPU)
-    uint32_t passes = 0;
+    uint64_t pixel_count() const { return uint64_t(width) * height; }
+    bool operator==(const PixelRect& o) const {
+        return x == o.x && y == o.y && width == o.width && height == o.height;
+    }
 };
 
 // Work is split into passes of bounded size (DESIGN decision 5): tiles of at most
 // kTileSize² pixels, and as many samples per pixel per pass as keep one dispatch within
-// about `budget` path samples. Both backends use the same plan, so their per-pixel sums
-// add up in the same order.
+// about `dispatch_budget` path samples.
 constexpr uint32_t kTileSize = 512;
 constexpr uint64_t kDefaultDispatchBudget = uint64_t(1) << 20;
+
+struct RenderOptions {
+    uint32_t spp = 16;
+    uint32_t sample_offset = 0; // first sample index (runs merge exactly)
+    // The part of the frame to render; a zero width or height means the whole frame. The
+    // image returned is crop-sized and its pixels equal those of a full render exactly.
+    PixelRect crop;
+    // Samples per pixel per pass; 0 derives it from `dispatch_budget` and the frame size.
+    uint32_t samples_per_pass = 0;
+    uint64_t dispatch_budget = kDefaultDispatchBudget;
+    // Stop before the pass that would end after this many seconds (0: no limit). At least
+    // one pass always runs.
+    double time_limit_s = 0.0;
+    ProgressFn progress;                       // may be empty
+    const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
+};
+
+struct RenderStats {
+    uint32_t samples_per_pixel = 0; // samples actually rendered (fewer if stopped early)
+    double seconds = 0.0;           // wall clock, including transfers
+    double device_ms = 0.0;         // GPU timestamps summed over passes (0 on the CPU)
+    uint32_t passes = 0;
+    uint32_t samples_per_pass = 0;  // as planned (the last pass may have fewer)
+    PixelRect window;               // the rectangle of the frame that was rendered
+    bool cancelled = false;         // stopped by `cancel`
+    bool timed_out = false;         // stopped by `time_limit_s`
+};
+
+// Samples per pixel per pass for a width×height frame: budget / min(tile, frame) pixels,
+// clamped to [1, spp]. It depends on the whole frame even for a crop, so that a crop's
+// pixels sum their samples in the same groups as a full render's.
 uint32_t samples_per_pass(uint32_t width, uint32_t height, uint32_t spp,
                           uint64_t budget = kDefaultDispatchBudget);
+
+// options.crop checked against the frame (InputError when it reaches outside), or the
+// whole frame when it is empty.
+PixelRect resolve_crop(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height);
+
+// The pass loop both backends run: calls `pass(sample_begin, sample_count, pass_index)`
+// until options.spp samples are done, `cancel` is set or the time limit would be passed;
+// reports progress after each pass. Fills samples_per_pixel, passes, samples_per_pass,
+// cancelled and timed_out of `stats` (not seconds, device_ms or window).
+void run_passes(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height,
+                const std::function<void(uint32_t begin, uint32_t count, uint32_t index)>& pass,
+                RenderStats& stats);
 
 } // namespace lantern

@@ -1,6 +1,9 @@
 #include "cpu/path_tracer.h"
 
+#include "io/first_hit_aovs.h"
+#include "shared/bsdf.h"
 #include "shared/camera.h"
+#include "shared/noise.h"
 #include "shared/rng.h"
 #include "shared/sobol.h"
 #include "shared/surface.h"
@@ -24,6 +27,10 @@ struct IntegratorContext {
     const GpuMaterial* materials;
     const GpuEmitter* emitters;
     const GpuPointLight* point_lights;
+    const GpuTexture* textures;
+    const vec4* texels;
+    const GpuTriangleShading* shading;
+    const float* env_cdf;
     const EmbreeScene* embree;
 
     bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
@@ -32,6 +39,8 @@ struct IntegratorContext {
     }
     bool trace_occluded(vec3 o, vec3 d, float t_max) const { return embree->occluded(o, d, t_max); }
 
+#include "shared/texture_eval.h"
+#include "shared/environment.h"
 #include "shared/path_integrator.h"
 };
 
@@ -44,41 +53,51 @@ PathTracer::PathTracer(const Scene& scene) : flat_(flatten_scene(scene)) {
 
 PathTracer::~PathTracer() = default;
 
-Image PathTracer::render(const RenderOptions& options, RenderStats* stats) {
+Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
+                         std::vector<ImageLayer>* aovs) {
     auto t0 = std::chrono::steady_clock::now();
     IntegratorContext ctx{frame_,
                           flat_.primitives.data(),
                           flat_.materials.data(),
                           flat_.emitters.data(),
                           flat_.point_lights.data(),
+                          flat_.textures.data(),
+                          flat_.texels.data(),
+                          flat_.shading.data(),
+                          flat_.env_cdf.data(),
                           embree_.get()};
     const uint32_t w = frame_.width, h = frame_.height;
-    std::vector<glm::vec4> sums(size_t(w) * h, glm::vec4(0.0f));
-    const uint32_t per_pass = samples_per_pass(w, h, options.spp);
+    const PixelRect window = resolve_crop(options, w, h);
+    std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
+    std::vector<glm::vec4> aov_sums(2 * window.pixel_count(), glm::vec4(0.0f));
     RenderStats local;
-    uint32_t done = 0;
-    while (done < options.spp) {
-        if (options.cancel && options.cancel->load()) break;
-        uint32_t count = std::min(per_pass, options.spp - done);
-        uint32_t begin = options.sample_offset + done;
-        tbb::parallel_for(tbb::blocked_range<uint32_t>(0, h), [&](const tbb::blocked_range<uint32_t>& rows) {
+    local.window = window;
+    // Same plan as the GPU driver (run_passes): each pixel adds one sum per pass, so the two
+    // backends group and order their samples alike.
+    run_passes(options, w, h, [&](uint32_t begin, uint32_t count, uint32_t) {
+        tbb::parallel_for(tbb::blocked_range<uint32_t>(0, window.height),
+                          [&](const tbb::blocked_range<uint32_t>& rows) {
             IntegratorContext local_ctx = ctx;
             for (uint32_t y = rows.begin(); y != rows.end(); ++y)
-                for (uint32_t x = 0; x < w; ++x)
-                    sums[size_t(y) * w + x] +=
-                        glm::vec4(local_ctx.pixel_radiance_sum(x, y, begin, count), float(count));
+                for (uint32_t x = 0; x < window.width; ++x) {
+                    vec3 radiance, albedo;
+                    vec4 normal_depth;
+                    local_ctx.pixel_samples(window.x + x, window.y + y, begin, count, radiance,
+                                            albedo, normal_depth);
+                    size_t i = size_t(y) * window.width + x;
+                    sums[i] += glm::vec4(radiance, float(count));
+                    aov_sums[2 * i] += glm::vec4(albedo, 0.0f);
+                    aov_sums[2 * i + 1] += normal_depth;
+                }
         });
-        local.passes++;
-        done += count;
-        if (options.progress) options.progress(done, options.spp);
-    }
-    Image image = make_image(w, h);
-    for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x) {
-            glm::vec4 s = sums[size_t(y) * w + x];
+    }, local);
+    Image image = make_image(window.width, window.height);
+    for (uint32_t y = 0; y < window.height; ++y)
+        for (uint32_t x = 0; x < window.width; ++x) {
+            glm::vec4 s = sums[size_t(y) * window.width + x];
             image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
         }
-    local.samples_per_pixel = done;
+    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

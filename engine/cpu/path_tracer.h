@@ -16,7 +16,9 @@ class PathTracer {
   public:
     explicit PathTracer(const Scene& scene);
     ~PathTracer();
-    Image render(const RenderOptions& options, RenderStats* stats = nullptr);
+    // `aovs`, when given, receives the first-hit albedo, normal and depth layers.
+    Image render(const RenderOptions& options, RenderStats* stats = nullptr,
+                 std::vector<ImageLayer>* aovs = nullptr);
     const EmbreeScene& embree() const { return *embree_; }
 
   private:

@@ -4,26 +4,57 @@
 #include "vk/timer.h"
 
 #include "shaders/trace_rays.spv.h"
+#include "shaders/trace_rays_bvh8q.spv.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace lantern::gpu {
 
-RayTracer::RayTracer(vk::Context& ctx, const Scene& scene) : ctx_(ctx) {
+RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, BvhLayout layout) : ctx_(ctx) {
     FlatScene flat = flatten_scene(scene);
-    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat);
-    pipeline_ = std::make_unique<vk::ComputePipeline>(ctx, lantern_spv_trace_rays,
-                                                      sizeof(lantern_spv_trace_rays),
-                                                      TRACE_BINDING_COUNT,
-                                                      sizeof(shader::RayBatchParams), "trace_rays");
+    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, layout);
+    make_pipeline();
+}
+
+RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, const FlatScene& flat, const Bvh& bvh,
+                     BvhLayout layout)
+    : ctx_(ctx) {
+    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, bvh, layout);
+    make_pipeline();
 }
 
 RayTracer::~RayTracer() = default;
 
+void RayTracer::make_pipeline() {
+    switch (buffers_->layout()) {
+    case BvhLayout::bvh2:
+        pipeline_ = std::make_unique<vk::ComputePipeline>(
+            ctx_, lantern_spv_trace_rays, sizeof(lantern_spv_trace_rays), TRACE_BINDING_COUNT,
+            sizeof(shader::RayBatchParams), "trace_rays");
+        break;
+    case BvhLayout::bvh8q:
+        pipeline_ = std::make_unique<vk::ComputePipeline>(
+            ctx_, lantern_spv_trace_rays_bvh8q, sizeof(lantern_spv_trace_rays_bvh8q),
+            TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q");
+        break;
+    }
+}
+
 std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays,
                                              bool any_hit, double* device_ms) {
+    TraceTimes times;
+    auto hits = trace(rays, any_hit, times);
+    if (device_ms) *device_ms = times.kernel_ms;
+    return hits;
+}
+
+std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays,
+                                             bool any_hit, TraceTimes& times) {
+    auto t0 = std::chrono::steady_clock::now();
     vk::Buffer ray_buffer = vk::make_buffer(ctx_, rays, "the rays");
-    vk::Buffer hit_buffer(ctx_, std::max<size_t>(rays.size(), 1) * sizeof(shader::GpuHit), "the hits");
+    vk::Buffer hit_buffer(ctx_, std::max<size_t>(rays.size(), 1) * sizeof(shader::GpuHit),
+                          "the hits");
     auto bindings = buffers_->bindings();
     bindings.push_back(&ray_buffer);
     bindings.push_back(&hit_buffer);
@@ -41,8 +72,11 @@ std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& 
         }
         timer.record_end(cmd);
     });
-    if (device_ms) *device_ms = timer.elapsed_ms();
-    return hit_buffer.download_vector<shader::GpuHit>(rays.size());
+    times.kernel_ms = timer.elapsed_ms();
+    auto hits = hit_buffer.download_vector<shader::GpuHit>(rays.size());
+    times.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return hits;
 }
 
 } // namespace lantern::gpu

@@ -4,19 +4,45 @@
 
 namespace lantern::gpu {
 
-SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat)
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat,
+                           BvhLayout layout)
     : frame_(make_frame_params(scene, flat)) {
     auto t0 = std::chrono::steady_clock::now();
     Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
-    GpuBvh gpu_bvh = make_gpu_bvh2(bvh, flat.primitives);
-    stats_.build_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats_.build_ms = ms_since(t0);
+    upload(ctx, flat, bvh, layout);
+}
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat,
+                           const Bvh& bvh, BvhLayout layout)
+    : frame_(make_frame_params(scene, flat)) {
+    upload(ctx, flat, bvh, layout);
+}
+
+void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh,
+                          BvhLayout layout) {
+    auto t0 = std::chrono::steady_clock::now();
+    GpuBvh gpu_bvh = make_gpu_bvh(layout, bvh, flat.primitives);
+    stats_.convert_ms = ms_since(t0);
+    stats_.layout = layout;
     stats_.canonical_nodes = bvh.nodes.size();
-    stats_.gpu_nodes = gpu_bvh.nodes.size();
+    stats_.gpu_nodes = gpu_bvh.node_count();
+    stats_.node_bytes = gpu_bvh.node_bytes();
     stats_.depth = bvh.depth;
     stats_.sah_cost = bvh_sah_cost(bvh);
 
-    nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");
+    if (layout == BvhLayout::bvh2)
+        nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");
+    else
+        nodes_ = vk::make_buffer(ctx, gpu_bvh.wide_nodes, "the BVH nodes");
     primitives_ = vk::make_buffer(ctx, gpu_bvh.primitives, "the primitives");
     materials_ = vk::make_buffer(ctx, flat.materials, "the materials");
     emitters_ = vk::make_buffer(ctx, flat.emitters, "the emitters");

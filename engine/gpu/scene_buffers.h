@@ -1,5 +1,6 @@
-// The scene on the device: BVH2 nodes, primitives in leaf order, materials, emitters,
-// point lights and the frame parameters, bound at the bindings of shared/bindings.h.
+// The scene on the device: the BVH nodes of one layout (kDefaultBvhLayout unless asked),
+// primitives in that layout's leaf order, materials, emitters, point lights, the frame
+// parameters and the shading data, bound at the bindings of shared/bindings.h.
 #pragma once
 
 #include "bvh/gpu_layout.h"
@@ -11,23 +12,33 @@
 namespace lantern::gpu {
 
 struct BvhStats {
+    BvhLayout layout = kDefaultBvhLayout;
     size_t canonical_nodes = 0;
     size_t gpu_nodes = 0;
+    size_t node_bytes = 0;
     uint32_t depth = 0;
     double sah_cost = 0.0;
-    double build_ms = 0.0;
+    double build_ms = 0.0;   // the canonical binned-SAH build
+    double convert_ms = 0.0; // conversion to the GPU layout
 };
 
 class SceneBuffers {
   public:
-    SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat);
+    SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat,
+                 BvhLayout layout = kDefaultBvhLayout);
+    // With a canonical BVH built elsewhere (the benchmark builds one for every layout).
+    SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat, const Bvh& bvh,
+                 BvhLayout layout);
 
     // Buffers for bindings 0 .. SCENE_BINDING_COUNT-1, in order.
     std::vector<const vk::Buffer*> bindings() const;
     const shader::FrameParams& frame() const { return frame_; }
     const BvhStats& bvh_stats() const { return stats_; }
+    BvhLayout layout() const { return stats_.layout; }
 
   private:
+    void upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh, BvhLayout layout);
+
     shader::FrameParams frame_;
     BvhStats stats_;
     vk::Buffer nodes_, primitives_, materials_, emitters_, point_lights_, frame_buffer_;

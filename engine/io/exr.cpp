@@ -167,6 +167,20 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
     }
 
     ExrFile out;
+    const Imath::Box2i display = header.displayWindow();
+    // In 64 bits: a corrupt header may hold windows whose differences overflow an int.
+    const int64_t frame_w = int64_t(display.max.x) - display.min.x + 1;
+    const int64_t frame_h = int64_t(display.max.y) - display.min.y + 1;
+    const int64_t offset_x = int64_t(window.min.x) - display.min.x;
+    const int64_t offset_y = int64_t(window.min.y) - display.min.y;
+    if (frame_w <= 0 || frame_h <= 0 || frame_w > max_side || frame_h > max_side ||
+        std::abs(offset_x) > max_side || std::abs(offset_y) > max_side) {
+        input_error(path, "unsupported display window");
+    }
+    out.placement.frame_width = uint32_t(frame_w);
+    out.placement.frame_height = uint32_t(frame_h);
+    out.placement.x = int32_t(offset_x);
+    out.placement.y = int32_t(offset_y);
     out.rgb = make_image(uint32_t(width), uint32_t(height));
     Imf::FrameBuffer frame;
     const size_t rgb_row = 3 * float_size * size_t(width);
@@ -177,7 +191,9 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
     }
 
     out.layers.reserve(groups.size());
-    for (auto& [layer_name, group] : groups) {
+    for (auto& [layer_name, group_binding] : groups) {
+        // C++17 lambdas cannot capture structured bindings (clang refuses).
+        ChannelGroup& group = group_binding;
         // Sort the (short, full) name pairs together into canonical order.
         std::vector<size_t> order(group.channels.size());
         for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -224,7 +240,8 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
 } // namespace
 
 void write_exr(const std::string& path, const Image& rgb,
-               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta) {
+               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta,
+               const FramePlacement& placement) {
     check_image(rgb, "EXR image for " + path);
     if (rgb.width == 0 || rgb.height == 0) {
         throw std::invalid_argument("cannot write an empty image to " + path);
@@ -235,7 +252,18 @@ void write_exr(const std::string& path, const Image& rgb,
     }
     check_layers(rgb, extra_layers);
 
-    Imf::Header header(int(rgb.width), int(rgb.height));
+    const uint32_t frame_w = placement.frame_width ? placement.frame_width : rgb.width;
+    const uint32_t frame_h = placement.frame_height ? placement.frame_height : rgb.height;
+    if (placement.x < 0 || placement.y < 0 || uint64_t(placement.x) + rgb.width > frame_w ||
+        uint64_t(placement.y) + rgb.height > frame_h || frame_w > uint32_t(INT32_MAX) ||
+        frame_h > uint32_t(INT32_MAX)) {
+        throw std::invalid_argument("EXR image for " + path + " does not lie inside its frame");
+    }
+    const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(int(frame_w) - 1, int(frame_h) - 1));
+    const Imath::Box2i data(Imath::V2i(placement.x, placement.y),
+                            Imath::V2i(placement.x + int(rgb.width) - 1,
+                                       placement.y + int(rgb.height) - 1));
+    Imf::Header header(display, data);
     header.compression() = Imf::ZIP_COMPRESSION;
     header.lineOrder() = Imf::INCREASING_Y;
     add_metadata(header, meta);
@@ -247,18 +275,18 @@ void write_exr(const std::string& path, const Image& rgb,
     const char* rgb_names[3] = {"R", "G", "B"};
     for (int c = 0; c < 3; ++c) {
         header.channels().insert(rgb_names[c], Imf::Channel(Imf::FLOAT));
-        frame.insert(rgb_names[c], Imf::Slice(Imf::FLOAT, as_slice_base(rgb_data + c),
-                                              3 * float_size, 3 * float_size * width));
+        frame.insert(rgb_names[c], Imf::Slice::Make(Imf::FLOAT, as_slice_base(rgb_data + c), data,
+                                                    3 * float_size, 3 * float_size * width));
     }
     for (size_t l = 0; l < extra_layers.size(); ++l) {
         const ImageLayer& layer = extra_layers[l];
-        const float* data = finite_view(layer.data, scratch[l + 1]);
+        const float* values = finite_view(layer.data, scratch[l + 1]);
         const size_t n = layer.channels.size();
         for (size_t c = 0; c < n; ++c) {
             const std::string name = full_channel_name(layer, layer.channels[c]);
             header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-            frame.insert(name, Imf::Slice(Imf::FLOAT, as_slice_base(data + c), n * float_size,
-                                          n * float_size * width));
+            frame.insert(name, Imf::Slice::Make(Imf::FLOAT, as_slice_base(values + c), data,
+                                                n * float_size, n * float_size * width));
         }
     }
 

@@ -10,6 +10,21 @@
 
 namespace lantern {
 
+// Where an image lies in a larger frame: OpenEXR's data window (the pixels stored) inside its
+// display window (the whole frame). A crop or a tile of a render is stored this way, so
+// viewers show it in place and `lantern assemble` can put the parts together.
+struct FramePlacement {
+    uint32_t frame_width = 0; // 0: the frame is the image itself
+    uint32_t frame_height = 0;
+    int32_t x = 0; // the image's top-left pixel in the frame
+    int32_t y = 0;
+
+    bool is_whole_frame(uint32_t width, uint32_t height) const {
+        return x == 0 && y == 0 && (frame_width == 0 || frame_width == width) &&
+               (frame_height == 0 || frame_height == height);
+    }
+};
+
 // Writes channels R, G, B from `rgb` plus every extra layer as "<name>.<channel>"
 // ("albedo.R", "N.X"), or just "<channel>" for a layer with an empty name ("Z"), and the
 // metadata as header attributes (see metadata.h). NaN and ±Inf are written as 0. The file
@@ -18,13 +33,17 @@ namespace lantern {
 // channel names, a channel name with a '.', a metadata key that clashes with a standard
 // EXR attribute), InputError when the output directory is missing, and std::runtime_error
 // naming the path when OpenEXR fails.
+// With a `placement`, the image is the data window at (x, y) of a frame_width×frame_height
+// display window; it must lie inside the frame (std::invalid_argument otherwise).
 void write_exr(const std::string& path, const Image& rgb,
-               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta);
+               const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta,
+               const FramePlacement& placement = {});
 
 struct ExrFile {
-    Image rgb;
+    Image rgb;                      // the data window
     std::vector<ImageLayer> layers; // sorted by name; "" (top-level channels) first
     ImageMetadata meta;             // every string and int attribute of the header
+    FramePlacement placement;       // the data window within the display window
 };
 
 // Reads R, G, B (any pixel type, converted to float) into `rgb`. Every other channel joins

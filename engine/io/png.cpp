@@ -65,23 +65,30 @@ std::vector<uint8_t> encode_srgb8(const Image& rgb, const PngOptions& options) {
     return bytes;
 }
 
-void write_png(const std::string& path, const Image& rgb, const PngOptions& options) {
-    check_image(rgb, "PNG image for " + path);
-    if (rgb.width == 0 || rgb.height == 0) {
+void write_png_rgb8(const std::string& path, uint32_t width, uint32_t height,
+                    const std::vector<uint8_t>& bytes) {
+    if (width == 0 || height == 0) {
         throw std::invalid_argument("cannot write an empty image to " + path);
     }
     // stb takes int sizes and an int row stride.
-    if (rgb.width > uint32_t(std::numeric_limits<int>::max() / 3) ||
-        rgb.height > uint32_t(std::numeric_limits<int>::max())) {
+    if (width > uint32_t(std::numeric_limits<int>::max() / 3) ||
+        height > uint32_t(std::numeric_limits<int>::max())) {
         throw std::invalid_argument("image too large for PNG: " + path);
     }
-    const std::vector<uint8_t> bytes = encode_srgb8(rgb, options);
+    if (bytes.size() != size_t(width) * height * 3) {
+        throw std::invalid_argument("PNG bytes for " + path + " do not match its size");
+    }
     write_atomically(path, [&](const std::string& temp_path) {
-        const int w = int(rgb.width), h = int(rgb.height);
+        const int w = int(width), h = int(height);
         if (stbi_write_png(temp_path.c_str(), w, h, 3, bytes.data(), 3 * w) == 0) {
             throw std::runtime_error("cannot write PNG file " + path);
         }
     });
+}
+
+void write_png(const std::string& path, const Image& rgb, const PngOptions& options) {
+    check_image(rgb, "PNG image for " + path);
+    write_png_rgb8(path, rgb.width, rgb.height, encode_srgb8(rgb, options));
 }
 
 } // namespace lantern

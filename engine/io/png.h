@@ -36,4 +36,9 @@ std::vector<uint8_t> encode_srgb8(const Image& rgb, const PngOptions& options);
 // directory and std::runtime_error naming the path when encoding or writing fails.
 void write_png(const std::string& path, const Image& rgb, const PngOptions& options);
 
+// Writes bytes that are already display values (3 per pixel, row 0 first) as an RGB PNG,
+// atomically; for false-colour pictures such as error heat maps.
+void write_png_rgb8(const std::string& path, uint32_t width, uint32_t height,
+                    const std::vector<uint8_t>& bytes);
+
 } // namespace lantern

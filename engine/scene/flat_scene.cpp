@@ -1,5 +1,6 @@
 #include "scene/flat_scene.h"
 
+#include "scene/environment_cdf.h"
 #include "shared/camera.h"
 #include "shared/surface.h"
 
@@ -12,6 +13,83 @@ using shader::GpuPrimitive;
 namespace {
 
 float uint_bits(uint32_t value) { return glm::uintBitsToFloat(value); }
+
+// no_texture and shader::NO_TEXTURE are the same bits; a real index must exist.
+uint32_t texture_id(uint32_t index, const Scene& scene) {
+    return index < scene.textures.size() ? index : shader::NO_TEXTURE;
+}
+
+shader::GpuMaterial make_material(const Material& m, const Scene& scene) {
+    shader::GpuMaterial g;
+    g.base_color = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
+    g.emission = glm::vec4(m.emission, m.two_sided ? 1.0f : 0.0f);
+    g.params = glm::vec4(m.roughness, m.metallic, m.ior, m.transmission);
+    g.params2 = glm::vec4(m.anisotropy, m.phong_exponent, m.phong_ks, m.normal_scale);
+    g.specular_color = glm::vec4(m.specular_color, 0.0f);
+    g.gooch_cool = glm::vec4(m.gooch_cool, m.gooch_alpha);
+    g.gooch_warm = glm::vec4(m.gooch_warm, m.gooch_beta);
+    g.textures = glm::vec4(uint_bits(texture_id(m.base_color_texture, scene)),
+                           uint_bits(texture_id(m.metal_rough_texture, scene)),
+                           uint_bits(texture_id(m.normal_texture, scene)),
+                           uint_bits(texture_id(m.emission_texture, scene)));
+    return g;
+}
+
+// Appends the texture's descriptor, and its texels when it is an image.
+void add_texture(const Texture& t, FlatScene& flat) {
+    shader::GpuTexture g;
+    uint32_t first = uint32_t(flat.texels.size());
+    bool image = t.kind == TextureKind::image;
+    g.info = glm::vec4(uint_bits(uint32_t(t.kind)), uint_bits(first),
+                       uint_bits(image ? t.width : 0u), uint_bits(image ? t.height : 0u));
+    float param = image ? (t.srgb_decoded ? 1.0f : 0.0f) : t.param;
+    g.color_a = glm::vec4(t.color_a, t.scale);
+    g.color_b = glm::vec4(t.color_b, param);
+    if (image) flat.texels.insert(flat.texels.end(), t.texels.begin(), t.texels.end());
+    flat.textures.push_back(g);
+}
+
+// What a triangle carries beyond its positions: vertex normals and texture coordinates,
+// when its mesh has them (one per position).
+shader::GpuTriangleShading make_shading(const TriangleMesh& mesh, size_t triangle) {
+    shader::GpuTriangleShading s{};
+    uint32_t i0 = mesh.indices[3 * triangle];
+    uint32_t i1 = mesh.indices[3 * triangle + 1];
+    uint32_t i2 = mesh.indices[3 * triangle + 2];
+    uint32_t flags = 0;
+    glm::vec3 n0(0.0f), n1(0.0f), n2(0.0f);
+    if (mesh.normals.size() == mesh.positions.size()) {
+        n0 = mesh.normals[i0];
+        n1 = mesh.normals[i1];
+        n2 = mesh.normals[i2];
+        flags |= 1u;
+    }
+    glm::vec2 t0(0.0f), t1(1.0f, 0.0f), t2(0.0f, 1.0f);
+    if (mesh.uvs.size() == mesh.positions.size()) {
+        t0 = mesh.uvs[i0];
+        t1 = mesh.uvs[i1];
+        t2 = mesh.uvs[i2];
+        flags |= 2u;
+    }
+    s.n0_u0 = glm::vec4(n0, t0.x);
+    s.n1_v0 = glm::vec4(n1, t0.y);
+    s.n2_u1 = glm::vec4(n2, t1.x);
+    s.uv = glm::vec4(t1.y, t2.x, t2.y, uint_bits(flags));
+    return s;
+}
+
+shader::GpuPointLight make_light(const PointLight& l) {
+    shader::GpuPointLight g;
+    uint32_t type = l.type == LightType::spot          ? shader::LIGHT_SPOT
+                    : l.type == LightType::directional ? shader::LIGHT_DIRECTIONAL
+                                                       : shader::LIGHT_POINT;
+    g.position = glm::vec4(l.position, uint_bits(type));
+    g.intensity = glm::vec4(l.intensity, l.type == LightType::spot ? l.spot_exponent : 0.0f);
+    glm::vec3 d = glm::length(l.direction) > 0.0f ? glm::normalize(l.direction)
+                                                  : glm::vec3(0.0f, -1.0f, 0.0f);
+    g.direction = glm::vec4(d, l.type == LightType::spot ? l.cone_cos : -1.0f);
+    return g;
+}
 
 GpuPrimitive make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, uint32_t material,
                            uint32_t id) {
@@ -34,18 +112,10 @@ GpuPrimitive make_sphere(const Sphere& s, uint32_t id) {
 
 FlatScene flatten_scene(const Scene& scene) {
     FlatScene flat;
-    for (const Material& m : scene.materials) {
-        shader::GpuMaterial g;
-        g.base_color = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
-        g.emission = glm::vec4(m.emission, m.two_sided ? 1.0f : 0.0f);
-        g.params = glm::vec4(0.5f, 0.0f, 1.5f, 0.0f);
-        g.params2 = glm::vec4(0.0f, 32.0f, 0.0f, 1.0f);
-        g.specular_color = glm::vec4(1.0f);
-        g.gooch_cool = glm::vec4(0.0f, 0.0f, 0.6f, 0.3f);
-        g.gooch_warm = glm::vec4(0.6f, 0.0f, 0.0f, 0.3f);
-        g.textures = glm::vec4(uint_bits(shader::NO_TEXTURE));
-        flat.materials.push_back(g);
-    }
+    for (const Material& m : scene.materials)
+        flat.materials.push_back(make_material(m, scene));
+    for (const Texture& t : scene.textures)
+        add_texture(t, flat);
     for (const TriangleMesh& mesh : scene.meshes) {
         for (size_t t = 0; t < mesh.triangle_count(); ++t) {
             uint32_t material =
@@ -54,13 +124,15 @@ FlatScene flatten_scene(const Scene& scene) {
                 mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
                 mesh.positions[mesh.indices[3 * t + 2]], material,
                 uint32_t(flat.primitives.size())));
+            flat.shading.push_back(make_shading(mesh, t));
         }
     }
     flat.triangle_count = uint32_t(flat.primitives.size());
     for (const Sphere& s : scene.spheres)
         flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
     flat.sphere_count = uint32_t(scene.spheres.size());
-    flat.shading.assign(flat.primitives.size(), shader::GpuTriangleShading{});
+    // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
+    flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
 
     // Emitters are picked in proportion to their power (area × luminance of emission).
     double total = 0.0;
@@ -84,13 +156,12 @@ FlatScene flatten_scene(const Scene& scene) {
     }
     if (!flat.emitters.empty()) flat.emitters.back().info.z = 1.0f; // no gap from rounding
 
-    for (const PointLight& l : scene.point_lights) {
-        shader::GpuPointLight g;
-        g.position = glm::vec4(l.position, uint_bits(shader::LIGHT_POINT));
-        g.intensity = glm::vec4(l.intensity, 0.0f);
-        g.direction = glm::vec4(0.0f, -1.0f, 0.0f, -1.0f);
-        flat.point_lights.push_back(g);
-    }
+    for (const PointLight& l : scene.point_lights)
+        flat.point_lights.push_back(make_light(l));
+    uint32_t env = texture_id(scene.environment.texture, scene);
+    if (env != shader::NO_TEXTURE && scene.textures[env].kind == TextureKind::image &&
+        !scene.textures[env].texels.empty())
+        build_environment_cdf(flat, env);
     return flat;
 }
 
@@ -104,9 +175,11 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.camera_direction = glm::vec4(forward, c.aperture_radius);
     f.camera_up = glm::vec4(up, c.focus_distance);
     f.camera_side = glm::vec4(side, 0.0f);
-    f.background = glm::vec4(scene.background, 0.0f);
-    f.environment = glm::vec4(uint_bits(shader::NO_TEXTURE), 1.0f, uint_bits(flat.env_cdf_width),
-                              uint_bits(flat.env_cdf_height));
+    f.background = glm::vec4(scene.background, scene.ambient);
+    // The map is there when flatten_scene built its sampling tables.
+    uint32_t env = flat.env_cdf_width > 0 ? scene.environment.texture : shader::NO_TEXTURE;
+    f.environment = glm::vec4(uint_bits(env), scene.environment.intensity,
+                              uint_bits(flat.env_cdf_width), uint_bits(flat.env_cdf_height));
     f.width = scene.film.width;
     f.height = scene.film.height;
     f.seed = scene.film.seed;
@@ -114,7 +187,8 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.emitter_count = uint32_t(flat.emitters.size());
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
-    f.integrator = shader::INTEGRATOR_PATH;
+    f.integrator =
+        scene.integrator == "whitted" ? shader::INTEGRATOR_WHITTED : shader::INTEGRATOR_PATH;
     f.lights = glm::vec4(0.0f);
     for (const shader::GpuEmitter& e : flat.emitters)
         f.lights.x += e.info.x * shader::luminance(glm::vec3(flat.materials[shader::prim_material(e.prim)].emission));

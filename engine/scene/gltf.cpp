@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "scene/file.h"
+#include "scene/image_texture.h"
 #include "scene/transform.h"
 
 #include <tiny_gltf.h>
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 namespace fs = std::filesystem;
 
@@ -22,10 +24,13 @@ namespace lantern {
 
 namespace {
 
-// Images only matter for textures, which we do not use; decoding them would cost time and
-// let a broken PNG fail an otherwise usable model.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Keeps each image's encoded bytes (bits = 0 marks them as such): only the images that
+// materials use are decoded, later, each once per use (sRGB colour or linear data), and a
+// broken image nobody uses cannot fail an otherwise usable model.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+    image->bits = 0;
     return true;
 }
 
@@ -57,7 +62,7 @@ tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
         throw InputError(path, "", 0, 0, "file is too large for a glTF (over 4 GiB)");
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
+    loader.SetImageLoader(keep_encoded_image, nullptr);
     tinygltf::Model model;
     std::string err, warnings;
     std::string base_dir = fs::path(path).parent_path().string();
@@ -121,6 +126,8 @@ class Importer {
     std::string prefix_;
     std::vector<int> material_map_; // glTF material -> index in content_.materials
     int default_material_ = -1;
+    // (glTF image, decoded as sRGB) -> index in content_.textures
+    std::map<std::pair<int, bool>, uint32_t> texture_map_;
     size_t skipped_primitives_ = 0;
     GltfContent content_;
 
@@ -258,19 +265,46 @@ class Importer {
         const tinygltf::Light& light = model_.lights[size_t(index)];
         std::string name =
             light.name.empty() ? "light " + std::to_string(index) : "'" + light.name + "'";
-        if (light.type != "point") {
+        PointLight p;
+        if (light.type == "point") {
+            p.type = LightType::point;
+        } else if (light.type == "spot") {
+            p.type = LightType::spot;
+        } else if (light.type == "directional") {
+            p.type = LightType::directional;
+        } else {
             warn_("ignoring " + light.type + " light " + name +
-                  " (only point lights are supported)");
+                  " (expected point, spot or directional)");
             return;
         }
         glm::vec3 color(1.0f);
         if (light.color.size() == 3 && all_finite(light.color))
             color = glm::vec3(light.color[0], light.color[1], light.color[2]);
         float intensity = std::isfinite(light.intensity) ? float(light.intensity) : 0.0f;
-        PointLight p;
         p.position = glm::vec3(world[3]);
-        // Candela is lm/sr; treating it as W/sr is a unit shortcut we accept for now.
+        // Candela (lux for directional lights) taken as W/sr (W/m²): a unit shortcut.
         p.intensity = glm::max(color * intensity, glm::vec3(0.0f));
+        if (p.type != LightType::point) {
+            // Spot and directional lights shine down their node's local -Z.
+            glm::vec3 d = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
+            float length = glm::length(d);
+            if (!(length > 0.0f) || !std::isfinite(length)) {
+                warn_("ignoring " + light.type + " light " + name +
+                      " with a degenerate transform");
+                return;
+            }
+            p.direction = d / length;
+        }
+        if (p.type == LightType::spot) {
+            // glTF fades from the inner to the outer cone; we keep the outer one, hard.
+            double outer = light.spot.outerConeAngle;
+            if (!std::isfinite(outer) || outer <= 0.0 || outer > glm::half_pi<double>()) {
+                warn_("spot light " + name +
+                      ": outerConeAngle outside (0, pi/2], using the default pi/4");
+                outer = glm::quarter_pi<double>();
+            }
+            p.cone_cos = float(std::cos(outer));
+        }
         content_.point_lights.push_back(p);
     }
 
@@ -340,6 +374,46 @@ class Importer {
         return positions;
     }
 
+    std::vector<glm::vec3> read_normals(int index, const std::string& where) const {
+        AccessorData data =
+            accessor(index, where, TINYGLTF_TYPE_VEC3, "VEC3", {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        std::vector<glm::vec3> normals(data.count);
+        for (size_t i = 0; i < data.count; ++i) {
+            float xyz[3];
+            std::memcpy(xyz, data.first + i * data.stride, sizeof xyz);
+            if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+                fail(where, "normal " + std::to_string(i) + " is not finite");
+            normals[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
+        }
+        return normals;
+    }
+
+    // Floats, or unsigned bytes and shorts normalized to [0, 1], as glTF allows.
+    std::vector<glm::vec2> read_uvs(int index, const std::string& where) const {
+        AccessorData data =
+            accessor(index, where, TINYGLTF_TYPE_VEC2, "VEC2",
+                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+        std::vector<glm::vec2> uvs(data.count);
+        for (size_t i = 0; i < data.count; ++i) {
+            const unsigned char* p = data.first + i * data.stride;
+            if (data.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+                float uv[2];
+                std::memcpy(uv, p, sizeof uv);
+                if (!std::isfinite(uv[0]) || !std::isfinite(uv[1]))
+                    fail(where, "texture coordinate " + std::to_string(i) + " is not finite");
+                uvs[i] = glm::vec2(uv[0], uv[1]);
+            } else if (data.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+                uvs[i] = glm::vec2(float(p[0]) / 255.0f, float(p[1]) / 255.0f);
+            } else {
+                uint16_t uv[2];
+                std::memcpy(uv, p, sizeof uv);
+                uvs[i] = glm::vec2(float(uv[0]) / 65535.0f, float(uv[1]) / 65535.0f);
+            }
+        }
+        return uvs;
+    }
+
     std::vector<uint32_t> read_indices(int index, const std::string& where) const {
         AccessorData data =
             accessor(index, where, TINYGLTF_TYPE_SCALAR, "SCALAR",
@@ -382,31 +456,130 @@ class Importer {
         return uint32_t(mapped);
     }
 
-    Material convert_material(size_t index) const {
+    // A number from a material extension, or `fallback` when it is absent; `where` names
+    // it when it is not a finite number within [min, max].
+    double extension_number(const tinygltf::Material& src, const char* extension,
+                            const char* key, double fallback, double min, double max,
+                            const std::string& where) const {
+        auto ext = src.extensions.find(extension);
+        if (ext == src.extensions.end() || !ext->second.IsObject() || !ext->second.Has(key))
+            return fallback;
+        const tinygltf::Value& v = ext->second.Get(key);
+        double x = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+        if (!std::isfinite(x) || x < min || x > max)
+            fail(where + ".extensions." + extension + "." + key,
+                 std::string(key) + " must be a number in [" + std::to_string(min) + ", " +
+                     std::to_string(max) + "]");
+        return x;
+    }
+
+    // The Scene texture of a material's texture reference, decoding its image on first
+    // use; no_texture when there is none or it cannot be used (with a warning).
+    uint32_t texture(int index, int tex_coord, bool srgb, const std::string& where) {
+        if (index < 0) return no_texture;
+        if (size_t(index) >= model_.textures.size())
+            fail(where + ".index", "texture " + std::to_string(index) + " does not exist");
+        if (tex_coord != 0)
+            warn_(where + " uses TEXCOORD_" + std::to_string(tex_coord) +
+                  "; only TEXCOORD_0 is read, so it is used instead");
+        int source = model_.textures[size_t(index)].source;
+        if (source < 0) {
+            warn_("ignoring " + where + ": texture " + std::to_string(index) +
+                  " has no PNG or JPEG source");
+            return no_texture;
+        }
+        std::string at = "images[" + std::to_string(source) + "]";
+        if (size_t(source) >= model_.images.size())
+            fail("textures[" + std::to_string(index) + "].source",
+                 "image " + std::to_string(source) + " does not exist");
+        auto key = std::make_pair(source, srgb);
+        auto known = texture_map_.find(key);
+        if (known != texture_map_.end()) return known->second;
+        const tinygltf::Image& image = model_.images[size_t(source)];
+        if (image.image.empty())
+            fail(at, "image data could not be loaded" +
+                         (image.uri.empty() || image.uri.rfind("data:", 0) == 0
+                              ? std::string()
+                              : " (from '" + image.uri + "')"));
+        Texture t = decode_image_texture(image.image.data(), image.image.size(), srgb, path_, at);
+        t.name = prefix_ + "/" + (image.name.empty() ? "image" + std::to_string(source) : image.name);
+        uint32_t mapped = uint32_t(content_.textures.size());
+        content_.textures.push_back(std::move(t));
+        texture_map_.emplace(key, mapped);
+        return mapped;
+    }
+
+    Material convert_material(size_t index) {
         const tinygltf::Material& src = model_.materials[index];
         std::string where = "materials[" + std::to_string(index) + "]";
         Material m;
         m.name = prefix_ + "/" + (src.name.empty() ? "material" + std::to_string(index) : src.name);
-        const std::vector<double>& base = src.pbrMetallicRoughness.baseColorFactor;
+        m.type = MaterialType::metal_rough;
+        const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
+        const std::vector<double>& base = pbr.baseColorFactor;
         if (base.size() >= 3) {
             if (!all_finite(base)) fail(where, "baseColorFactor is not finite");
             m.albedo = glm::clamp(glm::vec3(base[0], base[1], base[2]), 0.0f, 1.0f);
         }
+        if (!std::isfinite(pbr.metallicFactor) || !std::isfinite(pbr.roughnessFactor))
+            fail(where + ".pbrMetallicRoughness", "metallicFactor or roughnessFactor is not finite");
+        m.metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+        m.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
+        std::string pbr_at = where + ".pbrMetallicRoughness";
+        m.base_color_texture = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                       true, pbr_at + ".baseColorTexture");
+        m.metal_rough_texture =
+            texture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                    false, pbr_at + ".metallicRoughnessTexture");
+        m.normal_texture = texture(src.normalTexture.index, src.normalTexture.texCoord, false,
+                                   where + ".normalTexture");
+        if (!std::isfinite(src.normalTexture.scale))
+            fail(where + ".normalTexture.scale", "scale is not finite");
+        m.normal_scale = float(src.normalTexture.scale);
+        m.emission_texture = texture(src.emissiveTexture.index, src.emissiveTexture.texCoord, true,
+                                     where + ".emissiveTexture");
         if (src.emissiveFactor.size() == 3) {
             if (!all_finite(src.emissiveFactor)) fail(where, "emissiveFactor is not finite");
-            float strength = 1.0f;
-            auto ext = src.extensions.find("KHR_materials_emissive_strength");
-            if (ext != src.extensions.end() && ext->second.Has("emissiveStrength") &&
-                ext->second.Get("emissiveStrength").IsNumber()) {
-                double s = ext->second.Get("emissiveStrength").GetNumberAsDouble();
-                if (!std::isfinite(s) || s < 0.0) fail(where, "emissiveStrength is invalid");
-                strength = float(s);
-            }
+            float strength = float(extension_number(src, "KHR_materials_emissive_strength",
+                                                    "emissiveStrength", 1.0, 0.0, 1e30, where));
             glm::vec3 e(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
             m.emission = glm::max(e, glm::vec3(0.0f)) * strength;
         }
+        // KHR_materials_ior allows 0 (meaning "no refraction"); our dielectrics need >= 1.
+        double ior = extension_number(src, "KHR_materials_ior", "ior", 1.5, 0.0, 1e30, where);
+        if (ior < 1.0 || ior > 4.0) {
+            warn_(where + ": ior " + std::to_string(ior) + " clamped to [1, 4]");
+            ior = std::clamp(ior, 1.0, 4.0);
+        }
+        m.ior = float(ior);
+        m.transmission = float(extension_number(src, "KHR_materials_transmission",
+                                                "transmissionFactor", 0.0, 0.0, 1.0, where));
+        // Mostly transmissive materials are glass (tinted by the base colour, as rough as
+        // the material says); a little transmission stays a parameter of metal_rough.
+        if (m.transmission >= 0.5f) m.type = MaterialType::glass;
         m.two_sided = src.doubleSided;
         return m;
+    }
+
+    // NORMAL and TEXCOORD_0, when present; each must have one element per position.
+    void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& where,
+                                TriangleMesh& out) const {
+        auto normal = prim.attributes.find("NORMAL");
+        if (normal != prim.attributes.end()) {
+            std::string at = where + ".attributes.NORMAL";
+            out.normals = read_normals(normal->second, at);
+            if (out.normals.size() != out.positions.size())
+                fail(at, std::to_string(out.normals.size()) + " normals for " +
+                             std::to_string(out.positions.size()) + " positions");
+        }
+        auto uv = prim.attributes.find("TEXCOORD_0");
+        if (uv != prim.attributes.end()) {
+            std::string at = where + ".attributes.TEXCOORD_0";
+            out.uvs = read_uvs(uv->second, at);
+            if (out.uvs.size() != out.positions.size())
+                fail(at, std::to_string(out.uvs.size()) + " texture coordinates for " +
+                             std::to_string(out.positions.size()) + " positions");
+        }
     }
 
     void add_mesh(size_t mesh_index, const glm::mat4& world) {
@@ -444,6 +617,7 @@ class Importer {
                              ", but there are only " + std::to_string(out.positions.size()) +
                              " vertices");
             }
+            read_vertex_attributes(prim, where, out);
             if (!transform_mesh(out, world)) fail(where, "transformed positions are not finite");
             std::string mesh_name =
                 mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;

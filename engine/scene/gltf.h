@@ -1,7 +1,9 @@
-// glTF 2.0 import (.gltf with embedded or external buffers, and .glb): triangles, base
-// colours and emission, the first perspective camera and KHR_lights_punctual point lights.
-// Everything else (textures, normals, animation, skins) is not needed by our renderers and
-// is ignored. Broken files throw InputError; nothing in a file can make us read out of range.
+// glTF 2.0 import (.gltf with embedded or external buffers, and .glb): triangles with
+// their normals and first texture coordinates, metallic-roughness materials with their
+// textures (KHR_materials_transmission, _ior and _emissive_strength too), the first
+// perspective camera and KHR_lights_punctual lights. Animation, skins and morph targets are
+// not needed by our renderers and are ignored. Broken files throw InputError; nothing in a
+// file can make us read out of range.
 #pragma once
 
 #include "scene/scene.h"
@@ -16,6 +18,9 @@ struct GltfContent {
     // Only the materials the triangles use, named "<file name>/<material name>" (or
     // ".../material<index>" when unnamed, ".../default" for primitives without one).
     std::vector<Material> materials;
+    // The textures those materials use (their texture indices point here), decoded to
+    // linear texels; one per image and use (colour images are sRGB-decoded, data not).
+    std::vector<Texture> textures;
     // One mesh per primitive instance, in the file's world space; `material` indexes
     // `materials` above.
     std::vector<TriangleMesh> meshes;

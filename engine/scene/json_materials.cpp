@@ -2,6 +2,44 @@
 
 namespace lantern::scene_json {
 
+namespace {
+
+constexpr const char* material_types = "diffuse, phong, metal_rough, mirror, glass, gooch";
+
+// The index of the texture a material key names; the error lists the defined ones.
+uint32_t texture_index(const JsonField& field, const Scene& scene) {
+    const std::string& name = field.as_string();
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+        if (scene.textures[i].name == name) return uint32_t(i);
+    }
+    std::string defined;
+    const size_t shown = 12;
+    for (size_t i = 0; i < scene.textures.size() && i < shown; ++i)
+        defined += (i ? ", " : "") + scene.textures[i].name;
+    if (scene.textures.size() > shown) defined += ", ...";
+    field.fail("unknown texture '" + name + "' (" +
+               (defined.empty() ? std::string("no textures are defined") : "defined: " + defined) +
+               ")");
+}
+
+// Keys every type accepts.
+void read_common(const JsonField& m, const Scene& scene, Material& material) {
+    if (auto f = m.find("albedo")) material.albedo = f->as_vec3_range(0.0f, 1.0f);
+    if (auto f = m.find("emission")) material.emission = f->as_color();
+    if (auto f = m.find("two_sided")) material.two_sided = f->as_bool();
+    if (auto f = m.find("base_color_texture")) material.base_color_texture = texture_index(*f, scene);
+    if (auto f = m.find("emission_texture")) material.emission_texture = texture_index(*f, scene);
+    if (auto f = m.find("normal_texture")) material.normal_texture = texture_index(*f, scene);
+    if (auto f = m.find("normal_scale")) material.normal_scale = f->as_float_range(0.0f, 10.0f);
+}
+
+void read_roughness_and_ior(const JsonField& m, Material& material) {
+    if (auto f = m.find("roughness")) material.roughness = f->as_float_range(0.0f, 1.0f);
+    if (auto f = m.find("ior")) material.ior = f->as_float_range(1.0f, 4.0f);
+}
+
+} // namespace
+
 void read_materials(const JsonField& field, Scene& scene) {
     field.require_object();
     for (const JsonMember& member : field.value().members) {
@@ -10,17 +48,64 @@ void read_materials(const JsonField& field, Scene& scene) {
         m.require_object();
         // The type decides which keys are valid, so it is checked first.
         JsonField type = m.get("type");
-        if (type.as_string() != "diffuse")
-            type.fail("unknown material type '" + type.as_string() +
-                      "' (expected one of: diffuse)");
-        m.expect_keys({"type", "albedo", "emission", "two_sided"});
-
+        const std::string& t = type.as_string();
         Material material;
         material.name = member.key;
-        material.type = MaterialType::diffuse;
-        if (auto f = m.find("albedo")) material.albedo = f->as_vec3_range(0.0f, 1.0f);
-        if (auto f = m.find("emission")) material.emission = f->as_color();
-        if (auto f = m.find("two_sided")) material.two_sided = f->as_bool();
+        if (t == "diffuse") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale"});
+            material.type = MaterialType::diffuse;
+        } else if (t == "phong") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale", "exponent", "ks",
+                           "specular_color"});
+            material.type = MaterialType::phong;
+            if (auto f = m.find("exponent")) material.phong_exponent = f->as_float_range(0.0f, 1e5f);
+            if (auto f = m.find("ks")) material.phong_ks = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("specular_color"))
+                material.specular_color = f->as_vec3_range(0.0f, 1.0f);
+        } else if (t == "metal_rough") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale", "roughness",
+                           "metallic", "ior", "transmission", "anisotropy",
+                           "metal_rough_texture"});
+            material.type = MaterialType::metal_rough;
+            read_roughness_and_ior(m, material);
+            if (auto f = m.find("metallic")) material.metallic = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("transmission"))
+                material.transmission = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("anisotropy"))
+                material.anisotropy = f->as_float_range(-1.0f, 1.0f);
+            if (auto f = m.find("metal_rough_texture"))
+                material.metal_rough_texture = texture_index(*f, scene);
+        } else if (t == "mirror") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale"});
+            material.type = MaterialType::mirror;
+            material.albedo = glm::vec3(1.0f); // a perfect mirror unless tinted
+        } else if (t == "glass") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale", "roughness",
+                           "ior"});
+            material.type = MaterialType::glass;
+            material.albedo = glm::vec3(1.0f); // clear unless tinted
+            material.roughness = 0.0f;         // smooth unless given
+            material.transmission = 1.0f;
+            read_roughness_and_ior(m, material);
+        } else if (t == "gooch") {
+            m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
+                           "emission_texture", "normal_texture", "normal_scale", "cool", "warm",
+                           "alpha", "beta"});
+            material.type = MaterialType::gooch;
+            if (auto f = m.find("cool")) material.gooch_cool = f->as_vec3_range(0.0f, 1.0f);
+            if (auto f = m.find("warm")) material.gooch_warm = f->as_vec3_range(0.0f, 1.0f);
+            if (auto f = m.find("alpha")) material.gooch_alpha = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("beta")) material.gooch_beta = f->as_float_range(0.0f, 1.0f);
+        } else {
+            type.fail("unknown material type '" + t + "' (expected one of: " + material_types +
+                      ")");
+        }
+        read_common(m, scene, material);
         scene.materials.push_back(material);
     }
 }

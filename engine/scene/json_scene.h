@@ -8,15 +8,36 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace lantern::scene_json {
+
+// An image file named by the scene, read once the materials say how it is used: an image
+// used as a colour (base colour, emission) is decoded from sRGB unless "srgb" says
+// otherwise; one used as data (normal, metallic-roughness map) is kept linear.
+struct PendingImage {
+    uint32_t texture; // index in Scene::textures
+    JsonField file;   // the "file" value, for messages
+    std::string path; // resolved against the scene's directory
+    std::optional<bool> srgb;
+};
 
 Camera read_camera(const JsonField& field);
 Film read_film(const JsonField& field);
 void read_integrator(const JsonField& field, Scene& scene);
-// Appends the named materials in document order.
+// Appends the named textures in document order; image files are only checked to exist,
+// and returned for load_images.
+std::vector<PendingImage> read_textures(const JsonField& field, const std::string& base_dir,
+                                        Scene& scene);
+// Appends the named materials in document order; needs the textures already read.
 void read_materials(const JsonField& field, Scene& scene);
+// The top-level "environment": appends its image to the textures and to `images`.
+void read_environment(const JsonField& field, const std::string& base_dir, Scene& scene,
+                      std::vector<PendingImage>& images);
+// Decodes the pending images into their textures, once every material is known.
+void load_images(const std::vector<PendingImage>& images, Scene& scene);
 // Needs the materials already read; appends glTF materials of referenced models.
 void read_shapes(const JsonField& field, const std::string& base_dir, Scene& scene);
 void read_lights(const JsonField& field, Scene& scene);

@@ -7,6 +7,41 @@ namespace {
 
 constexpr uint64_t max_resolution = 16384;
 
+// The radiosity integrator's keys (read whatever the type, so a scene can switch with
+// --integrator radiosity).
+void read_radiosity(const JsonField& field, RadiositySettings& r) {
+    if (auto f = field.find("patch_size")) r.patch_size = f->as_float_min(0.0f, false);
+    if (auto f = field.find("solver")) {
+        const std::string& s = f->as_string();
+        if (s == "jacobi") r.solver = RadiositySolver::jacobi;
+        else if (s == "gauss_seidel") r.solver = RadiositySolver::gauss_seidel;
+        else if (s == "progressive") r.solver = RadiositySolver::progressive;
+        else f->fail("unknown solver '" + s + "' (expected one of: " +
+                     join_names({"jacobi", "gauss_seidel", "progressive"}) + ")");
+    }
+    if (auto f = field.find("form_factors")) {
+        const std::string& s = f->as_string();
+        if (s == "contour") r.form_factors = FormFactorMethod::contour;
+        else if (s == "monte_carlo") r.form_factors = FormFactorMethod::monte_carlo;
+        else if (s == "hemicube") r.form_factors = FormFactorMethod::hemicube;
+        else f->fail("unknown form-factor method '" + s + "' (expected one of: " +
+                     join_names({"contour", "monte_carlo", "hemicube"}) + ")");
+    }
+    if (auto f = field.find("samples")) r.samples = uint32_t(f->as_integer(1, 4096));
+    if (auto f = field.find("hemicube_resolution"))
+        r.hemicube_resolution = uint32_t(f->as_integer(2, 1024));
+    if (auto f = field.find("hemicube_resolution"); f && r.hemicube_resolution % 2 != 0)
+        f->fail("expected an even number (the side faces are half as tall)");
+    if (auto f = field.find("tolerance")) r.tolerance = f->as_float_range(0.0f, 1.0f);
+    if (auto f = field.find("max_iterations")) r.max_iterations = uint32_t(f->as_integer(1, 10000000));
+    if (auto f = field.find("shoot_batch")) r.shoot_batch = uint32_t(f->as_integer(1, 4096));
+    if (auto f = field.find("adaptive")) r.adaptive = f->as_bool();
+    if (auto f = field.find("subdivision_levels")) r.subdivision_levels = uint32_t(f->as_integer(0, 8));
+    if (auto f = field.find("gradient_threshold")) r.gradient_threshold = f->as_float_min(0.0f, false);
+    if (auto f = field.find("max_patches")) r.max_patches = uint32_t(f->as_integer(1, 1000000));
+    if (auto f = field.find("final_gather")) r.final_gather = f->as_bool();
+}
+
 } // namespace
 
 Film read_film(const JsonField& field) {
@@ -43,9 +78,14 @@ void read_integrator(const JsonField& field, Scene& scene) {
         return;
     }
     if (!field.value().is_object()) field.fail_type("a string or an object");
-    field.expect_keys({"type", "max_depth"});
+    field.expect_keys({"type", "max_depth", "patch_size", "solver", "form_factors", "samples",
+                       "hemicube_resolution", "tolerance", "max_iterations", "shoot_batch",
+                       "adaptive", "subdivision_levels", "gradient_threshold", "max_patches",
+                       "final_gather", "ambient"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));
+    if (auto f = field.find("ambient")) scene.ambient = f->as_float_min(0.0f, true);
+    read_radiosity(field, scene.radiosity);
 }
 
 } // namespace lantern::scene_json

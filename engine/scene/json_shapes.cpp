@@ -35,10 +35,13 @@ class ShapeReader {
             read_sphere(shape);
         } else if (t == "quad") {
             shape.expect_keys({"type", "name", "material", "transform", "corners"});
-            add_polygon(shape, shape.get("corners"), 4, {0, 1, 2, 0, 2, 3});
+            // Texture coordinates span the quad once: (0,0), (1,0), (1,1), (0,1) at its corners.
+            add_polygon(shape, shape.get("corners"), 4, {0, 1, 2, 0, 2, 3},
+                        {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}});
         } else if (t == "triangle") {
             shape.expect_keys({"type", "name", "material", "transform", "vertices"});
-            add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2});
+            add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2},
+                        {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}});
         } else if (t == "mesh") {
             shape.expect_keys({"type", "name", "material", "transform", "file"});
             read_mesh(shape);
@@ -107,12 +110,13 @@ class ShapeReader {
     }
 
     void add_polygon(const JsonField& shape, const JsonField& points, size_t n,
-                     std::vector<uint32_t> indices) {
+                     std::vector<uint32_t> indices, std::vector<glm::vec2> uvs) {
         TriangleMesh mesh;
         mesh.name = mesh_name(shape);
         mesh.material = material(shape.get("material"));
         mesh.positions = read_points(points, n);
         mesh.indices = std::move(indices);
+        mesh.uvs = std::move(uvs);
         if (auto f = shape.find("transform")) {
             if (!transform_mesh(mesh, read_transform(*f)))
                 f->fail("transformed positions are not finite");
@@ -159,8 +163,17 @@ class ShapeReader {
             auto known = model_material_offsets_.find(key);
             if (known == model_material_offsets_.end()) {
                 offset = uint32_t(scene_.materials.size());
-                scene_.materials.insert(scene_.materials.end(), model.materials.begin(),
-                                        model.materials.end());
+                // The model's textures join the scene's, and its materials follow them.
+                uint32_t texture_offset = uint32_t(scene_.textures.size());
+                scene_.textures.insert(scene_.textures.end(), model.textures.begin(),
+                                       model.textures.end());
+                for (Material m : model.materials) {
+                    for (uint32_t* t : {&m.base_color_texture, &m.metal_rough_texture,
+                                        &m.normal_texture, &m.emission_texture}) {
+                        if (*t != no_texture) *t += texture_offset;
+                    }
+                    scene_.materials.push_back(m);
+                }
                 model_material_offsets_.emplace(key, offset);
             } else {
                 offset = known->second;

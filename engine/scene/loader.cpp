@@ -29,8 +29,11 @@ Scene load_scene_json(const std::string& text, const std::string& source,
                       const std::string& base_dir) {
     JsonValue document = parse_json(text, source);
     JsonField root = JsonField::root(document, source);
-    root.expect_keys({"description", "camera", "film", "integrator", "background", "materials",
-                      "shapes", "lights"});
+    root.expect_keys({"description", "camera", "film", "integrator", "background",
+                      "environment", "textures", "materials", "shapes", "lights"});
+    if (root.has("background") && root.has("environment"))
+        root.fail_at_key("environment",
+                         "'environment' cannot be combined with 'background' (give one)");
 
     Scene scene;
     scene.source = source;
@@ -39,10 +42,17 @@ Scene load_scene_json(const std::string& text, const std::string& source,
     if (auto f = root.find("film")) scene.film = scene_json::read_film(*f);
     if (auto f = root.find("integrator")) scene_json::read_integrator(*f, scene);
     if (auto f = root.find("background")) scene.background = f->as_color();
-    // Materials first, whatever the order in the file: shapes refer to them by name.
+    // Textures, then materials, whatever the order in the file: materials refer to
+    // textures by name, shapes to materials.
+    std::vector<scene_json::PendingImage> images;
+    if (auto f = root.find("textures")) images = scene_json::read_textures(*f, base_dir, scene);
     if (auto f = root.find("materials")) scene_json::read_materials(*f, scene);
     if (auto f = root.find("shapes")) scene_json::read_shapes(*f, base_dir, scene);
     if (auto f = root.find("lights")) scene_json::read_lights(*f, scene);
+    if (auto f = root.find("environment"))
+        scene_json::read_environment(*f, base_dir, scene, images);
+    // Last, when every file named has been found and every use of every image is known.
+    scene_json::load_images(images, scene);
     return scene;
 }
 

@@ -30,6 +30,7 @@ size_t Scene::triangle_count() const {
 bool Scene::has_emitters() const {
     if (!point_lights.empty()) return true;
     if (background != glm::vec3(0.0f)) return true;
+    if (environment.texture != no_texture && environment.intensity > 0.0f) return true;
     auto emits = [&](uint32_t material) {
         return material < materials.size() && materials[material].emission != glm::vec3(0.0f);
     };

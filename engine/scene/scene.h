@@ -34,14 +34,67 @@ struct Film {
     uint32_t seed = 0;
 };
 
-enum class MaterialType : uint32_t { diffuse = 0 };
+// Which reflectance model a material uses; shaders/shared/scene_data.h (MATERIAL_*) has
+// the same numbers and says what each one computes.
+enum class MaterialType : uint32_t {
+    diffuse = 0,     // Lambertian
+    phong = 1,       // the notes' Phong lighting as an energy-normalised BRDF
+    metal_rough = 2, // glTF metallic-roughness (GGX), anisotropic when anisotropy != 0
+    mirror = 3,      // perfect specular reflection
+    glass = 4,       // dielectric: smooth when roughness is 0, else rough GGX
+    gooch = 5,       // the notes' warm/cool non-photorealistic shading
+};
 
+// An index into Scene::textures that refers to none.
+constexpr uint32_t no_texture = 0xffffffffu;
+
+// Every field is stored for every type (the GPU struct has room for all); each type reads
+// the ones docs/scene-format.md lists for it. Colours are linear RGB.
 struct Material {
     std::string name;
     MaterialType type = MaterialType::diffuse;
-    glm::vec3 albedo{0.8f};   // diffuse reflectance, linear RGB, each in [0, 1]
-    glm::vec3 emission{0.0f}; // emitted radiance, linear RGB
+    glm::vec3 albedo{0.8f};   // diffuse reflectance / base colour / glass and mirror tint
+    glm::vec3 emission{0.0f}; // emitted radiance
     bool two_sided = false;   // emit from both sides (surfaces always reflect on both)
+    float roughness = 0.5f;   // perceptual roughness in [0, 1] (GGX alpha = roughness²)
+    float metallic = 0.0f;    // [0, 1]
+    float ior = 1.5f;         // index of refraction in [1, 4]
+    float transmission = 0.0f; // [0, 1], glTF KHR_materials_transmission
+    float anisotropy = 0.0f;   // [-1, 1]: stretches the highlight along the tangent (> 0)
+                               // or the bitangent (< 0)
+    float phong_exponent = 32.0f;
+    float phong_ks = 0.5f; // weight of the Phong lobe
+    glm::vec3 specular_color{1.0f};
+    glm::vec3 gooch_cool{0.0f, 0.0f, 0.6f};
+    glm::vec3 gooch_warm{0.6f, 0.0f, 0.0f};
+    float gooch_alpha = 0.3f; // the notes' DiffuseCool: how much albedo the cool colour takes
+    float gooch_beta = 0.3f;  // the notes' DiffuseWarm
+    float normal_scale = 1.0f;
+    // Indices into Scene::textures, or no_texture.
+    uint32_t base_color_texture = no_texture;  // multiplies albedo (rgb)
+    uint32_t metal_rough_texture = no_texture; // glTF layout: G × roughness, B × metallic
+    uint32_t normal_texture = no_texture;      // tangent-space normal map
+    uint32_t emission_texture = no_texture;    // multiplies emission (rgb)
+};
+
+enum class TextureKind : uint32_t { image = 0, brick = 1, perlin = 2, wood = 3, checker = 4 };
+
+// An image (decoded to linear texels at load) or one of the notes' procedural patterns.
+// The numbers of TextureKind are the GPU's TEXTURE_* kinds.
+struct Texture {
+    std::string name;
+    TextureKind kind = TextureKind::image;
+    uint32_t width = 0; // image only
+    uint32_t height = 0;
+    // Image only: width × height texels, row-major, row 0 at v = 0 (the top of the image,
+    // as in glTF). LINEAR values: colour images stored in sRGB are decoded at load; normal
+    // and metallic-roughness maps are kept as stored.
+    std::vector<glm::vec4> texels;
+    bool srgb_decoded = false;
+    glm::vec3 color_a{1.0f}; // brick, checker: first colour; perlin: at noise -1; wood: early
+    glm::vec3 color_b{0.0f}; // brick: mortar; checker: second; perlin: at +1; wood: late
+    float scale = 1.0f;      // frequency: repetitions per unit of uv or of world space
+    float param = 0.0f;      // brick: mortar width (fraction of a brick); perlin, wood: octaves
 };
 
 struct Sphere {
@@ -56,15 +109,57 @@ struct TriangleMesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<uint32_t> indices; // three per triangle
+    // Optional per-vertex attributes: empty, or one per position. Normals are unit, in
+    // world space.
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> uvs;
     uint32_t material = 0;
     std::vector<uint32_t> triangle_materials;
     size_t triangle_count() const { return indices.size() / 3; }
 };
 
-// Radiant intensity in W/sr (linear RGB).
+enum class LightType : uint32_t { point = 0, spot = 1, directional = 2 };
+
+// A punctual light. Point and spot: radiant intensity in W/sr (linear RGB) at `position`.
+// Spot: the notes' falloff (max(L·S, 0))^spot_exponent about the unit axis `direction`
+// (L the unit vector from the light to the point lit), and, when cone_cos > -1, a hard
+// cone: nothing outside the half-angle whose cosine is cone_cos. Directional: `intensity`
+// is the irradiance (W/m²) on a surface facing it, arriving along `direction` (the way the
+// light travels, unit); `position` is unused.
 struct PointLight {
+    LightType type = LightType::point;
     glm::vec3 position{0.0f};
     glm::vec3 intensity{1.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+    float spot_exponent = 0.0f; // 0: no falloff
+    float cone_cos = -1.0f;     // -1: no hard cone
+};
+
+// Radiance arriving from infinitely far away in every direction: an equirectangular image
+// (+Y up; the direction d maps to u = 0.5 + atan2(d.x, -d.z) / 2π, v = acos(d.y) / π)
+// scaled by `intensity`. Without a texture, Scene::background is the environment.
+struct Environment {
+    uint32_t texture = no_texture; // index into Scene::textures
+    float intensity = 1.0f;
+};
+
+// Parameters of the radiosity integrator (the integrator object's keys, docs/scene-format.md).
+enum class RadiositySolver : uint32_t { jacobi, gauss_seidel, progressive };
+enum class FormFactorMethod : uint32_t { contour, monte_carlo, hemicube };
+struct RadiositySettings {
+    float patch_size = 0.0f; // longest patch edge before adaptive subdivision; 0: diagonal / 8
+    RadiositySolver solver = RadiositySolver::gauss_seidel;
+    FormFactorMethod form_factors = FormFactorMethod::contour;
+    uint32_t samples = 16;             // sample points per patch pair (contour, monte_carlo)
+    uint32_t hemicube_resolution = 64; // pixels across the hemicube's top face
+    float tolerance = 1e-3f;           // stop when the residual / emitted power falls below
+    uint32_t max_iterations = 10000;   // sweeps (jacobi, gauss_seidel) or shooting steps
+    uint32_t shoot_batch = 8;          // patches shot per progressive step
+    bool adaptive = true;              // subdivide where the radiance changes fast
+    uint32_t subdivision_levels = 1;   // adaptive rounds, each one level finer at most
+    float gradient_threshold = 0.3f;   // change across a patch / mean radiance that splits it
+    uint32_t max_patches = 20000;
+    bool final_gather = false; // display: one gather bounce into the solution, not Gouraud
 };
 
 struct Scene {
@@ -73,14 +168,19 @@ struct Scene {
     Film film;
     std::string integrator = "path";
     uint32_t max_depth = 8;
+    RadiositySettings radiosity;
     glm::vec3 background{0.0f}; // radiance of a uniform environment seen by escaping rays
+    Environment environment;    // an image environment, which replaces `background`
+    float ambient = 0.1f;       // strength of the Whitted integrator's ambient term
     std::vector<Material> materials;
+    std::vector<Texture> textures;
     std::vector<Sphere> spheres;
     std::vector<TriangleMesh> meshes;
     std::vector<PointLight> point_lights;
 
     size_t triangle_count() const;
-    bool has_emitters() const; // any emissive material in use, point light or background
+    // Any emissive material in use, punctual light, background or environment.
+    bool has_emitters() const;
 };
 
 } // namespace lantern

@@ -51,6 +51,23 @@ bool transform_mesh(TriangleMesh& mesh, const glm::mat4& m) {
         p = glm::vec3(m * glm::vec4(p, 1.0f));
         finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
     }
+    // Normals go by the inverse transpose, which keeps them perpendicular to the surface
+    // under non-uniform scales. A singular transform flattens the mesh and leaves no
+    // meaningful normals, so they are dropped; a single normal that degenerates becomes
+    // zero. Either way shading falls back to the geometric normal there.
+    if (!mesh.normals.empty()) {
+        glm::mat3 linear(m);
+        if (glm::determinant(linear) == 0.0f) {
+            mesh.normals.clear();
+        } else {
+            glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+            for (glm::vec3& n : mesh.normals) {
+                glm::vec3 t = normal_matrix * n;
+                float length = glm::length(t);
+                n = std::isfinite(length) && length > 0.0f ? t / length : glm::vec3(0.0f);
+            }
+        }
+    }
     if (glm::determinant(glm::mat3(m)) < 0.0f) {
         for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
             std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);

@@ -18,8 +18,10 @@ glm::mat4 compose_trs(glm::vec3 translate, const glm::mat4& rotate, glm::vec3 sc
 // only transforms that keep a sphere a sphere; `scale` receives the factor when it is.
 bool is_similarity(const glm::mat4& m, float* scale);
 
-// Transforms the positions in place. A mirroring transform (negative determinant) would
-// turn front faces into back faces, so the winding is flipped to keep them in front.
+// Transforms the positions (and the normals, by the inverse transpose) in place. A
+// mirroring transform (negative determinant) would turn front faces into back faces, so
+// the winding is flipped to keep them in front. A singular matrix drops the normals, and
+// a normal that degenerates becomes zero (shading then uses the geometric normal).
 // Returns false when a transformed position is not finite.
 bool transform_mesh(TriangleMesh& mesh, const glm::mat4& m);
 

@@ -29,12 +29,14 @@ RawBuffer create_raw(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, wanted, fallback);
-    VkResult r = vkAllocateMemory(ctx.device(), &ai, nullptr, &raw.memory);
+    VkResult r = ctx.take_injected_fault(InjectedFault::out_of_device_memory);
+    if (r == VK_SUCCESS) r = vkAllocateMemory(ctx.device(), &ai, nullptr, &raw.memory);
     if (r != VK_SUCCESS) {
         vkDestroyBuffer(ctx.device(), raw.buffer, nullptr);
-        throw DeviceError("allocating " + std::to_string(size) + " bytes for " + label +
-                          " failed: " + result_name(r) +
-                          " (the scene or image does not fit in the device's memory)");
+        throw DeviceError("allocating " + std::to_string(size) + " bytes (" +
+                          format_bytes(size) + ") for " + label + " failed: " + result_name(r) +
+                          " (the scene or image does not fit in the device's memory; a smaller "
+                          "--res or scene may)");
     }
     check(vkBindBufferMemory(ctx.device(), raw.buffer, raw.memory, 0), "vkBindBufferMemory");
     return raw;
@@ -77,9 +79,10 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, const char* label) : ctx_(&ctx) 
     size_ = size == 0 ? 16 : size;
     VkDeviceSize limit = ctx.properties().limits.maxStorageBufferRange;
     if (size_ > limit)
-        throw DeviceError(std::string(label) + " needs " + std::to_string(size_) +
-                          " bytes, beyond this device's storage-buffer limit of " +
-                          std::to_string(limit) + " bytes");
+        throw DeviceError(std::string(label) + " needs " + std::to_string(size_) + " bytes (" +
+                          format_bytes(size_) + "), beyond this device's storage-buffer limit "
+                          "(maxStorageBufferRange) of " + std::to_string(limit) + " bytes (" +
+                          format_bytes(limit) + "); a smaller --res or scene fits");
     RawBuffer raw = create_raw(ctx, size_,
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,

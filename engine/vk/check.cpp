@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 
+#include <cstdio>
+
 namespace lantern::vk {
 
 const char* result_name(VkResult r) {
@@ -27,12 +29,28 @@ const char* result_name(VkResult r) {
     }
 }
 
+std::string format_bytes(uint64_t bytes) {
+    const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
+    double v = double(bytes);
+    int u = 0;
+    while (v >= 1024.0 && u < 4) {
+        v /= 1024.0;
+        u++;
+    }
+    char buf[32];
+    if (u == 0)
+        std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(bytes));
+    else
+        std::snprintf(buf, sizeof buf, v < 10.0 ? "%.1f %s" : "%.0f %s", v, units[u]);
+    return buf;
+}
+
 void check(VkResult r, const char* what) {
     if (r == VK_SUCCESS) return;
     std::string msg = std::string(what) + " failed: " + result_name(r);
     if (r == VK_ERROR_DEVICE_LOST)
-        msg += " (the GPU reset or the driver killed the work; a smaller --spp per pass or a "
-               "smaller image may help)";
+        msg += " (the GPU reset or the driver killed the work, often a watchdog on long "
+               "dispatches: a smaller --samples-per-pass or image may help)";
     else if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
         msg += " (the scene or image does not fit in the device's memory)";
     else if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)

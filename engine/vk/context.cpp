@@ -168,6 +168,29 @@ uint32_t choose_device(const std::vector<DeviceInfo>& infos, const std::vector<V
     return uint32_t(best);
 }
 
+// LANTERN_INJECT_FAULT=KIND[:SKIP]; see Context::inject_fault.
+void parse_fault_env(InjectedFault& fault, uint32_t& skip) {
+    const char* env = std::getenv("LANTERN_INJECT_FAULT");
+    if (!env || !*env) return;
+    std::string text = env, kind = text, count;
+    if (size_t colon = text.find(':'); colon != std::string::npos) {
+        kind = text.substr(0, colon);
+        count = text.substr(colon + 1);
+    }
+    if (kind == "device-lost")
+        fault = InjectedFault::device_lost;
+    else if (kind == "out-of-memory")
+        fault = InjectedFault::out_of_device_memory;
+    else
+        throw InputError("LANTERN_INJECT_FAULT='" + text +
+                         "': expected device-lost[:SKIP] or out-of-memory[:SKIP]");
+    if (!count.empty()) {
+        if (count.size() > 9 || !std::all_of(count.begin(), count.end(), ::isdigit))
+            throw InputError("LANTERN_INJECT_FAULT='" + text + "': SKIP must be a number");
+        skip = uint32_t(std::stoul(count));
+    }
+}
+
 } // namespace
 
 std::vector<DeviceInfo> Context::list_devices() {
@@ -197,6 +220,7 @@ Context::Context(const ContextOptions& options) {
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     mi.pfnUserCallback = on_debug_message;
     mi.pUserData = this;
+    parse_fault_env(fault_, fault_skip_);
     instance_ = create_instance(validation_, &mi);
     try {
         if (validation_) {
@@ -294,7 +318,25 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
     si.pCommandBuffers = &cmd;
     check(vkResetFences(device_, 1, &fence_), "vkResetFences");
     check(vkQueueSubmit(queue_, 1, &si, fence_), "vkQueueSubmit");
-    check(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    VkResult waited = vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX);
+    if (waited == VK_SUCCESS) waited = take_injected_fault(InjectedFault::device_lost);
+    check(waited, "vkWaitForFences");
+}
+
+void Context::inject_fault(InjectedFault fault, uint32_t skip) {
+    fault_ = fault;
+    fault_skip_ = skip;
+}
+
+VkResult Context::take_injected_fault(InjectedFault kind) {
+    if (fault_ != kind) return VK_SUCCESS;
+    if (fault_skip_ > 0) {
+        fault_skip_--;
+        return VK_SUCCESS;
+    }
+    fault_ = InjectedFault::none;
+    return kind == InjectedFault::device_lost ? VK_ERROR_DEVICE_LOST
+                                              : VK_ERROR_OUT_OF_DEVICE_MEMORY;
 }
 
 std::vector<std::string> Context::validation_messages() const {

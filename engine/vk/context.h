@@ -21,6 +21,10 @@ struct DeviceInfo {
     bool has_compute = false;
 };
 
+// Failures a test can ask for, since a real device loss or exhaustion of device memory
+// cannot be produced on demand (see Context::inject_fault).
+enum class InjectedFault { none, device_lost, out_of_device_memory };
+
 struct ContextOptions {
     // "" → $LANTERN_DEVICE → the best device (discrete > integrated > virtual > CPU).
     // A number picks by index (as listed by `lantern devices`), text by name substring.
@@ -52,6 +56,15 @@ class Context {
     // Records commands into a fresh command buffer, submits them and waits.
     void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
 
+    // Testing hook: after `skip` more submissions (device_lost) or memory allocations
+    // (out_of_device_memory) succeed, the next one fails once with that VkResult, through
+    // the same error path as a real failure. The environment variable
+    // LANTERN_INJECT_FAULT=device-lost[:SKIP] or out-of-memory[:SKIP] sets it at creation,
+    // so that the CLI's reporting can be tested end to end.
+    void inject_fault(InjectedFault fault, uint32_t skip = 0);
+    // The injected result for one operation of that kind, or VK_SUCCESS.
+    VkResult take_injected_fault(InjectedFault kind);
+
     // Validation messages (warnings and errors) seen so far; info/verbose are ignored.
     std::vector<std::string> validation_messages() const;
     void clear_validation_messages();
@@ -72,6 +85,8 @@ class Context {
     VkPhysicalDeviceMemoryProperties memory_{};
     DeviceInfo info_;
     bool validation_ = false;
+    InjectedFault fault_ = InjectedFault::none;
+    uint32_t fault_skip_ = 0;
     mutable std::mutex messages_mutex_;
     std::vector<std::string> messages_;
 };

@@ -1,8 +1,9 @@
-// pathtrace: adds `sample_count` path-traced samples per pixel of one tile to the
-// accumulation buffer (rgb = sum of radiance, w = number of samples).
-// Inputs: the scene buffers (BVH2 nodes, primitives, materials, emitters, point lights,
-// frame parameters). Parameters (push constants): the tile origin and the sample range.
-// One invocation per pixel; the integrator is shaders/shared/path_integrator.h.
+// pathtrace: adds `sample_count` samples per pixel of one tile to the accumulation buffer
+// (rgb = sum of radiance, w = number of samples) and the AOV sums (albedo; normal, depth).
+// Inputs: the scene buffers (BVH, primitives, materials, emitters, punctual lights,
+// textures, triangle shading, environment tables, frame parameters). Parameters (push
+// constants): the tile origin and the sample range. One invocation per pixel; the
+// integrator (path tracing or Whitted, by frame.integrator) is shared/path_integrator.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
@@ -20,13 +21,22 @@ layout(std430, binding = BINDING_AOV) buffer AovBuffer { vec4 aov[]; };
 layout(push_constant) uniform PushConstants { PassParams pass; };
 
 #include "common/bvh_traverse.glsl"
+#include "shared/bsdf.h"
+#include "shared/noise.h"
+#include "shared/texture_eval.h"
+#include "shared/environment.h"
 #include "shared/path_integrator.h"
 
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
     if (x >= frame.width || y >= frame.height) return;
-    vec3 sum = pixel_radiance_sum(x, y, pass.sample_begin, pass.sample_count);
+    vec3 radiance;
+    vec3 albedo;
+    vec4 normal_depth;
+    pixel_samples(x, y, pass.sample_begin, pass.sample_count, radiance, albedo, normal_depth);
     uint pixel = y * frame.width + x;
-    accum[pixel] += vec4(sum, float(pass.sample_count));
+    accum[pixel] += vec4(radiance, float(pass.sample_count));
+    aov[2u * pixel] += vec4(albedo, 0.0f);
+    aov[2u * pixel + 1u] += normal_depth;
 }

@@ -1,7 +1,11 @@
 // The scene buffers every ray-tracing kernel binds (numbers in shared/bindings.h).
 #include "shared/scene_data.h"
 #include "shared/bvh_node.h"
+#if BVH_LAYOUT == BVH_LAYOUT_BVH8Q
+layout(std430, binding = BINDING_BVH_NODES) readonly buffer NodeBuffer { GpuWideNode wide_nodes[]; };
+#else
 layout(std430, binding = BINDING_BVH_NODES) readonly buffer NodeBuffer { GpuBvhNode nodes[]; };
+#endif
 layout(std430, binding = BINDING_PRIMITIVES) readonly buffer PrimitiveBuffer { GpuPrimitive primitives[]; };
 layout(std430, binding = BINDING_MATERIALS) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
 layout(std430, binding = BINDING_EMITTERS) readonly buffer EmitterBuffer { GpuEmitter emitters[]; };

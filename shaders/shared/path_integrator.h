@@ -1,17 +1,89 @@
-// Unidirectional path tracing of diffuse surfaces with emission: next-event estimation to
-// area emitters (one picked in proportion to power) and to every point light, cosine-
-// weighted bounces, Russian roulette after three bounces. Emission found by a bounce is not
-// added (next-event estimation already counted it); the uniform background is.
+// The integrators, written once: path tracing with next-event estimation and BSDF sampling
+// combined by multiple importance sampling (power heuristic), Russian roulette and a
+// maximum depth; and the notes' Whitted ray tracer (hard shadows from lights, mirror
+// reflection and refraction, an ambient term). Both also record the first hit's albedo,
+// shading normal and depth (AOVs).
 //
 // Included INSIDE a kernel context, which must provide before the include:
-//   FrameParams frame; arrays primitives[], materials[], emitters[], point_lights[];
+//   FrameParams frame; arrays primitives[], materials[], emitters[], point_lights[],
+//   textures[], texels[], shading[], env_cdf[];
 //   bool trace_closest(vec3 o, vec3 d, float t_max, OUT(float) t, OUT(uint) prim_index,
 //                      OUT(float) u, OUT(float) v);
 //   bool trace_occluded(vec3 o, vec3 d, float t_max);
+//   and, before this file, shared/texture_eval.h and shared/environment.h (also
+//   context-included).
 // In GLSL the context is the kernel file; in C++ it is a struct (engine/cpu), so these
 // become member functions reading member arrays. No include guard: each context includes it.
 
-// Index of the emitter whose cumulative probability interval holds u.
+// ---- surfaces ----
+
+struct ShadingPoint {
+    vec3 position;
+    vec3 geo_normal; // unit, the primitive's front side
+    vec3 normal;     // shading normal (interpolated, normal-mapped), on the front side
+    GpuMaterial material; // textures applied
+};
+
+INLINE ShadingPoint shading_point(GpuPrimitive prim, SurfacePoint s) {
+    uint id = prim_global_id(prim);
+    vec3 ns;
+    vec2 uv;
+    surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uv);
+    GpuMaterial raw = materials[prim_material(prim)];
+    ns = apply_normal_map(raw, ns, prim, id, uv, s.position);
+    if (dot(ns, s.normal) < 0.0f) ns = -ns;
+    ShadingPoint sp;
+    sp.position = s.position;
+    sp.geo_normal = s.normal;
+    sp.normal = ns;
+    sp.material = resolve_material(raw, uv, s.position);
+    return sp;
+}
+
+// Origin for a ray leaving p towards w: offset to the geometric side w goes to.
+INLINE vec3 spawn_origin(ShadingPoint sp, vec3 w) {
+    return offset_origin(sp.position, dot(sp.geo_normal, w) >= 0.0f ? sp.geo_normal : -sp.geo_normal);
+}
+
+// ---- lights ----
+
+// Radiance (or irradiance for a directional light) arriving at p from punctual light l;
+// wi is the unit direction towards it, dist its distance (FLOAT_MAX for directional).
+INLINE vec3 punctual_incident(GpuPointLight l, vec3 p, OUT(vec3) wi, OUT(float) dist) {
+    uint type = floatBitsToUint(l.position.w);
+    if (type == LIGHT_DIRECTIONAL) {
+        wi = -vec3(l.direction);
+        dist = FLOAT_MAX;
+        return vec3(l.intensity);
+    }
+    vec3 to_light = vec3(l.position) - p;
+    float d2 = dot(to_light, to_light);
+    dist = sqrt(d2);
+    wi = to_light / dist;
+    vec3 li = vec3(l.intensity) / d2;
+    if (type == LIGHT_SPOT) {
+        float c = dot(-wi, vec3(l.direction)); // the notes' L·S
+        if (l.direction.w > -1.0f && c < l.direction.w) return vec3(0.0f);
+        if (l.intensity.w > 0.0f) li *= pow(max(c, 0.0f), l.intensity.w);
+    }
+    return li;
+}
+
+// Probability that next-event estimation picks the environment map (else the emitters).
+INLINE float environment_selection_probability() {
+    if (!environment_has_map()) return 0.0f;
+    return frame.emitter_count > 0u ? 0.5f : 1.0f;
+}
+
+// Solid-angle density with which next-event estimation would have chosen the point of
+// emitter `prim` seen from a point at distance dist with cosine cos_y at the light.
+INLINE float emitter_solid_angle_pdf(GpuPrimitive prim, float dist, float cos_y) {
+    if (frame.lights.x <= 0.0f || cos_y <= 0.0f) return 0.0f;
+    float area = primitive_area(prim);
+    float pick = area * luminance(vec3(materials[prim_material(prim)].emission)) / frame.lights.x;
+    return (1.0f - environment_selection_probability()) * pick * dist * dist / (cos_y * area);
+}
+
 INLINE uint pick_emitter(float u) {
     uint lo = 0u;
     uint hi = frame.emitter_count - 1u;
@@ -25,67 +97,139 @@ INLINE uint pick_emitter(float u) {
     return lo;
 }
 
-// Incident radiance from all lights times cos at p, summed (irradiance estimate); a
-// diffuse surface reflects albedo / pi of it.
-INLINE vec3 direct_irradiance(vec3 p, vec3 n, SampleKey key, uint bounce) {
-    vec3 e = vec3(0.0f);
+INLINE bool is_black(vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
+
+// One light sample for a non-delta surface: an emitter point or an environment direction,
+// weighted by MIS against BSDF sampling; plus every punctual light (delta: no MIS).
+INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
+    vec3 result = vec3(0.0f);
     for (uint i = 0u; i < frame.point_light_count; ++i) {
-        vec3 to_light = vec3(point_lights[i].position) - p;
-        float dist2 = dot(to_light, to_light);
-        float dist = sqrt(dist2);
-        vec3 w = to_light / dist;
-        float cos_p = dot(n, w);
-        if (cos_p <= 0.0f) continue;
-        if (trace_occluded(p, w, dist * (1.0f - 1e-4f))) continue;
-        e += vec3(point_lights[i].intensity) * (cos_p / dist2);
+        vec3 wi;
+        float dist;
+        vec3 li = punctual_incident(point_lights[i], sp.position, wi, dist);
+        if (is_black(li)) continue;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f)) continue;
+        vec3 o = spawn_origin(sp, wi);
+        if (trace_occluded(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX)) continue;
+        result += f * li;
     }
-    if (frame.emitter_count > 0u) {
-        uint index = pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK));
-        GpuEmitter emitter = emitters[index];
-        SurfacePoint y = sample_primitive(emitter.prim, sample_2d(key, bounce, DIM_LIGHT_U));
-        vec3 to_light = y.position - p;
-        float dist2 = dot(to_light, to_light);
-        float dist = sqrt(dist2);
-        vec3 w = to_light / dist;
-        float cos_p = dot(n, w);
-        vec3 le = emitted_radiance(materials[prim_material(emitter.prim)], y.normal, -w);
-        if (cos_p > 0.0f && dist2 > 0.0f && (le.x > 0.0f || le.y > 0.0f || le.z > 0.0f) &&
-            !trace_occluded(p, w, dist * (1.0f - 1e-4f))) {
-            float cos_y = abs(dot(y.normal, w));
-            // pdf in area measure: pick probability / area
-            e += le * (cos_p * cos_y * emitter.info.x / (dist2 * emitter.info.y));
-        }
+    float p_env = environment_selection_probability();
+    if (frame.emitter_count == 0u && p_env == 0.0f) return result;
+    vec2 u = sample_2d(key, bounce, DIM_LIGHT_U);
+    if (sample_1d(key, bounce, DIM_LIGHT_KIND) < p_env) {
+        vec3 wi;
+        float pdf;
+        if (!sample_environment(u, wi, pdf)) return result;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
+        float light_pdf = p_env * pdf;
+        float w = power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi));
+        return result + f * environment_radiance(wi) * (w / light_pdf);
     }
-    return e;
+    GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
+    SurfacePoint y = sample_primitive(emitter.prim, u);
+    vec3 to_light = y.position - sp.position;
+    float dist2 = dot(to_light, to_light);
+    if (!(dist2 > 0.0f)) return result;
+    float dist = sqrt(dist2);
+    vec3 wi = to_light / dist;
+    ShadingPoint light = shading_point(emitter.prim, y);
+    vec3 le = emitted_radiance(light.material, y.normal, -wi);
+    if (is_black(le)) return result;
+    vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+    if (is_black(f)) return result;
+    vec3 o = spawn_origin(sp, wi);
+    if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
+    float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
+    if (!(light_pdf > 0.0f)) return result;
+    float w = power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi));
+    return result + f * le * (w / light_pdf);
 }
 
-INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key) {
+// Direction towards the first light, for the Gooch model's lighting term.
+INLINE vec3 gooch_light_direction(vec3 p, vec3 fallback) {
+    if (frame.point_light_count > 0u) {
+        vec3 wi;
+        float dist;
+        punctual_incident(point_lights[0], p, wi, dist);
+        return wi;
+    }
+    if (frame.emitter_count > 0u) {
+        vec3 c = (vec3(emitters[0].prim.p0) + vec3(emitters[0].prim.p1) + vec3(emitters[0].prim.p2)) / 3.0f;
+        if (prim_kind(emitters[0].prim) == PRIM_SPHERE) c = vec3(emitters[0].prim.p0);
+        return normalize(c - p);
+    }
+    return fallback;
+}
+
+// ---- AOVs of the first hit ----
+
+struct FirstHit {
+    vec3 albedo;
+    vec3 normal;
+    float depth; // distance along the camera ray; 0 on a miss
+};
+
+INLINE void clear_aov(OUT(FirstHit) a) {
+    a.albedo = vec3(0.0f);
+    a.normal = vec3(0.0f);
+    a.depth = 0.0f;
+}
+
+// ---- path tracing ----
+
+INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
+    clear_aov(aov);
     vec3 radiance = vec3(0.0f);
     vec3 throughput = vec3(1.0f);
+    float prev_pdf = 0.0f;
+    bool prev_delta = true;
     for (uint bounce = 0u; bounce < frame.max_depth; ++bounce) {
         float t;
         uint prim_index;
         float u;
         float v;
         if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
-            radiance += throughput * vec3(frame.background);
+            float w = 1.0f;
+            if (!prev_delta && environment_has_map())
+                w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
+            radiance += throughput * environment_radiance(dir) * w;
             break;
         }
         GpuPrimitive prim = primitives[prim_index];
-        GpuMaterial material = materials[prim_material(prim)];
         SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-        if (bounce == 0u) radiance += throughput * emitted_radiance(material, s.normal, -dir);
-        // Surfaces reflect on both sides: shade with the normal facing the incoming ray.
-        vec3 n = dot(s.normal, dir) < 0.0f ? s.normal : -s.normal;
-        vec3 albedo = vec3(material.base_color);
-        vec3 p = offset_origin(s.position, n);
-        radiance += throughput * albedo * INV_PI * direct_irradiance(p, n, key, bounce);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -dir;
+        if (bounce == 0u) {
+            aov.albedo = material_albedo(sp.material);
+            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+            aov.depth = t;
+        }
+        vec3 le = emitted_radiance(sp.material, s.normal, wo);
+        if (!is_black(le)) {
+            float w = 1.0f;
+            if (!prev_delta)
+                w = power_heuristic(prev_pdf, emitter_solid_angle_pdf(prim, t, abs(dot(s.normal, dir))));
+            radiance += throughput * le * w;
+        }
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
+                                                 gooch_light_direction(sp.position, wo));
+            break;
+        }
+        if (!material_is_delta(sp.material))
+            radiance += throughput * direct_light(sp, wo, key, bounce);
 
-        // Cosine sampling makes the Lambertian weight f·cos/pdf equal to the albedo.
-        vec3 local = sample_cosine_hemisphere(sample_2d(key, bounce, DIM_BSDF_U));
-        dir = normalize(to_world(local, n));
-        origin = p;
-        throughput *= albedo;
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
+        throughput *= bs.weight;
+        prev_pdf = bs.pdf;
+        prev_delta = (bs.flags & BSDF_DELTA) != 0u;
+        origin = spawn_origin(sp, bs.wi);
+        dir = bs.wi;
         if (bounce >= 3u) {
             float q = min(max(throughput.x, max(throughput.y, throughput.z)), 0.95f);
             if (sample_1d(key, bounce, DIM_ROULETTE) >= q) break;
@@ -95,10 +239,102 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key) {
     return radiance;
 }
 
-// The sum of samples [sample_begin, sample_begin + sample_count) of pixel (x, y); a sample
-// that is not finite counts as black.
-INLINE vec3 pixel_radiance_sum(uint x, uint y, uint sample_begin, uint sample_count) {
-    vec3 sum = vec3(0.0f);
+// ---- Whitted ray tracing ----
+
+const uint WHITTED_STACK = 16u;
+
+struct WhittedRay {
+    vec3 origin;
+    vec3 dir;
+    vec3 weight;
+    uint depth;
+};
+
+INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    WhittedRay stack[WHITTED_STACK];
+    uint sp_count = 1u;
+    stack[0].origin = origin;
+    stack[0].dir = dir;
+    stack[0].weight = vec3(1.0f);
+    stack[0].depth = 0u;
+    vec3 radiance = vec3(0.0f);
+    bool first = true;
+    while (sp_count > 0u) {
+        sp_count -= 1u;
+        WhittedRay r = stack[sp_count];
+        float t;
+        uint prim_index;
+        float u;
+        float v;
+        if (!trace_closest(r.origin, r.dir, FLOAT_MAX, t, prim_index, u, v)) {
+            radiance += r.weight * environment_radiance(r.dir);
+            first = false;
+            continue;
+        }
+        GpuPrimitive prim = primitives[prim_index];
+        SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -r.dir;
+        if (first) {
+            aov.albedo = material_albedo(sp.material);
+            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+            aov.depth = t;
+            first = false;
+        }
+        radiance += r.weight * emitted_radiance(sp.material, s.normal, wo);
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += r.weight * gooch_shade(sp.material, sp.normal, wo,
+                                               gooch_light_direction(sp.position, wo));
+            continue;
+        }
+        bool more = r.depth + 1u < frame.max_depth;
+        if (type == MATERIAL_MIRROR || (type == MATERIAL_GLASS && sp.material.params.x < SMOOTH_ROUGHNESS)) {
+            if (!more) continue;
+            vec3 n = sp.normal;
+            float c = dot(n, wo);
+            float fr = 1.0f;
+            vec3 tint = vec3(sp.material.base_color);
+            if (type == MATERIAL_GLASS) {
+                float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
+                vec3 side = c > 0.0f ? n : -n;
+                fr = fresnel_dielectric(abs(c), eta);
+                vec3 wt;
+                if (fr < 1.0f && refract_direction(wo, side, eta, wt) && sp_count < WHITTED_STACK) {
+                    stack[sp_count].origin = spawn_origin(sp, wt);
+                    stack[sp_count].dir = wt;
+                    stack[sp_count].weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
+                    stack[sp_count].depth = r.depth + 1u;
+                    sp_count += 1u;
+                }
+                tint = vec3(1.0f);
+            }
+            vec3 wr = reflect_direction(wo, c >= 0.0f ? n : -n);
+            if (sp_count < WHITTED_STACK) {
+                stack[sp_count].origin = spawn_origin(sp, wr);
+                stack[sp_count].dir = wr;
+                stack[sp_count].weight = r.weight * tint * fr;
+                stack[sp_count].depth = r.depth + 1u;
+                sp_count += 1u;
+            }
+            continue;
+        }
+        // local shading: every light with hard shadows (one sample of each area light),
+        // and the ambient term
+        radiance += r.weight * direct_light(sp, wo, key, r.depth);
+        radiance += r.weight * material_albedo(sp.material) * frame.background.w;
+    }
+    return radiance;
+}
+
+// The sums over samples [sample_begin, sample_begin + sample_count) of pixel (x, y): of
+// radiance, and of the AOVs (albedo; normal and depth). A non-finite sample counts as black.
+INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
+                          OUT(vec3) radiance_sum, OUT(vec3) albedo_sum, OUT(vec4) normal_depth_sum) {
+    radiance_sum = vec3(0.0f);
+    albedo_sum = vec3(0.0f);
+    normal_depth_sum = vec4(0.0f);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
         SampleKey key;
         key.pixel = y * frame.width + x;
@@ -109,9 +345,12 @@ INLINE vec3 pixel_radiance_sum(uint x, uint y, uint sample_begin, uint sample_co
         vec3 origin;
         vec3 dir;
         camera_ray(frame, film, sample_2d(key, 0u, DIM_LENS_U), origin, dir);
-        vec3 c = path_radiance(origin, dir, key);
+        FirstHit aov;
+        vec3 c = frame.integrator == INTEGRATOR_WHITTED ? whitted_radiance(origin, dir, key, aov)
+                                                        : path_radiance(origin, dir, key, aov);
         if (any(isnan(c)) || any(isinf(c))) c = vec3(0.0f);
-        sum += c;
+        radiance_sum += c;
+        albedo_sum += aov.albedo;
+        normal_depth_sum += vec4(aov.normal, aov.depth);
     }
-    return sum;
 }

@@ -1,47 +1,21 @@
 // The `lantern` binary end to end: exit codes, messages, and what it writes (or not).
+#include "cli_support.h"
 #include "support.h"
 
 #include "io/exr.h"
 
 #include <catch2/catch.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
+using lantern::test::read_file;
+using lantern::test::run_lantern;
+using lantern::test::RunResult;
+using lantern::test::write_file;
+
 namespace {
-
-struct RunResult {
-    int exit_code = -1;
-    std::string output; // stdout and stderr together
-};
-
-RunResult run_lantern(const std::string& args) {
-    std::string cmd = std::string("\"") + LANTERN_CLI_PATH + "\" " + args + " 2>&1";
-    RunResult r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-    int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
-
-std::string read_file(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 // A bad input must exit 2 with a message naming the problem and leave the output alone.
 void check_rejected(const std::string& scene_arg, const fs::path& dir,

@@ -57,7 +57,9 @@ TEST_CASE("errors: unknown keys name the key and suggest the intended one", "[er
 
 TEST_CASE("errors: materials", "[errors]") {
     check_scene_error_at(R"({"materials": {"white": {"type": "glossy"}}})", "materials.white.type",
-                         "\"glossy\"", "unknown material type 'glossy' (expected one of: diffuse)");
+                         "\"glossy\"",
+                         "unknown material type 'glossy' (expected one of: diffuse, phong, "
+                         "metal_rough, mirror, glass, gooch)");
     check_scene_error_at(R"({"materials": {"white": {"albedo": [1, 1, 1]}}})", "materials.white",
                          "{\"albedo\"", "missing required key 'type'");
     check_scene_error_at(
@@ -205,7 +207,8 @@ TEST_CASE("errors: film and integrator", "[errors]") {
 TEST_CASE("errors: lights", "[errors]") {
     check_scene_error_at(
         R"({"lights": [{"type": "area", "position": [0, 0, 0]}]})", "lights[0].type", "\"area\"",
-        "unsupported light type 'area' (expected one of: point; area lights are shapes");
+        "unsupported light type 'area' (expected one of: point, spot, directional; area lights "
+        "are shapes");
     check_scene_error_at(R"({"lights": [{"type": "point"}]})", "lights[0]", "{\"type\"",
                          "missing required key 'position'");
     check_scene_error_at(

@@ -50,9 +50,8 @@ const char* lines_only_gltf = R"({
 TEST_CASE("gltf: node transforms, materials, lights and skipped primitives", "[gltf]") {
     std::vector<std::string> warnings;
     GltfContent c = import_gltf(scene_fixture("quad.gltf"), &warnings);
-    REQUIRE(warnings.size() == 2);
+    REQUIRE(warnings.size() == 1);
     CHECK_THAT(warnings[0], Catch::Contains("skipping meshes[0].primitives[1] with mode 1"));
-    CHECK_THAT(warnings[1], Catch::Contains("ignoring spot light 'spot'"));
     // Mesh 0 has a triangle primitive and a line primitive (skipped with a warning);
     // mesh 1 is a non-indexed triangle under a mirroring matrix.
     REQUIRE(c.meshes.size() == 2);
@@ -77,14 +76,28 @@ TEST_CASE("gltf: node transforms, materials, lights and skipped primitives", "[g
     CHECK(c.materials[quad.material].name == "quad.gltf/glow");
     CHECK(c.materials[quad.material].albedo == glm::vec3(0.5f, 0.25f, 1.0f));  // clamped
     CHECK(c.materials[quad.material].emission == glm::vec3(4.0f, 2.0f, 0.0f)); // x emissiveStrength
+    // glTF materials are metallic-roughness, with the spec's defaults (1, 1) when unset.
+    CHECK(c.materials[quad.material].type == MaterialType::metal_rough);
+    CHECK(c.materials[quad.material].metallic == 1.0f);
+    CHECK(c.materials[quad.material].roughness == 1.0f);
+    CHECK(c.materials[quad.material].base_color_texture == no_texture);
+    CHECK(c.textures.empty());
     CHECK(c.materials[mirrored.material].name == "quad.gltf/default");
     CHECK(c.materials[mirrored.material].albedo == glm::vec3(0.8f));
     CHECK(c.materials[mirrored.material].emission == glm::vec3(0.0f));
+    CHECK(c.materials[mirrored.material].type == MaterialType::diffuse);
 
-    // The point light is kept, the spot light ignored with a warning.
-    REQUIRE(c.point_lights.size() == 1);
+    // The point light, and the spot light with glTF's default outer cone (pi/4), shining
+    // down its node's -Z.
+    REQUIRE(c.point_lights.size() == 2);
+    CHECK(c.point_lights[0].type == LightType::point);
     check_near(c.point_lights[0].position, {0, 5, 0});
     check_near(c.point_lights[0].intensity, {8, 4, 2});
+    CHECK(c.point_lights[1].type == LightType::spot);
+    check_near(c.point_lights[1].position, {0, 6, 0});
+    check_near(c.point_lights[1].direction, {0, 0, -1});
+    CHECK(c.point_lights[1].cone_cos == Approx(std::cos(0.25 * 3.14159265358979)));
+    CHECK(c.point_lights[1].spot_exponent == 0.0f);
     CHECK_FALSE(c.camera);
 }
 
@@ -107,7 +120,7 @@ TEST_CASE("gltf: a model as a whole scene gets a framing camera", "[gltf]") {
     check_framed(s, {-2, 0, 0}, {10, 3, 0});
     // It has a point light and an emitter, so no sky is added.
     CHECK(s.background == glm::vec3(0.0f));
-    CHECK(s.point_lights.size() == 1);
+    CHECK(s.point_lights.size() == 2);
 }
 
 TEST_CASE("gltf: Khronos Box sample", "[gltf][shared]") {

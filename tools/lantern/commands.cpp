@@ -6,16 +6,17 @@
 #include "integrators.h"
 
 #include "core/error.h"
-#include "io/exr.h"
-#include "io/png.h"
-#include "io/sanitize.h"
+#include "gpu/path_tracer.h"
+#include "io/render_files.h"
 #include "scene/loader.h"
 #include "vk/context.h"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <regex>
 
 namespace fs = std::filesystem;
@@ -24,9 +25,23 @@ namespace lantern::cli {
 
 namespace {
 
+// With --time and no --spp the render runs until the time is up; this only bounds the
+// sample indices.
+constexpr uint32_t kTimeLimitedSpp = 1u << 24;
+
 std::atomic<bool> g_interrupted{false};
 
 void on_sigint(int) { g_interrupted.store(true); }
+
+// The first Ctrl-C stops after the current pass and writes the image; SA_RESETHAND puts the
+// default action back, so a second one ends the process at once.
+void install_sigint_handler() {
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, nullptr);
+}
 
 void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (!a.resolution.empty()) {
@@ -43,6 +58,42 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.seed >= 0) scene.film.seed = uint32_t(a.seed);
     if (a.max_depth > 0) scene.max_depth = a.max_depth;
     if (!a.integrator.empty()) scene.integrator = a.integrator;
+}
+
+// --crop X,Y,W,H or --tile I/N (the I-th of N bands of whole rows, from the top).
+PixelRect parse_region(const RenderArgs& a, uint32_t w, uint32_t h) {
+    if (!a.crop.empty() && !a.tile.empty())
+        throw InputError("--crop and --tile cannot be combined (a tile is a crop)");
+    if (!a.crop.empty()) {
+        std::smatch m;
+        if (!std::regex_match(a.crop, m, std::regex(R"((\d{1,6}),(\d{1,6}),(\d{1,6}),(\d{1,6}))")))
+            throw InputError("--crop '" + a.crop + "': expected X,Y,WIDTH,HEIGHT in pixels, e.g. "
+                             "0,0,128,64");
+        PixelRect r{uint32_t(std::stoul(m[1])), uint32_t(std::stoul(m[2])),
+                    uint32_t(std::stoul(m[3])), uint32_t(std::stoul(m[4]))};
+        if (r.width == 0 || r.height == 0)
+            throw InputError("--crop '" + a.crop + "': the width and height must be at least 1");
+        if (uint64_t(r.x) + r.width > w || uint64_t(r.y) + r.height > h)
+            throw InputError("--crop '" + a.crop + "' reaches outside the " + std::to_string(w) +
+                             "x" + std::to_string(h) + " frame");
+        return r;
+    }
+    if (!a.tile.empty()) {
+        std::smatch m;
+        if (!std::regex_match(a.tile, m, std::regex(R"((\d{1,6})/(\d{1,6}))")))
+            throw InputError("--tile '" + a.tile + "': expected INDEX/COUNT, e.g. 2/4 for the "
+                             "second of four bands of rows");
+        uint32_t index = uint32_t(std::stoul(m[1])), count = uint32_t(std::stoul(m[2]));
+        if (count < 1 || index < 1 || index > count)
+            throw InputError("--tile '" + a.tile + "': INDEX must be 1 to COUNT");
+        if (count > h)
+            throw InputError("--tile '" + a.tile + "': " + std::to_string(count) +
+                             " bands do not fit in " + std::to_string(h) + " rows");
+        uint32_t y0 = uint32_t(uint64_t(index - 1) * h / count);
+        uint32_t y1 = uint32_t(uint64_t(index) * h / count);
+        return PixelRect{0, y0, w, y1 - y0};
+    }
+    return PixelRect{0, 0, w, h};
 }
 
 struct OutputPaths {
@@ -81,24 +132,44 @@ ToneMap parse_tonemap(const std::string& s) {
     throw InputError("--tonemap '" + s + "': expected clamp or filmic");
 }
 
+const char* stop_reason(const RenderStats& s) {
+    if (s.cancelled) return "interrupted";
+    if (s.timed_out) return "time limit";
+    return "complete";
+}
+
 int run_render(const RenderArgs& a) {
-    Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
-    apply_overrides(a, scene);
-    const IntegratorEntry& integrator = find_integrator(scene.integrator);
+    // Every option is checked before the scene is loaded or a device is touched, so that a
+    // typo costs nothing.
     if (a.backend != "gpu" && a.backend != "embree")
         throw InputError("--backend '" + a.backend + "': expected gpu or embree");
-    OutputPaths out = output_paths(a);
+    if (!std::isfinite(a.exposure)) throw InputError("--exposure must be a finite number");
+    if (!std::isfinite(a.time_limit) || a.time_limit < 0.0)
+        throw InputError("--time must be a positive number of seconds");
     PngOptions png_options;
     png_options.exposure = a.exposure;
     png_options.tonemap = parse_tonemap(a.tonemap);
-    if (!std::isfinite(a.exposure)) throw InputError("--exposure must be a finite number");
+    const ProgressMode progress_mode = a.quiet ? ProgressMode::none : parse_progress_mode(a.progress);
+    OutputPaths out = output_paths(a);
+
+    Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
+    apply_overrides(a, scene);
+    const IntegratorEntry& integrator = find_integrator(scene.integrator);
+    const uint32_t w = scene.film.width, h = scene.film.height;
+    if (w == 0 || h == 0 || scene.film.spp == 0)
+        throw InputError("the film needs a resolution and a sample count of at least 1");
 
     RenderOptions options;
-    options.spp = scene.film.spp;
+    options.spp = a.time_limit > 0.0 && a.spp == 0 ? kTimeLimitedSpp : scene.film.spp;
+    options.sample_offset = a.seed_offset;
+    if (uint64_t(options.sample_offset) + options.spp > std::numeric_limits<uint32_t>::max())
+        throw InputError("--seed-offset " + std::to_string(a.seed_offset) + " plus " +
+                         std::to_string(options.spp) + " samples passes the last sample index " +
+                         std::to_string(std::numeric_limits<uint32_t>::max()));
+    options.crop = parse_region(a, w, h);
+    options.samples_per_pass = a.samples_per_pass;
+    options.time_limit_s = a.time_limit;
     options.cancel = &g_interrupted;
-    ProgressBar bar(a.backend, uint64_t(scene.film.width) * scene.film.height, !a.quiet);
-    options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
-    std::signal(SIGINT, on_sigint);
 
     std::string device_name = "Embree CPU reference";
     std::unique_ptr<vk::Context> ctx;
@@ -109,51 +180,70 @@ int run_render(const RenderArgs& a) {
         co.validation = a.validate;
         ctx = std::make_unique<vk::Context>(co);
         device_name = ctx->info().name;
+        options.dispatch_budget = gpu::dispatch_budget_for(*ctx);
     }
+    ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, a.time_limit);
+    options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
+    install_sigint_handler();
     RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
-    Image& image = result.beauty;
-    const RenderStats& stats = result.stats;
-    bar.finish();
     std::signal(SIGINT, SIG_DFL);
+    bar.finish();
+    const RenderStats& stats = result.stats;
     if (stats.samples_per_pixel == 0) {
         std::fprintf(stderr, "lantern: interrupted before the first pass finished; nothing written\n");
-        return 130;
+        return kExitInterrupted;
     }
 
-    size_t bad = sanitize_nonfinite(image.rgb);
-    for (ImageLayer& layer : result.layers) bad += sanitize_nonfinite(layer.data);
     ImageMetadata meta;
     meta.ints["lantern:spp"] = stats.samples_per_pixel;
     meta.ints["lantern:seed"] = scene.film.seed;
+    meta.ints["lantern:sample_offset"] = options.sample_offset;
     meta.strings["lantern:scene"] = scene.source;
     meta.strings["lantern:device"] = device_name;
     meta.strings["lantern:backend"] = a.backend;
     meta.strings["lantern:integrator"] = scene.integrator;
-    if (!out.exr.empty()) write_exr(out.exr, image, result.layers, meta);
-    if (!out.png.empty()) write_png(out.png, image, png_options);
+    meta.strings["lantern:stopped"] = stop_reason(stats);
+    RenderFiles files;
+    files.exr = out.exr;
+    files.png = out.png;
+    files.png_options = png_options;
+    files.placement = FramePlacement{w, h, int32_t(options.crop.x), int32_t(options.crop.y)};
+    NonfiniteCounts bad = write_render_files(files, result.beauty, result.layers, meta);
 
     if (!a.quiet) {
-        std::fprintf(stderr, "lantern: %ux%u, %u spp, %s on %s: %s (%u passes)%s\n",
-                     scene.film.width, scene.film.height, stats.samples_per_pixel,
-                     a.backend.c_str(), device_name.c_str(), format_seconds(stats.seconds).c_str(),
-                     stats.passes, g_interrupted ? ", interrupted" : "");
-        if (bad) std::fprintf(stderr, "lantern: %zu non-finite pixel values were written as 0\n", bad);
+        std::string region = options.crop == PixelRect{0, 0, w, h}
+                                 ? ""
+                                 : " (crop " + std::to_string(options.crop.width) + "x" +
+                                       std::to_string(options.crop.height) + " at " +
+                                       std::to_string(options.crop.x) + "," +
+                                       std::to_string(options.crop.y) + ")";
+        std::fprintf(stderr, "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp)%s\n",
+                     w, h, region.c_str(), stats.samples_per_pixel, a.backend.c_str(),
+                     device_name.c_str(), format_seconds(stats.seconds).c_str(), stats.passes,
+                     stats.samples_per_pass,
+                     stats.cancelled ? ", interrupted" : stats.timed_out ? ", time limit reached" : "");
         for (const std::string* p : {&out.exr, &out.png})
             if (!p->empty()) std::fprintf(stderr, "lantern: wrote %s\n", p->c_str());
     }
+    // Reported even with -q: a NaN or Inf is a bug in an integrator worth knowing about.
+    if (bad.total() > 0)
+        std::fprintf(stderr,
+                     "lantern: warning: %zu non-finite values (NaN or Inf) were written as 0 "
+                     "(%zu in R, G, B; %zu in other layers)\n",
+                     bad.total(), bad.beauty, bad.layers);
     if (ctx && ctx->validation_enabled() && !ctx->validation_messages().empty()) {
         for (const auto& m : ctx->validation_messages())
             std::fprintf(stderr, "lantern: validation: %s\n", m.c_str());
-        return 1;
+        return kExitDeviceError;
     }
-    return g_interrupted ? 130 : 0;
+    return stats.cancelled ? kExitInterrupted : kExitOk;
 }
 
 int run_devices() {
     auto devices = vk::Context::list_devices();
     if (devices.empty()) {
         std::printf("no Vulkan devices found (on Debian: apt-get install mesa-vulkan-drivers)\n");
-        return 1;
+        return kExitDeviceError;
     }
     vk::Context ctx; // shows which one is chosen by default (honours LANTERN_DEVICE)
     for (const auto& d : devices)
@@ -161,27 +251,37 @@ int run_devices() {
                     d.index, d.name.c_str(), d.type.c_str(), d.api_version.c_str(),
                     d.driver.empty() ? "" : ", ", d.driver.c_str(),
                     d.has_compute ? "" : " [no compute queue]");
+    const auto& limits = ctx.properties().limits;
     std::printf("* = chosen by default (discrete > integrated > virtual > CPU; override with "
                 "--device N|name or LANTERN_DEVICE)\n");
-    return 0;
+    std::printf("chosen device: storage buffers up to %u bytes, %u x %u x %u work groups per "
+                "dispatch, %llu path samples per dispatch\n",
+                limits.maxStorageBufferRange, limits.maxComputeWorkGroupCount[0],
+                limits.maxComputeWorkGroupCount[1], limits.maxComputeWorkGroupCount[2],
+                static_cast<unsigned long long>(gpu::dispatch_budget_for(ctx)));
+    return kExitOk;
 }
 
-template <class F> int report_errors(F&& f) {
+} // namespace
+
+int report_errors(const std::function<int()>& f) {
     try {
         return f();
     } catch (const InputError& e) {
         std::fprintf(stderr, "lantern: error: %s\n", e.what());
-        return 2;
+        return kExitBadInput;
     } catch (const DeviceError& e) {
         std::fprintf(stderr, "lantern: device error: %s\n", e.what());
-        return 1;
+        return kExitDeviceError;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "lantern: error: out of host memory (the scene or image is too large "
+                             "for this machine)\n");
+        return kExitDeviceError;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lantern: internal error: %s\n", e.what());
-        return 1;
+        return kExitDeviceError;
     }
 }
-
-} // namespace
 
 void add_render_command(CLI::App& app, RenderArgs& a) {
     CLI::App* r = app.add_subcommand(
@@ -191,11 +291,28 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("-o,--output", a.output,
                   "Output file: X.exr writes X.exr and X.png; X.png writes only the PNG "
                   "[default: <scene name>.exr in the current directory]");
-    r->add_option("--spp", a.spp, "Samples per pixel [default: the scene's film.spp]")
+    r->add_option("--spp", a.spp, "Samples per pixel [default: the scene's film.spp; unlimited "
+                                  "with --time]")
         ->check(CLI::Range(1u, 1000000u));
+    r->add_option("--time", a.time_limit,
+                  "Stop after about this many seconds (before a pass that would overrun it), "
+                  "or at --spp, whichever comes first")
+        ->check(CLI::PositiveNumber);
     r->add_option("--res", a.resolution, "Resolution WIDTHxHEIGHT, e.g. 256x256 [default: the scene's]");
     r->add_option("--seed", a.seed, "Random seed [default: the scene's film.seed]")
         ->check(CLI::Range(int64_t(0), int64_t(UINT32_MAX)));
+    r->add_option("--seed-offset", a.seed_offset,
+                  "Index of the first sample: runs of N spp at offsets 0, N, 2N... are parts of one "
+                  "run, and `lantern merge` joins them exactly [default: 0]");
+    r->add_option("--crop", a.crop,
+                  "Render only the rectangle X,Y,WIDTH,HEIGHT of the frame (pixels from the top "
+                  "left); the EXR keeps its place in the frame for `lantern assemble`");
+    r->add_option("--tile", a.tile,
+                  "Render only band INDEX of COUNT equal bands of rows, e.g. 2/4 (a crop)");
+    r->add_option("--samples-per-pass", a.samples_per_pass,
+                  "Samples per pixel per GPU pass; lower it if a slow GPU resets (device lost) "
+                  "[default: tuned to the device]")
+        ->check(CLI::Range(1u, 1000000u));
     r->add_option("--max-depth", a.max_depth,
                   "Maximum surface interactions per path (1 = direct light only) [default: the scene's]")
         ->check(CLI::Range(1u, 1024u));
@@ -209,13 +326,17 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         integrator_help += std::string("\n  ") + e.name + ": " + e.description;
     r->add_option("--integrator", a.integrator, integrator_help);
     r->add_option("--exposure", a.exposure, "PNG exposure in stops [default: 0]");
-    r->add_option("--tonemap", a.tonemap, "PNG tone mapping: clamp or filmic [default: clamp]")
+    r->add_option("--tonemap", a.tonemap,
+                  "PNG tone mapping before sRGB encoding: clamp or filmic (ACES fit) [default: clamp]")
         ->check(CLI::IsMember({"clamp", "filmic"}));
+    r->add_option("--progress", a.progress,
+                  "auto (a bar when stderr is a terminal), bar, lines (one per pass) or none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     r->add_flag("--no-png", a.no_png, "Write only the EXR");
     r->add_flag("--validate", a.validate,
                 "Enable the Khronos validation layer (also LANTERN_VALIDATION=1); any message "
                 "makes the exit code 1");
-    r->add_flag("-q,--quiet", a.quiet, "No progress bar or summary");
+    r->add_flag("-q,--quiet", a.quiet, "No progress or summary (warnings still appear)");
 }
 
 void add_devices_command(CLI::App& app) {
@@ -237,10 +358,15 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     b->add_flag("--validate", a.validate, "Enable the Khronos validation layer");
 }
 
-int run_selected(CLI::App& app, const RenderArgs& render_args, const BenchArgs& bench_args) {
-    if (app.got_subcommand("render")) return report_errors([&] { return run_render(render_args); });
+int run_selected(CLI::App& app, const CliArgs& args) {
+    if (app.got_subcommand("render")) return report_errors([&] { return run_render(args.render); });
+    if (app.got_subcommand("merge")) return report_errors([&] { return run_merge(args.merge); });
+    if (app.got_subcommand("assemble"))
+        return report_errors([&] { return run_assemble(args.assemble); });
+    if (app.got_subcommand("diff")) return report_errors([&] { return run_diff(args.diff); });
     if (app.got_subcommand("bench"))
         return report_errors([&] {
+            const BenchArgs& bench_args = args.bench;
             BenchOptions o;
             o.runs = bench_args.quick ? 1 : bench_args.runs;
             o.warmup = bench_args.quick ? 0 : bench_args.warmup;
@@ -251,7 +377,7 @@ int run_selected(CLI::App& app, const RenderArgs& render_args, const BenchArgs& 
             return run_bench(o, bench_args.device, bench_args.validate);
         });
     if (app.got_subcommand("devices")) return report_errors(run_devices);
-    return 2;
+    return kExitBadInput;
 }
 
 } // namespace lantern::cli

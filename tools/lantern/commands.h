@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,18 @@ struct RenderArgs {
     std::string resolution;
     uint32_t spp = 0;    // 0 → the scene's
     int64_t seed = -1;   // <0 → the scene's
+    uint32_t seed_offset = 0;
+    double time_limit = 0.0; // seconds; 0 → none
+    std::string crop;        // "X,Y,W,H"
+    std::string tile;        // "I/N"
+    uint32_t samples_per_pass = 0;
     uint32_t max_depth = 0;
     std::string device;
     std::string backend = "gpu";
     std::string integrator;
     float exposure = 0.0f;
     std::string tonemap = "clamp";
+    std::string progress = "auto";
     bool no_png = false;
     bool validate = false;
     bool quiet = false;
@@ -35,9 +42,60 @@ struct BenchArgs {
     bool validate = false;
 };
 
+struct MergeArgs {
+    std::vector<std::string> inputs;
+    std::string output;
+    bool quiet = false;
+};
+
+struct AssembleArgs {
+    std::vector<std::string> inputs;
+    std::string output;
+    bool allow_gaps = false;
+    bool quiet = false;
+};
+
+struct DiffArgs {
+    std::string test;
+    std::string reference;
+    std::string heatmap;
+    float exposure = 0.0f;
+    std::string tonemap = "clamp";
+    double pixels_per_degree = 67.0;
+    double max_flip = -1.0;     // < 0: no threshold
+    double max_rel_mse = -1.0;  // < 0: no threshold
+};
+
+struct CliArgs {
+    RenderArgs render;
+    BenchArgs bench;
+    MergeArgs merge;
+    AssembleArgs assemble;
+    DiffArgs diff;
+};
+
+// Exit codes.
+constexpr int kExitOk = 0;
+constexpr int kExitDeviceError = 1; // device or internal error, validation messages
+constexpr int kExitBadInput = 2;    // scene, model, image or option value
+constexpr int kExitDiffers = 3;     // `diff`: a --max-* threshold was exceeded
+constexpr int kExitInterrupted = 130;
+
 void add_render_command(CLI::App& app, RenderArgs& args);
 void add_bench_command(CLI::App& app, BenchArgs& args);
 void add_devices_command(CLI::App& app);
-int run_selected(CLI::App& app, const RenderArgs& render_args, const BenchArgs& bench_args);
+void add_merge_command(CLI::App& app, MergeArgs& args);       // merge.cpp
+void add_assemble_command(CLI::App& app, AssembleArgs& args); // assemble.cpp
+void add_diff_command(CLI::App& app, DiffArgs& args);         // diff.cpp
+
+int run_merge(const MergeArgs& args);
+int run_assemble(const AssembleArgs& args);
+int run_diff(const DiffArgs& args);
+
+// Runs `f`, turning InputError into exit code 2 and DeviceError or anything else into 1,
+// each with its message on stderr.
+int report_errors(const std::function<int()>& f);
+
+int run_selected(CLI::App& app, const CliArgs& args);
 
 } // namespace lantern::cli

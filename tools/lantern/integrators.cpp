@@ -2,7 +2,9 @@
 
 #include "core/error.h"
 #include "cpu/path_tracer.h"
+#include "cpu/radiosity.h"
 #include "gpu/path_tracer.h"
+#include "gpu/radiosity.h"
 
 namespace lantern::cli {
 
@@ -21,6 +23,19 @@ RenderOutput render_path(const Scene& scene, Backend backend, vk::Context* ctx,
     return out;
 }
 
+RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* ctx,
+                              const RenderOptions& options) {
+    RenderOutput out;
+    if (backend == Backend::gpu) {
+        gpu::Radiosity radiosity(*ctx, scene);
+        out.beauty = radiosity.render(options, &out.stats);
+    } else {
+        cpu::Radiosity radiosity(scene);
+        out.beauty = radiosity.render(options, &out.stats);
+    }
+    return out;
+}
+
 } // namespace
 
 const std::vector<IntegratorEntry>& integrators() {
@@ -29,6 +44,10 @@ const std::vector<IntegratorEntry>& integrators() {
          "unidirectional path tracing of diffuse surfaces: next-event estimation to area and "
          "point lights, cosine-weighted bounces, Russian roulette",
          render_path},
+        {"radiosity",
+         "radiosity: patches with adaptive subdivision, form factors with ray-traced "
+         "visibility, Gauss-Seidel / Jacobi / progressive solution, Gouraud display",
+         render_radiosity},
     };
     return table;
 }

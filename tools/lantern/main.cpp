@@ -1,22 +1,22 @@
-// lantern: the command-line renderer. Subcommands: render, devices.
+// lantern: the command-line renderer. Subcommands: render, merge, assemble, diff, devices,
+// bench.
 #include "commands.h"
 
-#include "core/error.h"
-
 #include <CLI/CLI.hpp>
-
-#include <cstdio>
 
 int main(int argc, char** argv) {
     CLI::App app{"Lantern: a GPU path tracer in Vulkan compute shaders, checked against an "
                  "Embree CPU reference.\nExit codes: 0 success, 1 device or internal error, "
-                 "2 bad input (scene, model, option)."};
+                 "2 bad input (scene, model, image, option), 3 `diff` over its threshold, "
+                 "130 interrupted (the image so far is written)."};
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Print the help of every subcommand");
-    lantern::cli::RenderArgs render_args;
-    lantern::cli::add_render_command(app, render_args);
-    lantern::cli::BenchArgs bench_args;
-    lantern::cli::add_bench_command(app, bench_args);
+    lantern::cli::CliArgs args;
+    lantern::cli::add_render_command(app, args.render);
+    lantern::cli::add_merge_command(app, args.merge);
+    lantern::cli::add_assemble_command(app, args.assemble);
+    lantern::cli::add_diff_command(app, args.diff);
+    lantern::cli::add_bench_command(app, args.bench);
     lantern::cli::add_devices_command(app);
     try {
         app.parse(argc, argv);
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
-        return 2;
+        return lantern::cli::kExitBadInput;
     }
-    return lantern::cli::run_selected(app, render_args, bench_args);
+    return lantern::cli::run_selected(app, args);
 }

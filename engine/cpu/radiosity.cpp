@@ -1,0 +1,95 @@
+#include "cpu/radiosity.h"
+
+#include "shared/camera.h"
+#include "shared/radiosity_data.h"
+#include "shared/rng.h"
+#include "shared/sobol.h"
+#include "shared/surface.h"
+
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+namespace lantern::cpu {
+
+using namespace shader;
+
+namespace {
+
+// The C++ context of the shared display (see shared/radiosity_display.h).
+struct DisplayContext {
+    FrameParams frame;
+    const GpuPrimitive* primitives;
+    const GpuMaterial* materials;
+    const uint32_t* patch_roots;
+    const GpuPatchNode* patch_nodes;
+    const GpuElementShading* element_shading;
+    const vec4* vertex_radiance;
+    const EmbreeScene* embree;
+
+    bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
+                       float& v) const {
+        return embree->closest(o, d, t_max, t, prim_index, u, v);
+    }
+
+#include "shared/patch_lookup.h"
+#include "shared/radiosity_display.h"
+};
+
+} // namespace
+
+Radiosity::Radiosity(const Scene& scene) : scene_(scene), flat_(flatten_scene(scene)) {
+    frame_ = make_frame_params(scene, flat_);
+    embree_ = std::make_unique<EmbreeScene>(flat_);
+    form_factors_ = std::make_unique<RadiosityFormFactors>(*embree_, flat_, scene.radiosity,
+                                                           scene.film.seed);
+}
+
+Radiosity::~Radiosity() = default;
+
+const radiosity::RadiositySolution& Radiosity::solve() {
+    if (!solution_) solution_ = radiosity::solve_radiosity(scene_, flat_, *form_factors_);
+    return *solution_;
+}
+
+Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
+    auto t0 = std::chrono::steady_clock::now();
+    const radiosity::RadiositySolution& sol = solve();
+    std::vector<GpuPatchNode> nodes = radiosity::gpu_patch_nodes(sol.mesh);
+    const DisplayContext ctx{frame_,
+                             flat_.primitives.data(),
+                             flat_.materials.data(),
+                             sol.mesh.root_node_of_prim.data(),
+                             nodes.data(),
+                             sol.shading.elements.data(),
+                             sol.shading.vertex_radiance.data(),
+                             embree_.get()};
+    const uint32_t mode = scene_.radiosity.final_gather ? DISPLAY_FINAL_GATHER : DISPLAY_GOURAUD;
+    const uint32_t w = frame_.width, h = frame_.height;
+    const PixelRect window = resolve_crop(options, w, h);
+    std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
+    RenderStats local;
+    local.window = window;
+    run_passes(options, w, h, [&](uint32_t begin, uint32_t count, uint32_t) {
+        tbb::parallel_for(tbb::blocked_range<uint32_t>(0, window.height),
+                          [&](const tbb::blocked_range<uint32_t>& rows) {
+            DisplayContext c = ctx;
+            for (uint32_t y = rows.begin(); y != rows.end(); ++y)
+                for (uint32_t x = 0; x < window.width; ++x)
+                    sums[size_t(y) * window.width + x] += glm::vec4(
+                        c.radiosity_pixel_sum(window.x + x, window.y + y, begin, count, mode),
+                        float(count));
+        });
+    }, local);
+    Image image = make_image(window.width, window.height);
+    for (uint32_t y = 0; y < window.height; ++y)
+        for (uint32_t x = 0; x < window.width; ++x) {
+            glm::vec4 s = sums[size_t(y) * window.width + x];
+            image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
+        }
+    local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stats) *stats = local;
+    return image;
+}
+
+} // namespace lantern::cpu

@@ -1,0 +1,37 @@
+// The Embree reference twin of gpu::Radiosity: the same meshing and solvers
+// (engine/radiosity), form factors from cpu::RadiosityFormFactors, and the same display
+// (shaders/shared/radiosity_display.h) compiled as C++, on all cores.
+#pragma once
+
+#include "core/render.h"
+#include "cpu/radiosity_form_factors.h"
+#include "io/image.h"
+
+#include <memory>
+#include <optional>
+
+namespace lantern::cpu {
+
+class Radiosity {
+  public:
+    explicit Radiosity(const Scene& scene);
+    ~Radiosity();
+
+    // The solution, computed on the first call.
+    const radiosity::RadiositySolution& solve();
+    // Solves if needed, then renders options.spp jittered primary rays per pixel.
+    Image render(const RenderOptions& options, RenderStats* stats = nullptr);
+
+    RadiosityFormFactors& form_factors() { return *form_factors_; }
+    const FlatScene& flat() const { return flat_; }
+
+  private:
+    Scene scene_;
+    FlatScene flat_;
+    shader::FrameParams frame_;
+    std::unique_ptr<EmbreeScene> embree_;
+    std::unique_ptr<RadiosityFormFactors> form_factors_;
+    std::optional<radiosity::RadiositySolution> solution_;
+};
+
+} // namespace lantern::cpu

@@ -1,0 +1,17 @@
+// The path tracers' AOV layers (first-hit albedo, shading normal, depth) from the per-pixel
+// sums both backends accumulate: radiance_sums[i].w is pixel i's sample count; aov_sums
+// holds two vec4 per pixel: albedo sum, then (normal sum, depth sum).
+#pragma once
+
+#include "io/image.h"
+
+#include <glm/vec4.hpp>
+
+#include <vector>
+
+namespace lantern {
+
+std::vector<ImageLayer> first_hit_aov_layers(const std::vector<glm::vec4>& radiance_sums,
+                                             const std::vector<glm::vec4>& aov_sums);
+
+} // namespace lantern

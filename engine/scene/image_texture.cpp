@@ -1,0 +1,135 @@
+#include "scene/image_texture.h"
+
+#include "core/error.h"
+#include "io/exr.h"
+#include "scene/file.h"
+
+// tinygltf already links stb_image; its LoadImageData is the decoder glTF images go
+// through, so PNG and JPEG files in JSON scenes use the same one.
+#include <stb_image.h>
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace lantern {
+
+namespace {
+
+void check_size(long long width, long long height, const std::string& file,
+                const std::string& where) {
+    if (width < 1 || height < 1)
+        throw InputError(file, where, 0, 0, "image has no pixels");
+    if (width > max_texture_size || height > max_texture_size)
+        throw InputError(file, where, 0, 0,
+                         "image is " + std::to_string(width) + "×" + std::to_string(height) +
+                             ", larger than the " + std::to_string(max_texture_size) +
+                             " pixels per side textures may have");
+}
+
+// 8- or 16-bit RGBA as stb_image decodes it (through tinygltf) to linear floats.
+Texture texture_from_decoded(const tinygltf::Image& image, bool srgb) {
+    Texture t;
+    t.kind = TextureKind::image;
+    t.width = uint32_t(image.width);
+    t.height = uint32_t(image.height);
+    t.srgb_decoded = srgb;
+    const size_t count = size_t(t.width) * t.height;
+    const bool wide = image.bits == 16;
+    const float max_value = wide ? 65535.0f : 255.0f;
+    t.texels.resize(count);
+    // A table makes sRGB decoding of 8-bit images cheap and exact to the function.
+    float table[256];
+    for (int i = 0; i < 256; ++i)
+        table[i] = srgb ? srgb_to_linear(float(i) / 255.0f) : float(i) / 255.0f;
+    for (size_t i = 0; i < count; ++i) {
+        float c[4];
+        for (int k = 0; k < 4; ++k) {
+            size_t index = i * 4 + size_t(k);
+            if (wide) {
+                uint16_t v;
+                std::memcpy(&v, image.image.data() + index * 2, sizeof v);
+                c[k] = float(v) / max_value;
+                if (srgb && k < 3) c[k] = srgb_to_linear(c[k]);
+            } else {
+                uint8_t v = image.image[index];
+                c[k] = k < 3 ? table[v] : float(v) / max_value;
+            }
+        }
+        t.texels[i] = glm::vec4(c[0], c[1], c[2], c[3]);
+    }
+    return t;
+}
+
+float sanitize(float v) { return std::isfinite(v) && v > 0.0f ? v : 0.0f; }
+
+Texture load_exr_texture(const std::string& path) {
+    ExrFile exr = read_exr(path);
+    check_size(exr.rgb.width, exr.rgb.height, path, "");
+    Texture t;
+    t.kind = TextureKind::image;
+    t.width = exr.rgb.width;
+    t.height = exr.rgb.height;
+    t.texels.resize(exr.rgb.pixel_count());
+    for (size_t i = 0; i < t.texels.size(); ++i) {
+        const float* p = &exr.rgb.rgb[i * 3];
+        t.texels[i] = glm::vec4(sanitize(p[0]), sanitize(p[1]), sanitize(p[2]), 1.0f);
+    }
+    return t;
+}
+
+} // namespace
+
+float srgb_to_linear(float encoded) {
+    if (encoded <= 0.04045f) return encoded / 12.92f;
+    return std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+bool is_image_file_name(const std::string& path) {
+    std::string ext = lowercase_extension(path);
+    return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".exr";
+}
+
+bool is_linear_image_file_name(const std::string& path) {
+    return lowercase_extension(path) == ".exr";
+}
+
+Texture decode_image_texture(const unsigned char* bytes, size_t size, bool srgb,
+                             const std::string& file, const std::string& where) {
+    if (size == 0) throw InputError(file, where, 0, 0, "image data is empty");
+    if (size > size_t(std::numeric_limits<int>::max()))
+        throw InputError(file, where, 0, 0, "image data is too large (over 2 GiB)");
+    // Check the size from the header before decoding, so a hostile header cannot make the
+    // decoder allocate gigabytes.
+    int w = 0, h = 0, comp = 0;
+    if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp))
+        throw InputError(file, where, 0, 0,
+                         std::string("cannot decode image (") + stbi_failure_reason() +
+                             "; expected a PNG or JPEG)");
+    check_size(w, h, file, where);
+    tinygltf::Image image;
+    std::string err, warn;
+    if (!tinygltf::LoadImageData(&image, 0, &err, &warn, 0, 0, bytes, int(size), nullptr) ||
+        image.component != 4 || (image.bits != 8 && image.bits != 16) || image.width != w ||
+        image.height != h)
+        throw InputError(file, where, 0, 0, "cannot decode image (corrupt PNG or JPEG data)");
+    return texture_from_decoded(image, srgb);
+}
+
+Texture load_image_texture(const std::string& path, bool srgb) {
+    if (!is_image_file_name(path))
+        throw InputError(path, "", 0, 0,
+                         "unsupported image file type '" + lowercase_extension(path) +
+                             "' (expected .png, .jpg, .jpeg or .exr)");
+    if (is_linear_image_file_name(path)) {
+        if (srgb) throw InputError(path, "", 0, 0, "OpenEXR images are linear, not sRGB");
+        return load_exr_texture(path);
+    }
+    std::string bytes = read_whole_file(path);
+    return decode_image_texture(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                bytes.size(), srgb, path, "");
+}
+
+} // namespace lantern

@@ -1,0 +1,12 @@
+# libFuzzer targets (configure with clang and -DLANTERN_FUZZ=ON; see tools/fuzz-smoke.sh).
+# The whole build is instrumented for coverage and AddressSanitizer by the top-level
+# CMakeLists; only these executables link libFuzzer's main.
+function(lantern_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lantern_scene)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+lantern_fuzzer(fuzz_scene_json)
+lantern_fuzzer(fuzz_gltf)

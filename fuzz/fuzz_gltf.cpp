@@ -1,0 +1,43 @@
+// Fuzzes glTF import (tinygltf plus our accessor and node checks) through the same entry
+// point `lantern render model.glb` uses. Any input must give a Scene or an InputError. The
+// input is written to a file because the importer reads files (and resolves external
+// buffers beside them).
+#include "core/error.h"
+#include "scene/flat_scene.h"
+#include "scene/loader.h"
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+const std::string& input_path() {
+    static const std::string path = [] {
+        auto dir = std::filesystem::temp_directory_path() /
+                   ("lantern-fuzz-gltf-" + std::to_string(getpid()));
+        std::filesystem::create_directories(dir);
+        return (dir / "input.gltf").string();
+    }();
+    return path;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    const std::string& path = input_path();
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return 0;
+    std::fwrite(data, 1, size, f);
+    std::fclose(f);
+    try {
+        lantern::Scene scene = lantern::load_gltf_scene(path);
+        lantern::flatten_scene(scene);
+    } catch (const lantern::InputError&) {
+    }
+    return 0;
+}

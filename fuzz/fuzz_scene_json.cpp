@@ -1,0 +1,24 @@
+// Fuzzes the JSON scene parser and schema readers: any input must give a Scene or an
+// InputError — never a crash, a hang, an out-of-bounds access or another exception.
+// Accepted scenes are flattened too, since a value that passes validation but breaks the
+// arrays the renderers trace is a bug of the same kind.
+#include "core/error.h"
+#include "scene/flat_scene.h"
+#include "scene/loader.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    try {
+        // Model files named by the input resolve inside a directory that does not exist.
+        lantern::Scene scene =
+            lantern::load_scene_json(text, "fuzz.json", "/nonexistent-lantern-fuzz-dir");
+        lantern::flatten_scene(scene);
+    } catch (const lantern::InputError&) {
+        // The expected way to refuse bad input.
+    }
+    return 0;
+}

@@ -1,0 +1,37 @@
+// radiosity_form_factors: form factors with visibility, F(rows[row_begin + r] -> j) for the
+// columns j in [column_begin, column_begin + column_count), written at
+// out[(row_begin + r) * element_count + j].
+// Inputs: the scene buffers (the BVH for the visibility rays), the elements, the row ids.
+// Parameters (push constants): the block of rows and columns, samples per pair, the
+// estimator (contour or Monte Carlo), the seed. One invocation per pair; the estimators are
+// shaders/shared/form_factor_visibility.h.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/radiosity_bindings.h"
+#include "shared/form_factor.h"
+#include "shared/radiosity_data.h"
+#include "shared/rng.h"
+#include "shared/sobol.h"
+#include "shared/surface.h"
+
+layout(local_size_x = RAD_GROUP_SIZE) in;
+
+#include "kernels/scene_bindings.glsl"
+layout(std430, binding = BINDING_RAD_ELEMENTS) readonly buffer ElementBuffer { GpuElement elements[]; };
+layout(std430, binding = BINDING_RAD_ROWS) readonly buffer RowBuffer { uint row_ids[]; };
+layout(std430, binding = BINDING_RAD_FORM_FACTORS) writeonly buffer OutBuffer { float form_factors[]; };
+layout(push_constant) uniform PushConstants { FormFactorParams params; };
+
+#include "common/bvh_traverse.glsl"
+#include "shared/form_factor_visibility.h"
+
+void main() {
+    uint c = gl_GlobalInvocationID.x;
+    uint r = gl_GlobalInvocationID.y;
+    if (c >= params.column_count || r >= params.row_count) return;
+    uint row = params.row_begin + r;
+    uint j = params.column_begin + c;
+    form_factors[row * params.element_count + j] =
+        form_factor_estimate(row_ids[row], j, params.samples, params.method, params.seed);
+}

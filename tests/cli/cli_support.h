@@ -1,0 +1,29 @@
+// Running the `lantern` binary from the CLI tests.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lantern::test {
+
+struct RunResult {
+    int exit_code = -1;
+    std::string output; // stdout and stderr together
+    double seconds = 0.0;
+};
+
+// Runs `lantern <args>` through the shell (so `args` may quote paths); `env` is put in
+// front, e.g. "LANTERN_INJECT_FAULT=device-lost".
+RunResult run_lantern(const std::string& args, const std::string& env = "");
+
+// "\"<path>\"" for a command line.
+std::string quoted(const std::filesystem::path& p);
+
+void write_file(const std::filesystem::path& p, const std::string& text);
+std::string read_file(const std::filesystem::path& p);
+
+// Files in `dir` whose name contains ".tmp" (what an atomic write leaves if it fails).
+std::vector<std::string> temporary_files(const std::filesystem::path& dir);
+
+} // namespace lantern::test

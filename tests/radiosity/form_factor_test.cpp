@@ -1,0 +1,133 @@
+// Form factors against the closed forms of ../shared/reference/analytic.md (Embree
+// visibility), reciprocity, and row sums in closed rooms.
+#include "radiosity_support.h"
+
+#include "cpu/embree_scene.h"
+#include "cpu/radiosity_form_factors.h"
+#include "shared/form_factor.h"
+
+#include <catch2/catch.hpp>
+
+using namespace lantern;
+
+namespace {
+
+struct Pair {
+    Scene scene;
+    double expected;
+    const char* name;
+};
+
+Pair parallel_squares() {
+    Pair p{test::empty_scene(), 0.199825, "parallel unit squares 1 apart"};
+    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
+    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, m);
+    test::add_quad_facing(p.scene, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0, 0, -1}, m);
+    return p;
+}
+
+Pair parallel_rectangles() {
+    Pair p{test::empty_scene(), 0.475576, "parallel 1 x 1.5 rectangles 0.5 apart"};
+    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
+    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1.5f, 0}, {0, 1.5f, 0}, {0, 0, 1}, m);
+    test::add_quad_facing(p.scene, {0, 0, 0.5f}, {1, 0, 0.5f}, {1, 1.5f, 0.5f}, {0, 1.5f, 0.5f},
+                          {0, 0, -1}, m);
+    return p;
+}
+
+Pair perpendicular_squares() {
+    Pair p{test::empty_scene(), 0.200044, "perpendicular unit squares sharing an edge"};
+    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
+    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, {0, 1, 0}, m);
+    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, m);
+    return p;
+}
+
+Pair coaxial_disks() {
+    Pair p{test::empty_scene(), 0.381966, "coaxial unit disks 1 apart"};
+    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
+    test::add_disk(p.scene, {0, 0, 0}, {0, 0, 1}, 1.0f, 96, m);
+    test::add_disk(p.scene, {0, 0, 1}, {0, 0, -1}, 1.0f, 96, m);
+    return p;
+}
+
+struct Measured {
+    double f01 = 0.0, f10 = 0.0;
+    double area0 = 0.0, area1 = 0.0;
+};
+
+Measured measure(Scene scene, FormFactorMethod method, float patch_size, uint32_t samples) {
+    scene.radiosity.form_factors = method;
+    scene.radiosity.patch_size = patch_size;
+    scene.radiosity.samples = samples;
+    FlatScene flat = flatten_scene(scene);
+    radiosity::PatchMesh mesh = radiosity::build_patch_mesh(scene, flat, scene.radiosity);
+    cpu::EmbreeScene embree(flat);
+    cpu::RadiosityFormFactors ff(embree, flat, scene.radiosity, 7);
+    ff.set_mesh(mesh);
+    std::vector<float> f = test::all_rows(ff, uint32_t(mesh.elements.size()));
+    Measured m;
+    m.f01 = test::mesh_form_factor(scene, mesh, f, 0, 1);
+    m.f10 = test::mesh_form_factor(scene, mesh, f, 1, 0);
+    std::vector<uint32_t> on = test::element_meshes(scene, mesh);
+    for (size_t i = 0; i < on.size(); ++i) (on[i] == 0 ? m.area0 : m.area1) += mesh.elements[i].area;
+    return m;
+}
+
+} // namespace
+
+TEST_CASE("form factors: Lambert's point-to-polygon formula matches the kernel's integral") {
+    using namespace shader;
+    // A point under the centre of a unit square at height 1 (two triangles): the closed
+    // form of a differential area to a parallel rectangle is 4 x (the corner formula).
+    glm::vec3 x(0.5f, 0.5f, 0.0f), n(0, 0, 1);
+    glm::vec3 a(0, 0, 1), b(1, 0, 1), c(1, 1, 1), d(0, 1, 1);
+    double f = form_factor_point_triangle(x, n, a, b, c) + form_factor_point_triangle(x, n, a, c, d);
+    double A = 0.5, B = 0.5; // corner rectangle sides over height 1
+    double corner = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+                     B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+                    (2.0 * glm::pi<double>());
+    CHECK(f == Approx(4.0 * corner).epsilon(1e-5));
+    // Behind the tangent plane: nothing; straddling it: only the part above counts.
+    CHECK(form_factor_point_triangle(x, n, a - glm::vec3(0, 0, 2), b - glm::vec3(0, 0, 2),
+                                     c - glm::vec3(0, 0, 2)) == 0.0f);
+    float half = form_factor_point_triangle(x, glm::vec3(1, 0, 0), a, b, c);
+    CHECK(half > 0.0f);
+    CHECK(half < form_factor_point_triangle(x, glm::vec3(0, 0, 1), a, b, c));
+    // The hemicube's delta form factors cover the hemisphere.
+    double sum = 0.0;
+    for (uint32_t p = 0; p < hemicube_pixel_count(64); ++p) {
+        glm::vec3 dir;
+        float delta;
+        hemicube_pixel(p, 64, dir, delta);
+        sum += delta;
+    }
+    CHECK(sum == Approx(1.0).epsilon(2e-3));
+}
+
+TEST_CASE("form factors: closed forms within 1 % (contour quadrature, Embree visibility)") {
+    for (const Pair& p : {parallel_squares(), parallel_rectangles(), perpendicular_squares(),
+                          coaxial_disks()}) {
+        float patch = p.name == std::string("coaxial unit disks 1 apart") ? 0.6f : 0.2f;
+        Measured m = measure(p.scene, FormFactorMethod::contour, patch, 16);
+        INFO(p.name << ": F = " << m.f01 << " (expected " << p.expected << ")");
+        CHECK(std::abs(m.f01 - p.expected) <= 0.01 * p.expected);
+        // Reciprocity A_i F_ij = A_j F_ji for the surfaces.
+        CHECK(std::abs(m.area0 * m.f01 - m.area1 * m.f10) <= 0.01 * m.area0 * m.f01);
+    }
+}
+
+TEST_CASE("form factors: Monte Carlo and hemicube variants are close to the closed forms") {
+    // The notes' kernel sampled over both areas, and the hemicube from each patch centre:
+    // coarser estimators, compared for the record (see the accuracy table in the docs).
+    Pair p = parallel_squares();
+    Measured mc = measure(p.scene, FormFactorMethod::monte_carlo, 0.2f, 64);
+    Measured hc = measure(p.scene, FormFactorMethod::hemicube, 0.2f, 1);
+    INFO("monte carlo " << mc.f01 << ", hemicube " << hc.f01 << ", expected " << p.expected);
+    CHECK(std::abs(mc.f01 - p.expected) <= 0.01 * p.expected);
+    CHECK(std::abs(hc.f01 - p.expected) <= 0.02 * p.expected);
+    Pair q = perpendicular_squares();
+    Measured hq = measure(q.scene, FormFactorMethod::hemicube, 0.2f, 1);
+    INFO("hemicube, perpendicular " << hq.f01 << ", expected " << q.expected);
+    CHECK(std::abs(hq.f01 - q.expected) <= 0.05 * q.expected);
+}

@@ -1,0 +1,37 @@
+// `lantern merge`: separate runs of one frame, weighted by their sample counts.
+#include "commands.h"
+#include "image_inputs.h"
+
+#include "io/merge.h"
+
+#include <cstdio>
+
+namespace lantern::cli {
+
+void add_merge_command(CLI::App& app, MergeArgs& a) {
+    CLI::App* m = app.add_subcommand(
+        "merge", "Merge renders of the same frame into one, weighting each by its sample count "
+                 "(lantern:spp): runs of 8 spp at --seed-offset 0 and 8 equal one 16 spp run");
+    m->add_option("inputs", a.inputs, "Two or more EXR files written by lantern render")
+        ->required()
+        ->expected(2, 1 << 20);
+    m->add_option("-o,--output", a.output, "The merged EXR")->required();
+    m->add_flag("-q,--quiet", a.quiet, "No summary (warnings still appear)");
+}
+
+int run_merge(const MergeArgs& a) {
+    require_exr_output(a.output, "-o");
+    std::vector<NamedExr> inputs = read_exr_inputs(a.inputs);
+    std::vector<std::string> warnings;
+    ExrFile merged = merge_renders(inputs, warnings);
+    print_warnings(warnings);
+    write_exr(a.output, merged.rgb, merged.layers, merged.meta, merged.placement);
+    if (!a.quiet)
+        std::fprintf(stderr, "lantern: merged %zu renders, %lld spp in all: wrote %s\n",
+                     inputs.size(),
+                     static_cast<long long>(find_int(merged.meta, "lantern:spp").value_or(0)),
+                     a.output.c_str());
+    return kExitOk;
+}
+
+} // namespace lantern::cli
