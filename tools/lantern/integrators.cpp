@@ -15,12 +15,20 @@ RenderOutput render_path(const Scene& scene, Backend backend, vk::Context* ctx,
     RenderOutput out;
     if (backend == Backend::gpu) {
         gpu::PathTracer tracer(*ctx, scene);
-        out.beauty = tracer.render(options, &out.stats);
+        out.beauty = tracer.render(options, &out.stats, &out.layers);
     } else {
         cpu::PathTracer tracer(scene);
-        out.beauty = tracer.render(options, &out.stats);
+        out.beauty = tracer.render(options, &out.stats, &out.layers);
     }
     return out;
+}
+
+// The Whitted tracer runs in the path-tracing kernel (frame.integrator selects it).
+RenderOutput render_whitted(const Scene& scene, Backend backend, vk::Context* ctx,
+                            const RenderOptions& options) {
+    Scene whitted = scene;
+    whitted.integrator = "whitted";
+    return render_path(whitted, backend, ctx, options);
 }
 
 RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* ctx,
@@ -41,9 +49,13 @@ RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* 
 const std::vector<IntegratorEntry>& integrators() {
     static const std::vector<IntegratorEntry> table = {
         {"path",
-         "unidirectional path tracing of diffuse surfaces: next-event estimation to area and "
-         "point lights, cosine-weighted bounces, Russian roulette",
+         "unidirectional path tracing: next-event estimation and BSDF sampling combined by "
+         "multiple importance sampling, Russian roulette; every material and light",
          render_path},
+        {"whitted",
+         "the notes' Whitted ray tracer: shadowed direct light, mirror reflection and "
+         "refraction, an ambient term (the scene's integrator.ambient)",
+         render_whitted},
         {"radiosity",
          "radiosity: patches with adaptive subdivision, form factors with ray-traced "
          "visibility, Gauss-Seidel / Jacobi / progressive solution, Gouraud display",

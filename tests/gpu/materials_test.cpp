@@ -1,0 +1,158 @@
+// The full path tracer on both backends: every material and light type in one scene, the
+// Whitted integrator, environment maps (importance-sampled), and furnaces for MIS.
+#include "gpu_support.h"
+#include "render_support.h"
+#include "support.h"
+
+#include "io/compare.h"
+#include "io/exr.h"
+#include "gpu/path_tracer.h"
+#include "scene/loader.h"
+
+#include <filesystem>
+
+using namespace lantern;
+
+namespace {
+
+const char* kMixedScene = R"({
+  "camera": { "position": [0, 1.2, -4], "look_at": [0, 0.5, 0], "up": [0, 1, 0], "fov": 45 },
+  "film": { "width": 48, "height": 48, "spp": 16, "seed": 5 },
+  "integrator": { "type": "path", "max_depth": 8 },
+  "textures": {
+    "bricks": { "type": "brick", "color_a": [0.6, 0.15, 0.1], "color_b": [0.9, 0.9, 0.85], "scale": 4, "mortar": 0.08 },
+    "grain": { "type": "wood", "color_a": [0.35, 0.2, 0.08], "color_b": [0.7, 0.5, 0.25], "scale": 3, "octaves": 3 }
+  },
+  "materials": {
+    "floor": { "type": "phong", "albedo": [0.8, 0.8, 0.8], "base_color_texture": "bricks", "exponent": 40, "ks": 0.2 },
+    "glass": { "type": "glass", "albedo": [1, 1, 1], "ior": 1.5, "roughness": 0 },
+    "frosted": { "type": "glass", "albedo": [0.9, 1, 0.9], "ior": 1.45, "roughness": 0.3 },
+    "gold": { "type": "metal_rough", "albedo": [1.0, 0.78, 0.34], "metallic": 1, "roughness": 0.3 },
+    "brushed": { "type": "metal_rough", "albedo": [0.9, 0.9, 0.9], "metallic": 1, "roughness": 0.4, "anisotropy": 0.8 },
+    "wood": { "type": "diffuse", "albedo": [1, 1, 1], "base_color_texture": "grain" },
+    "mirror": { "type": "mirror", "albedo": [0.95, 0.95, 0.95] },
+    "lamp": { "type": "diffuse", "albedo": [0.5, 0.5, 0.5], "emission": [12, 11, 10] }
+  },
+  "shapes": [
+    { "type": "quad", "material": "floor", "corners": [[-3, 0, -3], [3, 0, -3], [3, 0, 3], [-3, 0, 3]] },
+    { "type": "sphere", "center": [-1.1, 0.5, 0], "radius": 0.5, "material": "glass" },
+    { "type": "sphere", "center": [0, 0.5, 0.4], "radius": 0.5, "material": "gold" },
+    { "type": "sphere", "center": [1.1, 0.5, 0], "radius": 0.5, "material": "frosted" },
+    { "type": "sphere", "center": [0.6, 0.3, -1.0], "radius": 0.3, "material": "brushed" },
+    { "type": "sphere", "center": [-0.5, 0.25, -1.2], "radius": 0.25, "material": "wood" },
+    { "type": "quad", "material": "mirror", "corners": [[-2, 0, 2], [2, 0, 2], [2, 2, 2], [-2, 2, 2]] },
+    { "type": "quad", "material": "lamp", "corners": [[-0.5, 3, -0.5], [-0.5, 3, 0.5], [0.5, 3, 0.5], [0.5, 3, -0.5]] }
+  ],
+  "lights": [
+    { "type": "spot", "position": [2, 3, -2], "direction": [-0.5, -0.7, 0.5], "intensity": [30, 30, 30], "exponent": 8 },
+    { "type": "point", "position": [-2, 2.5, -1.5], "intensity": [3, 3, 4] }
+  ]
+})";
+
+Scene mixed_scene() { return load_scene_json(kMixedScene, "mixed-scene", "."); }
+
+} // namespace
+
+TEST_CASE("glass, glossy, textured and spot-lit objects: GPU agrees with Embree") {
+    Scene scene = mixed_scene();
+    Image gpu = test::render_gpu(scene, 16);
+    Image cpu = test::render_embree(scene, 16);
+    ImageDiff d = compare_images(gpu, cpu);
+    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
+    CHECK(d.relative_mse <= 1e-3);
+    CHECK(d.mean_b > 0.05);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambient; GPU = Embree") {
+    Scene scene = mixed_scene();
+    scene.integrator = "whitted";
+    Image gpu = test::render_gpu(scene, 4);
+    Image cpu = test::render_embree(scene, 4);
+    ImageDiff d = compare_images(gpu, cpu);
+    INFO("relative MSE " << d.relative_mse);
+    CHECK(d.relative_mse <= 1e-3);
+    CHECK(d.mean_b > 0.05);
+    // without its ambient term, no interreflection: darker than the path tracer's full
+    // transport; the ambient term adds albedo × ambient where the surface is diffuse
+    scene.ambient = 0.0f;
+    double no_ambient = mean_rgb(test::render_gpu(scene, 4)).y;
+    CHECK(no_ambient < mean_rgb(test::render_gpu(mixed_scene(), 4)).y);
+    CHECK(no_ambient < mean_rgb(gpu).y);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("AOVs: albedo, normal and depth of the first hit") {
+    Scene scene = builtin_cornell_box();
+    scene.film.width = scene.film.height = 16;
+    gpu::PathTracer tracer(test::gpu_context(), scene);
+    RenderOptions o;
+    o.spp = 2;
+    std::vector<ImageLayer> layers;
+    tracer.render(o, nullptr, &layers);
+    REQUIRE(layers.size() == 3);
+    // the centre pixel sees the back wall (white, normal towards the camera, z = 559.2)
+    size_t centre = 8 * 16 + 8;
+    CHECK(layers[0].data[3 * centre] == Approx(0.885809f).margin(1e-4));
+    CHECK(layers[1].data[3 * centre + 2] == Approx(-1.0f).margin(1e-3));
+    CHECK(layers[2].data[centre] == Approx(559.2f + 800.0f).epsilon(0.01));
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+namespace {
+
+// An equirectangular EXR of w × h texels: value(u, v) for the texel centre.
+std::string write_environment(const std::string& dir, uint32_t w, uint32_t h,
+                              glm::vec3 (*value)(float u, float v)) {
+    Image env = make_image(w, h);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) env.set(x, y, value((x + 0.5f) / w, (y + 0.5f) / h));
+    std::string path = dir + "/sky.exr";
+    write_exr(path, env, {}, ImageMetadata{});
+    return path;
+}
+
+Scene environment_scene(const std::string& env_path, float albedo) {
+    std::string json = R"({
+      "camera": { "position": [0, 0, -3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 50 },
+      "film": { "width": 32, "height": 32, "spp": 64, "seed": 8 },
+      "integrator": { "type": "path", "max_depth": 64 },
+      "environment": { "file": ")" + env_path + R"(" },
+      "materials": { "m": { "type": "diffuse", "albedo": [)" + std::to_string(albedo) + "," +
+                       std::to_string(albedo) + "," + std::to_string(albedo) + R"(] } },
+      "shapes": [ { "type": "sphere", "center": [0, 0, 0], "radius": 0.8, "material": "m" } ]
+    })";
+    return load_scene_json(json, "environment-scene", ".");
+}
+
+} // namespace
+
+TEST_CASE("white furnace under an environment map: importance sampling + MIS keep L = 1") {
+    std::string dir = test::temp_dir("env-furnace");
+    Scene scene = environment_scene(
+        write_environment(dir, 16, 8, [](float, float) { return glm::vec3(1.0f); }), 1.0f);
+    glm::dvec3 g = mean_rgb(test::render_gpu(scene, 64));
+    glm::dvec3 c = mean_rgb(test::render_embree(scene, 64));
+    CHECK(g.x == Approx(1.0).epsilon(0.01));
+    CHECK(c.x == Approx(1.0).epsilon(0.01));
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("a sky with a sun: GPU agrees with Embree, and NEE finds the sun") {
+    std::string dir = test::temp_dir("env-sun");
+    Scene scene = environment_scene(write_environment(dir, 64, 32, [](float u, float v) {
+        bool sun = std::abs(u - 0.3f) < 0.03f && std::abs(v - 0.25f) < 0.05f;
+        return sun ? glm::vec3(200.0f, 180.0f, 150.0f) : glm::vec3(0.2f, 0.3f, 0.5f) * (1.0f - v);
+    }), 0.7f);
+    scene.film.width = scene.film.height = 24;
+    Image gpu = test::render_gpu(scene, 16);
+    Image cpu = test::render_embree(scene, 16);
+    ImageDiff d = compare_images(gpu, cpu);
+    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
+    CHECK(d.relative_mse <= 1e-3);
+    // the sphere's sunlit side is far brighter than the sky alone could make it
+    float brightest = 0.0f;
+    for (float v : gpu.rgb) brightest = std::max(brightest, v);
+    CHECK(brightest > 2.0f);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
