@@ -10,3 +10,4 @@ endfunction()
 
 lantern_fuzzer(fuzz_scene_json)
 lantern_fuzzer(fuzz_gltf)
+lantern_fuzzer(fuzz_texture)

@@ -11,3 +11,5 @@ if(NOT lantern_commit)
 endif()
 target_link_libraries(lantern PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(lantern PRIVATE LANTERN_COMMIT="${lantern_commit}")
+# Where `lantern bench` finds ../shared/data (BenchOptions.shared_dir overrides it).
+target_compile_definitions(lantern PRIVATE LANTERN_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")

@@ -7,6 +7,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libembree-dev libtbb-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev
   libopenexr-dev catch2 libcli11-dev
+  clang libfuzzer-14-dev libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

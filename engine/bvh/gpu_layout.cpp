@@ -70,6 +70,7 @@ void set_child(glm::vec4& min_slot, glm::vec4& max_slot, const Aabb& box, uint32
 GpuBvh make_gpu_bvh2(const Bvh& bvh, const std::vector<GpuPrimitive>& prims) {
     GpuBvh out;
     out.layout = BvhLayout::bvh2;
+    out.depth = bvh.depth;
     out.primitives.reserve(prims.size());
     for (uint32_t p : bvh.prim_order) out.primitives.push_back(prims[p]);
 

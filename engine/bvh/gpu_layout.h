@@ -31,6 +31,7 @@ struct GpuBvh {
     std::vector<shader::GpuBvhNode> nodes;       // bvh2
     std::vector<shader::GpuWideNode> wide_nodes; // bvh8q
     std::vector<shader::GpuPrimitive> primitives; // in the layout's leaf order
+    uint32_t depth = 0; // levels of GPU nodes below the root (the traversal stack's need)
 
     size_t node_count() const { return layout == BvhLayout::bvh2 ? nodes.size() : wide_nodes.size(); }
     size_t node_bytes() const {
@@ -43,5 +44,10 @@ GpuBvh make_gpu_bvh(BvhLayout layout, const Bvh& bvh,
                     const std::vector<shader::GpuPrimitive>& prims);
 GpuBvh make_gpu_bvh2(const Bvh& bvh, const std::vector<shader::GpuPrimitive>& prims);
 GpuBvh make_gpu_bvh8q(const Bvh& bvh, const std::vector<shader::GpuPrimitive>& prims);
+
+// What the bvh8q kernels bind at BINDING_BVH_NODES, as RGBA32UI texels: a header (x: first
+// node texel, y: first primitive texel), the nodes (five texels each) and a copy of the
+// primitives in leaf order (three each), which the traversal reads through texel fetches.
+std::vector<glm::uvec4> bvh8q_texels(const GpuBvh& bvh);
 
 } // namespace lantern

@@ -1,18 +1,20 @@
 // bvh8q: the canonical binary BVH collapsed into 8-wide nodes with quantised child boxes
 // (shared/bvh_node.h GpuWideNode).
 //
-// Collapse: a wide node starts from the two children of a canonical inner node and
-// repeatedly opens the child with the largest surface area until eight slots are used
-// (the greedy rule of most wide-BVH builders; Ylitie et al. optimise it by dynamic
-// programming). A subtree of at most three primitives becomes one leaf slot, and a canonical
-// leaf of more primitives is cut into slots of three. Slots are then assigned by direction:
+// Collapse: by the dynamic programme of Ylitie et al. (section 3.1), which picks for every
+// canonical subtree the SAH-cheapest way to become at most i slots (i = 1..8) of its parent:
+// one leaf slot (at most three primitives), one wide node, or a split of the budget between
+// its two children. A canonical leaf of more primitives becomes slots of three. Slots are then assigned by direction:
 // slot s prefers the child whose centre lies farthest along (±1, ±1, ±1) with the signs
 // of s's bits (1: +), so that a ray of octant o meets slot o first.
 #include "bvh/gpu_layout.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <deque>
+#include <limits>
 #include <stdexcept>
 
 namespace lantern {
@@ -41,6 +43,7 @@ struct Collapser {
     Collapser(const Bvh& b, const std::vector<GpuPrimitive>& p) : bvh(b), prims(p) {
         prim_boxes = primitive_bounds(prims);
         subtree_ranges();
+        plan();
     }
 
     void subtree_ranges() {
@@ -61,14 +64,122 @@ struct Collapser {
         }
     }
 
-    bool fits_one_leaf(uint32_t k) const { return sub_count[k] <= shader::WIDE_MAX_LEAF_PRIMS; }
+    // SAH costs of the collapse (relative; a node visit and a primitive test). A visit costs
+    // lavapipe about as much as three triangle tests, as on GPUs (Ylitie et al. use 1, 0.3).
+    static constexpr float kNodeCost = 1.0f;
+    static constexpr float kPrimCost = 0.3f;
+    static constexpr uint32_t kArity = shader::WIDE_ARITY;
 
-    uint32_t slots_needed(uint32_t k) const {
-        if (fits_one_leaf(k)) return 1;
+    // Per canonical node and slot budget i (1..8): the least SAH cost of its subtree as a
+    // forest of at most i slots, and how it is reached.
+    struct Choice {
+        float cost[kArity];
+        uint8_t split[kArity]; // i >= 2: 0 = use i - 1 slots, else the left child's budget
+        bool leaf;             // i == 1: one leaf slot (else a wide node)
+    };
+    std::vector<Choice> choice;
+
+    uint32_t leaf_slots(uint32_t k) const {
+        return (sub_count[k] + shader::WIDE_MAX_LEAF_PRIMS - 1) / shader::WIDE_MAX_LEAF_PRIMS;
+    }
+
+    // Ylitie et al., section 3.1, with canonical leaves of more than three primitives
+    // allowed as several leaf slots.
+    void plan() {
+        const size_t n = bvh.nodes.size();
+        choice.assign(n, Choice{});
+        const float inf = std::numeric_limits<float>::infinity();
+        for (size_t k = n; k-- > 0;) {
+            const BvhNode& node = bvh.nodes[k];
+            Choice& c = choice[k];
+            float area = node.bounds.half_area();
+            static const float kp = getenv("KPRIM") ? float(atof(getenv("KPRIM"))) : kPrimCost; // TEMP
+            float prim_cost = kp * area * float(sub_count[k]);
+            if (node.is_leaf()) {
+                uint32_t slots = leaf_slots(uint32_t(k));
+                for (uint32_t i = 0; i < kArity; ++i) {
+                    c.cost[i] = i + 1 >= slots ? prim_cost : kNodeCost * area + prim_cost;
+                    c.split[i] = 0;
+                }
+                c.leaf = slots == 1;
+                continue;
+            }
+            const Choice& l = choice[node.first];
+            const Choice& r = choice[node.first + 1];
+            float distribute[kArity];
+            uint8_t best_split[kArity];
+            for (uint32_t i = 1; i < kArity; ++i) { // budget i + 1
+                distribute[i] = inf;
+                best_split[i] = 0;
+                for (uint32_t a = 0; a < i; ++a) { // left gets a + 1, right i - a
+                    float v = l.cost[a] + r.cost[i - a - 1];
+                    if (v < distribute[i]) {
+                        distribute[i] = v;
+                        best_split[i] = uint8_t(a + 1);
+                    }
+                }
+            }
+            float internal = kNodeCost * area + distribute[kArity - 1];
+            float leaf = sub_count[k] <= shader::WIDE_MAX_LEAF_PRIMS ? prim_cost : inf;
+            c.leaf = leaf <= internal;
+            c.cost[0] = std::min(leaf, internal);
+            c.split[0] = 0;
+            for (uint32_t i = 1; i < kArity; ++i) {
+                if (c.cost[i - 1] <= distribute[i]) {
+                    c.cost[i] = c.cost[i - 1];
+                    c.split[i] = 0;
+                } else {
+                    c.cost[i] = distribute[i];
+                    c.split[i] = best_split[i];
+                }
+            }
+        }
+    }
+
+    // The slots subtree `k` becomes with a budget of `budget` slots.
+    void collect(uint32_t k, uint32_t budget, std::vector<Slot>& slots) const {
         const BvhNode& node = bvh.nodes[k];
-        if (node.is_leaf())
-            return (node.count + shader::WIDE_MAX_LEAF_PRIMS - 1) / shader::WIDE_MAX_LEAF_PRIMS;
-        return 1;
+        const Choice& c = choice[k];
+        if (node.is_leaf()) {
+            if (budget >= leaf_slots(k)) {
+                add_leaf_slots(k, slots);
+            } else {
+                add_inner_slot(k, slots);
+            }
+            return;
+        }
+        if (budget == 1) {
+            if (c.leaf)
+                add_leaf_slots(k, slots);
+            else
+                add_inner_slot(k, slots);
+            return;
+        }
+        uint8_t split = c.split[budget - 1];
+        if (split == 0) {
+            collect(k, budget - 1, slots);
+            return;
+        }
+        collect(node.first, split, slots);
+        collect(node.first + 1, budget - split, slots);
+    }
+
+    void add_leaf_slots(uint32_t k, std::vector<Slot>& slots) const {
+        for (uint32_t b = 0; b < sub_count[k]; b += shader::WIDE_MAX_LEAF_PRIMS) {
+            Slot s;
+            s.prim_begin = sub_begin[k] + b;
+            s.prim_count = std::min(shader::WIDE_MAX_LEAF_PRIMS, sub_count[k] - b);
+            s.box = range_box(s.prim_begin, s.prim_count);
+            slots.push_back(s);
+        }
+    }
+
+    void add_inner_slot(uint32_t k, std::vector<Slot>& slots) const {
+        Slot s;
+        s.inner = true;
+        s.canonical = k;
+        s.box = bvh.nodes[k].bounds;
+        slots.push_back(s);
     }
 
     Aabb range_box(uint32_t begin, uint32_t count) const {
@@ -77,56 +188,27 @@ struct Collapser {
         return box;
     }
 
-    // The canonical nodes that become the slots of the wide node made from `k`.
-    std::vector<uint32_t> open(uint32_t k) const {
-        std::vector<uint32_t> kids;
-        const BvhNode& node = bvh.nodes[k];
-        if (node.is_leaf() || fits_one_leaf(k)) return {k};
-        kids = {node.first, node.first + 1};
-        uint32_t used = slots_needed(node.first) + slots_needed(node.first + 1);
-        while (true) {
-            int best = -1;
-            float best_area = -1.0f;
-            for (size_t i = 0; i < kids.size(); ++i) {
-                const BvhNode& c = bvh.nodes[kids[i]];
-                if (c.is_leaf() || fits_one_leaf(kids[i])) continue;
-                uint32_t grown = used - 1 + slots_needed(c.first) + slots_needed(c.first + 1);
-                if (grown > shader::WIDE_ARITY) continue;
-                float area = c.bounds.half_area();
-                if (area > best_area) {
-                    best_area = area;
-                    best = int(i);
-                }
-            }
-            if (best < 0) break;
-            const BvhNode& c = bvh.nodes[kids[best]];
-            used += slots_needed(c.first) + slots_needed(c.first + 1) - 1;
-            kids[best] = c.first;
-            kids.push_back(c.first + 1);
-        }
-        return kids;
-    }
-
-    std::vector<Slot> make_slots(const std::vector<uint32_t>& kids) const {
+    // The slots of the wide node made from canonical node `k`.
+    std::vector<Slot> make_slots(uint32_t k) const {
         std::vector<Slot> slots;
-        for (uint32_t k : kids) {
-            if (fits_one_leaf(k) || bvh.nodes[k].is_leaf()) {
-                for (uint32_t b = 0; b < sub_count[k]; b += shader::WIDE_MAX_LEAF_PRIMS) {
-                    Slot s;
-                    s.prim_begin = sub_begin[k] + b;
-                    s.prim_count = std::min(shader::WIDE_MAX_LEAF_PRIMS, sub_count[k] - b);
-                    s.box = range_box(s.prim_begin, s.prim_count);
-                    slots.push_back(s);
+        const BvhNode& node = bvh.nodes[k];
+        if (node.is_leaf()) {
+            add_leaf_slots(k, slots); // the root is a leaf
+        } else {
+            uint8_t split = 0;
+            // The best distribution of all eight slots between the two children.
+            float best = std::numeric_limits<float>::infinity();
+            for (uint32_t a = 1; a < kArity; ++a) {
+                float v = choice[node.first].cost[a - 1] + choice[node.first + 1].cost[kArity - a - 1];
+                if (v < best) {
+                    best = v;
+                    split = uint8_t(a);
                 }
-            } else {
-                Slot s;
-                s.inner = true;
-                s.canonical = k;
-                s.box = bvh.nodes[k].bounds;
-                slots.push_back(s);
             }
+            collect(node.first, split, slots);
+            collect(node.first + 1, kArity - split, slots);
         }
-        if (slots.size() > shader::WIDE_ARITY) throw std::logic_error("bvh8q: too many slots");
+        if (slots.size() > kArity) throw std::logic_error("bvh8q: too many slots");
         return slots;
     }
 
@@ -214,11 +296,17 @@ struct Collapser {
             n.index = glm::uvec4(0u);
             return;
         }
-        std::deque<std::pair<uint32_t, uint32_t>> queue{{0u, 0u}}; // (canonical, wide index)
+        struct Item {
+            uint32_t canonical;
+            uint32_t wide;
+            uint32_t depth;
+        };
+        std::deque<Item> queue{{0u, 0u, 0u}};
         while (!queue.empty()) {
-            auto [k, wide] = queue.front();
+            auto [k, wide, depth] = queue.front();
             queue.pop_front();
-            std::vector<Slot> slots = make_slots(open(k));
+            out.depth = std::max(out.depth, depth);
+            std::vector<Slot> slots = make_slots(k);
             Aabb box;
             for (const Slot& s : slots) box.grow(s.box);
             std::vector<int> slot_of = assign_slots(slots, box);
@@ -237,7 +325,7 @@ struct Collapser {
                 if (slot.inner) {
                     imask |= 1u << s;
                     m = 0x20u | (shader::WIDE_INNER_BIT + s);
-                    queue.push_back({slot.canonical, child_base + inner_count});
+                    queue.push_back({slot.canonical, child_base + inner_count, depth + 1});
                     inner_count++;
                 } else {
                     m = (((1u << slot.prim_count) - 1u) << 5) | prim_offset;
@@ -261,6 +349,20 @@ GpuBvh make_gpu_bvh8q(const Bvh& bvh, const std::vector<GpuPrimitive>& prims) {
     Collapser c(bvh, prims);
     c.run();
     return std::move(c.out);
+}
+
+std::vector<glm::uvec4> bvh8q_texels(const GpuBvh& g) {
+    static_assert(sizeof(GpuWideNode) == 5 * sizeof(glm::uvec4), "five texels a node");
+    static_assert(sizeof(GpuPrimitive) == 3 * sizeof(glm::uvec4), "three texels a primitive");
+    const size_t node_texels = 5 * g.wide_nodes.size();
+    std::vector<glm::uvec4> texels(1 + node_texels + 3 * g.primitives.size());
+    texels[0] = glm::uvec4(1u, uint32_t(1 + node_texels), 0u, 0u);
+    if (!g.wide_nodes.empty())
+        std::memcpy(&texels[1], g.wide_nodes.data(), node_texels * sizeof(glm::uvec4));
+    if (!g.primitives.empty())
+        std::memcpy(&texels[1 + node_texels], g.primitives.data(),
+                    3 * g.primitives.size() * sizeof(glm::uvec4));
+    return texels;
 }
 
 } // namespace lantern

@@ -35,6 +35,11 @@ struct FormFactorContext {
 #include "shared/hemicube.h"
 };
 
+static_assert(uint32_t(radiosity::FormFactorBackend::Query::rows) == FF_ROWS &&
+                  uint32_t(radiosity::FormFactorBackend::Query::columns) == FF_COLUMNS &&
+                  uint32_t(radiosity::FormFactorBackend::Query::upper) == FF_UPPER,
+              "queries are the kernel's modes");
+
 } // namespace
 
 RadiosityFormFactors::RadiosityFormFactors(const EmbreeScene& embree, const FlatScene& flat,
@@ -47,7 +52,8 @@ void RadiosityFormFactors::set_mesh(const radiosity::PatchMesh& mesh) {
     roots_ = mesh.root_node_of_prim;
 }
 
-void RadiosityFormFactors::rows(const std::vector<uint32_t>& rows, std::vector<float>& out) {
+void RadiosityFormFactors::query(const std::vector<uint32_t>& rows, Query query,
+                                 std::vector<float>& out) {
     const FormFactorContext ctx{elements_.data(), flat_.primitives.data(), roots_.data(),
                                 nodes_.data(), &embree_};
     const uint32_t n = uint32_t(elements_.size());
@@ -64,18 +70,20 @@ void RadiosityFormFactors::rows(const std::vector<uint32_t>& rows, std::vector<f
                                                                     uint32_t(k % pixels), res);
                           });
         radiosity::hemicube_rows(ids, count, res, n, out);
+        if (query == Query::columns) radiosity::rows_to_columns(rows, elements_, out);
         return;
     }
     const uint32_t method = settings_.form_factors == FormFactorMethod::monte_carlo
                                 ? FORM_FACTOR_MONTE_CARLO
                                 : FORM_FACTOR_CONTOUR;
+    const uint32_t mode = uint32_t(query); // Query and FF_* share their numbers
     out.assign(size_t(count) * n, 0.0f);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 256),
                       [&](const tbb::blocked_range<size_t>& range) {
                           FormFactorContext c = ctx;
                           for (size_t k = range.begin(); k != range.end(); ++k)
-                              out[k] = c.form_factor_estimate(rows[k / n], uint32_t(k % n),
-                                                              settings_.samples, method, seed_);
+                              out[k] = c.form_factor_output(rows[k / n], uint32_t(k % n),
+                                                            settings_.samples, method, seed_, mode);
                       });
 }
 

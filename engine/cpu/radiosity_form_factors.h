@@ -16,10 +16,11 @@ class RadiosityFormFactors : public radiosity::FormFactorBackend {
                          const RadiositySettings& settings, uint32_t seed);
 
     void set_mesh(const radiosity::PatchMesh& mesh) override;
-    void rows(const std::vector<uint32_t>& rows, std::vector<float>& out) override;
+    void query(const std::vector<uint32_t>& ids, Query query, std::vector<float>& out) override;
     uint32_t preferred_batch() const override { return 64; }
 
   private:
+
     const EmbreeScene& embree_;
     const FlatScene& flat_;
     RadiositySettings settings_;

@@ -26,10 +26,10 @@ RadiosityFormFactors::RadiosityFormFactors(vk::Context& ctx, const SceneBuffers&
 RadiosityFormFactors::~RadiosityFormFactors() = default;
 
 void RadiosityFormFactors::set_mesh(const radiosity::PatchMesh& mesh) {
-    elements_ = vk::make_buffer(ctx_, radiosity::gpu_elements(mesh), "the radiosity elements");
+    elements_host_ = radiosity::gpu_elements(mesh);
+    elements_ = vk::make_buffer(ctx_, elements_host_, "the radiosity elements");
     patch_nodes_ = vk::make_buffer(ctx_, radiosity::gpu_patch_nodes(mesh), "the patch trees");
     patch_roots_ = vk::make_buffer(ctx_, mesh.root_node_of_prim, "the patch roots");
-    element_count_ = uint32_t(mesh.elements.size());
 }
 
 uint32_t RadiosityFormFactors::preferred_batch() const {
@@ -37,7 +37,7 @@ uint32_t RadiosityFormFactors::preferred_batch() const {
     const uint64_t per_row = std::max<uint64_t>(
         settings_.form_factors == FormFactorMethod::hemicube
             ? shader::hemicube_pixel_count(settings_.hemicube_resolution)
-            : element_count_,
+            : elements_host_.size(),
         1);
     return uint32_t(std::clamp<uint64_t>((uint64_t(8) << 20) / per_row, 1, 65535));
 }
@@ -47,8 +47,9 @@ vk::Buffer& RadiosityFormFactors::scratch(vk::Buffer& buffer, VkDeviceSize bytes
     return buffer;
 }
 
-void RadiosityFormFactors::rows(const std::vector<uint32_t>& rows, std::vector<float>& out) {
-    const uint32_t n = element_count_;
+void RadiosityFormFactors::query(const std::vector<uint32_t>& rows, Query query,
+                                 std::vector<float>& out) {
+    const uint32_t n = uint32_t(elements_host_.size());
     const uint32_t count = uint32_t(rows.size());
     out.assign(size_t(count) * n, 0.0f);
     if (count == 0 || n == 0) return;
@@ -97,6 +98,7 @@ void RadiosityFormFactors::rows(const std::vector<uint32_t>& rows, std::vector<f
                                    : shader::FORM_FACTOR_CONTOUR;
                     p.seed = seed_;
                     p.element_count = n;
+                    p.mode = uint32_t(query); // Query and FF_* share their numbers
                     pipeline.record_dispatch(cmd, groups, block, 1, &p);
                 }
             }
@@ -107,6 +109,7 @@ void RadiosityFormFactors::rows(const std::vector<uint32_t>& rows, std::vector<f
     if (hemicube) {
         std::vector<uint32_t> items = out_.download_vector<uint32_t>(size_t(count) * pixels);
         radiosity::hemicube_rows(items, count, settings_.hemicube_resolution, n, out);
+        if (query == Query::columns) radiosity::rows_to_columns(rows, elements_host_, out);
     } else {
         out_.download(out.data(), out.size() * sizeof(float));
     }

@@ -19,7 +19,7 @@ class RadiosityFormFactors : public radiosity::FormFactorBackend {
     ~RadiosityFormFactors() override;
 
     void set_mesh(const radiosity::PatchMesh& mesh) override;
-    void rows(const std::vector<uint32_t>& rows, std::vector<float>& out) override;
+    void query(const std::vector<uint32_t>& ids, Query query, std::vector<float>& out) override;
     uint32_t preferred_batch() const override;
 
     double device_ms() const { return device_ms_; } // kernel time summed over calls
@@ -34,7 +34,7 @@ class RadiosityFormFactors : public radiosity::FormFactorBackend {
     const SceneBuffers& buffers_;
     RadiositySettings settings_;
     uint32_t seed_;
-    uint32_t element_count_ = 0;
+    std::vector<shader::GpuElement> elements_host_; // for reciprocity (hemicube columns)
     double device_ms_ = 0.0;
     std::unique_ptr<vk::ComputePipeline> form_factor_pipeline_, hemicube_pipeline_;
     vk::Buffer elements_, patch_nodes_, patch_roots_, row_ids_, out_;

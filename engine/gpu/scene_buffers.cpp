@@ -42,7 +42,7 @@ void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bv
     if (layout == BvhLayout::bvh2)
         nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");
     else
-        nodes_ = vk::make_buffer(ctx, gpu_bvh.wide_nodes, "the BVH nodes");
+        nodes_ = vk::make_buffer(ctx, bvh8q_texels(gpu_bvh), "the BVH nodes");
     primitives_ = vk::make_buffer(ctx, gpu_bvh.primitives, "the primitives");
     materials_ = vk::make_buffer(ctx, flat.materials, "the materials");
     emitters_ = vk::make_buffer(ctx, flat.emitters, "the emitters");

@@ -3,6 +3,8 @@
 // element behind every pixel) and share this sum.
 #pragma once
 
+#include "shared/radiosity_data.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -15,5 +17,10 @@ std::vector<float> hemicube_delta_form_factors(uint32_t resolution);
 // Writes the rows' form factors to out[r * n + j].
 void hemicube_rows(const std::vector<uint32_t>& ids, uint32_t row_count, uint32_t resolution,
                    uint32_t n, std::vector<float>& out);
+
+// Turns rows F(ids[r] -> j) into columns F(j -> ids[r]) in place by reciprocity,
+// F_ji = F_ij A_i / A_j (areas in elements[].p0.w).
+void rows_to_columns(const std::vector<uint32_t>& ids, const std::vector<shader::GpuElement>& elements,
+                     std::vector<float>& out);
 
 } // namespace lantern::radiosity

@@ -29,6 +29,9 @@ std::vector<glm::vec3> solve_on_mesh(const PatchMesh& mesh, const Scene& scene,
     RowFn rows = [&](const std::vector<uint32_t>& ids, std::vector<float>& out) {
         backend.rows(ids, out);
     };
+    RowFn columns = [&](const std::vector<uint32_t>& ids, std::vector<float>& out) {
+        backend.columns(ids, out);
+    };
     const uint32_t n = uint32_t(mesh.elements.size());
     SolveStats s;
     std::vector<glm::vec3> l;
@@ -37,15 +40,24 @@ std::vector<glm::vec3> solve_on_mesh(const PatchMesh& mesh, const Scene& scene,
             throw InputError(scene.source, "integrator.solver", 0, 0,
                              "the progressive radiosity solver does not light patches by the "
                              "background; use jacobi or gauss_seidel, or a black background");
-        l = solve_progressive(mesh.elements, rows, settings, s);
+        l = solve_progressive(mesh.elements, columns, settings, s);
         stats.form_factor_seconds += s.form_factor_seconds;
         stats.form_factors += s.form_factors;
         stats.nonzeros = 0;
     } else {
         auto t0 = Clock::now();
-        SparseRows f = gather_rows(n, backend.preferred_batch(), rows);
+        SparseRows f;
+        if (settings.form_factors == FormFactorMethod::hemicube) {
+            f = gather_rows(n, backend.preferred_batch(), rows);
+            stats.form_factors += uint64_t(n) * n;
+        } else {
+            RowFn upper = [&](const std::vector<uint32_t>& ids, std::vector<float>& out) {
+                backend.query(ids, FormFactorBackend::Query::upper, out);
+            };
+            f = gather_reciprocal(mesh.elements, backend.preferred_batch(), upper);
+            stats.form_factors += uint64_t(n) * (n - 1) / 2;
+        }
         stats.form_factor_seconds += seconds_since(t0);
-        stats.form_factors += uint64_t(n) * n;
         stats.nonzeros = f.nonzeros();
         l = solve_iterative(mesh.elements, f, settings.solver == RadiositySolver::gauss_seidel,
                             settings, scene.background, std::move(initial), s);
@@ -97,6 +109,17 @@ std::vector<uint32_t> leaves_to_split(const PatchMesh& mesh, const Shading& shad
 RadiositySolution solve_radiosity(const Scene& scene, const FlatScene& flat,
                                   FormFactorBackend& backend) {
     const RadiositySettings& settings = scene.radiosity;
+    // Light reaches patches only from patches (and a uniform background): the other lights
+    // would silently be missing from the solution.
+    if (!scene.point_lights.empty())
+        throw InputError(scene.source, "lights", 0, 0,
+                         "the radiosity integrator lights the scene by its emissive surfaces and "
+                         "a uniform background only; point, spot and directional lights are not "
+                         "supported (use an emissive quad, or another integrator)");
+    if (scene.environment.texture != no_texture)
+        throw InputError(scene.source, "environment", 0, 0,
+                         "the radiosity integrator supports a uniform background, not an "
+                         "environment image");
     RadiositySolution sol;
     auto t0 = Clock::now();
     sol.mesh = build_patch_mesh(scene, flat, settings);

@@ -2,9 +2,10 @@
 // solved three ways:
 //   jacobi, gauss_seidel: iterate over the form-factor matrix kept as sparse rows (only the
 //     nonzero F_ij: patches that face each other and are not fully hidden);
-//   progressive: shoot from the patches with the most unshot power, computing only their
-//     rows, so the matrix is never stored (Cohen et al. 1988), with the ambient estimate of
-//     the power not shot yet for display.
+//   progressive: shoot from the patches with the most unshot power, computing only the
+//     form factors to them, so the matrix is never stored (Cohen et al. 1988; the receivers'
+//     side estimates them, as in Wallace et al. 1989), with the ambient estimate of the
+//     power not shot yet for display.
 // All stop when the residual (the change of a sweep, or the unshot power, over the emitted
 // power) falls below the tolerance.
 #pragma once
@@ -16,8 +17,9 @@
 
 namespace lantern::radiosity {
 
-// Form factors F(rows[r] -> j) for every element j, written at out[r * n + j].
-using RowFn = std::function<void(const std::vector<uint32_t>& rows, std::vector<float>& out)>;
+// Form factors F(rows[r] -> j) for every element j, written at out[r * n + j] (or, for a
+// column function, F(j -> ids[c]) at out[c * n + j]).
+using RowFn = std::function<void(const std::vector<uint32_t>& ids, std::vector<float>& out)>;
 
 // Compressed sparse rows of the nonzero form factors.
 struct SparseRows {
@@ -31,6 +33,10 @@ struct SparseRows {
 
 // Every row of an n-element system, computed `batch` rows at a time.
 SparseRows gather_rows(uint32_t n, uint32_t batch, const RowFn& rows);
+// The same from the upper half of a reciprocal matrix (F(i -> j) for j > i, by `upper`),
+// the lower half mirrored with the elements' areas: half the form factors to compute.
+SparseRows gather_reciprocal(const std::vector<Element>& elements, uint32_t batch,
+                             const RowFn& upper);
 
 struct SolveStats {
     uint32_t iterations = 0; // sweeps or shooting steps
@@ -49,9 +55,12 @@ std::vector<glm::vec3> solve_iterative(const std::vector<Element>& elements, con
                                        glm::vec3 background, std::vector<glm::vec3> initial,
                                        SolveStats& stats);
 
-// Progressive refinement, shooting settings.shoot_batch patches per step. The result
-// includes the ambient term for the power left unshot.
-std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements, const RowFn& rows,
-                                         const RadiositySettings& settings, SolveStats& stats);
+// Progressive refinement, shooting settings.shoot_batch patches per step; `columns` gives
+// what every element gathers from the shooters (the same F_js the iterative solvers use,
+// so all three solve one system). The result includes the ambient term for the power left
+// unshot.
+std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements,
+                                         const RowFn& columns, const RadiositySettings& settings,
+                                         SolveStats& stats);
 
 } // namespace lantern::radiosity

@@ -1,5 +1,6 @@
 #include "scene/flat_scene.h"
 
+#include "scene/ao_settings.h"
 #include "scene/environment_cdf.h"
 #include "shared/camera.h"
 #include "shared/surface.h"
@@ -190,6 +191,7 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.integrator =
         scene.integrator == "whitted" ? shader::INTEGRATOR_WHITTED : shader::INTEGRATOR_PATH;
     f.lights = glm::vec4(0.0f);
+    f.lights.y = resolve_ao_settings(scene.ao, flat).max_distance; // the Whitted ambient's AO
     for (const shader::GpuEmitter& e : flat.emitters)
         f.lights.x += e.info.x * shader::luminance(glm::vec3(flat.materials[shader::prim_material(e.prim)].emission));
     return f;

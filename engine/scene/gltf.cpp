@@ -502,7 +502,8 @@ class Importer {
                               ? std::string()
                               : " (from '" + image.uri + "')"));
         Texture t = decode_image_texture(image.image.data(), image.image.size(), srgb, path_, at);
-        t.name = prefix_ + "/" + (image.name.empty() ? "image" + std::to_string(source) : image.name);
+        t.name =
+            prefix_ + "/" + (image.name.empty() ? "image" + std::to_string(source) : image.name);
         uint32_t mapped = uint32_t(content_.textures.size());
         content_.textures.push_back(std::move(t));
         texture_map_.emplace(key, mapped);
@@ -522,7 +523,8 @@ class Importer {
             m.albedo = glm::clamp(glm::vec3(base[0], base[1], base[2]), 0.0f, 1.0f);
         }
         if (!std::isfinite(pbr.metallicFactor) || !std::isfinite(pbr.roughnessFactor))
-            fail(where + ".pbrMetallicRoughness", "metallicFactor or roughnessFactor is not finite");
+            fail(where + ".pbrMetallicRoughness",
+                 "metallicFactor or roughnessFactor is not finite");
         m.metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
         m.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
         std::string pbr_at = where + ".pbrMetallicRoughness";

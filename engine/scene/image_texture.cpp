@@ -6,6 +6,8 @@
 
 // tinygltf already links stb_image; its LoadImageData is the decoder glTF images go
 // through, so PNG and JPEG files in JSON scenes use the same one.
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <stb_image.h>
 #include <tiny_gltf.h>
 
@@ -20,13 +22,14 @@ namespace {
 
 void check_size(long long width, long long height, const std::string& file,
                 const std::string& where) {
-    if (width < 1 || height < 1)
-        throw InputError(file, where, 0, 0, "image has no pixels");
-    if (width > max_texture_size || height > max_texture_size)
+    if (width < 1 || height < 1) throw InputError(file, where, 0, 0, "image has no pixels");
+    if (width > max_texture_size || height > max_texture_size ||
+        uint64_t(width) * uint64_t(height) > max_texture_pixels)
         throw InputError(file, where, 0, 0,
                          "image is " + std::to_string(width) + "×" + std::to_string(height) +
-                             ", larger than the " + std::to_string(max_texture_size) +
-                             " pixels per side textures may have");
+                             ", larger than textures may be (" + std::to_string(max_texture_size) +
+                             " pixels per side, " + std::to_string(max_texture_pixels) +
+                             " pixels in all)");
 }
 
 // 8- or 16-bit RGBA as stb_image decodes it (through tinygltf) to linear floats.
@@ -63,9 +66,27 @@ Texture texture_from_decoded(const tinygltf::Image& image, bool srgb) {
     return t;
 }
 
-float sanitize(float v) { return std::isfinite(v) && v > 0.0f ? v : 0.0f; }
+float sanitize(float v) {
+    return std::isfinite(v) && v > 0.0f ? v : 0.0f;
+}
+
+// The size from the header alone, so that a hostile header cannot make the reader
+// allocate gigabytes; a file OpenEXR cannot open is left to read_exr to report.
+void check_exr_size(const std::string& path) {
+    long long width = 0, height = 0;
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i& window = file.header().dataWindow();
+        width = (long long)window.max.x - window.min.x + 1;
+        height = (long long)window.max.y - window.min.y + 1;
+    } catch (const std::exception&) {
+        return;
+    }
+    check_size(width, height, path, "");
+}
 
 Texture load_exr_texture(const std::string& path) {
+    check_exr_size(path);
     ExrFile exr = read_exr(path);
     check_size(exr.rgb.width, exr.rgb.height, path, "");
     Texture t;
@@ -128,8 +149,8 @@ Texture load_image_texture(const std::string& path, bool srgb) {
         return load_exr_texture(path);
     }
     std::string bytes = read_whole_file(path);
-    return decode_image_texture(reinterpret_cast<const unsigned char*>(bytes.data()),
-                                bytes.size(), srgb, path, "");
+    return decode_image_texture(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                                srgb, path, "");
 }
 
 } // namespace lantern

@@ -10,8 +10,10 @@
 
 namespace lantern {
 
-// The largest width or height we accept: beyond it the texels would not fit a GPU buffer.
+// The largest width or height, and pixel count, we accept. Texels are stored as four floats
+// (16 bytes), so the largest image takes 256 MiB; more would not fit a GPU buffer.
 constexpr uint32_t max_texture_size = 16384;
+constexpr uint64_t max_texture_pixels = uint64_t(1) << 24; // 4096 × 4096
 
 // The exact sRGB decoding function (IEC 61966-2-1) of a stored value in [0, 1].
 float srgb_to_linear(float encoded);
@@ -24,7 +26,7 @@ bool is_linear_image_file_name(const std::string& path);
 // Reads an image file into a TextureKind::image texture. `srgb` decodes the colour
 // channels (not alpha) from sRGB; it must be false for OpenEXR files. EXR values that are
 // negative or not finite become 0. Throws InputError(path, ...) when the file cannot be
-// read or decoded, or is larger than max_texture_size.
+// read or decoded, or is larger than max_texture_size or max_texture_pixels.
 Texture load_image_texture(const std::string& path, bool srgb);
 
 // The same for an encoded PNG or JPEG held in memory (an image inside a glTF file):

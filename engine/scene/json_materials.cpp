@@ -27,7 +27,8 @@ void read_common(const JsonField& m, const Scene& scene, Material& material) {
     if (auto f = m.find("albedo")) material.albedo = f->as_vec3_range(0.0f, 1.0f);
     if (auto f = m.find("emission")) material.emission = f->as_color();
     if (auto f = m.find("two_sided")) material.two_sided = f->as_bool();
-    if (auto f = m.find("base_color_texture")) material.base_color_texture = texture_index(*f, scene);
+    if (auto f = m.find("base_color_texture"))
+        material.base_color_texture = texture_index(*f, scene);
     if (auto f = m.find("emission_texture")) material.emission_texture = texture_index(*f, scene);
     if (auto f = m.find("normal_texture")) material.normal_texture = texture_index(*f, scene);
     if (auto f = m.find("normal_scale")) material.normal_scale = f->as_float_range(0.0f, 10.0f);
@@ -60,22 +61,21 @@ void read_materials(const JsonField& field, Scene& scene) {
                            "emission_texture", "normal_texture", "normal_scale", "exponent", "ks",
                            "specular_color"});
             material.type = MaterialType::phong;
-            if (auto f = m.find("exponent")) material.phong_exponent = f->as_float_range(0.0f, 1e5f);
+            if (auto f = m.find("exponent"))
+                material.phong_exponent = f->as_float_range(0.0f, 1e5f);
             if (auto f = m.find("ks")) material.phong_ks = f->as_float_range(0.0f, 1.0f);
             if (auto f = m.find("specular_color"))
                 material.specular_color = f->as_vec3_range(0.0f, 1.0f);
         } else if (t == "metal_rough") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
                            "emission_texture", "normal_texture", "normal_scale", "roughness",
-                           "metallic", "ior", "transmission", "anisotropy",
-                           "metal_rough_texture"});
+                           "metallic", "ior", "transmission", "anisotropy", "metal_rough_texture"});
             material.type = MaterialType::metal_rough;
             read_roughness_and_ior(m, material);
             if (auto f = m.find("metallic")) material.metallic = f->as_float_range(0.0f, 1.0f);
             if (auto f = m.find("transmission"))
                 material.transmission = f->as_float_range(0.0f, 1.0f);
-            if (auto f = m.find("anisotropy"))
-                material.anisotropy = f->as_float_range(-1.0f, 1.0f);
+            if (auto f = m.find("anisotropy")) material.anisotropy = f->as_float_range(-1.0f, 1.0f);
             if (auto f = m.find("metal_rough_texture"))
                 material.metal_rough_texture = texture_index(*f, scene);
         } else if (t == "mirror") {

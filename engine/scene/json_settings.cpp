@@ -42,6 +42,15 @@ void read_radiosity(const JsonField& field, RadiositySettings& r) {
     if (auto f = field.find("final_gather")) r.final_gather = f->as_bool();
 }
 
+// The ambient-occlusion keys (read whatever the type, like the radiosity ones).
+void read_ao(const JsonField& field, AoSettings& ao) {
+    if (auto f = field.find("ao_radius")) ao.radius = f->as_float_min(0.0f, true);
+    if (auto f = field.find("ao_distance")) ao.max_distance = f->as_float_min(0.0f, true);
+    if (auto f = field.find("ao_bias")) ao.bias = f->as_float_range(0.0f, 1.0f);
+    if (auto f = field.find("ao_samples")) ao.samples = uint32_t(f->as_integer(1, 64));
+    if (auto f = field.find("ao_blur")) ao.blur = uint32_t(f->as_integer(0, 8));
+}
+
 } // namespace
 
 Film read_film(const JsonField& field) {
@@ -81,11 +90,13 @@ void read_integrator(const JsonField& field, Scene& scene) {
     field.expect_keys({"type", "max_depth", "patch_size", "solver", "form_factors", "samples",
                        "hemicube_resolution", "tolerance", "max_iterations", "shoot_batch",
                        "adaptive", "subdivision_levels", "gradient_threshold", "max_patches",
-                       "final_gather", "ambient"});
+                       "final_gather", "ambient", "ao_radius", "ao_distance", "ao_bias",
+                       "ao_samples", "ao_blur"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));
     if (auto f = field.find("ambient")) scene.ambient = f->as_float_min(0.0f, true);
     read_radiosity(field, scene.radiosity);
+    read_ao(field, scene.ao);
 }
 
 } // namespace lantern::scene_json

@@ -17,8 +17,7 @@ constexpr const char* texture_types = "image, brick, checker, perlin, wood";
 
 // Checks that an image file exists and is of a type we read; decoding waits for
 // load_images.
-PendingImage read_image_file(const JsonField& file, const std::string& base_dir,
-                             uint32_t texture) {
+PendingImage read_image_file(const JsonField& file, const std::string& base_dir, uint32_t texture) {
     const std::string& name = file.as_string();
     if (name.empty()) file.fail("expected a file name but found an empty string");
     if (!is_image_file_name(name))

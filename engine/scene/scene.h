@@ -162,6 +162,17 @@ struct RadiositySettings {
     bool final_gather = false; // display: one gather bounce into the solution, not Gouraud
 };
 
+// The ambient-occlusion views (integrators "ao" and "ssao") and the occlusion of the
+// Whitted ambient term (the integrator object's ao_* keys, docs/scene-format.md). Lengths
+// are in scene units; 0 means automatic (resolve_ao_settings in scene/ao_settings.h).
+struct AoSettings {
+    float radius = 0.0f;       // SSAO hemisphere radius; 0: a tenth of the bounds' diagonal
+    float max_distance = 0.0f; // ray-traced AO: occluders farther away are ignored; 0: radius
+    float bias = 0.025f;       // SSAO depth bias, a fraction of the radius
+    uint32_t samples = 16;     // SSAO kernel samples; ray-traced AO rays per pixel sample
+    uint32_t blur = 2;         // SSAO depth-aware blur radius in pixels; 0: no blur
+};
+
 struct Scene {
     std::string source; // file it came from, for messages
     Camera camera;
@@ -169,6 +180,7 @@ struct Scene {
     std::string integrator = "path";
     uint32_t max_depth = 8;
     RadiositySettings radiosity;
+    AoSettings ao;
     glm::vec3 background{0.0f}; // radiance of a uniform environment seen by escaping rays
     Environment environment;    // an image environment, which replaces `background`
     float ambient = 0.1f;       // strength of the Whitted integrator's ambient term

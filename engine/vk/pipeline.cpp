@@ -1,6 +1,7 @@
 #include "vk/pipeline.h"
 
 #include "vk/check.h"
+#include "vk/spirv_bindings.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -29,11 +30,12 @@ ComputePipeline::ComputePipeline(Context& ctx, const uint32_t* spirv, size_t spi
     mi.pCode = spirv;
     check(vkCreateShaderModule(dev, &mi, nullptr, &module_), "vkCreateShaderModule");
 
+    types_ = binding_descriptor_types(spirv, spirv_bytes, binding_count);
     std::vector<VkDescriptorSetLayoutBinding> bindings(binding_count);
     for (uint32_t i = 0; i < binding_count; ++i) {
         bindings[i] = {};
         bindings[i].binding = i;
-        bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        bindings[i].descriptorType = types_[i];
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
@@ -60,11 +62,15 @@ ComputePipeline::ComputePipeline(Context& ctx, const uint32_t* spirv, size_t spi
     check(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_),
           "vkCreateComputePipelines");
 
-    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, binding_count};
+    std::vector<VkDescriptorPoolSize> ps;
+    for (VkDescriptorType t : {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}) {
+        uint32_t n = uint32_t(std::count(types_.begin(), types_.end(), t));
+        if (n) ps.push_back({t, n});
+    }
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dpi.maxSets = 1;
-    dpi.poolSizeCount = 1;
-    dpi.pPoolSizes = &ps;
+    dpi.poolSizeCount = uint32_t(ps.size());
+    dpi.pPoolSizes = ps.data();
     check(vkCreateDescriptorPool(dev, &dpi, nullptr, &pool_), "vkCreateDescriptorPool");
     VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     ai.descriptorPool = pool_;
@@ -75,6 +81,7 @@ ComputePipeline::ComputePipeline(Context& ctx, const uint32_t* spirv, size_t spi
 
 ComputePipeline::~ComputePipeline() {
     VkDevice dev = ctx_.device();
+    for (VkBufferView v : views_) vkDestroyBufferView(dev, v, nullptr);
     if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
     if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
     if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
@@ -86,6 +93,9 @@ void ComputePipeline::bind(const std::vector<const Buffer*>& buffers) {
     if (buffers.size() != binding_count_)
         throw std::logic_error(std::string(name_) + ": expected " +
                                std::to_string(binding_count_) + " buffers");
+    // Earlier views are no longer in use: every submission waits for its completion.
+    for (VkBufferView v : views_) vkDestroyBufferView(ctx_.device(), v, nullptr);
+    views_.assign(buffers.size(), VK_NULL_HANDLE);
     std::vector<VkDescriptorBufferInfo> infos(buffers.size());
     std::vector<VkWriteDescriptorSet> writes(buffers.size());
     for (size_t i = 0; i < buffers.size(); ++i) {
@@ -94,8 +104,19 @@ void ComputePipeline::bind(const std::vector<const Buffer*>& buffers) {
         writes[i].dstSet = set_;
         writes[i].dstBinding = uint32_t(i);
         writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[i].descriptorType = types_[i];
         writes[i].pBufferInfo = &infos[i];
+        if (types_[i] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+            const VkDeviceSize texel = 16; // RGBA32UI
+            VkDeviceSize limit = VkDeviceSize(ctx_.properties().limits.maxTexelBufferElements) * texel;
+            VkBufferViewCreateInfo vi{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+            vi.buffer = buffers[i]->handle();
+            vi.format = VK_FORMAT_R32G32B32A32_UINT;
+            vi.range = std::min(buffers[i]->size(), limit) / texel * texel;
+            check(vkCreateBufferView(ctx_.device(), &vi, nullptr, &views_[i]), "vkCreateBufferView");
+            writes[i].pBufferInfo = nullptr;
+            writes[i].pTexelBufferView = &views_[i];
+        }
     }
     vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
 }

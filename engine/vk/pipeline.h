@@ -1,5 +1,6 @@
-// A compute pipeline over N storage-buffer bindings (0..N-1) and a push-constant block,
-// with its own descriptor set.
+// A compute pipeline over N buffer bindings (0..N-1) and a push-constant block, with its
+// own descriptor set. Bindings are storage buffers, except those the kernel declares as
+// texel buffers (vk/spirv_bindings.h), which get an RGBA32UI view of the buffer bound there.
 #pragma once
 
 #include "vk/buffer.h"
@@ -41,6 +42,8 @@ class ComputePipeline {
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorPool pool_ = VK_NULL_HANDLE;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
+    std::vector<VkDescriptorType> types_;  // per binding
+    std::vector<VkBufferView> views_;      // of the texel bindings, from the last bind()
 };
 
 // Splits `count` work groups into dispatches the device accepts.

@@ -68,6 +68,12 @@ bool bvh2_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t
     return prim_index != INVALID_ID;
 }
 
+// Both modes in one call (what kernels/trace_rays_body.glsl uses).
+bool bvh_trace(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t,
+               out uint prim_index, out float u, out float v) {
+    return bvh2_traverse(origin, dir, t_max, any_hit, t, prim_index, u, v);
+}
+
 bool trace_closest(vec3 origin, vec3 dir, float t_max, out float t, out uint prim_index,
                    out float u, out float v) {
     return bvh2_traverse(origin, dir, t_max, false, t, prim_index, u, v);

@@ -1,21 +1,60 @@
 // Traversal of the bvh8q layout (shared/bvh_node.h GpuWideNode), in closest-hit and any-hit
 // modes, and the two queries the integrators call: trace_closest and trace_occluded.
-// Expects arrays `wide_nodes` and `primitives`. Written in the shared dialect (INLINE, OUT,
-// no swizzles) so that a C++ context can include it too (the CPU tests of the layout).
+// Written in the shared dialect (INLINE, OUT, no swizzles) so that a C++ context can include
+// it too (the CPU tests of the layout). The context provides the loaders
+//   uvec2 bvh8q_bases();  GpuWideNode bvh8q_load_node(uvec2 bases, uint i);
+//   GpuPrimitive bvh8q_load_prim(uvec2 bases, uint i);
+// which in GLSL read the texel buffer `bvh_texels` of kernels/scene_bindings.glsl (texel 0:
+// x = first node texel, y = first primitive texel; five texels a node, three a primitive).
 //
 // The walk keeps two groups, after Ylitie et al.: a node group (the first child index of a
 // visited node and a mask of its inner children still to visit, in octant order, bits
 // 24..31, with the node's inner-slot mask in bits 0..7) and a primitive group (a first
 // primitive and a mask of the primitives still to test, bits 0..23). Each pass of the loop
-// visits at most one node and tests at most one primitive; on a CPU-hosted Vulkan every
-// branch of a loop body runs for all lanes anyway, so doing both in one pass keeps the lanes
-// busy. Node groups with children left go on a stack of (first child, mask) pairs.
+// visits at most one node and tests at most one primitive.
+//
+// Shaped for CPU Vulkan drivers (lavapipe), which run a subgroup as SIMD lanes and execute
+// every branch of a loop body for all lanes: the body is one straight pass (a visit and a
+// test side by side, so that both halves are usually useful); the node groups still to visit
+// are kept in eight registers shifted by selects, since indexed local arrays become
+// per-lane memory loops there, and only deeper entries spill to a memory stack; nodes and
+// primitives are read by texel fetches (vector gathers) instead of storage-buffer loads
+// (per-lane loops). The triangle test is shared/intersect.h intersect_triangle with its
+// per-ray half (axis permutation and shear) hoisted out of the loop and its permutation done
+// by selects; it computes the same values.
 //
 // Slab test per child: t = q * (scale / d) + (origin - o) / d with the near and far planes
 // chosen per axis by the ray's direction signs once per node; the far distance is widened
 // by 2 ulp as in shared/intersect.h intersect_box.
 #include "shared/bvh_node.h"
 #include "shared/intersect.h"
+
+#ifndef __cplusplus
+INLINE uvec2 bvh8q_bases() {
+    uvec4 header = texelFetch(bvh_texels, 0);
+    return uvec2(header.x, header.y);
+}
+
+INLINE GpuWideNode bvh8q_load_node(uvec2 bases, uint i) {
+    int b = int(bases.x + 5u * i);
+    GpuWideNode n;
+    n.origin_exp = uintBitsToFloat(texelFetch(bvh_texels, b));
+    n.index = texelFetch(bvh_texels, b + 1);
+    n.q_lo_xy = texelFetch(bvh_texels, b + 2);
+    n.q_lo_z_hi_x = texelFetch(bvh_texels, b + 3);
+    n.q_hi_yz = texelFetch(bvh_texels, b + 4);
+    return n;
+}
+
+INLINE GpuPrimitive bvh8q_load_prim(uvec2 bases, uint i) {
+    int b = int(bases.y + 3u * i);
+    GpuPrimitive p;
+    p.p0 = uintBitsToFloat(texelFetch(bvh_texels, b));
+    p.p1 = uintBitsToFloat(texelFetch(bvh_texels, b + 1));
+    p.p2 = uintBitsToFloat(texelFetch(bvh_texels, b + 2));
+    return p;
+}
+#endif
 
 // Byte `slot` of the pair (lo: slots 0..3, hi: slots 4..7), as a float.
 INLINE float bvh8q_byte(uint lo, uint hi, uint slot) {
@@ -69,17 +108,103 @@ INLINE uint bvh8q_intersect_node(GpuWideNode n, vec3 origin, vec3 inv_dir, uint 
     return hits;
 }
 
+// The per-ray half of intersect_triangle: the axis permutation (as select masks: k0 means
+// axis 0, k1 axis 1, neither axis 2) and the shear.
+struct Bvh8qShear {
+    bool x0;
+    bool x1;
+    bool y0;
+    bool y1;
+    bool z0;
+    bool z1;
+    float sx;
+    float sy;
+    float sz;
+};
+
+INLINE float bvh8q_pick(vec3 v, bool k0, bool k1) { return k0 ? v.x : (k1 ? v.y : v.z); }
+
+INLINE Bvh8qShear bvh8q_shear(vec3 dir) {
+    uint kz = max_dimension(abs(dir));
+    uint kx = (kz + 1u) % 3u;
+    uint ky = (kx + 1u) % 3u;
+    float dz = kz == 0u ? dir.x : (kz == 1u ? dir.y : dir.z);
+    if (dz < 0.0f) {
+        uint tmp = kx;
+        kx = ky;
+        ky = tmp;
+    }
+    Bvh8qShear r;
+    r.x0 = kx == 0u;
+    r.x1 = kx == 1u;
+    r.y0 = ky == 0u;
+    r.y1 = ky == 1u;
+    r.z0 = kz == 0u;
+    r.z1 = kz == 1u;
+    r.sz = 1.0f / dz;
+    r.sx = bvh8q_pick(dir, r.x0, r.x1) * r.sz;
+    r.sy = bvh8q_pick(dir, r.y0, r.y1) * r.sz;
+    return r;
+}
+
+// intersect_triangle's per-triangle half (same arithmetic, without early returns).
+INLINE bool bvh8q_triangle(Bvh8qShear r, vec3 origin, vec3 v0, vec3 v1, vec3 v2, float t_max,
+                           OUT(float) t, OUT(float) u, OUT(float) v) {
+    vec3 a = v0 - origin;
+    vec3 b = v1 - origin;
+    vec3 c = v2 - origin;
+    float az = bvh8q_pick(a, r.z0, r.z1);
+    float bz = bvh8q_pick(b, r.z0, r.z1);
+    float cz = bvh8q_pick(c, r.z0, r.z1);
+    float ax = bvh8q_pick(a, r.x0, r.x1) - r.sx * az;
+    float ay = bvh8q_pick(a, r.y0, r.y1) - r.sy * az;
+    float bx = bvh8q_pick(b, r.x0, r.x1) - r.sx * bz;
+    float by = bvh8q_pick(b, r.y0, r.y1) - r.sy * bz;
+    float cx = bvh8q_pick(c, r.x0, r.x1) - r.sx * cz;
+    float cy = bvh8q_pick(c, r.y0, r.y1) - r.sy * cz;
+    float e0 = cx * by - cy * bx;
+    float e1 = ax * cy - ay * cx;
+    float e2 = bx * ay - by * ax;
+    bool outside = (e0 < 0.0f || e1 < 0.0f || e2 < 0.0f) && (e0 > 0.0f || e1 > 0.0f || e2 > 0.0f);
+    float det = e0 + e1 + e2;
+    float inv_det = 1.0f / det;
+    float tt = (e0 * (r.sz * az) + e1 * (r.sz * bz) + e2 * (r.sz * cz)) * inv_det;
+    t = tt;
+    u = e1 * inv_det;
+    v = e2 * inv_det;
+    return !outside && det != 0.0f && tt > 0.0f && tt < t_max;
+}
+
+INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 dir, float t_max,
+                            OUT(float) t, OUT(float) u, OUT(float) v) {
+    if (prim_kind(p) == PRIM_SPHERE) {
+        u = 0.0f;
+        v = 0.0f;
+        return intersect_sphere(origin, dir, vec3(p.p0), p.p1.x, t_max, t);
+    }
+    return bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
+}
+
+// Register stack of node groups: entry 0 is the top; `push` and `pop` shift all entries.
+#define BVH8Q_REGS 8u
+#define BVH8Q_DECLARE(i) uint sb##i = 0u; uint sm##i = 0u;
+#define BVH8Q_SHIFT(c, i, j) sb##i = c ? sb##j : sb##i; sm##i = c ? sm##j : sm##i;
+
 // Returns whether anything was hit in (0, t_max); `prim_index` indexes `primitives`.
 INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(float) t,
                            OUT(uint) prim_index, OUT(float) u, OUT(float) v) {
+    uvec2 bases = bvh8q_bases();
     vec3 inv_dir = safe_inverse(dir);
+    Bvh8qShear shear = bvh8q_shear(dir);
     // Slot s is met at octant position s ^ inv_oct; position 7 (met first) is slot o, the
     // slot of the ray's octant o (bit k set when the direction's component k is negative).
     uint inv_oct = (dir.x >= 0.0f ? 1u : 0u) | (dir.y >= 0.0f ? 2u : 0u) |
                    (dir.z >= 0.0f ? 4u : 0u);
-    uint stack_base[BVH_STACK_SIZE];
-    uint stack_bits[BVH_STACK_SIZE];
-    uint sp = 0u;
+    BVH8Q_DECLARE(0) BVH8Q_DECLARE(1) BVH8Q_DECLARE(2) BVH8Q_DECLARE(3)
+    BVH8Q_DECLARE(4) BVH8Q_DECLARE(5) BVH8Q_DECLARE(6) BVH8Q_DECLARE(7)
+    uint spill_base[BVH_STACK_SIZE];
+    uint spill_bits[BVH_STACK_SIZE];
+    uint depth = 0u; // entries on the whole stack (registers, then spilled)
     // The root as the only pending child of a virtual group: position 7, slot 7 ^ inv_oct,
     // and an inner-slot mask with no bit below that slot, so its index is base + 0.
     uint group_base = 0u;
@@ -91,37 +216,54 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
     u = 0.0f;
     v = 0.0f;
     while (true) {
-        if (prim_bits == 0u && (group_bits & 0xff000000u) == 0u) {
-            if (sp == 0u) break;
-            sp -= 1u;
-            group_base = stack_base[sp];
-            group_bits = stack_bits[sp];
+        bool pop = prim_bits == 0u && (group_bits & 0xff000000u) == 0u;
+        if (pop && depth == 0u) break;
+        group_base = pop ? sb0 : group_base;
+        group_bits = pop ? sm0 : group_bits;
+        BVH8Q_SHIFT(pop, 0, 1) BVH8Q_SHIFT(pop, 1, 2) BVH8Q_SHIFT(pop, 2, 3)
+        BVH8Q_SHIFT(pop, 3, 4) BVH8Q_SHIFT(pop, 4, 5) BVH8Q_SHIFT(pop, 5, 6)
+        BVH8Q_SHIFT(pop, 6, 7)
+        if (pop && depth > BVH8Q_REGS) {
+            sb7 = spill_base[depth - BVH8Q_REGS - 1u];
+            sm7 = spill_bits[depth - BVH8Q_REGS - 1u];
         }
-        if (prim_bits == 0u) {
-            uint pos = uint(findMSB(group_bits));
-            group_bits &= ~(1u << pos);
-            uint slot = (pos - WIDE_INNER_BIT) ^ inv_oct;
-            uint below = group_bits & ((1u << slot) - 1u) & 0xffu;
-            uint child = group_base + uint(bitCount(below));
-            if ((group_bits & 0xff000000u) != 0u) {
-                stack_base[sp] = group_base;
-                stack_bits[sp] = group_bits;
-                sp += 1u;
-            }
-            GpuWideNode n = wide_nodes[child];
+        depth = pop ? depth - 1u : depth;
+
+        // Visit the next child of the node group (when no primitive is pending).
+        bool visit = prim_bits == 0u;
+        uint pos = uint(findMSB(group_bits));
+        uint rest = group_bits & ~(1u << pos);
+        uint slot = (pos - WIDE_INNER_BIT) ^ inv_oct;
+        uint child = group_base + uint(bitCount(rest & ((1u << slot) - 1u) & 0xffu));
+        bool push = visit && (rest & 0xff000000u) != 0u;
+        if (push && depth >= BVH8Q_REGS) {
+            spill_base[depth - BVH8Q_REGS] = sb7;
+            spill_bits[depth - BVH8Q_REGS] = sm7;
+        }
+        BVH8Q_SHIFT(push, 7, 6) BVH8Q_SHIFT(push, 6, 5) BVH8Q_SHIFT(push, 5, 4)
+        BVH8Q_SHIFT(push, 4, 3) BVH8Q_SHIFT(push, 3, 2) BVH8Q_SHIFT(push, 2, 1)
+        BVH8Q_SHIFT(push, 1, 0)
+        sb0 = push ? group_base : sb0;
+        sm0 = push ? rest : sm0;
+        depth = push ? depth + 1u : depth;
+        if (visit) {
+            GpuWideNode n = bvh8q_load_node(bases, child);
             uint hits = bvh8q_intersect_node(n, origin, inv_dir, inv_oct, t);
             group_base = n.index.x;
             group_bits = (hits & 0xff000000u) | (floatBitsToUint(n.origin_exp.w) >> 24u);
             prim_base = n.index.y;
             prim_bits = hits & 0x00ffffffu;
         }
+
+        // Test the next pending primitive.
         if (prim_bits != 0u) {
             uint k = uint(findLSB(prim_bits));
             prim_bits &= prim_bits - 1u;
             float ti;
             float ui;
             float vi;
-            if (intersect_primitive(primitives[prim_base + k], origin, dir, t, ti, ui, vi)) {
+            if (bvh8q_primitive(bvh8q_load_prim(bases, prim_base + k), shear, origin, dir, t, ti,
+                                ui, vi)) {
                 t = ti;
                 u = ui;
                 v = vi;
@@ -131,6 +273,12 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
         }
     }
     return prim_index != INVALID_ID;
+}
+
+// Both modes in one call (what kernels/trace_rays_body.glsl uses).
+INLINE bool bvh_trace(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(float) t,
+                      OUT(uint) prim_index, OUT(float) u, OUT(float) v) {
+    return bvh8q_traverse(origin, dir, t_max, any_hit, t, prim_index, u, v);
 }
 
 INLINE bool trace_closest(vec3 origin, vec3 dir, float t_max, OUT(float) t, OUT(uint) prim_index,

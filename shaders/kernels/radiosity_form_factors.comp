@@ -1,9 +1,10 @@
-// radiosity_form_factors: form factors with visibility, F(rows[row_begin + r] -> j) for the
-// columns j in [column_begin, column_begin + column_count), written at
+// radiosity_form_factors: form factors with visibility for row ids rows[row_begin + r] and
+// the columns j in [column_begin, column_begin + column_count): the matrix's rows, its
+// columns, or the upper half of its estimates (FF_*), written at
 // out[(row_begin + r) * element_count + j].
 // Inputs: the scene buffers (the BVH for the visibility rays), the elements, the row ids.
 // Parameters (push constants): the block of rows and columns, samples per pair, the
-// estimator (contour or Monte Carlo), the seed. One invocation per pair; the estimators are
+// estimator (contour or Monte Carlo), the seed, the mode. One invocation per pair; the estimators are
 // shaders/shared/form_factor_visibility.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -32,6 +33,6 @@ void main() {
     if (c >= params.column_count || r >= params.row_count) return;
     uint row = params.row_begin + r;
     uint j = params.column_begin + c;
-    form_factors[row * params.element_count + j] =
-        form_factor_estimate(row_ids[row], j, params.samples, params.method, params.seed);
+    form_factors[row * params.element_count + j] = form_factor_output(
+        row_ids[row], j, params.samples, params.method, params.seed, params.mode);
 }

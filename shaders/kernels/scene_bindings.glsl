@@ -2,7 +2,9 @@
 #include "shared/scene_data.h"
 #include "shared/bvh_node.h"
 #if BVH_LAYOUT == BVH_LAYOUT_BVH8Q
-layout(std430, binding = BINDING_BVH_NODES) readonly buffer NodeBuffer { GpuWideNode wide_nodes[]; };
+// Header, nodes and traversal copies of the primitives as RGBA32UI texels
+// (common/bvh8q_traverse.glsl); a texel buffer, which CPU drivers read by vector gathers.
+layout(binding = BINDING_BVH_NODES) uniform usamplerBuffer bvh_texels;
 #else
 layout(std430, binding = BINDING_BVH_NODES) readonly buffer NodeBuffer { GpuBvhNode nodes[]; };
 #endif

@@ -31,9 +31,7 @@ void main() {
     uint prim_index;
     float u;
     float v;
-    bool found = batch.any_hit != 0u
-                     ? trace_occluded(origin, dir, t_max)
-                     : trace_closest(origin, dir, t_max, t, prim_index, u, v);
+    bool found = bvh_trace(origin, dir, t_max, batch.any_hit != 0u, t, prim_index, u, v);
     if (found && batch.any_hit == 0u) {
         hit.t = t;
         hit.prim = prim_global_id(primitives[prim_index]);

@@ -10,7 +10,9 @@
 SHARED_BEGIN
 
 // The notes' ease curve: flat at 0 and 1, so the noise has no creases at cell borders.
-INLINE float noise_ease(float t) { return t * t * (3.0f - 2.0f * t); }
+INLINE float noise_ease(float t) {
+    return t * t * (3.0f - 2.0f * t);
+}
 
 // The random unit vector "cached" at a lattice point. A hash of the coordinates stands in
 // for the notes' table of seeds: nothing to upload, the same on GPU and CPU, and no period.

@@ -15,6 +15,8 @@
 // In GLSL the context is the kernel file; in C++ it is a struct (engine/cpu), so these
 // become member functions reading member arrays. No include guard: each context includes it.
 
+#include "shared/ao.h" // the Whitted ambient's occlusion (context-included too)
+
 // ---- surfaces ----
 
 struct ShadingPoint {
@@ -323,7 +325,8 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         // local shading: every light with hard shadows (one sample of each area light),
         // and the ambient term
         radiance += r.weight * direct_light(sp, wo, key, r.depth);
-        radiance += r.weight * material_albedo(sp.material) * frame.background.w;
+        radiance += r.weight * material_albedo(sp.material) * frame.background.w *
+                    ambient_occlusion_at(sp.position, sp.geo_normal, sp.normal, wo, key, r.depth);
     }
     return radiance;
 }

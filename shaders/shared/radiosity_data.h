@@ -51,8 +51,15 @@ STATIC_ASSERT_SIZE(GpuElementShading, 32);
 const uint FORM_FACTOR_CONTOUR = 0u;
 const uint FORM_FACTOR_MONTE_CARLO = 1u;
 
-// 32 bytes of push constants: form factors F(rows[row_begin + r] -> column_begin + c) for
-// r < row_count, c < column_count, written at out[r * column_count + c].
+// What the form-factor kernel writes for row id i and column j (shared/form_factor_visibility.h):
+const uint FF_ROWS = 0u;    // F(i -> j), the matrix's row i
+const uint FF_COLUMNS = 1u; // F(j -> i), its column i: what every element gathers from i
+const uint FF_UPPER = 2u;   // the estimate F(i -> j) for j > i only (0 elsewhere): the half
+                            // of the matrix that reciprocity completes
+
+// 48 bytes of push constants: for r < row_count and c < column_count, with
+// i = rows[row_begin + r] and j = column_begin + c, the entry `mode` asks for, written at
+// out[(row_begin + r) * element_count + j].
 struct FormFactorParams {
     uint row_begin;
     uint row_count;
@@ -62,8 +69,12 @@ struct FormFactorParams {
     uint method; // FORM_FACTOR_*
     uint seed;
     uint element_count;
+    uint mode; // FF_*
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
-STATIC_ASSERT_SIZE(FormFactorParams, 32);
+STATIC_ASSERT_SIZE(FormFactorParams, 48);
 
 // 16 bytes of push constants: for shooter rows[row_begin + r] and hemicube pixel p, the
 // element seen through p, at out[r * pixel_count + p].

@@ -120,7 +120,8 @@ struct FrameParams {
     uint primitive_count;
     uint integrator;
     vec4 lights; // x: total emitter power (sum of area × luminance of emission, the
-                 // normaliser of the emitter pick probability); yzw: unused
+                 // normaliser of the emitter pick probability); y: reach of the Whitted
+                 // ambient's occlusion rays (shared/ao.h; 0: unoccluded); zw: unused
 };
 STATIC_ASSERT_SIZE(FrameParams, 144);
 

@@ -145,8 +145,8 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(v
 // tangent-space normal 2·rgb − 1, its x and y multiplied by the normal scale (as glTF
 // does). The tangent is dP/du made orthogonal to the normal; the map's +y points towards
 // decreasing v (up in the image, glTF's convention), whatever the handedness of the uvs.
-INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim,
-                             uint global_id, vec2 uv, vec3 p) {
+INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim, uint global_id,
+                             vec2 uv, vec3 p) {
     uint id = floatBitsToUint(m.textures.z);
     if (id == NO_TEXTURE) return shading_normal;
     vec3 c = vec3(eval_texture(id, uv, p));

@@ -64,8 +64,17 @@ void check_render_rejected(const BadRender& c, const fs::path& dir) {
 
 } // namespace
 
+std::string textured_scene(const std::string& texture_file) {
+    return "{ \"textures\": { \"t\": { \"type\": \"image\", \"file\": \"" + texture_file +
+           "\" } },\n  \"materials\": { \"m\": { \"type\": \"diffuse\", \"albedo\": [1,1,1], "
+           "\"base_color_texture\": \"t\" } },\n  \"shapes\": [ { \"type\": \"sphere\", "
+           "\"center\": [0,0,5], \"radius\": 1, \"material\": \"m\" } ] }\n";
+}
+
 TEST_CASE("cli: malformed scenes and models exit 2 and name the place") {
     fs::path dir = test::temp_dir("cli-bad-scenes");
+    write_file(dir / "broken.png", "not a png\n");
+    write_file(dir / "truncated.exr", std::string("\x76\x2f\x31\x01\x02\0\0\0channels", 16));
     const std::vector<BadRender> cases = {
         {"JSON syntax: trailing comma", "{\n  \"film\": { \"width\": 16, }\n}\n", ".json", "",
          {"scene.json:2:", "expected"}},
@@ -96,6 +105,12 @@ TEST_CASE("cli: malformed scenes and models exit 2 and name the place") {
          test::read_file(test::source_path("tests/data/scenes/bad-accessor.gltf")), ".gltf", "",
          {"scene.gltf"}},
         {"NaN vertex in a glTF buffer", kNanTriangle, ".gltf", "", {"scene.gltf", "not finite"}},
+        {"texture that is not an image", textured_scene("broken.png"), ".json", "",
+         {"scene.json:1:", "textures.t.file", "broken.png"}},
+        {"truncated EXR texture", textured_scene("truncated.exr"), ".json", "",
+         {"textures.t.file", "truncated.exr"}},
+        {"missing texture file", textured_scene("nowhere.png"), ".json", "",
+         {"textures.t.file", "nowhere.png"}},
         {"a directory as the scene", "", "", quoted(dir), {"lantern: error:"}},
         {"a missing scene file", "", "", quoted(dir / "missing.json"), {"missing.json"}},
     };
@@ -149,7 +164,8 @@ TEST_CASE("cli: absurd render parameters exit 2 and name the option") {
 TEST_CASE("cli: bad inputs to merge, assemble and diff exit 2 and leave the output alone") {
     fs::path dir = test::temp_dir("cli-bad-images");
     auto render = [&](const std::string& name, const std::string& args) {
-        RunResult r = run_lantern("render -q --no-png --spp 1 " + args + " -o " + quoted(dir / name));
+        RunResult r = run_lantern("render --backend embree -q --no-png --spp 1 " + args + " -o " +
+                                  quoted(dir / name));
         REQUIRE(r.exit_code == 0);
     };
     render("a.exr", "--res 8x8");

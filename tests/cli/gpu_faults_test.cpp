@@ -34,8 +34,8 @@ TEST_CASE("cli: a lost device is reported with the pass and the sizes of its dis
     fs::path out = dir / "out.exr";
     test::write_file(out, "previous render");
     // Skip the scene uploads: the loss happens during a sample pass.
-    RunResult r = run_lantern("render --res 24x16 --spp 200 --samples-per-pass 1 -q -o " + quoted(out),
-                              "LANTERN_INJECT_FAULT=device-lost:40");
+    RunResult r = run_lantern("render --res 24x16 --spp 40 --samples-per-pass 1 -q -o " + quoted(out),
+                              "LANTERN_INJECT_FAULT=device-lost:24");
     check_failed_cleanly(r, dir, out);
     CHECK_THAT(r.output, Catch::Contains("VK_ERROR_DEVICE_LOST"));
     CHECK_THAT(r.output, Catch::Contains("during pass"));

@@ -18,7 +18,7 @@ TEST_CASE("cli: diff reports the error metrics, writes a heat map and fails over
     fs::path dir = test::temp_dir("cli-diff");
     for (const char* spec : {"a.exr --spp 2", "b.exr --spp 32"}) {
         std::string s = spec;
-        RunResult r = run_lantern("render --res 24x24 -q --no-png -o " +
+        RunResult r = run_lantern("render --backend embree --res 24x24 -q --no-png -o " +
                                   quoted(dir / s.substr(0, s.find(' '))) + s.substr(s.find(' ')));
         REQUIRE(r.exit_code == 0);
     }

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <regex>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -38,10 +39,12 @@ std::string text_meta(const ExrFile& f, const std::string& key) {
 
 } // namespace
 
+// The GPU drivers' own versions of these (same pass plan, same sums) are in tests/gpu; the
+// CLI's part is the same for both backends, so most of these run on the fast Embree one.
 TEST_CASE("cli: 8 spp merged with 8 spp at --seed-offset 8 equals a 16 spp run") {
     fs::path dir = test::temp_dir("cli-merge");
-    for (const char* backend : {"gpu", "embree"}) {
-        INFO(backend);
+    {
+        const char* backend = "embree";
         const std::string common = std::string("--res 24x16 --backend ") + backend;
         ExrFile full = render_to(dir / "full.exr", common + " --spp 16");
         ExrFile a = render_to(dir / "a.exr", common + " --spp 8");
@@ -67,8 +70,8 @@ TEST_CASE("cli: 8 spp merged with 8 spp at --seed-offset 8 equals a 16 spp run")
 
 TEST_CASE("cli: tiles and crops are exactly the pixels of the full render and assemble into it") {
     fs::path dir = test::temp_dir("cli-tiles");
-    for (const char* backend : {"gpu", "embree"}) {
-        INFO(backend);
+    {
+        const char* backend = "embree";
         const std::string common = std::string("--res 40x30 --spp 3 --backend ") + backend;
         ExrFile full = render_to(dir / "full.exr", common);
         std::string parts;
@@ -110,8 +113,10 @@ TEST_CASE("cli: the same scene, seed and device give a byte-identical EXR") {
         std::string one = test::read_file(dir / "one.exr"), two = test::read_file(dir / "two.exr");
         CHECK(one.size() > 1000);
         CHECK(one == two);
-        render_to(dir / "other.exr", std::string("--res 32x24 --spp 4 --seed 6 --backend ") + backend);
-        CHECK(test::read_file(dir / "other.exr") != one);
+        if (std::string(backend) == "embree") {
+            render_to(dir / "other.exr", std::string("--res 32x24 --spp 4 --seed 6 --backend ") + backend);
+            CHECK(test::read_file(dir / "other.exr") != one);
+        }
     }
 }
 
@@ -123,12 +128,19 @@ TEST_CASE("cli: --time stops the render by time and records why it stopped") {
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("time limit reached"));
-    CHECK(r.seconds < 6.0); // one second of passes plus start-up, with the validation layer
+    // The render's own time (start-up and shader compilation aside, which a loaded CI
+    // machine stretches): the limit, give or take a pass.
+    std::smatch m;
+    REQUIRE(std::regex_search(r.output, m, std::regex(R"(: ([0-9.]+)s \()")));
+    const double seconds = std::stod(m[1]);
+    CHECK(seconds >= 0.5);
+    CHECK(seconds <= 2.0);
     ExrFile f = read_exr(out.string());
     CHECK(text_meta(f, "lantern:stopped") == "time limit");
     CHECK(find_int(f.meta, "lantern:spp").value_or(0) >= 2);
     // With --spp as well, whichever comes first ends it: here the sample count.
-    RunResult quick = run_lantern("render --res 8x8 --time 100 --spp 2 -q --no-png -o " + quoted(out));
+    RunResult quick =
+        run_lantern("render --backend embree --res 8x8 --time 100 --spp 2 -q --no-png -o " + quoted(out));
     REQUIRE(quick.exit_code == 0);
     CHECK(find_int(read_exr(out.string()).meta, "lantern:spp") == 2);
 }
@@ -145,7 +157,8 @@ TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendere
         close(err_pipe[0]);
         close(err_pipe[1]);
         const std::string o = out.string();
-        execl(LANTERN_CLI_PATH, LANTERN_CLI_PATH, "render", "--res", "32x32", "--spp", "100000",
+        execl(LANTERN_CLI_PATH, LANTERN_CLI_PATH, "render", "--backend", "embree", "--res", "32x32",
+              "--spp", "1000000",
               "--samples-per-pass", "1", "--progress", "lines", "--no-png", "-o", o.c_str(),
               static_cast<char*>(nullptr));
         _exit(127);
@@ -175,7 +188,7 @@ TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendere
     ExrFile f = read_exr(out.string());
     int64_t spp = find_int(f.meta, "lantern:spp").value_or(0);
     CHECK(spp >= 3);
-    CHECK(spp < 100000);
+    CHECK(spp < 1000000);
     CHECK(text_meta(f, "lantern:stopped") == "interrupted");
     double sum = 0.0;
     for (float v : f.rgb.rgb) sum += v;

@@ -12,45 +12,6 @@ using namespace lantern;
 
 namespace {
 
-struct Pair {
-    Scene scene;
-    double expected;
-    const char* name;
-};
-
-Pair parallel_squares() {
-    Pair p{test::empty_scene(), 0.199825, "parallel unit squares 1 apart"};
-    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
-    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, m);
-    test::add_quad_facing(p.scene, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0, 0, -1}, m);
-    return p;
-}
-
-Pair parallel_rectangles() {
-    Pair p{test::empty_scene(), 0.475576, "parallel 1 x 1.5 rectangles 0.5 apart"};
-    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
-    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1.5f, 0}, {0, 1.5f, 0}, {0, 0, 1}, m);
-    test::add_quad_facing(p.scene, {0, 0, 0.5f}, {1, 0, 0.5f}, {1, 1.5f, 0.5f}, {0, 1.5f, 0.5f},
-                          {0, 0, -1}, m);
-    return p;
-}
-
-Pair perpendicular_squares() {
-    Pair p{test::empty_scene(), 0.200044, "perpendicular unit squares sharing an edge"};
-    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
-    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, {0, 1, 0}, m);
-    test::add_quad_facing(p.scene, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, m);
-    return p;
-}
-
-Pair coaxial_disks() {
-    Pair p{test::empty_scene(), 0.381966, "coaxial unit disks 1 apart"};
-    uint32_t m = test::add_material(p.scene, glm::vec3(0.5f));
-    test::add_disk(p.scene, {0, 0, 0}, {0, 0, 1}, 1.0f, 96, m);
-    test::add_disk(p.scene, {0, 0, 1}, {0, 0, -1}, 1.0f, 96, m);
-    return p;
-}
-
 struct Measured {
     double f01 = 0.0, f10 = 0.0;
     double area0 = 0.0, area1 = 0.0;
@@ -106,10 +67,8 @@ TEST_CASE("form factors: Lambert's point-to-polygon formula matches the kernel's
 }
 
 TEST_CASE("form factors: closed forms within 1 % (contour quadrature, Embree visibility)") {
-    for (const Pair& p : {parallel_squares(), parallel_rectangles(), perpendicular_squares(),
-                          coaxial_disks()}) {
-        float patch = p.name == std::string("coaxial unit disks 1 apart") ? 0.6f : 0.2f;
-        Measured m = measure(p.scene, FormFactorMethod::contour, patch, 16);
+    for (const radiosity::AnalyticCase& p : radiosity::analytic_cases()) {
+        Measured m = measure(p.scene, FormFactorMethod::contour, p.patch_size, 16);
         INFO(p.name << ": F = " << m.f01 << " (expected " << p.expected << ")");
         CHECK(std::abs(m.f01 - p.expected) <= 0.01 * p.expected);
         // Reciprocity A_i F_ij = A_j F_ji for the surfaces.
@@ -120,14 +79,15 @@ TEST_CASE("form factors: closed forms within 1 % (contour quadrature, Embree vis
 TEST_CASE("form factors: Monte Carlo and hemicube variants are close to the closed forms") {
     // The notes' kernel sampled over both areas, and the hemicube from each patch centre:
     // coarser estimators, compared for the record (see the accuracy table in the docs).
-    Pair p = parallel_squares();
-    Measured mc = measure(p.scene, FormFactorMethod::monte_carlo, 0.2f, 64);
-    Measured hc = measure(p.scene, FormFactorMethod::hemicube, 0.2f, 1);
+    const std::vector<radiosity::AnalyticCase> cases = radiosity::analytic_cases();
+    const radiosity::AnalyticCase& p = cases[0]; // parallel squares
+    Measured mc = measure(p.scene, FormFactorMethod::monte_carlo, 0.36f, 64);
+    Measured hc = measure(p.scene, FormFactorMethod::hemicube, 0.36f, 1);
     INFO("monte carlo " << mc.f01 << ", hemicube " << hc.f01 << ", expected " << p.expected);
     CHECK(std::abs(mc.f01 - p.expected) <= 0.01 * p.expected);
     CHECK(std::abs(hc.f01 - p.expected) <= 0.02 * p.expected);
-    Pair q = perpendicular_squares();
-    Measured hq = measure(q.scene, FormFactorMethod::hemicube, 0.2f, 1);
+    const radiosity::AnalyticCase& q = cases[2]; // perpendicular squares
+    Measured hq = measure(q.scene, FormFactorMethod::hemicube, 0.36f, 1);
     INFO("hemicube, perpendicular " << hq.f01 << ", expected " << q.expected);
     CHECK(std::abs(hq.f01 - q.expected) <= 0.05 * q.expected);
 }

@@ -14,7 +14,9 @@ using lantern::test::write_file;
 
 namespace {
 
-uint32_t bits(float f) { return glm::floatBitsToUint(f); }
+uint32_t bits(float f) {
+    return glm::floatBitsToUint(f);
+}
 
 } // namespace
 

@@ -102,8 +102,8 @@ std::string model_json(const Model& m) {
            png_data_uri(colour) + R"("}, {"uri": ")" + png_data_uri(flat_normal) + R"("})" +
            m.extra_images + R"(],
   "buffers": [{"byteLength": )" +
-           std::to_string(buffer.size()) +
-           R"(, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}],
+           std::to_string(buffer.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+           base64(buffer) + R"("}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
                   {"buffer": 0, "byteOffset": 48, "byteLength": 48},
                   {"buffer": 0, "byteOffset": 96, "byteLength": 32},

@@ -9,7 +9,9 @@ using lantern::test::check_scene_error_at;
 
 namespace {
 
-Scene load(const std::string& text) { return load_scene_json(text, "m.json", ""); }
+Scene load(const std::string& text) {
+    return load_scene_json(text, "m.json", "");
+}
 
 const Material& named(const Scene& s, const std::string& name) {
     for (const Material& m : s.materials) {
@@ -139,8 +141,8 @@ TEST_CASE("materials: values out of range and keys of other types are errors", "
                          "expected a number in [0, 1]");
     check_scene_error_at(material(R"({"type": "phong", "exponent": -1})"), "materials.m.exponent",
                          "-1", "expected a number in [0, 100000]");
-    check_scene_error_at(material(R"({"type": "gooch", "cool": [0, 0, 2]})"),
-                         "materials.m.cool[2]", "2]", "expected a number in [0, 1]");
+    check_scene_error_at(material(R"({"type": "gooch", "cool": [0, 0, 2]})"), "materials.m.cool[2]",
+                         "2]", "expected a number in [0, 1]");
     check_scene_error_at(material(R"({"type": "diffuse", "normal_scale": -1})"),
                          "materials.m.normal_scale", "-1", "expected a number in [0, 10]");
     // Each type accepts its own keys only.
@@ -161,9 +163,9 @@ TEST_CASE("materials: texture names must be defined", "[materials][textures]") {
     check_scene_error_at(material(R"({"type": "diffuse", "base_color_texture": "brick"})"),
                          "materials.m.base_color_texture", "\"brick\"}}}",
                          "unknown texture 'brick' (defined: bricks)");
-    check_scene_error_at(
-        R"({"materials": {"m": {"type": "diffuse", "normal_texture": "bumps"}}})",
-        "materials.m.normal_texture", "\"bumps\"", "unknown texture 'bumps' (no textures are defined)");
+    check_scene_error_at(R"({"materials": {"m": {"type": "diffuse", "normal_texture": "bumps"}}})",
+                         "materials.m.normal_texture", "\"bumps\"",
+                         "unknown texture 'bumps' (no textures are defined)");
     check_scene_error_at(material(R"({"type": "diffuse", "emission_texture": 3})"),
                          "materials.m.emission_texture", "3}", "expected a string");
 }

@@ -28,8 +28,8 @@ TextureContext context(const FlatScene& flat) {
 }
 
 void check_near(glm::vec4 a, glm::vec4 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs (" << b.x << ", "
-             << b.y << ", " << b.z << ", " << b.w << ")");
+    INFO("(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs (" << b.x << ", " << b.y
+             << ", " << b.z << ", " << b.w << ")");
     CHECK(a.x == Approx(b.x).margin(margin));
     CHECK(a.y == Approx(b.y).margin(margin));
     CHECK(a.z == Approx(b.z).margin(margin));
@@ -167,8 +167,8 @@ TEST_CASE("texture eval: shading normals and texture coordinates of hits", "[tex
     // Triangle 1 of the first quad is (c0, c2, c3): barycentrics (u, v) weight c2 and c3.
     glm::vec3 n;
     glm::vec2 uv;
-    ctx.surface_attributes(flat.primitives[1], 1u, glm::vec3(0.5f, 0.7f, 0.0f),
-                           glm::vec3(0, 0, 1), 0.2f, 0.5f, n, uv);
+    ctx.surface_attributes(flat.primitives[1], 1u, glm::vec3(0.5f, 0.7f, 0.0f), glm::vec3(0, 0, 1),
+                           0.2f, 0.5f, n, uv);
     CHECK(n == glm::vec3(0, 0, 1)); // no vertex normals: the geometric one
     CHECK(uv.x == Approx(0.2f));    // 0.3·(0,0) + 0.2·(1,1) + 0.5·(0,1)
     CHECK(uv.y == Approx(0.7f));

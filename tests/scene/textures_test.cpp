@@ -164,7 +164,8 @@ TEST_CASE("textures: missing, broken and ambiguous image files", "[textures][err
     write_file(dir + "/broken.png", "this is not a PNG file at all");
     write_file(dir + "/photo.bmp", "BM");
     {
-        InputError e = error_in(dir, R"({"textures": {"t": {"type": "image", "file": "nope.png"}}})");
+        InputError e =
+            error_in(dir, R"({"textures": {"t": {"type": "image", "file": "nope.png"}}})");
         INFO(e.what());
         CHECK(e.json_path == "textures.t.file");
         CHECK(e.line == 1);
@@ -185,8 +186,9 @@ TEST_CASE("textures: missing, broken and ambiguous image files", "[textures][err
         InputError e =
             error_in(dir, R"({"textures": {"t": {"type": "image", "file": "photo.bmp"}}})");
         CHECK(e.json_path == "textures.t.file");
-        CHECK_THAT(e.what_is_wrong,
-                   Catch::Contains("expected a .png, .jpg, .jpeg or .exr file but found 'photo.bmp'"));
+        CHECK_THAT(
+            e.what_is_wrong,
+            Catch::Contains("expected a .png, .jpg, .jpeg or .exr file but found 'photo.bmp'"));
     }
     {
         // One image as both a colour and a normal map: sRGB or not is ambiguous.
@@ -201,6 +203,21 @@ TEST_CASE("textures: missing, broken and ambiguous image files", "[textures][err
             "materials": {"m": {"type": "diffuse", "base_color_texture": "t",
                                 "normal_texture": "t"}}})");
         CHECK(s.textures[0].srgb_decoded);
+    }
+    {
+        // A header claiming a 20000-pixel-wide image is refused before anything is decoded.
+        std::string huge = png_bytes(1, 1, 3, {1, 2, 3});
+        huge[16] = 0;
+        huge[17] = 0;
+        huge[18] = char(0x4e);
+        huge[19] = char(0x20); // width 20000, big-endian
+        write_file(dir + "/huge.png", huge);
+        InputError e =
+            error_in(dir, R"({"textures": {"t": {"type": "image", "file": "huge.png"}}})");
+        INFO(e.what());
+        CHECK(e.json_path == "textures.t.file");
+        CHECK_THAT(e.what_is_wrong,
+                   Catch::Contains("image is 20000×1, larger than textures may be"));
     }
     check_scene_error_at(R"({"textures": {"t": {"type": "image"}}})", "textures.t", "{\"type\"",
                          "missing required key 'file'");
@@ -228,7 +245,8 @@ TEST_CASE("environment: an equirectangular image replaces the background", "[tex
     Scene dark = load_in(dir, R"({"environment": {"file": "sky.exr", "intensity": 0}})");
     CHECK_FALSE(dark.has_emitters());
 
-    InputError both = error_in(dir, R"({"background": [1, 1, 1], "environment": {"file": "sky.exr"}})");
+    InputError both =
+        error_in(dir, R"({"background": [1, 1, 1], "environment": {"file": "sky.exr"}})");
     CHECK(both.json_path == "environment");
     CHECK_THAT(both.what_is_wrong, Catch::Contains("cannot be combined with 'background'"));
     InputError missing = error_in(dir, R"({"environment": {"file": "none.exr"}})");
@@ -238,8 +256,7 @@ TEST_CASE("environment: an equirectangular image replaces the background", "[tex
                          "environment.file", "\"sky.exr\"", "not found");
     check_scene_error_at(R"({"environment": {"image": "sky.exr"}})", "environment.image",
                          "\"image\"", "unknown key 'image'");
-    InputError negative =
-        error_in(dir, R"({"environment": {"file": "sky.exr", "intensity": -1}})");
+    InputError negative = error_in(dir, R"({"environment": {"file": "sky.exr", "intensity": -1}})");
     CHECK(negative.json_path == "environment.intensity");
     CHECK_THAT(negative.what_is_wrong, Catch::Contains("expected a number >= 0"));
 }

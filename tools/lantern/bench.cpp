@@ -1,4 +1,7 @@
 #include "bench.h"
+#include "bench_ao.h"
+#include "bench_radiosity.h"
+#include "bench_traversal.h"
 
 #include "core/error.h"
 #include "cpu/path_tracer.h"
@@ -66,6 +69,14 @@ const std::vector<BenchSection>& bench_sections() {
     static const std::vector<BenchSection> table = {
         {"pathtrace", "path-traced samples per second, Cornell box, GPU vs Embree backend",
          bench_pathtrace},
+        {"bvh", "BVH build time, SAH cost, nodes and bytes per triangle: ours vs Embree",
+         bench_bvh},
+        {"traversal", "primary, shadow and diffuse Mrays/s: every GPU layout vs Embree",
+         bench_traversal},
+        {"ao", "SSAO vs ray-traced AO ms per 1920x1080 frame at equal samples, and their error",
+         bench_ao},
+        {"radiosity", "form factors/s with visibility GPU vs Embree, solve times, patch counts, "
+                      "closed-form accuracy", bench_radiosity},
     };
     return table;
 }

@@ -58,6 +58,11 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.seed >= 0) scene.film.seed = uint32_t(a.seed);
     if (a.max_depth > 0) scene.max_depth = a.max_depth;
     if (!a.integrator.empty()) scene.integrator = a.integrator;
+    if (a.ao_radius >= 0.0f) scene.ao.radius = a.ao_radius;
+    if (a.ao_distance >= 0.0f) scene.ao.max_distance = a.ao_distance;
+    if (a.ao_bias >= 0.0f) scene.ao.bias = a.ao_bias;
+    if (a.ao_samples > 0) scene.ao.samples = a.ao_samples;
+    if (a.ao_blur >= 0) scene.ao.blur = uint32_t(a.ao_blur);
 }
 
 // --crop X,Y,W,H or --tile I/N (the I-th of N bands of whole rows, from the top).
@@ -132,6 +137,31 @@ ToneMap parse_tonemap(const std::string& s) {
     throw InputError("--tonemap '" + s + "': expected clamp or filmic");
 }
 
+// An integrator that renders whole frames only (a screen-space one, say) ignores the crop;
+// its output is cut to the region here, so that every integrator honours --crop/--tile.
+void crop_to_region(RenderOutput& out, uint32_t w, uint32_t h, const PixelRect& r) {
+    if (out.beauty.width == r.width && out.beauty.height == r.height) return;
+    if (out.beauty.width != w || out.beauty.height != h)
+        throw std::logic_error("the integrator returned a " + std::to_string(out.beauty.width) +
+                               "x" + std::to_string(out.beauty.height) + " image for a " +
+                               std::to_string(w) + "x" + std::to_string(h) + " frame");
+    Image cropped = make_image(r.width, r.height);
+    for (uint32_t y = 0; y < r.height; ++y)
+        for (uint32_t x = 0; x < r.width; ++x) cropped.set(x, y, out.beauty.at(r.x + x, r.y + y));
+    out.beauty = std::move(cropped);
+    for (ImageLayer& layer : out.layers) {
+        const size_t n = layer.channels.size();
+        if (layer.data.size() != n * size_t(w) * h) continue; // write_exr reports the mismatch
+        std::vector<float> data(n * r.pixel_count());
+        for (uint32_t y = 0; y < r.height; ++y)
+            for (uint32_t x = 0; x < r.width; ++x)
+                for (size_t c = 0; c < n; ++c)
+                    data[(size_t(y) * r.width + x) * n + c] =
+                        layer.data[((size_t(r.y) + y) * w + r.x + x) * n + c];
+        layer.data = std::move(data);
+    }
+}
+
 const char* stop_reason(const RenderStats& s) {
     if (s.cancelled) return "interrupted";
     if (s.timed_out) return "time limit";
@@ -188,6 +218,7 @@ int run_render(const RenderArgs& a) {
     RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
     std::signal(SIGINT, SIG_DFL);
     bar.finish();
+    crop_to_region(result, w, h, options.crop);
     const RenderStats& stats = result.stats;
     if (stats.samples_per_pixel == 0) {
         std::fprintf(stderr, "lantern: interrupted before the first pass finished; nothing written\n");
@@ -325,6 +356,24 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     for (const auto& e : integrators())
         integrator_help += std::string("\n  ") + e.name + ": " + e.description;
     r->add_option("--integrator", a.integrator, integrator_help);
+    r->add_option("--ao-radius", a.ao_radius,
+                  "SSAO hemisphere radius in scene units; 0 = a tenth of the scene's size "
+                  "[default: the scene's integrator.ao_radius]")
+        ->check(CLI::NonNegativeNumber);
+    r->add_option("--ao-distance", a.ao_distance,
+                  "Ray-traced AO: reach of the occlusion rays; 0 = the radius [default: the "
+                  "scene's integrator.ao_distance]")
+        ->check(CLI::NonNegativeNumber);
+    r->add_option("--ao-bias", a.ao_bias,
+                  "SSAO depth bias, a fraction of the radius [default: the scene's, 0.025]")
+        ->check(CLI::Range(0.0f, 1.0f));
+    r->add_option("--ao-samples", a.ao_samples,
+                  "SSAO kernel samples, and ray-traced AO rays per pixel sample [default: the "
+                  "scene's, 16]")
+        ->check(CLI::Range(1u, 64u));
+    r->add_option("--ao-blur", a.ao_blur,
+                  "SSAO depth-aware blur radius in pixels, 0 = off [default: the scene's, 2]")
+        ->check(CLI::Range(0, 8));
     r->add_option("--exposure", a.exposure, "PNG exposure in stops [default: 0]");
     r->add_option("--tonemap", a.tonemap,
                   "PNG tone mapping before sRGB encoding: clamp or filmic (ACES fit) [default: clamp]")

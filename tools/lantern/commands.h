@@ -23,6 +23,11 @@ struct RenderArgs {
     std::string device;
     std::string backend = "gpu";
     std::string integrator;
+    float ao_radius = -1.0f;   // < 0 → the scene's integrator.ao_radius
+    float ao_distance = -1.0f; // < 0 → the scene's integrator.ao_distance
+    float ao_bias = -1.0f;     // < 0 → the scene's integrator.ao_bias
+    uint32_t ao_samples = 0;   // 0 → the scene's integrator.ao_samples
+    int32_t ao_blur = -1;      // < 0 → the scene's integrator.ao_blur
     float exposure = 0.0f;
     std::string tonemap = "clamp";
     std::string progress = "auto";

@@ -5,6 +5,7 @@
 #include "cpu/radiosity.h"
 #include "gpu/path_tracer.h"
 #include "gpu/radiosity.h"
+#include "render_ao.h"
 
 namespace lantern::cli {
 
@@ -60,6 +61,14 @@ const std::vector<IntegratorEntry>& integrators() {
          "radiosity: patches with adaptive subdivision, form factors with ray-traced "
          "visibility, Gauss-Seidel / Jacobi / progressive solution, Gouraud display",
          render_radiosity},
+        {"ao",
+         "ray-traced ambient occlusion (the notes' A_p by Monte Carlo) at the first hit: "
+         "integrator.ao_samples rays per sample within ao_distance; grey image and 'ao' layer",
+         render_ao},
+        {"ssao",
+         "screen-space ambient occlusion from a G-buffer: ao_samples kernel points within "
+         "ao_radius, range check, falloff, depth-aware blur; grey image and 'ao' layer",
+         render_ssao},
     };
     return table;
 }

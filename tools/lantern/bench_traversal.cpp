@@ -1,0 +1,176 @@
+#include "bench_traversal.h"
+
+#include "bench_rays.h"
+#include "bench_scenes.h"
+
+#include "bvh/gpu_layout.h"
+#include "cpu/embree_bvh.h"
+#include "cpu/embree_scene.h"
+#include "gpu/ray_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace lantern::cli {
+
+namespace {
+
+constexpr double kRequiredAgreement = 0.9999;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Runs f warmup + runs times; f appends its measurements (one per series) to `series`.
+std::vector<double> medians(const BenchOptions& o, size_t count,
+                            const std::function<void(std::vector<double>&)>& f) {
+    std::vector<std::vector<double>> samples(count);
+    for (uint32_t i = 0; i < o.warmup + std::max(o.runs, 1u); ++i) {
+        std::vector<double> one;
+        f(one);
+        if (i < o.warmup) continue;
+        for (size_t k = 0; k < count && k < one.size(); ++k) samples[k].push_back(one[k]);
+    }
+    std::vector<double> out;
+    for (auto& s : samples) out.push_back(median(s));
+    return out;
+}
+
+uint32_t primary_size(const BenchOptions& o) { return o.quick ? 64 : 1024; }
+
+} // namespace
+
+void bench_bvh(BenchEnv& env) {
+    const BenchOptions& o = env.options;
+    for (const auto& s : bench_scenes(o)) {
+        const FlatScene& flat = s->flat;
+        const double tris = std::max<double>(1.0, double(flat.primitives.size()));
+        auto bounds = primitive_bounds(flat.primitives);
+        Bvh ours;
+        double ours_ms = medians(o, 1, [&](std::vector<double>& out) {
+            auto t0 = std::chrono::steady_clock::now();
+            ours = build_bvh(bounds);
+            out.push_back(ms_since(t0));
+        })[0];
+        Bvh theirs;
+        double theirs_ms = medians(o, 1, [&](std::vector<double>& out) {
+            auto t0 = std::chrono::steady_clock::now();
+            theirs = cpu::build_embree_bvh(flat.primitives);
+            out.push_back(ms_since(t0));
+        })[0];
+        double scene_ms = medians(o, 1, [&](std::vector<double>& out) {
+            cpu::EmbreeScene e(flat);
+            out.push_back(e.build_ms());
+        })[0];
+        const std::string& n = s->name;
+        auto row = [&](const std::string& metric, const std::string& variant, double v,
+                       const std::string& unit) {
+            env.report.add({"bvh", n, metric, variant, v, unit});
+        };
+        row("build ms", "ours (binned SAH, all threads)", ours_ms, "ms");
+        row("build ms", "embree rtcBuildBVH high (binary, spatial splits)", theirs_ms, "ms");
+        row("build ms", "embree scene commit (high quality, for tracing)", scene_ms, "ms");
+        row("SAH cost", "ours", bvh_sah_cost(ours), "");
+        row("SAH cost", "embree high (binary)", bvh_sah_cost(theirs), "");
+        row("SAH cost", "ratio ours / embree", bvh_sah_cost(ours) / std::max(1e-9, bvh_sah_cost(theirs)), "×");
+        row("depth", "ours", ours.depth, "");
+        row("nodes", "ours canonical (binary)", double(ours.nodes.size()), "");
+        row("leaves", "ours canonical", double(bvh_leaf_count(ours)), "");
+        for (BvhLayout layout : all_layouts()) {
+            GpuBvh g;
+            double convert_ms = medians(o, 1, [&](std::vector<double>& out) {
+                auto t0 = std::chrono::steady_clock::now();
+                g = make_gpu_bvh(layout, ours, flat.primitives);
+                out.push_back(ms_since(t0));
+            })[0];
+            std::string l = layout_name(layout);
+            row("nodes", l, double(g.node_count()), "");
+            row("depth", l, double(g.depth), "");
+            row("bytes/triangle", l + " nodes", double(g.node_bytes()) / tris, "B");
+            row("bytes/triangle", l + " nodes + primitives",
+                double(g.node_bytes() + g.primitives.size() * sizeof(shader::GpuPrimitive)) / tris,
+                "B");
+            row("convert ms", l, convert_ms, "ms");
+        }
+    }
+}
+
+void bench_traversal(BenchEnv& env) {
+    const BenchOptions& o = env.options;
+    for (const auto& s : bench_scenes(o)) {
+        const FlatScene& flat = s->flat;
+        cpu::EmbreeScene embree(flat);
+        uint32_t size = primary_size(o);
+        std::vector<RayBatch> batches = make_ray_batches(s->scene, flat, embree, size, size, 7);
+        const std::string& n = s->name;
+
+        std::vector<std::vector<shader::GpuHit>> reference;
+        std::vector<double> embree_rate;
+        for (const RayBatch& b : batches) {
+            reference.push_back(embree.trace(b.rays, b.any_hit));
+            double ms = medians(o, 1, [&](std::vector<double>& out) {
+                auto t0 = std::chrono::steady_clock::now();
+                embree.trace(b.rays, b.any_hit);
+                out.push_back(ms_since(t0));
+            })[0];
+            double rate = double(b.rays.size()) / std::max(ms, 1e-6) * 1e-3;
+            embree_rate.push_back(rate);
+            env.report.add({"traversal", n, b.name + " Mrays/s", "embree (all threads)", rate, "Mrays/s"});
+            env.report.add({"traversal", n, b.name + " rays", "count", double(b.rays.size()), ""});
+        }
+
+        Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
+        for (BvhLayout layout : all_layouts()) {
+            const std::string l = layout_name(layout);
+            gpu::RayTracer tracer(env.ctx, s->scene, flat, bvh, layout);
+            // Validate every batch before timing anything of this layout.
+            bool valid = true;
+            for (size_t k = 0; k < batches.size(); ++k) {
+                auto hits = tracer.trace(batches[k].rays, batches[k].any_hit);
+                double agree = hit_agreement(hits, reference[k], batches[k].any_hit);
+                env.report.add({"traversal", n, batches[k].name + " agreement", l + " vs embree",
+                                100.0 * agree, "%"});
+                if (agree < kRequiredAgreement) {
+                    char what[256];
+                    std::snprintf(what, sizeof what,
+                                  "%s %s: %s agrees with Embree on %.4f %% of the rays (< %.2f %%)",
+                                  n.c_str(), batches[k].name.c_str(), l.c_str(), 100.0 * agree,
+                                  100.0 * kRequiredAgreement);
+                    env.report.fail("traversal", what);
+                    valid = false;
+                }
+            }
+            if (!valid) continue;
+            for (size_t k = 0; k < batches.size(); ++k) {
+                const RayBatch& b = batches[k];
+                std::vector<double> m = medians(o, 2, [&](std::vector<double>& out) {
+                    gpu::TraceTimes t;
+                    tracer.trace(b.rays, b.any_hit, t);
+                    out.push_back(t.kernel_ms);
+                    out.push_back(t.wall_ms);
+                });
+                double rays = double(b.rays.size());
+                double kernel = rays / std::max(m[0], 1e-6) * 1e-3;
+                double wall = rays / std::max(m[1], 1e-6) * 1e-3;
+                const std::string metric = b.name + " Mrays/s";
+                if (m[0] > 0.0)
+                    env.report.add({"traversal", n, metric, "gpu " + l + " (kernel)", kernel, "Mrays/s"});
+                env.report.add({"traversal", n, metric, "gpu " + l + " (wall)", wall, "Mrays/s"});
+                if (m[0] > 0.0)
+                    env.report.add({"traversal", n, b.name + " ratio gpu/embree", l + " (kernel)",
+                                    kernel / embree_rate[k], "×"});
+                env.report.add({"traversal", n, b.name + " ratio gpu/embree", l + " (wall)",
+                                wall / embree_rate[k], "×"});
+            }
+        }
+    }
+}
+
+} // namespace lantern::cli
