@@ -26,7 +26,7 @@ lantern_test(core lantern_core lantern_scene)
 lantern_test(scene lantern_scene)
 target_include_directories(test_scene PRIVATE /usr/include/stb) # stb_image_write for fixtures
 lantern_test(io lantern_io)
-lantern_test(bvh lantern_bvh)
+lantern_test(bvh lantern_bvh lantern_cpu)
 lantern_test(gpu lantern_gpu lantern_cpu lantern_io)
 lantern_test(cpu lantern_cpu lantern_io)
 lantern_test(radiosity lantern_radiosity lantern_cpu lantern_io)

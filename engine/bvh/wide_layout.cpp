@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <limits>
@@ -93,8 +92,7 @@ struct Collapser {
             const BvhNode& node = bvh.nodes[k];
             Choice& c = choice[k];
             float area = node.bounds.half_area();
-            static const float kp = getenv("KPRIM") ? float(atof(getenv("KPRIM"))) : kPrimCost; // TEMP
-            float prim_cost = kp * area * float(sub_count[k]);
+            float prim_cost = kPrimCost * area * float(sub_count[k]);
             if (node.is_leaf()) {
                 uint32_t slots = leaf_slots(uint32_t(k));
                 for (uint32_t i = 0; i < kArity; ++i) {

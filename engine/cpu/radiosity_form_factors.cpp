@@ -36,8 +36,7 @@ struct FormFactorContext {
 };
 
 static_assert(uint32_t(radiosity::FormFactorBackend::Query::rows) == FF_ROWS &&
-                  uint32_t(radiosity::FormFactorBackend::Query::columns) == FF_COLUMNS &&
-                  uint32_t(radiosity::FormFactorBackend::Query::upper) == FF_UPPER,
+                  uint32_t(radiosity::FormFactorBackend::Query::columns) == FF_COLUMNS,
               "queries are the kernel's modes");
 
 } // namespace

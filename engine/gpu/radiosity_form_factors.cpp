@@ -15,12 +15,16 @@ namespace lantern::gpu {
 RadiosityFormFactors::RadiosityFormFactors(vk::Context& ctx, const SceneBuffers& buffers,
                                            const RadiositySettings& settings, uint32_t seed)
     : ctx_(ctx), buffers_(buffers), settings_(settings), seed_(seed) {
-    form_factor_pipeline_ = std::make_unique<vk::ComputePipeline>(
-        ctx, lantern_spv_radiosity_form_factors, sizeof(lantern_spv_radiosity_form_factors),
-        RAD_FORM_FACTOR_BINDING_COUNT, sizeof(shader::FormFactorParams), "radiosity_form_factors");
-    hemicube_pipeline_ = std::make_unique<vk::ComputePipeline>(
-        ctx, lantern_spv_radiosity_hemicube, sizeof(lantern_spv_radiosity_hemicube),
-        RAD_HEMICUBE_BINDING_COUNT, sizeof(shader::HemicubeParams), "radiosity_hemicube");
+    // Only the kernel the method needs is built (pipeline creation is slow on CPU devices).
+    if (settings.form_factors == FormFactorMethod::hemicube)
+        hemicube_pipeline_ = std::make_unique<vk::ComputePipeline>(
+            ctx, lantern_spv_radiosity_hemicube, sizeof(lantern_spv_radiosity_hemicube),
+            RAD_HEMICUBE_BINDING_COUNT, sizeof(shader::HemicubeParams), "radiosity_hemicube");
+    else
+        form_factor_pipeline_ = std::make_unique<vk::ComputePipeline>(
+            ctx, lantern_spv_radiosity_form_factors, sizeof(lantern_spv_radiosity_form_factors),
+            RAD_FORM_FACTOR_BINDING_COUNT, sizeof(shader::FormFactorParams),
+            "radiosity_form_factors");
 }
 
 RadiosityFormFactors::~RadiosityFormFactors() = default;

@@ -5,6 +5,7 @@
 
 #include "shaders/trace_rays.spv.h"
 #include "shaders/trace_rays_bvh8q.spv.h"
+#include "shaders/trace_rays_bvh8q_tri.spv.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,7 @@ namespace lantern::gpu {
 RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, BvhLayout layout) : ctx_(ctx) {
     FlatScene flat = flatten_scene(scene);
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, layout);
+    triangles_only_ = flat.sphere_count == 0;
     make_pipeline();
 }
 
@@ -21,6 +23,7 @@ RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, const FlatScene& flat
                      BvhLayout layout)
     : ctx_(ctx) {
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, bvh, layout);
+    triangles_only_ = flat.sphere_count == 0;
     make_pipeline();
 }
 
@@ -34,9 +37,15 @@ void RayTracer::make_pipeline() {
             sizeof(shader::RayBatchParams), "trace_rays");
         break;
     case BvhLayout::bvh8q:
-        pipeline_ = std::make_unique<vk::ComputePipeline>(
-            ctx_, lantern_spv_trace_rays_bvh8q, sizeof(lantern_spv_trace_rays_bvh8q),
-            TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q");
+        // Without spheres, the kernel that has no sphere test (lavapipe runs every branch).
+        if (triangles_only_)
+            pipeline_ = std::make_unique<vk::ComputePipeline>(
+                ctx_, lantern_spv_trace_rays_bvh8q_tri, sizeof(lantern_spv_trace_rays_bvh8q_tri),
+                TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q_tri");
+        else
+            pipeline_ = std::make_unique<vk::ComputePipeline>(
+                ctx_, lantern_spv_trace_rays_bvh8q, sizeof(lantern_spv_trace_rays_bvh8q),
+                TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q");
         break;
     }
 }

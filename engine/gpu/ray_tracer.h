@@ -1,6 +1,7 @@
 // Host driver of kernels/trace_rays*.comp: closest-hit or any-hit queries for a ray batch
-// over one BVH layout (trace_rays: bvh2, trace_rays_bvh8q: bvh8q), split into dispatches
-// within the device's group-count limit.
+// over one BVH layout (trace_rays: bvh2; trace_rays_bvh8q, or trace_rays_bvh8q_tri for
+// scenes without spheres: bvh8q), split into dispatches within the device's group-count
+// limit.
 #pragma once
 
 #include "gpu/scene_buffers.h"
@@ -40,6 +41,7 @@ class RayTracer {
     vk::Context& ctx_;
     std::unique_ptr<SceneBuffers> buffers_;
     std::unique_ptr<vk::ComputePipeline> pipeline_;
+    bool triangles_only_ = false;
 };
 
 } // namespace lantern::gpu

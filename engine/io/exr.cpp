@@ -122,6 +122,152 @@ void check_readable(const std::string& path) {
     if (deep) input_error(path, "deep OpenEXR images are not supported");
 }
 
+// OpenEXR allocates what a header declares before it reads it: a string attribute claiming
+// 2 GB, a preview image of a billion pixels or a data window of as many costs that much
+// memory even in a 1 KB file (found by fuzz_texture). So the header is walked here first,
+// the way OpenEXR 3.1 walks it (its channel list and fixed-size attributes ignore the size
+// field, so the cursor must follow what each reader consumes), and every claim is checked
+// against the bytes the file really has.
+class HeaderScan {
+  public:
+    explicit HeaderScan(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+        in_.seekg(0, std::ios::end);
+        size_ = int64_t(in_.tellg());
+        in_.seekg(0);
+    }
+
+    void run() {
+        skip(4); // magic
+        const uint32_t version = uint32_t(read_int());
+        const bool multipart = (version & 0x1000) != 0;
+        std::string name, type;
+        for (;;) {
+            name = read_name();
+            if (name.empty()) {
+                // A multi-part file has one header per part and ends with an empty one.
+                if (!multipart || in_.peek() == 0 || in_.peek() == EOF) break;
+                continue;
+            }
+            type = read_name();
+            const int64_t size = read_int();
+            if (size < 0) fail("attribute '" + name + "' has a negative size");
+            attribute(name, type, size);
+        }
+        // What read_exr allocates (4-byte floats for every channel of the data window),
+        // line offsets and tile offsets all scale with the data window. Real files compress
+        // floats far less than 1024 to 1; a claim beyond that, and beyond 256 MiB (a
+        // 4096x4096 RGBA image, which any file may be), is a corrupt or hostile header.
+        const double bytes = double(window_pixels_) * double(std::max<int64_t>(channels_, 3)) * 4.0;
+        if (bytes > std::max(double(int64_t(256) << 20), 1024.0 * double(size_)))
+            fail("a data window of " + std::to_string(window_pixels_) + " pixels in a file of " +
+                 std::to_string(size_) + " bytes");
+        // Tile offset tables hold 8 bytes per tile of every level.
+        if (tile_w_ > 0 && tile_h_ > 0 &&
+            window_pixels_ / (tile_w_ * tile_h_) * levels_ > (int64_t(1) << 22))
+            fail(std::to_string(tile_w_) + "x" + std::to_string(tile_h_) +
+                 " tiles are too small for the data window");
+    }
+
+  private:
+    [[noreturn]] void fail(const std::string& what) { input_error(path_, "corrupt header: " + what); }
+
+    int64_t left() { return size_ - int64_t(in_.tellg()); }
+
+    void claim(const std::string& name, int64_t bytes) {
+        if (bytes < 0 || bytes > left())
+            fail("attribute '" + name + "' claims " + std::to_string(bytes) +
+                 " bytes but the file has " + std::to_string(std::max<int64_t>(0, left())) +
+                 " left");
+    }
+
+    void skip(int64_t bytes) {
+        in_.seekg(bytes, std::ios::cur);
+        if (!in_) fail("truncated");
+    }
+
+    int64_t read_int() {
+        uint8_t b[4];
+        if (!in_.read(reinterpret_cast<char*>(b), 4)) fail("truncated");
+        return int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 |
+                       uint32_t(b[3]) << 24);
+    }
+
+    std::string read_name() {
+        std::string out;
+        for (int i = 0; i < 256; ++i) {
+            char c;
+            if (!in_.get(c)) fail("truncated");
+            if (c == '\0') return out;
+            out += c;
+        }
+        fail("a name is not terminated");
+    }
+
+    void attribute(const std::string& name, const std::string& type, int64_t size) {
+        static const std::map<std::string, int64_t> fixed = {
+            {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1},
+            {"deepImageState", 1}, {"double", 8}, {"envmap", 1}, {"float", 4}, {"int", 4},
+            {"keycode", 28}, {"lineOrder", 1}, {"m33f", 36}, {"m33d", 72}, {"m44f", 64},
+            {"m44d", 128}, {"rational", 8}, {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8},
+            {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24}};
+        if (auto it = fixed.find(type); it != fixed.end()) {
+            claim(name, it->second);
+            const std::streampos at = in_.tellg();
+            if (name == "dataWindow" && type == "box2i") {
+                int64_t box[4];
+                for (int64_t& v : box) v = read_int();
+                const int64_t w = box[2] - box[0] + 1, h = box[3] - box[1] + 1;
+                window_pixels_ = std::max(window_pixels_, w > 0 && h > 0 ? w * h : int64_t(0));
+            } else if (name == "tiles" && type == "tiledesc") {
+                tile_w_ = uint32_t(read_int());
+                tile_h_ = uint32_t(read_int());
+                const int mode = in_.get() & 0x0f;
+                levels_ = mode == 2 ? 4 : mode == 1 ? 2 : 1; // rip, mip, one level
+            } else if (name == "chunkCount" && type == "int") {
+                if (read_int() > size_ / 8) fail("a chunk count larger than the file");
+            }
+            in_.seekg(at + std::streamoff(it->second));
+        } else if (type == "chlist") {
+            // Channels until an empty name, each a name and 16 bytes.
+            for (;;) {
+                if (read_name().empty()) break;
+                claim(name, 16);
+                skip(16);
+                channels_++;
+            }
+        } else if (type == "preview") {
+            claim(name, 8);
+            const int64_t w = uint32_t(read_int()), h = uint32_t(read_int());
+            claim(name, w * h * 4);
+            skip(w * h * 4);
+        } else if (type == "stringvector") {
+            claim(name, size);
+            const int64_t end = int64_t(in_.tellg()) + size;
+            while (int64_t(in_.tellg()) < end) {
+                const int64_t n = read_int();
+                if (n < 0 || n > end - int64_t(in_.tellg())) claim(name, n < 0 ? -1 : size_);
+                skip(n);
+            }
+        } else if (type == "idmanifest") {
+            // Compressed, with a declared uncompressed size; we have no use for it.
+            fail("ID manifests are not supported");
+        } else {
+            // string, floatvector and types OpenEXR does not know: `size` bytes.
+            claim(name, size);
+            skip(size);
+        }
+    }
+
+    const std::string& path_;
+    std::ifstream in_;
+    int64_t size_ = 0;
+    int64_t window_pixels_ = 0;
+    int64_t channels_ = 0;
+    int64_t tile_w_ = 0, tile_h_ = 0, levels_ = 1;
+};
+
+void check_header_sizes(const std::string& path) { HeaderScan(path).run(); }
+
 struct ChannelGroup {
     std::vector<std::string> channels;      // short names, canonical order
     std::vector<std::string> full_names;    // as in the file, same order
@@ -303,8 +449,13 @@ void write_exr(const std::string& path, const Image& rgb,
     });
 }
 
-ExrFile read_exr(const std::string& path) {
+void check_exr_header(const std::string& path) {
     check_readable(path);
+    check_header_sizes(path);
+}
+
+ExrFile read_exr(const std::string& path) {
+    check_exr_header(path);
     try {
         Imf::InputFile file(path.c_str());
         return read_opened(path, file);

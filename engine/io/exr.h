@@ -54,4 +54,10 @@ struct ExrFile {
 // not a readable flat OpenEXR image, or lacks R, G or B.
 ExrFile read_exr(const std::string& path);
 
+// The checks read_exr makes before it lets OpenEXR open the file, for code that opens it
+// itself: the file is a flat OpenEXR image, and no header attribute or data window claims
+// more than the file can hold (OpenEXR allocates what a header claims, so a 1 KB file
+// could otherwise cost gigabytes). Reads only the header. Throws InputError(path, ...).
+void check_exr_header(const std::string& path);
+
 } // namespace lantern

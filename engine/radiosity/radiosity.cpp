@@ -46,17 +46,8 @@ std::vector<glm::vec3> solve_on_mesh(const PatchMesh& mesh, const Scene& scene,
         stats.nonzeros = 0;
     } else {
         auto t0 = Clock::now();
-        SparseRows f;
-        if (settings.form_factors == FormFactorMethod::hemicube) {
-            f = gather_rows(n, backend.preferred_batch(), rows);
-            stats.form_factors += uint64_t(n) * n;
-        } else {
-            RowFn upper = [&](const std::vector<uint32_t>& ids, std::vector<float>& out) {
-                backend.query(ids, FormFactorBackend::Query::upper, out);
-            };
-            f = gather_reciprocal(mesh.elements, backend.preferred_batch(), upper);
-            stats.form_factors += uint64_t(n) * (n - 1) / 2;
-        }
+        SparseRows f = gather_rows(n, backend.preferred_batch(), rows);
+        stats.form_factors += uint64_t(n) * n;
         stats.form_factor_seconds += seconds_since(t0);
         stats.nonzeros = f.nonzeros();
         l = solve_iterative(mesh.elements, f, settings.solver == RadiositySolver::gauss_seidel,

@@ -13,22 +13,18 @@ namespace lantern::radiosity {
 
 // Form factors with visibility, by the method the settings name. Implemented by
 // gpu::RadiosityFormFactors and cpu::RadiosityFormFactors.
-//
-// The contour and Monte Carlo matrices are reciprocal by construction: each pair is
-// estimated once, from the lower-numbered element, and mirrored (F_ji = F_ij A_i / A_j).
-// The hemicube's rows are each seen from their own patch's centre, so they are not.
 class FormFactorBackend {
   public:
-    enum class Query : uint32_t { rows, columns, upper }; // shader FF_ROWS, FF_COLUMNS, FF_UPPER
+    enum class Query : uint32_t { rows, columns }; // the kernel's FF_ROWS, FF_COLUMNS
 
     virtual ~FormFactorBackend() = default;
     // Makes `mesh` the one the queries refer to (the backend uploads what its kernels read).
     virtual void set_mesh(const PatchMesh& mesh) = 0;
     // For each id i = ids[r] and every element j, at out[r * n + j]:
     //   rows:    F(i -> j);
-    //   columns: F(j -> i), what each element gathers from i (the hemicube, which sees from
-    //            the shooter only, turns its row around by reciprocity);
-    //   upper:   F(i -> j) for j > i, 0 elsewhere (not for the hemicube).
+    //   columns: F(j -> i), what each element gathers from i, each estimated from j as its
+    //            row would be (the hemicube, which sees from the shooter only, turns the
+    //            shooter's row around by reciprocity).
     virtual void query(const std::vector<uint32_t>& ids, Query query, std::vector<float>& out) = 0;
     // How many rows a call should ask for when all rows are wanted.
     virtual uint32_t preferred_batch() const = 0;

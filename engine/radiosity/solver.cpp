@@ -57,53 +57,6 @@ SparseRows gather_rows(uint32_t n, uint32_t batch, const RowFn& rows) {
     return f;
 }
 
-SparseRows gather_reciprocal(const std::vector<Element>& elements, uint32_t batch,
-                             const RowFn& upper) {
-    const uint32_t n = uint32_t(elements.size());
-    // The upper half's nonzeros, then each row's entries: its own (j > i) and its mirrors.
-    std::vector<std::vector<std::pair<uint32_t, float>>> lower(n);
-    std::vector<uint64_t> upper_offsets{0};
-    std::vector<uint32_t> upper_columns;
-    std::vector<float> upper_values;
-    std::vector<float> out;
-    std::vector<uint32_t> ids;
-    batch = std::max(batch, 1u);
-    for (uint32_t begin = 0; begin < n; begin += batch) {
-        uint32_t count = std::min(batch, n - begin);
-        ids.resize(count);
-        std::iota(ids.begin(), ids.end(), begin);
-        upper(ids, out);
-        for (uint32_t r = 0; r < count; ++r) {
-            const uint32_t i = begin + r;
-            const float* row = out.data() + size_t(r) * n;
-            for (uint32_t j = i + 1; j < n; ++j) {
-                if (!(row[j] > 0.0f)) continue;
-                upper_columns.push_back(j);
-                upper_values.push_back(row[j]);
-                lower[j].push_back({i, row[j] * (elements[i].area / elements[j].area)});
-            }
-            upper_offsets.push_back(upper_values.size());
-        }
-    }
-    SparseRows f;
-    f.offsets.reserve(size_t(n) + 1);
-    f.columns.reserve(2 * upper_values.size());
-    f.values.reserve(2 * upper_values.size());
-    for (uint32_t i = 0; i < n; ++i) {
-        for (const auto& [j, v] : lower[i]) { // columns below i, ascending
-            f.columns.push_back(j);
-            f.values.push_back(v);
-        }
-        std::vector<std::pair<uint32_t, float>>().swap(lower[i]);
-        for (uint64_t k = upper_offsets[i]; k < upper_offsets[i + 1]; ++k) {
-            f.columns.push_back(upper_columns[k]);
-            f.values.push_back(upper_values[k]);
-        }
-        f.offsets.push_back(f.values.size());
-    }
-    return f;
-}
-
 std::vector<glm::vec3> solve_iterative(const std::vector<Element>& elements, const SparseRows& f,
                                        bool gauss_seidel, const RadiositySettings& settings,
                                        glm::vec3 background, std::vector<glm::vec3> initial,

@@ -33,10 +33,6 @@ struct SparseRows {
 
 // Every row of an n-element system, computed `batch` rows at a time.
 SparseRows gather_rows(uint32_t n, uint32_t batch, const RowFn& rows);
-// The same from the upper half of a reciprocal matrix (F(i -> j) for j > i, by `upper`),
-// the lower half mirrored with the elements' areas: half the form factors to compute.
-SparseRows gather_reciprocal(const std::vector<Element>& elements, uint32_t batch,
-                             const RowFn& upper);
 
 struct SolveStats {
     uint32_t iterations = 0; // sweeps or shooting steps

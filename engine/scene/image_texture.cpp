@@ -73,6 +73,7 @@ float sanitize(float v) {
 // The size from the header alone, so that a hostile header cannot make the reader
 // allocate gigabytes; a file OpenEXR cannot open is left to read_exr to report.
 void check_exr_size(const std::string& path) {
+    check_exr_header(path); // before OpenEXR allocates what a hostile header claims
     long long width = 0, height = 0;
     try {
         Imf::InputFile file(path.c_str());

@@ -150,7 +150,7 @@ struct RadiositySettings {
     float patch_size = 0.0f; // longest patch edge before adaptive subdivision; 0: diagonal / 8
     RadiositySolver solver = RadiositySolver::gauss_seidel;
     FormFactorMethod form_factors = FormFactorMethod::contour;
-    uint32_t samples = 16;             // sample points per patch pair (contour, monte_carlo)
+    uint32_t samples = 8;              // sample points per patch pair (contour, monte_carlo)
     uint32_t hemicube_resolution = 64; // pixels across the hemicube's top face
     float tolerance = 1e-3f;           // stop when the residual / emitted power falls below
     uint32_t max_iterations = 10000;   // sweeps (jacobi, gauss_seidel) or shooting steps

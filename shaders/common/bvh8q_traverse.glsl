@@ -11,11 +11,12 @@
 // visited node and a mask of its inner children still to visit, in octant order, bits
 // 24..31, with the node's inner-slot mask in bits 0..7) and a primitive group (a first
 // primitive and a mask of the primitives still to test, bits 0..23). Each pass of the loop
-// visits at most one node and tests at most one primitive.
+// visits at most one node and tests at most one primitive; the visits may run one primitive
+// group ahead of the tests, so that both halves of a pass are usually busy.
 //
 // Shaped for CPU Vulkan drivers (lavapipe), which run a subgroup as SIMD lanes and execute
 // every branch of a loop body for all lanes: the body is one straight pass (a visit and a
-// test side by side, so that both halves are usually useful); the node groups still to visit
+// test side by side); the node groups still to visit
 // are kept in eight registers shifted by selects, since indexed local arrays become
 // per-lane memory loops there, and only deeper entries spill to a memory stack; nodes and
 // primitives are read by texel fetches (vector gathers) instead of storage-buffer loads
@@ -175,13 +176,17 @@ INLINE bool bvh8q_triangle(Bvh8qShear r, vec3 origin, vec3 v0, vec3 v1, vec3 v2,
     return !outside && det != 0.0f && tt > 0.0f && tt < t_max;
 }
 
+// A kernel for scenes without spheres defines BVH8Q_TRIANGLES_ONLY: lavapipe would run the
+// sphere test (a square root and a division) for every primitive otherwise.
 INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 dir, float t_max,
                             OUT(float) t, OUT(float) u, OUT(float) v) {
+#ifndef BVH8Q_TRIANGLES_ONLY
     if (prim_kind(p) == PRIM_SPHERE) {
         u = 0.0f;
         v = 0.0f;
         return intersect_sphere(origin, dir, vec3(p.p0), p.p1.x, t_max, t);
     }
+#endif
     return bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
 }
 
@@ -209,15 +214,19 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
     // and an inner-slot mask with no bit below that slot, so its index is base + 0.
     uint group_base = 0u;
     uint group_bits = (1u << 31u) | (1u << (7u ^ inv_oct));
+    // The primitive group being tested, and the next one (a visit may run one group ahead).
     uint prim_base = 0u;
     uint prim_bits = 0u;
+    uint next_base = 0u;
+    uint next_bits = 0u;
     t = t_max;
     prim_index = INVALID_ID;
     u = 0.0f;
     v = 0.0f;
     while (true) {
-        bool pop = prim_bits == 0u && (group_bits & 0xff000000u) == 0u;
-        if (pop && depth == 0u) break;
+        bool no_children = (group_bits & 0xff000000u) == 0u;
+        if (no_children && depth == 0u && prim_bits == 0u && next_bits == 0u) break;
+        bool pop = no_children && depth > 0u;
         group_base = pop ? sb0 : group_base;
         group_bits = pop ? sm0 : group_bits;
         BVH8Q_SHIFT(pop, 0, 1) BVH8Q_SHIFT(pop, 1, 2) BVH8Q_SHIFT(pop, 2, 3)
@@ -229,8 +238,8 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
         }
         depth = pop ? depth - 1u : depth;
 
-        // Visit the next child of the node group (when no primitive is pending).
-        bool visit = prim_bits == 0u;
+        // Visit the next child of the node group, unless two primitive groups are pending.
+        bool visit = next_bits == 0u && (group_bits & 0xff000000u) != 0u;
         uint pos = uint(findMSB(group_bits));
         uint rest = group_bits & ~(1u << pos);
         uint slot = (pos - WIDE_INNER_BIT) ^ inv_oct;
@@ -251,11 +260,18 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
             uint hits = bvh8q_intersect_node(n, origin, inv_dir, inv_oct, t);
             group_base = n.index.x;
             group_bits = (hits & 0xff000000u) | (floatBitsToUint(n.origin_exp.w) >> 24u);
-            prim_base = n.index.y;
-            prim_bits = hits & 0x00ffffffu;
+            bool first = prim_bits == 0u;
+            prim_base = first ? n.index.y : prim_base;
+            prim_bits = first ? hits & 0x00ffffffu : prim_bits;
+            next_base = first ? next_base : n.index.y;
+            next_bits = first ? next_bits : hits & 0x00ffffffu;
         }
 
         // Test the next pending primitive.
+        bool advance = prim_bits == 0u;
+        prim_base = advance ? next_base : prim_base;
+        prim_bits = advance ? next_bits : prim_bits;
+        next_bits = advance ? 0u : next_bits;
         if (prim_bits != 0u) {
             uint k = uint(findLSB(prim_bits));
             prim_bits &= prim_bits - 1u;

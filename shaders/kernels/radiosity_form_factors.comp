@@ -1,6 +1,6 @@
 // radiosity_form_factors: form factors with visibility for row ids rows[row_begin + r] and
-// the columns j in [column_begin, column_begin + column_count): the matrix's rows, its
-// columns, or the upper half of its estimates (FF_*), written at
+// the columns j in [column_begin, column_begin + column_count): the matrix's rows or its
+// columns (FF_*), written at
 // out[(row_begin + r) * element_count + j].
 // Inputs: the scene buffers (the BVH for the visibility rays), the elements, the row ids.
 // Parameters (push constants): the block of rows and columns, samples per pair, the

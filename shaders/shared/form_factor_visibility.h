@@ -8,9 +8,8 @@
 //   monte_carlo: F_ij ~ A_j/N sum_k cos cos / (pi r^2) V(x_k, y_k): the notes' formula sampled
 //                over both areas.
 //
-// The matrix is estimated once per pair: F_ij from i's points for i < j, and its mirror by
-// reciprocity, F_ji = F_ij A_i / A_j, so A_i F_ij = A_j F_ji holds exactly, every solver
-// solves one system, and half the pairs cost rays.
+// Each entry F_ij is estimated from i's points (so a row sums to what i's hemisphere sees;
+// reciprocity A_i F_ij = A_j F_ji holds to the estimates' accuracy, which the tests check).
 //
 // Included INSIDE a kernel context, which must provide: an array elements[] (GpuElement),
 // and bool trace_occluded(vec3 o, vec3 d, float t_max). No include guard.
@@ -84,16 +83,8 @@ INLINE float form_factor_estimate(uint i, uint j, uint samples, uint method, uin
     return sum / float(samples);
 }
 
-// The matrix entry F(i -> j) (see the header).
-INLINE float form_factor_entry(uint i, uint j, uint samples, uint method, uint seed) {
-    if (i < j) return form_factor_estimate(i, j, samples, method, seed);
-    if (i == j) return 0.0f;
-    return form_factor_estimate(j, i, samples, method, seed) * (elements[j].p0.w / elements[i].p0.w);
-}
-
 // What the form-factor kernel writes for row id i, column j in mode FF_*.
 INLINE float form_factor_output(uint i, uint j, uint samples, uint method, uint seed, uint mode) {
-    if (mode == FF_COLUMNS) return form_factor_entry(j, i, samples, method, seed);
-    if (mode == FF_UPPER) return j > i ? form_factor_estimate(i, j, samples, method, seed) : 0.0f;
-    return form_factor_entry(i, j, samples, method, seed);
+    if (mode == FF_COLUMNS) return form_factor_estimate(j, i, samples, method, seed);
+    return form_factor_estimate(i, j, samples, method, seed);
 }

@@ -51,11 +51,10 @@ STATIC_ASSERT_SIZE(GpuElementShading, 32);
 const uint FORM_FACTOR_CONTOUR = 0u;
 const uint FORM_FACTOR_MONTE_CARLO = 1u;
 
-// What the form-factor kernel writes for row id i and column j (shared/form_factor_visibility.h):
-const uint FF_ROWS = 0u;    // F(i -> j), the matrix's row i
-const uint FF_COLUMNS = 1u; // F(j -> i), its column i: what every element gathers from i
-const uint FF_UPPER = 2u;   // the estimate F(i -> j) for j > i only (0 elsewhere): the half
-                            // of the matrix that reciprocity completes
+// What the form-factor kernel writes for row id i and column j:
+const uint FF_ROWS = 0u;    // F(i -> j), the matrix's row i, estimated from i's points
+const uint FF_COLUMNS = 1u; // F(j -> i), its column i (what every element gathers from i),
+                            // each estimated from j's points as its row would be
 
 // 48 bytes of push constants: for r < row_count and c < column_count, with
 // i = rows[row_begin + r] and j = column_begin + c, the entry `mode` asks for, written at

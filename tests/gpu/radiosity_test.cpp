@@ -115,6 +115,8 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
     o.spp = 2;
     for (RadiositySolver solver : {RadiositySolver::gauss_seidel, RadiositySolver::progressive}) {
         scene.radiosity.solver = solver;
+        scene.radiosity.shoot_batch = 32; // fewer, larger steps: each one is a submission
+        scene.radiosity.tolerance = 0.01f;
         gpu::Radiosity g(test::gpu_context(), scene);
         cpu::Radiosity c(scene);
         Image gi = g.render(o);
@@ -131,5 +133,12 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
             close += std::abs(gi.rgb[k] - ci.rgb[k]) <= 0.01f * std::max(ci.rgb[k], 0.05f);
         CHECK(close >= gi.rgb.size() * 99 / 100);
     }
+    // The final gather draws the same gather rays on both backends.
+    scene.radiosity.final_gather = true;
+    scene.radiosity.solver = RadiositySolver::gauss_seidel;
+    glm::dvec3 mg = mean_rgb(gpu::Radiosity(test::gpu_context(), scene).render(o));
+    glm::dvec3 mc = mean_rgb(cpu::Radiosity(scene).render(o));
+    INFO("final gather: gpu " << mg.x << ", embree " << mc.x);
+    for (int k = 0; k < 3; ++k) CHECK(std::abs(mg[k] - mc[k]) <= 0.005 * mc[k]);
     CHECK_NO_VALIDATION_MESSAGES();
 }

@@ -213,3 +213,38 @@ TEST_CASE("Reading an EXR without R, G and B is an InputError") {
         CHECK_THAT(e.what(), Catch::Contains("R G B"));
     }
 }
+
+namespace {
+
+// Overwrites 4 bytes of a file (little-endian int) at the offset of the first `marker`
+// plus `skip` bytes.
+void patch_int(const std::string& path, const std::string& marker, size_t skip, int32_t value) {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), {});
+    size_t at = bytes.find(marker);
+    REQUIRE(at != std::string::npos);
+    f.seekp(std::streamoff(at + skip));
+    f.write(reinterpret_cast<const char*>(&value), 4);
+}
+
+} // namespace
+
+TEST_CASE("A header that claims more bytes or pixels than the file holds is an InputError") {
+    // OpenEXR would allocate the claimed sizes before reading them (2 GB from a 1 KB file;
+    // found by fuzz_texture), so read_exr refuses them first.
+    const std::string dir = test::temp_dir("exr-claims");
+    ImageMetadata meta;
+    meta.strings["lantern:scene"] = "box.json";
+    const std::string big_string = dir + "/string.exr";
+    write_exr(big_string, make_image(4, 3), {}, meta);
+    // "lantern:scene\0string\0" then the size.
+    patch_int(big_string, std::string("lantern:scene\0string\0", 21), 21, 0x7fffff00);
+    CHECK_THROWS_WITH(read_exr(big_string), Catch::Contains("claims") && Catch::Contains("lantern:scene"));
+
+    const std::string big_window = dir + "/window.exr";
+    write_exr(big_window, make_image(4, 3), {}, {});
+    // "dataWindow\0box2i\0" size (4 bytes) then xmin ymin xmax ymax: make it 60000 x 60000.
+    patch_int(big_window, std::string("dataWindow\0box2i\0", 17), 17 + 4 + 8, 59999);
+    patch_int(big_window, std::string("dataWindow\0box2i\0", 17), 17 + 4 + 12, 59999);
+    CHECK_THROWS_WITH(read_exr(big_window), Catch::Contains("data window of 3600000000 pixels"));
+}

@@ -174,8 +174,10 @@ int run_render(const RenderArgs& a) {
     if (a.backend != "gpu" && a.backend != "embree")
         throw InputError("--backend '" + a.backend + "': expected gpu or embree");
     if (!std::isfinite(a.exposure)) throw InputError("--exposure must be a finite number");
-    if (!std::isfinite(a.time_limit) || a.time_limit < 0.0)
+    const bool timed = a.time_limit != -1.0;
+    if (timed && !(std::isfinite(a.time_limit) && a.time_limit > 0.0))
         throw InputError("--time must be a positive number of seconds");
+    const double time_limit = timed ? a.time_limit : 0.0;
     PngOptions png_options;
     png_options.exposure = a.exposure;
     png_options.tonemap = parse_tonemap(a.tonemap);
@@ -190,7 +192,7 @@ int run_render(const RenderArgs& a) {
         throw InputError("the film needs a resolution and a sample count of at least 1");
 
     RenderOptions options;
-    options.spp = a.time_limit > 0.0 && a.spp == 0 ? kTimeLimitedSpp : scene.film.spp;
+    options.spp = timed && a.spp == 0 ? kTimeLimitedSpp : scene.film.spp;
     options.sample_offset = a.seed_offset;
     if (uint64_t(options.sample_offset) + options.spp > std::numeric_limits<uint32_t>::max())
         throw InputError("--seed-offset " + std::to_string(a.seed_offset) + " plus " +
@@ -198,7 +200,7 @@ int run_render(const RenderArgs& a) {
                          std::to_string(std::numeric_limits<uint32_t>::max()));
     options.crop = parse_region(a, w, h);
     options.samples_per_pass = a.samples_per_pass;
-    options.time_limit_s = a.time_limit;
+    options.time_limit_s = time_limit;
     options.cancel = &g_interrupted;
 
     std::string device_name = "Embree CPU reference";
@@ -212,7 +214,7 @@ int run_render(const RenderArgs& a) {
         device_name = ctx->info().name;
         options.dispatch_budget = gpu::dispatch_budget_for(*ctx);
     }
-    ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, a.time_limit);
+    ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, time_limit);
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
     install_sigint_handler();
     RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
@@ -327,8 +329,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::Range(1u, 1000000u));
     r->add_option("--time", a.time_limit,
                   "Stop after about this many seconds (before a pass that would overrun it), "
-                  "or at --spp, whichever comes first")
-        ->check(CLI::PositiveNumber);
+                  "or at --spp, whichever comes first");
     r->add_option("--res", a.resolution, "Resolution WIDTHxHEIGHT, e.g. 256x256 [default: the scene's]");
     r->add_option("--seed", a.seed, "Random seed [default: the scene's film.seed]")
         ->check(CLI::Range(int64_t(0), int64_t(UINT32_MAX)));
