@@ -1,5 +1,7 @@
 #include "cpu/ao.h"
 
+#include "cpu/scene_context.h"
+
 #include "scene/ao_settings.h"
 #include "shared/bsdf.h"
 #include "shared/camera.h"
@@ -19,25 +21,9 @@ using namespace shader;
 
 // The C++ context of the shared AO code (as IntegratorContext in path_tracer.cpp): GLSL's
 // buffers are member arrays, the ray queries Embree's.
-struct AmbientOcclusion::Context {
-    FrameParams frame;
-    const GpuPrimitive* primitives;
-    const GpuMaterial* materials;
-    const GpuEmitter* emitters;
-    const GpuPointLight* point_lights;
-    const GpuTexture* textures;
-    const vec4* texels;
-    const GpuTriangleShading* shading;
-    const float* env_cdf;
-    const EmbreeScene* embree;
+struct AmbientOcclusion::Context : SceneContext {
     const GpuGBufferTexel* gbuffer = nullptr;
     const float* ssao_raw = nullptr;
-
-    bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
-                       float& v) const {
-        return embree->closest(o, d, t_max, t, prim_index, u, v);
-    }
-    bool trace_occluded(vec3 o, vec3 d, float t_max) const { return embree->occluded(o, d, t_max); }
 
 #include "shared/texture_eval.h"
 #include "shared/environment.h"
@@ -69,18 +55,7 @@ AmbientOcclusion::AmbientOcclusion(const Scene& scene) : flat_(flatten_scene(sce
 AmbientOcclusion::~AmbientOcclusion() = default;
 
 AmbientOcclusion::Context AmbientOcclusion::make_context() const {
-    return Context{frame_,
-                   flat_.primitives.data(),
-                   flat_.materials.data(),
-                   flat_.emitters.data(),
-                   flat_.point_lights.data(),
-                   flat_.textures.data(),
-                   flat_.texels.data(),
-                   flat_.shading.data(),
-                   flat_.env_cdf.data(),
-                   embree_.get(),
-                   gbuffer_.data(),
-                   nullptr};
+    return Context{make_scene_context(frame_, flat_, *embree_), gbuffer_.data(), nullptr};
 }
 
 const std::vector<GpuGBufferTexel>& AmbientOcclusion::gbuffer() {

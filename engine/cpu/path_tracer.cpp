@@ -1,5 +1,6 @@
 #include "cpu/path_tracer.h"
 
+#include "cpu/scene_context.h"
 #include "io/first_hit_aovs.h"
 #include "shared/bsdf.h"
 #include "shared/camera.h"
@@ -21,24 +22,7 @@ namespace {
 
 // The C++ context of the shared integrator: what GLSL has as buffers and functions, this
 // struct has as members. See the header of shared/path_integrator.h.
-struct IntegratorContext {
-    FrameParams frame;
-    const GpuPrimitive* primitives;
-    const GpuMaterial* materials;
-    const GpuEmitter* emitters;
-    const GpuPointLight* point_lights;
-    const GpuTexture* textures;
-    const vec4* texels;
-    const GpuTriangleShading* shading;
-    const float* env_cdf;
-    const EmbreeScene* embree;
-
-    bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
-                       float& v) const {
-        return embree->closest(o, d, t_max, t, prim_index, u, v);
-    }
-    bool trace_occluded(vec3 o, vec3 d, float t_max) const { return embree->occluded(o, d, t_max); }
-
+struct IntegratorContext : SceneContext {
 #include "shared/texture_eval.h"
 #include "shared/environment.h"
 #include "shared/path_integrator.h"
@@ -56,16 +40,7 @@ PathTracer::~PathTracer() = default;
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                          std::vector<ImageLayer>* aovs) {
     auto t0 = std::chrono::steady_clock::now();
-    IntegratorContext ctx{frame_,
-                          flat_.primitives.data(),
-                          flat_.materials.data(),
-                          flat_.emitters.data(),
-                          flat_.point_lights.data(),
-                          flat_.textures.data(),
-                          flat_.texels.data(),
-                          flat_.shading.data(),
-                          flat_.env_cdf.data(),
-                          embree_.get()};
+    IntegratorContext ctx{make_scene_context(frame_, flat_, *embree_)};
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));

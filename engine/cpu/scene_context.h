@@ -1,0 +1,47 @@
+// What every C++ context of the shared, context-included shader code needs (see
+// docs/architecture.md): the scene arrays that GLSL binds as storage buffers, and the two
+// ray queries that GLSL answers with its BVH traversal, answered here by Embree. A
+// context derives from it and includes the shared files in its body.
+#pragma once
+
+#include "cpu/embree_scene.h"
+#include "scene/flat_scene.h"
+
+namespace lantern::cpu {
+
+struct SceneContext {
+    shader::FrameParams frame;
+    const shader::GpuPrimitive* primitives;
+    const shader::GpuMaterial* materials;
+    const shader::GpuEmitter* emitters;
+    const shader::GpuPointLight* point_lights;
+    const shader::GpuTexture* textures;
+    const glm::vec4* texels;
+    const shader::GpuTriangleShading* shading;
+    const float* env_cdf;
+    const EmbreeScene* embree;
+
+    bool trace_closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim_index,
+                       float& u, float& v) const {
+        return embree->closest(o, d, t_max, t, prim_index, u, v);
+    }
+    bool trace_occluded(glm::vec3 o, glm::vec3 d, float t_max) const {
+        return embree->occluded(o, d, t_max);
+    }
+};
+
+inline SceneContext make_scene_context(const shader::FrameParams& frame, const FlatScene& flat,
+                                       const EmbreeScene& embree) {
+    return SceneContext{frame,
+                        flat.primitives.data(),
+                        flat.materials.data(),
+                        flat.emitters.data(),
+                        flat.point_lights.data(),
+                        flat.textures.data(),
+                        flat.texels.data(),
+                        flat.shading.data(),
+                        flat.env_cdf.data(),
+                        &embree};
+}
+
+} // namespace lantern::cpu
