@@ -30,8 +30,10 @@ std::string input_path(const char* ext) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const char* ext = ".png";
-    if (size >= 4 && std::memcmp(data, "\x76\x2f\x31\x01", 4) == 0) ext = ".exr";
-    else if (size >= 2 && data[0] == 0xff && data[1] == 0xd8) ext = ".jpg";
+    if (size >= 4 && std::memcmp(data, "\x76\x2f\x31\x01", 4) == 0)
+        ext = ".exr";
+    else if (size >= 2 && data[0] == 0xff && data[1] == 0xd8)
+        ext = ".jpg";
     const std::string path = input_path(ext);
     FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) return 0;

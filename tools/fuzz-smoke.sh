@@ -16,14 +16,15 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz-smoke: clang++ is missing (tools/setup.sh installs clang and libfuzzer-14-dev)" >&2
   exit 1
 fi
+mkdir -p "$build"
 generator=()
 command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
 CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log" >&2; exit 1; }
+  -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-smoke-configure.log" 2>&1 ||
+  { cat "$build/fuzz-smoke-configure.log" >&2; exit 1; }
 targets=(scene_json gltf texture)
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build.build.log" 2>&1 ||
-  { tail -50 "$build.build.log" >&2; exit 1; }
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-smoke-build.log" 2>&1 ||
+  { tail -50 "$build/fuzz-smoke-build.log" >&2; exit 1; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

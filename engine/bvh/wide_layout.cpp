@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <deque>
 #include <limits>
 #include <stdexcept>
 
@@ -299,10 +298,13 @@ struct Collapser {
             uint32_t wide;
             uint32_t depth;
         };
-        std::deque<Item> queue{{0u, 0u, 0u}};
-        while (!queue.empty()) {
-            auto [k, wide, depth] = queue.front();
-            queue.pop_front();
+        // Depth first, so that a subtree's nodes and primitives lie close together in memory
+        // (a node's children are still consecutive, as the format needs).
+        std::vector<Item> stack{{0u, 0u, 0u}};
+        std::vector<Item> children;
+        while (!stack.empty()) {
+            auto [k, wide, depth] = stack.back();
+            stack.pop_back();
             out.depth = std::max(out.depth, depth);
             std::vector<Slot> slots = make_slots(k);
             Aabb box;
@@ -312,6 +314,7 @@ struct Collapser {
             for (size_t c = 0; c < slots.size(); ++c) child_at[slot_of[c]] = int(c);
 
             GpuWideNode n{};
+            children.clear();
             uint32_t imask = 0, meta[2] = {0, 0};
             uint32_t child_base = uint32_t(out.wide_nodes.size());
             uint32_t prim_base = uint32_t(out.primitives.size());
@@ -323,7 +326,7 @@ struct Collapser {
                 if (slot.inner) {
                     imask |= 1u << s;
                     m = 0x20u | (shader::WIDE_INNER_BIT + s);
-                    queue.push_back({slot.canonical, child_base + inner_count, depth + 1});
+                    children.push_back({slot.canonical, child_base + inner_count, depth + 1});
                     inner_count++;
                 } else {
                     m = (((1u << slot.prim_count) - 1u) << 5) | prim_offset;
@@ -334,6 +337,7 @@ struct Collapser {
                 meta[s / 4] |= m << (8u * (s & 3u));
             }
             out.wide_nodes.resize(out.wide_nodes.size() + inner_count);
+            stack.insert(stack.end(), children.rbegin(), children.rend());
             n.index = glm::uvec4(child_base, prim_base, meta[0], meta[1]);
             quantise(n, box, slots, slot_of, imask);
             out.wide_nodes[wide] = n;

@@ -10,8 +10,8 @@ namespace lantern {
 
 uint32_t samples_per_pass(uint32_t width, uint32_t height, uint32_t spp, uint64_t budget) {
     uint64_t tile_pixels = uint64_t(std::min(width, kTileSize)) * std::min(height, kTileSize);
-    return uint32_t(std::clamp<uint64_t>(budget / std::max<uint64_t>(tile_pixels, 1), 1,
-                                         std::max(spp, 1u)));
+    return uint32_t(
+        std::clamp<uint64_t>(budget / std::max<uint64_t>(tile_pixels, 1), 1, std::max(spp, 1u)));
 }
 
 PixelRect resolve_crop(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height) {
@@ -35,29 +35,42 @@ void run_passes(const RenderOptions& options, uint32_t frame_width, uint32_t fra
             ? std::min(options.samples_per_pass, std::max(options.spp, 1u))
             : samples_per_pass(frame_width, frame_height, options.spp, options.dispatch_budget);
     stats.samples_per_pass = per_pass;
+    // A render stopped by time starts with one sample per pass and sizes later passes to a
+    // fraction of the time left (never beyond the planned per-pass bound), so that it stops
+    // close to its limit even where one planned pass would take longer than the limit.
+    // Fixed passes otherwise: the same options then always give the same passes.
+    const bool adaptive = options.time_limit_s > 0.0 && options.samples_per_pass == 0;
     uint32_t done = 0;
-    double longest_pass = 0.0;
+    uint32_t next = adaptive ? 1u : per_pass;
+    double longest_per_sample = 0.0; // seconds per sample per pixel, worst pass so far
     while (done < options.spp) {
         if (options.cancel && options.cancel->load()) {
             stats.cancelled = true;
             break;
         }
+        const uint32_t count = std::min(next, options.spp - done);
         const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
-        // Predicting with the longest pass so far keeps a render from overrunning its time
+        // Predicting with the slowest pass so far keeps a render from overrunning its time
         // by more than the variation between passes.
-        if (options.time_limit_s > 0.0 && done > 0 && elapsed + longest_pass > options.time_limit_s) {
+        if (options.time_limit_s > 0.0 && done > 0 &&
+            elapsed + longest_per_sample * count > options.time_limit_s) {
             stats.timed_out = true;
             break;
         }
-        const uint32_t count = std::min(per_pass, options.spp - done);
         const auto pass_start = clock::now();
         pass(options.sample_offset + done, count, stats.passes);
-        longest_pass = std::max(longest_pass,
-                                std::chrono::duration<double>(clock::now() - pass_start).count());
+        const double seconds = std::chrono::duration<double>(clock::now() - pass_start).count();
+        longest_per_sample = std::max(longest_per_sample, seconds / count);
         stats.passes++;
         done += count;
         stats.samples_per_pixel = done;
         if (options.progress) options.progress(done, options.spp);
+        if (adaptive) {
+            const double now = std::chrono::duration<double>(clock::now() - start).count();
+            const double target = std::clamp((options.time_limit_s - now) / 8.0, 0.02, 1.0);
+            const double fit = target / std::max(longest_per_sample, 1e-9);
+            next = uint32_t(std::clamp(fit, 1.0, double(per_pass)));
+        }
     }
 }
 

@@ -40,7 +40,8 @@ struct RenderOptions {
     uint32_t samples_per_pass = 0;
     uint64_t dispatch_budget = kDefaultDispatchBudget;
     // Stop before the pass that would end after this many seconds (0: no limit). At least
-    // one pass always runs.
+    // one pass always runs. Without samples_per_pass, passes then start at one sample and
+    // grow to a fraction of the time left (up to the planned size), so the stop is close.
     double time_limit_s = 0.0;
     ProgressFn progress;                       // may be empty
     const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
@@ -51,10 +52,10 @@ struct RenderStats {
     double seconds = 0.0;           // wall clock, including transfers
     double device_ms = 0.0;         // GPU timestamps summed over passes (0 on the CPU)
     uint32_t passes = 0;
-    uint32_t samples_per_pass = 0;  // as planned (the last pass may have fewer)
-    PixelRect window;               // the rectangle of the frame that was rendered
-    bool cancelled = false;         // stopped by `cancel`
-    bool timed_out = false;         // stopped by `time_limit_s`
+    uint32_t samples_per_pass = 0; // as planned (the last pass may have fewer)
+    PixelRect window;              // the rectangle of the frame that was rendered
+    bool cancelled = false;        // stopped by `cancel`
+    bool timed_out = false;        // stopped by `time_limit_s`
 };
 
 // Samples per pixel per pass for a width×height frame: budget / min(tile, frame) pixels,

@@ -24,6 +24,11 @@ class EmbreeScene {
 
     // A batch on all cores (tbb). Same semantics as gpu::RayTracer::trace.
     std::vector<shader::GpuHit> trace(const std::vector<shader::GpuRay>& rays, bool any_hit) const;
+    // The same through Embree's stream API (rtcIntersect1M / rtcOccluded1M, 256 rays a call,
+    // on all cores), with the coherent-rays hint when `coherent`: the benchmark times both
+    // and compares the GPU with the faster.
+    std::vector<shader::GpuHit> trace_stream(const std::vector<shader::GpuRay>& rays, bool any_hit,
+                                             bool coherent) const;
 
     double build_ms() const { return build_ms_; }
     const FlatScene& flat() const { return flat_; }

@@ -41,8 +41,8 @@ struct DisplayContext {
 Radiosity::Radiosity(const Scene& scene) : scene_(scene), flat_(flatten_scene(scene)) {
     frame_ = make_frame_params(scene, flat_);
     embree_ = std::make_unique<EmbreeScene>(flat_);
-    form_factors_ = std::make_unique<RadiosityFormFactors>(*embree_, flat_, scene.radiosity,
-                                                           scene.film.seed);
+    form_factors_ =
+        std::make_unique<RadiosityFormFactors>(*embree_, flat_, scene.radiosity, scene.film.seed);
 }
 
 Radiosity::~Radiosity() = default;
@@ -70,17 +70,21 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
     RenderStats local;
     local.window = window;
-    run_passes(options, w, h, [&](uint32_t begin, uint32_t count, uint32_t) {
-        tbb::parallel_for(tbb::blocked_range<uint32_t>(0, window.height),
-                          [&](const tbb::blocked_range<uint32_t>& rows) {
-            DisplayContext c = ctx;
-            for (uint32_t y = rows.begin(); y != rows.end(); ++y)
-                for (uint32_t x = 0; x < window.width; ++x)
-                    sums[size_t(y) * window.width + x] += glm::vec4(
-                        c.radiosity_pixel_sum(window.x + x, window.y + y, begin, count, mode),
-                        float(count));
-        });
-    }, local);
+    run_passes(
+        options, w, h,
+        [&](uint32_t begin, uint32_t count, uint32_t) {
+            tbb::parallel_for(tbb::blocked_range<uint32_t>(0, window.height),
+                              [&](const tbb::blocked_range<uint32_t>& rows) {
+                                  DisplayContext c = ctx;
+                                  for (uint32_t y = rows.begin(); y != rows.end(); ++y)
+                                      for (uint32_t x = 0; x < window.width; ++x)
+                                          sums[size_t(y) * window.width + x] += glm::vec4(
+                                              c.radiosity_pixel_sum(window.x + x, window.y + y,
+                                                                    begin, count, mode),
+                                              float(count));
+                              });
+        },
+        local);
     Image image = make_image(window.width, window.height);
     for (uint32_t y = 0; y < window.height; ++y)
         for (uint32_t x = 0; x < window.width; ++x) {

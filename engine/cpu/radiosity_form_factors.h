@@ -20,7 +20,6 @@ class RadiosityFormFactors : public radiosity::FormFactorBackend {
     uint32_t preferred_batch() const override { return 64; }
 
   private:
-
     const EmbreeScene& embree_;
     const FlatScene& flat_;
     RadiositySettings settings_;

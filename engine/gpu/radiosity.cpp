@@ -16,8 +16,8 @@ static_assert(kTileSize % RAD_DISPLAY_GROUP_X == 0 && kTileSize % RAD_DISPLAY_GR
 Radiosity::Radiosity(vk::Context& ctx, const Scene& scene)
     : ctx_(ctx), scene_(scene), flat_(flatten_scene(scene)) {
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
-    form_factors_ = std::make_unique<RadiosityFormFactors>(ctx, *buffers_, scene.radiosity,
-                                                           scene.film.seed);
+    form_factors_ =
+        std::make_unique<RadiosityFormFactors>(ctx, *buffers_, scene.radiosity, scene.film.seed);
     display_ = std::make_unique<vk::ComputePipeline>(
         ctx, lantern_spv_radiosity_display, sizeof(lantern_spv_radiosity_display),
         RAD_DISPLAY_BINDING_COUNT, sizeof(shader::RadiosityDisplayParams), "radiosity_display");
@@ -33,10 +33,12 @@ const radiosity::RadiositySolution& Radiosity::solve() {
 Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     const radiosity::RadiositySolution& sol = solve();
-    vk::Buffer nodes = vk::make_buffer(ctx_, radiosity::gpu_patch_nodes(sol.mesh), "the patch trees");
+    vk::Buffer nodes =
+        vk::make_buffer(ctx_, radiosity::gpu_patch_nodes(sol.mesh), "the patch trees");
     vk::Buffer roots = vk::make_buffer(ctx_, sol.mesh.root_node_of_prim, "the patch roots");
     vk::Buffer shading = vk::make_buffer(ctx_, sol.shading.elements, "the element shading");
-    vk::Buffer vertices = vk::make_buffer(ctx_, sol.shading.vertex_radiance, "the vertex radiances");
+    vk::Buffer vertices =
+        vk::make_buffer(ctx_, sol.shading.vertex_radiance, "the vertex radiances");
     // Spare bindings of the form-factor kernels' slots, which the display does not read.
     vk::Buffer unused(ctx_, 16, "an unused binding");
 
@@ -46,32 +48,36 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
     accum.fill_zero();
     auto bindings = buffers_->bindings();
-    for (const vk::Buffer* b : {&unused, &unused, &unused, &nodes, &roots, &shading, &vertices, &accum})
+    for (const vk::Buffer* b :
+         {&unused, &unused, &unused, &nodes, &roots, &shading, &vertices, &accum})
         bindings.push_back(b);
     display_->bind(bindings);
 
-    const uint32_t mode = scene_.radiosity.final_gather ? shader::DISPLAY_FINAL_GATHER
-                                                        : shader::DISPLAY_GOURAUD;
+    const uint32_t mode =
+        scene_.radiosity.final_gather ? shader::DISPLAY_FINAL_GATHER : shader::DISPLAY_GOURAUD;
     const uint32_t x_end = window.x + window.width, y_end = window.y + window.height;
     vk::GpuTimer timer(ctx_);
     RenderStats local;
     local.window = window;
-    run_passes(options, w, h, [&](uint32_t begin, uint32_t count, uint32_t) {
-        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-            timer.record_begin(cmd);
-            for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
-                for (uint32_t tx = window.x; tx < x_end; tx += kTileSize) {
-                    shader::RadiosityDisplayParams pass{tx, ty, begin, count, mode, 0, 0, 0};
-                    uint32_t tw = std::min(kTileSize, x_end - tx);
-                    uint32_t th = std::min(kTileSize, y_end - ty);
-                    display_->record_dispatch(cmd, (tw + RAD_DISPLAY_GROUP_X - 1) / RAD_DISPLAY_GROUP_X,
-                                              (th + RAD_DISPLAY_GROUP_Y - 1) / RAD_DISPLAY_GROUP_Y,
-                                              1, &pass);
-                }
-            timer.record_end(cmd);
-        });
-        local.device_ms += timer.elapsed_ms();
-    }, local);
+    run_passes(
+        options, w, h,
+        [&](uint32_t begin, uint32_t count, uint32_t) {
+            ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+                timer.record_begin(cmd);
+                for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
+                    for (uint32_t tx = window.x; tx < x_end; tx += kTileSize) {
+                        shader::RadiosityDisplayParams pass{tx, ty, begin, count, mode, 0, 0, 0};
+                        uint32_t tw = std::min(kTileSize, x_end - tx);
+                        uint32_t th = std::min(kTileSize, y_end - ty);
+                        display_->record_dispatch(
+                            cmd, (tw + RAD_DISPLAY_GROUP_X - 1) / RAD_DISPLAY_GROUP_X,
+                            (th + RAD_DISPLAY_GROUP_Y - 1) / RAD_DISPLAY_GROUP_Y, 1, &pass);
+                    }
+                timer.record_end(cmd);
+            });
+            local.device_ms += timer.elapsed_ms();
+        },
+        local);
 
     Image image = make_image(window.width, window.height);
     if (window.pixel_count() > 0) {

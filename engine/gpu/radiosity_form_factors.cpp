@@ -38,16 +38,18 @@ void RadiosityFormFactors::set_mesh(const radiosity::PatchMesh& mesh) {
 
 uint32_t RadiosityFormFactors::preferred_batch() const {
     // Rows whose results fit in 32 MiB (the read-back of one call).
-    const uint64_t per_row = std::max<uint64_t>(
-        settings_.form_factors == FormFactorMethod::hemicube
-            ? shader::hemicube_pixel_count(settings_.hemicube_resolution)
-            : elements_host_.size(),
-        1);
+    const uint64_t per_row =
+        std::max<uint64_t>(settings_.form_factors == FormFactorMethod::hemicube
+                               ? shader::hemicube_pixel_count(settings_.hemicube_resolution)
+                               : elements_host_.size(),
+                           1);
     return uint32_t(std::clamp<uint64_t>((uint64_t(8) << 20) / per_row, 1, 65535));
 }
 
-vk::Buffer& RadiosityFormFactors::scratch(vk::Buffer& buffer, VkDeviceSize bytes, const char* label) {
-    if (buffer.handle() == VK_NULL_HANDLE || buffer.size() < bytes) buffer = vk::Buffer(ctx_, bytes, label);
+vk::Buffer& RadiosityFormFactors::scratch(vk::Buffer& buffer, VkDeviceSize bytes,
+                                          const char* label) {
+    if (buffer.handle() == VK_NULL_HANDLE || buffer.size() < bytes)
+        buffer = vk::Buffer(ctx_, bytes, label);
     return buffer;
 }
 
@@ -77,8 +79,9 @@ void RadiosityFormFactors::query(const std::vector<uint32_t>& rows, Query query,
 
     const uint64_t max_groups = vk::max_groups_per_dispatch(ctx_);
     const uint32_t column_chunk = uint32_t(std::min<uint64_t>(width, max_groups * RAD_GROUP_SIZE));
-    const uint32_t rows_per_submit = uint32_t(std::clamp<uint64_t>(
-        kRaysPerSubmit / std::max<uint64_t>(rays_per_row, 1), 1, std::min<uint64_t>(max_groups, count)));
+    const uint32_t rows_per_submit =
+        uint32_t(std::clamp<uint64_t>(rays_per_submit / std::max<uint64_t>(rays_per_row, 1), 1,
+                                      std::min<uint64_t>(max_groups, count)));
     vk::GpuTimer timer(ctx_);
     for (uint32_t begin = 0; begin < count; begin += rows_per_submit) {
         const uint32_t block = std::min(rows_per_submit, count - begin);

@@ -1,6 +1,6 @@
 // Host driver of kernels/radiosity_form_factors.comp and kernels/radiosity_hemicube.comp:
 // rows of form factors with visibility through our BVH, split into submissions of bounded
-// work (about kRaysPerSubmit visibility rays) and dispatches within the device's limits.
+// work (about rays_per_submit visibility rays) and dispatches within the device's limits.
 #pragma once
 
 #include "gpu/scene_buffers.h"
@@ -24,8 +24,8 @@ class RadiosityFormFactors : public radiosity::FormFactorBackend {
 
     double device_ms() const { return device_ms_; } // kernel time summed over calls
 
-    // Rays per submission: a fraction of a second on lavapipe.
-    static constexpr uint64_t kRaysPerSubmit = uint64_t(1) << 23;
+    // Rays per submission: a fraction of a second on lavapipe (tests lower it to make many).
+    uint64_t rays_per_submit = uint64_t(1) << 23;
 
   private:
     vk::Buffer& scratch(vk::Buffer& buffer, VkDeviceSize bytes, const char* label);

@@ -57,7 +57,8 @@ ImageLayer conventional_layer(ImageLayer layer) {
 }
 
 std::vector<ImageLayer> conventional_layers(std::vector<ImageLayer> layers) {
-    for (ImageLayer& layer : layers) layer = conventional_layer(std::move(layer));
+    for (ImageLayer& layer : layers)
+        layer = conventional_layer(std::move(layer));
     return layers;
 }
 

@@ -25,8 +25,8 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
                        std::vector<std::string>& warnings) {
     if (parts.empty()) throw InputError("assemble needs at least one part");
     const NamedExr& first = parts[0];
-    const uint32_t fw = first.file.placement.frame_width ? first.file.placement.frame_width
-                                                         : first.file.rgb.width;
+    const uint32_t fw =
+        first.file.placement.frame_width ? first.file.placement.frame_width : first.file.rgb.width;
     const uint32_t fh = first.file.placement.frame_height ? first.file.placement.frame_height
                                                           : first.file.rgb.height;
     ExrFile out;
@@ -49,8 +49,8 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
             fail(part, "belongs to a " + std::to_string(pw) + "x" + std::to_string(ph) +
                            " frame but " + first.path + " to a " + std::to_string(fw) + "x" +
                            std::to_string(fh) + " one");
-        if (f.placement.x < 0 || f.placement.y < 0 ||
-            int64_t(f.placement.x) + f.rgb.width > fw || int64_t(f.placement.y) + f.rgb.height > fh)
+        if (f.placement.x < 0 || f.placement.y < 0 || int64_t(f.placement.x) + f.rgb.width > fw ||
+            int64_t(f.placement.y) + f.rgb.height > fh)
             fail(part, "its pixels reach outside the frame");
         bool same_channels = f.layers.size() == first.file.layers.size();
         for (size_t l = 0; same_channels && l < f.layers.size(); ++l)
@@ -67,13 +67,15 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
         for (uint32_t y = 0; y < f.rgb.height; ++y)
             for (uint32_t x = 0; x < f.rgb.width; ++x) {
                 const size_t src = size_t(y) * f.rgb.width + x;
-                const size_t dst = size_t(y + uint32_t(f.placement.y)) * fw + x + uint32_t(f.placement.x);
+                const size_t dst =
+                    size_t(y + uint32_t(f.placement.y)) * fw + x + uint32_t(f.placement.x);
                 if (owner[dst] >= 0)
                     fail(part, "overlaps " + parts[size_t(owner[dst])].path + " at pixel (" +
                                    std::to_string(x + uint32_t(f.placement.x)) + "," +
                                    std::to_string(y + uint32_t(f.placement.y)) + ")");
                 owner[dst] = int(p);
-                for (int c = 0; c < 3; ++c) out.rgb.rgb[3 * dst + size_t(c)] = f.rgb.rgb[3 * src + size_t(c)];
+                for (int c = 0; c < 3; ++c)
+                    out.rgb.rgb[3 * dst + size_t(c)] = f.rgb.rgb[3 * src + size_t(c)];
                 for (size_t l = 0; l < f.layers.size(); ++l) {
                     const size_t n = f.layers[l].channels.size();
                     for (size_t c = 0; c < n; ++c)
@@ -92,12 +94,14 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
     }
     if (missing > 0)
         warnings.push_back(std::to_string(missing) + " pixels are not covered by any part and "
-                           "are black");
+                                                     "are black");
     if (min_spp != max_spp)
         warnings.push_back("the parts have from " + std::to_string(min_spp) + " to " +
-                           std::to_string(max_spp) + " samples per pixel; lantern:spp records the "
+                           std::to_string(max_spp) +
+                           " samples per pixel; lantern:spp records the "
                            "smallest");
-    for (const char* key : {"lantern:spp", "lantern:nonfinite"}) out.meta.strings.erase(key);
+    for (const char* key : {"lantern:spp", "lantern:nonfinite"})
+        out.meta.strings.erase(key);
     if (min_spp >= 0) out.meta.ints["lantern:spp"] = min_spp;
     out.meta.ints["lantern:nonfinite"] = nonfinite;
     out.meta.ints["lantern:parts"] = int64_t(parts.size());

@@ -169,7 +169,9 @@ class HeaderScan {
     }
 
   private:
-    [[noreturn]] void fail(const std::string& what) { input_error(path_, "corrupt header: " + what); }
+    [[noreturn]] void fail(const std::string& what) {
+        input_error(path_, "corrupt header: " + what);
+    }
 
     int64_t left() { return size_ - int64_t(in_.tellg()); }
 

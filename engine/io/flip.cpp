@@ -32,22 +32,24 @@ Plane convolve(const Plane& in, const std::vector<float>& kx, const std::vector<
     for (int y = 0; y < in.height; ++y)
         for (int x = 0; x < in.width; ++x) {
             float s = 0.0f;
-            for (int i = -rx; i <= rx; ++i) s += kx[size_t(i + rx)] * in.get(x + i, y);
+            for (int i = -rx; i <= rx; ++i)
+                s += kx[size_t(i + rx)] * in.get(x + i, y);
             tmp.at(x, y) = s;
         }
     for (int y = 0; y < in.height; ++y)
         for (int x = 0; x < in.width; ++x) {
             float s = 0.0f;
-            for (int i = -ry; i <= ry; ++i) s += ky[size_t(i + ry)] * tmp.get(x, y + i);
+            for (int i = -ry; i <= ry; ++i)
+                s += ky[size_t(i + ry)] * tmp.get(x, y + i);
             out.at(x, y) = s;
         }
     return out;
 }
 
 // sRGB primaries, D65 white.
-const glm::dmat3 kRgbToXyz = glm::transpose(glm::dmat3(0.4124564, 0.3575761, 0.1804375,
-                                                       0.2126729, 0.7151522, 0.0721750,
-                                                       0.0193339, 0.1191920, 0.9503041));
+const glm::dmat3 kRgbToXyz =
+    glm::transpose(glm::dmat3(0.4124564, 0.3575761, 0.1804375, 0.2126729, 0.7151522, 0.0721750,
+                              0.0193339, 0.1191920, 0.9503041));
 const glm::dmat3 kXyzToRgb = glm::inverse(kRgbToXyz);
 const glm::dvec3 kWhite = kRgbToXyz * glm::dvec3(1.0);
 
@@ -105,7 +107,8 @@ Plane csf_filter(const Plane& in, const std::vector<CsfTerm>& terms, double ppd,
     for (const CsfTerm& t : terms) {
         std::vector<float> k = csf_factor(t.b, ppd, radius);
         double s = 0.0;
-        for (float v : k) s += v;
+        for (float v : k)
+            s += v;
         double weight = t.a * std::sqrt(kPi / t.b);
         total += weight * s * s;
         factors.push_back({weight, std::move(k)});
@@ -113,7 +116,8 @@ Plane csf_filter(const Plane& in, const std::vector<CsfTerm>& terms, double ppd,
     for (auto& [weight, k] : factors) {
         Plane part = convolve(in, k, k);
         const float w = float(weight / total);
-        for (size_t i = 0; i < out.v.size(); ++i) out.v[i] += w * part.v[i];
+        for (size_t i = 0; i < out.v.size(); ++i)
+            out.v[i] += w * part.v[i];
     }
     return out;
 }
@@ -122,8 +126,10 @@ Plane csf_filter(const Plane& in, const std::vector<CsfTerm>& terms, double ppd,
 // scaled so that its positive weights sum to 1 and its negative ones to -1.
 std::vector<float> normalized_signed(std::vector<float> k) {
     double pos = 0.0, neg = 0.0;
-    for (float v : k) (v > 0 ? pos : neg) += v;
-    for (float& v : k) v = float(v > 0 ? v / pos : (neg < 0 ? -v / neg : 0.0));
+    for (float v : k)
+        (v > 0 ? pos : neg) += v;
+    for (float& v : k)
+        v = float(v > 0 ? v / pos : (neg < 0 ? -v / neg : 0.0));
     return k;
 }
 
@@ -143,7 +149,8 @@ FeatureKernels feature_kernels(double ppd) {
         k.point.push_back(float((double(i) * i / (sigma * sigma) - 1.0) * g));
         gsum += g;
     }
-    for (float& v : k.gauss) v = float(v / gsum);
+    for (float& v : k.gauss)
+        v = float(v / gsum);
     k.edge = normalized_signed(k.edge);
     k.point = normalized_signed(k.point);
     return k;
@@ -212,14 +219,16 @@ FlipResult flip_error(const Image& test, const Image& reference, const FlipOptio
     if (n == 0) return result;
     const double ppd = options.pixels_per_degree;
 
-    const Opponent t = to_opponent(test, options.display), r = to_opponent(reference, options.display);
+    const Opponent t = to_opponent(test, options.display),
+                   r = to_opponent(reference, options.display);
     const Opponent tf = filtered(t, ppd), rf = filtered(r, ppd);
 
     // Feature detection runs on normalized lightness of the unfiltered images.
     const FeatureKernels fk = feature_kernels(ppd);
     auto normalized_y = [](const Plane& y) {
         Plane out = y;
-        for (float& v : out.v) v = (v + 16.0f) / 116.0f;
+        for (float& v : out.v)
+            v = (v + 16.0f) / 116.0f;
         return out;
     };
     const Features ft = features(normalized_y(t.y), fk), fr = features(normalized_y(r.y), fk);
@@ -232,7 +241,8 @@ FlipResult flip_error(const Image& test, const Image& reference, const FlipOptio
     };
     double sum = 0.0;
     for (size_t i = 0; i < n; ++i) {
-        double color = std::pow(hyab(hunt_lab(back_to_rgb(tf, i)), hunt_lab(back_to_rgb(rf, i))), qc);
+        double color =
+            std::pow(hyab(hunt_lab(back_to_rgb(tf, i)), hunt_lab(back_to_rgb(rf, i))), qc);
         // Compresses large differences, which look alike, into the top of the range.
         double dc = color < pc * cmax ? pt / (pc * cmax) * color
                                       : pt + (color - pc * cmax) / (cmax - pc * cmax) * (1.0 - pt);
@@ -263,7 +273,8 @@ std::vector<uint8_t> error_heatmap(const std::vector<float>& error) {
         double pos = e * last;
         int k = std::min(int(pos), last - 1);
         glm::dvec3 c = glm::mix(stops[k], stops[k + 1], pos - k);
-        for (int ch = 0; ch < 3; ++ch) bytes[3 * i + size_t(ch)] = uint8_t(std::lround(c[ch] * 255.0));
+        for (int ch = 0; ch < 3; ++ch)
+            bytes[3 * i + size_t(ch)] = uint8_t(std::lround(c[ch] * 255.0));
     }
     return bytes;
 }

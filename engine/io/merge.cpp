@@ -14,8 +14,9 @@ namespace {
 
 int64_t sample_count(const NamedExr& in) {
     std::optional<int64_t> spp = find_int(in.file.meta, "lantern:spp");
-    if (!spp) fail(in, "has no lantern:spp attribute, so it cannot be weighted (was it made by "
-                       "lantern render?)");
+    if (!spp)
+        fail(in, "has no lantern:spp attribute, so it cannot be weighted (was it made by "
+                 "lantern render?)");
     if (*spp <= 0) fail(in, "lantern:spp is " + std::to_string(*spp) + ", not a positive count");
     return *spp;
 }
@@ -51,7 +52,8 @@ std::string text_of(const ExrFile& f, const std::string& key) {
 
 ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::string>& warnings) {
     if (inputs.size() < 2)
-        throw InputError("merge needs at least two EXR files, got " + std::to_string(inputs.size()));
+        throw InputError("merge needs at least two EXR files, got " +
+                         std::to_string(inputs.size()));
     const NamedExr& first = inputs[0];
     std::vector<int64_t> spp;
     for (const NamedExr& in : inputs) {
@@ -64,8 +66,8 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
             fail(in, "is " + size_text(f) + " but " + first.path + " is " + size_text(first.file) +
                          "; only renders of the same pixels merge");
         if (!same_layout(f, first.file))
-            fail(in, "has the channels " + layer_text(f.layers) + " but " + first.path +
-                         " has " + layer_text(first.file.layers));
+            fail(in, "has the channels " + layer_text(f.layers) + " but " + first.path + " has " +
+                         layer_text(first.file.layers));
         for (const char* key : {"lantern:scene", "lantern:integrator"})
             if (text_of(f, key) != text_of(first.file, key))
                 warnings.push_back(in.path + ": " + key + " is '" + text_of(f, key) + "' but " +
@@ -80,21 +82,27 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
 
     ExrFile out = first.file;
     std::fill(out.rgb.rgb.begin(), out.rgb.rgb.end(), 0.0f);
-    for (ImageLayer& l : out.layers) std::fill(l.data.begin(), l.data.end(), 0.0f);
+    for (ImageLayer& l : out.layers)
+        std::fill(l.data.begin(), l.data.end(), 0.0f);
     // Weighted sums in double: the inputs are means, and a 16-spp run is their weighted mean.
     std::vector<double> rgb(out.rgb.rgb.size(), 0.0);
     std::vector<std::vector<double>> layers;
-    for (const ImageLayer& l : out.layers) layers.emplace_back(l.data.size(), 0.0);
+    for (const ImageLayer& l : out.layers)
+        layers.emplace_back(l.data.size(), 0.0);
     for (size_t i = 0; i < inputs.size(); ++i) {
         const double w = double(spp[i]) / double(total);
         const ExrFile& f = inputs[i].file;
-        for (size_t k = 0; k < rgb.size(); ++k) rgb[k] += w * f.rgb.rgb[k];
+        for (size_t k = 0; k < rgb.size(); ++k)
+            rgb[k] += w * f.rgb.rgb[k];
         for (size_t l = 0; l < layers.size(); ++l)
-            for (size_t k = 0; k < layers[l].size(); ++k) layers[l][k] += w * f.layers[l].data[k];
+            for (size_t k = 0; k < layers[l].size(); ++k)
+                layers[l][k] += w * f.layers[l].data[k];
     }
-    for (size_t k = 0; k < rgb.size(); ++k) out.rgb.rgb[k] = float(rgb[k]);
+    for (size_t k = 0; k < rgb.size(); ++k)
+        out.rgb.rgb[k] = float(rgb[k]);
     for (size_t l = 0; l < layers.size(); ++l)
-        for (size_t k = 0; k < layers[l].size(); ++k) out.layers[l].data[k] = float(layers[l][k]);
+        for (size_t k = 0; k < layers[l].size(); ++k)
+            out.layers[l].data[k] = float(layers[l][k]);
 
     // Provenance: which samples the result holds.
     struct Range {
@@ -118,8 +126,7 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
         for (size_t j = i + 1; j < ranges.size(); ++j)
             if (offsets_known && ranges[i].seed == ranges[j].seed &&
                 ranges[i].begin < ranges[j].end && ranges[j].begin < ranges[i].end)
-                warnings.push_back(*ranges[i].path + " and " + *ranges[j].path +
-                                   " share samples " +
+                warnings.push_back(*ranges[i].path + " and " + *ranges[j].path + " share samples " +
                                    std::to_string(std::max(ranges[i].begin, ranges[j].begin)) +
                                    " to " +
                                    std::to_string(std::min(ranges[i].end, ranges[j].end) - 1) +

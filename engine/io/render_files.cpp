@@ -9,7 +9,8 @@ NonfiniteCounts write_render_files(const RenderFiles& files, Image& beauty,
                                    std::vector<ImageLayer>& layers, ImageMetadata meta) {
     NonfiniteCounts counts;
     counts.beauty = sanitize_nonfinite(beauty.rgb);
-    for (ImageLayer& layer : layers) counts.layers += sanitize_nonfinite(layer.data);
+    for (ImageLayer& layer : layers)
+        counts.layers += sanitize_nonfinite(layer.data);
     layers = conventional_layers(std::move(layers));
     meta.ints["lantern:nonfinite"] = int64_t(counts.total());
     if (!files.exr.empty()) write_exr(files.exr, beauty, layers, meta, files.placement);

@@ -21,8 +21,8 @@ void add_quad_facing(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 
     mesh.name = "quad" + std::to_string(s.meshes.size());
     mesh.positions = {a, b, c, d};
     bool front = glm::dot(glm::cross(b - a, c - a), towards) >= 0.0f;
-    mesh.indices = front ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3}
-                         : std::vector<uint32_t>{0, 3, 2, 0, 2, 1};
+    mesh.indices =
+        front ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3} : std::vector<uint32_t>{0, 3, 2, 0, 2, 1};
     mesh.material = material;
     s.meshes.push_back(mesh);
 }
@@ -40,8 +40,8 @@ void add_disk(Scene& s, glm::vec3 centre, glm::vec3 normal, float radius, uint32
     mesh.name = "disk" + std::to_string(s.meshes.size());
     mesh.positions.push_back(centre);
     for (uint32_t k = 0; k < segments; ++k)
-        mesh.positions.push_back(centre + r * (float(std::cos(k * step)) * t +
-                                               float(std::sin(k * step)) * b));
+        mesh.positions.push_back(
+            centre + r * (float(std::cos(k * step)) * t + float(std::sin(k * step)) * b));
     for (uint32_t k = 0; k < segments; ++k) {
         mesh.indices.push_back(0);
         mesh.indices.push_back(1 + k);

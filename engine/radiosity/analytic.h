@@ -13,9 +13,9 @@ namespace lantern::radiosity {
 
 struct AnalyticCase {
     std::string name;
-    Scene scene;       // meshes 0 and 1 are the two surfaces
-    double expected;   // F(mesh 0 -> mesh 1)
-    float patch_size;  // a mesh fine enough for 1 %
+    Scene scene;      // meshes 0 and 1 are the two surfaces
+    double expected;  // F(mesh 0 -> mesh 1)
+    float patch_size; // a mesh fine enough for 1 %
 };
 
 // Parallel unit squares 1 apart, parallel 1 x 1.5 rectangles 0.5 apart, perpendicular unit

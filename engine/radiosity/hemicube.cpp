@@ -3,7 +3,6 @@
 #include "radiosity/mesh.h"
 #include "shared/form_factor.h"
 
-
 namespace lantern::radiosity {
 
 std::vector<float> hemicube_delta_form_factors(uint32_t resolution) {
@@ -29,12 +28,13 @@ void hemicube_rows(const std::vector<uint32_t>& ids, uint32_t row_count, uint32_
     }
 }
 
-void rows_to_columns(const std::vector<uint32_t>& ids, const std::vector<shader::GpuElement>& elements,
-                     std::vector<float>& out) {
+void rows_to_columns(const std::vector<uint32_t>& ids,
+                     const std::vector<shader::GpuElement>& elements, std::vector<float>& out) {
     const size_t n = elements.size();
     for (size_t r = 0; r < ids.size(); ++r) {
         const float a_i = elements[ids[r]].p0.w;
-        for (size_t j = 0; j < n; ++j) out[r * n + j] *= a_i / elements[j].p0.w;
+        for (size_t j = 0; j < n; ++j)
+            out[r * n + j] *= a_i / elements[j].p0.w;
     }
 }
 

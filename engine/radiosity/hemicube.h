@@ -20,7 +20,7 @@ void hemicube_rows(const std::vector<uint32_t>& ids, uint32_t row_count, uint32_
 
 // Turns rows F(ids[r] -> j) into columns F(j -> ids[r]) in place by reciprocity,
 // F_ji = F_ij A_i / A_j (areas in elements[].p0.w).
-void rows_to_columns(const std::vector<uint32_t>& ids, const std::vector<shader::GpuElement>& elements,
-                     std::vector<float>& out);
+void rows_to_columns(const std::vector<uint32_t>& ids,
+                     const std::vector<shader::GpuElement>& elements, std::vector<float>& out);
 
 } // namespace lantern::radiosity

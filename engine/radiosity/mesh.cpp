@@ -20,7 +20,9 @@ constexpr float kCreaseCos = 0.9397f;
 // Above this many triangles every side is kept rather than testing all pairs.
 constexpr size_t kSideTestLimit = 4096;
 
-glm::vec3 midpoint(glm::vec3 a, glm::vec3 b) { return (a + b) * 0.5f; } // symmetric: exact
+glm::vec3 midpoint(glm::vec3 a, glm::vec3 b) {
+    return (a + b) * 0.5f;
+} // symmetric: exact
 
 // A position on a grid of `quantum`, tagged (surface, side), as a hash key.
 struct PosKey {
@@ -42,7 +44,8 @@ struct PosKeyHash {
 };
 
 PosKey key_of(glm::vec3 p, float quantum, uint32_t tag) {
-    return {int64_t(std::llround(double(p.x) / quantum)), int64_t(std::llround(double(p.y) / quantum)),
+    return {int64_t(std::llround(double(p.x) / quantum)),
+            int64_t(std::llround(double(p.y) / quantum)),
             int64_t(std::llround(double(p.z) / quantum)), tag};
 }
 
@@ -50,7 +53,8 @@ struct UnionFind {
     std::vector<uint32_t> parent;
     explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
     uint32_t find(uint32_t a) {
-        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        while (parent[a] != a)
+            a = parent[a] = parent[parent[a]];
         return a;
     }
     void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
@@ -66,14 +70,13 @@ void split_node(PatchMesh& mesh, uint32_t index) {
     glm::vec3 m01 = midpoint(parent.v[0], parent.v[1]);
     glm::vec3 m12 = midpoint(parent.v[1], parent.v[2]);
     glm::vec3 m20 = midpoint(parent.v[2], parent.v[0]);
-    const glm::vec3 corners[4][3] = {{parent.v[0], m01, m20},
-                                     {m01, parent.v[1], m12},
-                                     {m20, m12, parent.v[2]},
-                                     {m12, m20, m01}};
+    const glm::vec3 corners[4][3] = {
+        {parent.v[0], m01, m20}, {m01, parent.v[1], m12}, {m20, m12, parent.v[2]}, {m12, m20, m01}};
     uint32_t first = uint32_t(mesh.nodes.size());
     for (int c = 0; c < 4; ++c) {
         PatchNode child;
-        for (int k = 0; k < 3; ++k) child.v[k] = corners[c][k];
+        for (int k = 0; k < 3; ++k)
+            child.v[k] = corners[c][k];
         child.root = parent.root;
         child.level = parent.level + 1;
         child.parent = index;
@@ -82,7 +85,9 @@ void split_node(PatchMesh& mesh, uint32_t index) {
     mesh.nodes[index].child = first;
 }
 
-bool is_leaf(const PatchNode& n) { return n.child == kInvalid; }
+bool is_leaf(const PatchNode& n) {
+    return n.child == kInvalid;
+}
 
 // Splits leaves while a neighbour on the same surface is two or more levels finer: such a
 // neighbour has a vertex at a quarter point of the leaf's edge.
@@ -92,7 +97,8 @@ void balance(PatchMesh& mesh) {
         for (const PatchNode& n : mesh.nodes) {
             if (!is_leaf(n)) continue;
             uint32_t surface = mesh.roots[n.root].surface;
-            for (const glm::vec3& v : n.v) corners.emplace(key_of(v, mesh.quantum, surface), 0u);
+            for (const glm::vec3& v : n.v)
+                corners.emplace(key_of(v, mesh.quantum, surface), 0u);
         }
         std::vector<uint32_t> split;
         for (uint32_t i = 0; i < mesh.nodes.size(); ++i) {
@@ -109,7 +115,8 @@ void balance(PatchMesh& mesh) {
             if (finer) split.push_back(i);
         }
         if (split.empty()) return;
-        for (uint32_t i : split) split_node(mesh, i);
+        for (uint32_t i : split)
+            split_node(mesh, i);
     }
 }
 
@@ -156,7 +163,8 @@ void find_surfaces(PatchMesh& mesh, const FlatScene& flat) {
         const shader::GpuPrimitive& p = flat.primitives[mesh.roots[r].prim];
         const glm::vec4* v[3] = {&p.p0, &p.p1, &p.p2};
         for (int k = 0; k < 3; ++k) {
-            auto it = welded.emplace(key_of(glm::vec3(*v[k]), mesh.quantum, 0u), uint32_t(welded.size()));
+            auto it =
+                welded.emplace(key_of(glm::vec3(*v[k]), mesh.quantum, 0u), uint32_t(welded.size()));
             ids[3 * r + k] = it.first->second;
         }
     }
@@ -174,7 +182,8 @@ void find_surfaces(PatchMesh& mesh, const FlatScene& flat) {
                 const PatchRoot& b = mesh.roots[tris[j]];
                 uint32_t ma = shader::prim_material(flat.primitives[a.prim]);
                 uint32_t mb = shader::prim_material(flat.primitives[b.prim]);
-                if (ma == mb && glm::dot(a.normal, b.normal) >= kCreaseCos) uf.unite(tris[i], tris[j]);
+                if (ma == mb && glm::dot(a.normal, b.normal) >= kCreaseCos)
+                    uf.unite(tris[i], tris[j]);
             }
     std::unordered_map<uint32_t, uint32_t> surface_of_set;
     for (size_t r = 0; r < mesh.roots.size(); ++r) {
@@ -192,7 +201,8 @@ void find_surfaces(PatchMesh& mesh, const FlatScene& flat) {
 // of a closed room see nothing and are dropped.
 void choose_sides(PatchMesh& mesh, const Scene& scene, const FlatScene& flat) {
     bool keep_all = scene.background != glm::vec3(0.0f) || mesh.roots.size() > kSideTestLimit;
-    for (Surface& s : mesh.surfaces) s.side[0] = s.side[1] = keep_all;
+    for (Surface& s : mesh.surfaces)
+        s.side[0] = s.side[1] = keep_all;
     if (keep_all) return;
     float eps = mesh.quantum * 10.0f;
     for (size_t r = 0; r < mesh.roots.size(); ++r) {
@@ -215,7 +225,8 @@ void choose_sides(PatchMesh& mesh, const Scene& scene, const FlatScene& flat) {
 
 uint32_t PatchMesh::leaf_count() const {
     uint32_t n = 0;
-    for (const PatchNode& node : nodes) n += is_leaf(node);
+    for (const PatchNode& node : nodes)
+        n += is_leaf(node);
     return n;
 }
 
@@ -246,7 +257,8 @@ PatchMesh build_patch_mesh(const Scene& scene, const FlatScene& flat,
                          "radiosity needs triangles (quads, triangles or meshes) to put patches "
                          "on; this scene has none");
     mesh.quantum = magnitude * 1e-6f;
-    mesh.patch_size = settings.patch_size > 0.0f ? settings.patch_size : glm::length(hi - lo) / 8.0f;
+    mesh.patch_size =
+        settings.patch_size > 0.0f ? settings.patch_size : glm::length(hi - lo) / 8.0f;
     if (!(mesh.patch_size > 0.0f)) mesh.patch_size = 1.0f;
 
     find_surfaces(mesh, flat);
@@ -261,7 +273,8 @@ PatchMesh build_patch_mesh(const Scene& scene, const FlatScene& flat,
         glm::vec3 v[3] = {glm::vec3(p.p0), glm::vec3(p.p1), glm::vec3(p.p2)};
         float edge = longest_edge(v);
         uint32_t level = 0;
-        while (level < kMaxLevel && edge / float(1u << level) > mesh.patch_size) ++level;
+        while (level < kMaxLevel && edge / float(1u << level) > mesh.patch_size)
+            ++level;
         levels[r] = level;
         const Surface& s = mesh.surfaces[mesh.roots[r].surface];
         expected += std::pow(4.0, double(level)) * (int(s.side[0]) + int(s.side[1]));
@@ -286,7 +299,8 @@ PatchMesh build_patch_mesh(const Scene& scene, const FlatScene& flat,
             std::vector<uint32_t> next;
             for (uint32_t i : frontier) {
                 split_node(mesh, i);
-                for (uint32_t c = 0; c < 4; ++c) next.push_back(mesh.nodes[i].child + c);
+                for (uint32_t c = 0; c < 4; ++c)
+                    next.push_back(mesh.nodes[i].child + c);
             }
             frontier.swap(next);
         }
@@ -301,7 +315,8 @@ std::vector<uint32_t> split_leaves(PatchMesh& mesh, const Scene& scene,
                                    const std::vector<uint32_t>& leaves) {
     // Old element ids stay on the old leaves' nodes until the new numbering is made.
     std::vector<std::array<uint32_t, 2>> old(mesh.nodes.size());
-    for (size_t i = 0; i < mesh.nodes.size(); ++i) old[i] = {mesh.nodes[i].element[0], mesh.nodes[i].element[1]};
+    for (size_t i = 0; i < mesh.nodes.size(); ++i)
+        old[i] = {mesh.nodes[i].element[0], mesh.nodes[i].element[1]};
     for (uint32_t i : leaves)
         if (is_leaf(mesh.nodes[i]) && mesh.nodes[i].level < kMaxLevel) split_node(mesh, i);
     balance(mesh);
@@ -373,7 +388,8 @@ Shading make_shading(const PatchMesh& mesh, const std::vector<glm::vec3>& elemen
         const PatchNode& n = mesh.nodes[e.node];
         uint32_t mid[3];
         for (int k = 0; k < 3; ++k) {
-            auto it = vertices.find(key_of(midpoint(n.v[k], n.v[(k + 1) % 3]), mesh.quantum, tag(e)));
+            auto it =
+                vertices.find(key_of(midpoint(n.v[k], n.v[(k + 1) % 3]), mesh.quantum, tag(e)));
             mid[k] = it == vertices.end() ? kInvalid : it->second;
         }
         shading.elements[i].mid01 = mid[0];
@@ -382,7 +398,8 @@ Shading make_shading(const PatchMesh& mesh, const std::vector<glm::vec3>& elemen
     }
     shading.vertex_radiance.reserve(sums.size());
     for (const glm::dvec4& s : sums)
-        shading.vertex_radiance.push_back(s.w > 0.0 ? glm::vec4(glm::dvec3(s) / s.w, 1.0f) : glm::vec4(0.0f));
+        shading.vertex_radiance.push_back(s.w > 0.0 ? glm::vec4(glm::dvec3(s) / s.w, 1.0f)
+                                                    : glm::vec4(0.0f));
     return shading;
 }
 

@@ -26,18 +26,18 @@ constexpr uint32_t kInvalid = 0xffffffffu;
 constexpr uint32_t kMaxLevel = 16;
 
 struct PatchNode {
-    glm::vec3 v[3];             // corners, wound like the scene triangle
-    uint32_t child = kInvalid;  // first of four consecutive children
+    glm::vec3 v[3];            // corners, wound like the scene triangle
+    uint32_t child = kInvalid; // first of four consecutive children
     uint32_t parent = kInvalid;
-    uint32_t root = 0;          // index into PatchMesh::roots
+    uint32_t root = 0; // index into PatchMesh::roots
     uint32_t level = 0;
     uint32_t element[2] = {kInvalid, kInvalid}; // per side, leaves only
 };
 
 struct PatchRoot {
-    uint32_t prim = 0;    // global primitive id
-    uint32_t surface = 0; // index into PatchMesh::surfaces
-    uint32_t node = 0;    // its tree's root node
+    uint32_t prim = 0;      // global primitive id
+    uint32_t surface = 0;   // index into PatchMesh::surfaces
+    uint32_t node = 0;      // its tree's root node
     glm::vec3 normal{0.0f}; // unit winding normal
 };
 

@@ -15,9 +15,13 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+float luminance(glm::vec3 c) {
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
 
-bool emits(const Element& e) { return e.emission != glm::vec3(0.0f); }
+bool emits(const Element& e) {
+    return e.emission != glm::vec3(0.0f);
+}
 
 } // namespace
 
@@ -80,7 +84,8 @@ std::vector<uint32_t> leaves_to_split(const PatchMesh& mesh, const Shading& shad
                            luminance(glm::vec3(shading.vertex_radiance[s.corner0])),
                            luminance(glm::vec3(shading.vertex_radiance[s.corner1])),
                            luminance(glm::vec3(shading.vertex_radiance[s.corner2]))};
-        float change = *std::max_element(values, values + 4) - *std::min_element(values, values + 4);
+        float change =
+            *std::max_element(values, values + 4) - *std::min_element(values, values + 4);
         if (change > limit) marked.push_back({change, e.node});
     }
     // Largest change first, one entry per leaf.
@@ -133,7 +138,8 @@ RadiositySolution solve_radiosity(const Scene& scene, const FlatScene& flat,
         sol.stats.mesh_seconds += seconds_since(tm);
         std::vector<glm::vec3> initial(origin.size());
         for (size_t e = 0; e < origin.size(); ++e)
-            initial[e] = origin[e] == kInvalid ? sol.mesh.elements[e].emission : sol.radiance[origin[e]];
+            initial[e] =
+                origin[e] == kInvalid ? sol.mesh.elements[e].emission : sol.radiance[origin[e]];
         sol.radiance = solve_on_mesh(sol.mesh, scene, backend, std::move(initial), sol.stats);
         sol.stats.rounds++;
     }

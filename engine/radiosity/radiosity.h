@@ -29,7 +29,9 @@ class FormFactorBackend {
     // How many rows a call should ask for when all rows are wanted.
     virtual uint32_t preferred_batch() const = 0;
 
-    void rows(const std::vector<uint32_t>& ids, std::vector<float>& out) { query(ids, Query::rows, out); }
+    void rows(const std::vector<uint32_t>& ids, std::vector<float>& out) {
+        query(ids, Query::rows, out);
+    }
     void columns(const std::vector<uint32_t>& ids, std::vector<float>& out) {
         query(ids, Query::columns, out);
     }

@@ -15,12 +15,15 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double channel_sum(glm::vec3 c) { return double(c.x) + double(c.y) + double(c.z); }
+double channel_sum(glm::vec3 c) {
+    return double(c.x) + double(c.y) + double(c.z);
+}
 
 // Power (area x radiance, summed over RGB) of the emission, the residual's yardstick.
 double emitted_power(const std::vector<Element>& elements, const std::vector<glm::vec3>& e) {
     double total = 0.0;
-    for (size_t i = 0; i < elements.size(); ++i) total += elements[i].area * channel_sum(glm::abs(e[i]));
+    for (size_t i = 0; i < elements.size(); ++i)
+        total += elements[i].area * channel_sum(glm::abs(e[i]));
     return total;
 }
 
@@ -28,7 +31,8 @@ double emitted_power(const std::vector<Element>& elements, const std::vector<glm
 
 double SparseRows::row_sum(uint32_t row) const {
     double s = 0.0;
-    for (uint64_t k = offsets[row]; k < offsets[row + 1]; ++k) s += values[k];
+    for (uint64_t k = offsets[row]; k < offsets[row + 1]; ++k)
+        s += values[k];
     return s;
 }
 
@@ -101,13 +105,13 @@ std::vector<glm::vec3> solve_iterative(const std::vector<Element>& elements, con
     return l;
 }
 
-std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements,
-                                         const RowFn& columns, const RadiositySettings& settings,
-                                         SolveStats& stats) {
+std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements, const RowFn& columns,
+                                         const RadiositySettings& settings, SolveStats& stats) {
     auto t0 = Clock::now();
     const uint32_t n = uint32_t(elements.size());
     std::vector<glm::vec3> l(n), unshot(n);
-    for (uint32_t i = 0; i < n; ++i) l[i] = unshot[i] = elements[i].emission;
+    for (uint32_t i = 0; i < n; ++i)
+        l[i] = unshot[i] = elements[i].emission;
     const double total = emitted_power(elements, l);
     stats = SolveStats{};
     if (!(total > 0.0)) {
@@ -136,7 +140,8 @@ std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements,
         std::partial_sort(order.begin(), order.begin() + batch, order.end(),
                           [&](uint32_t a, uint32_t b) { return power[a] > power[b]; });
         shooters.clear();
-        for (uint32_t k = 0; k < batch && power[order[k]] > 0.0; ++k) shooters.push_back(order[k]);
+        for (uint32_t k = 0; k < batch && power[order[k]] > 0.0; ++k)
+            shooters.push_back(order[k]);
         auto tf = Clock::now();
         columns(shooters, f);
         stats.form_factor_seconds += seconds_since(tf);
@@ -170,7 +175,8 @@ std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements,
     }
     glm::dvec3 mean_reflectance = glm::min(reflect_area / area, glm::dvec3(0.999));
     glm::vec3 ambient = glm::vec3(unshot_area / area / (glm::dvec3(1.0) - mean_reflectance));
-    for (uint32_t i = 0; i < n; ++i) l[i] += elements[i].reflectance * ambient;
+    for (uint32_t i = 0; i < n; ++i)
+        l[i] += elements[i].reflectance * ambient;
     stats.seconds = seconds_since(t0) - stats.form_factor_seconds;
     return l;
 }

@@ -39,7 +39,7 @@ struct SolveStats {
     uint32_t shots = 0;      // progressive: rows shot
     double residual = 0.0;   // at the end, relative to the emitted power
     bool converged = false;
-    double seconds = 0.0;            // solving, without computing form factors
+    double seconds = 0.0;             // solving, without computing form factors
     double form_factor_seconds = 0.0; // progressive: computing the shooters' rows
     uint64_t form_factors = 0;        // progressive: pairs computed
 };
@@ -55,8 +55,7 @@ std::vector<glm::vec3> solve_iterative(const std::vector<Element>& elements, con
 // what every element gathers from the shooters (the same F_js the iterative solvers use,
 // so all three solve one system). The result includes the ambient term for the power left
 // unshot.
-std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements,
-                                         const RowFn& columns, const RadiositySettings& settings,
-                                         SolveStats& stats);
+std::vector<glm::vec3> solve_progressive(const std::vector<Element>& elements, const RowFn& columns,
+                                         const RadiositySettings& settings, SolveStats& stats);
 
 } // namespace lantern::radiosity

@@ -1,11 +1,10 @@
 // radiosity_form_factors: form factors with visibility for row ids rows[row_begin + r] and
 // the columns j in [column_begin, column_begin + column_count): the matrix's rows or its
-// columns (FF_*), written at
-// out[(row_begin + r) * element_count + j].
+// columns (FF_*), written at out[(row_begin + r) * element_count + j].
 // Inputs: the scene buffers (the BVH for the visibility rays), the elements, the row ids.
 // Parameters (push constants): the block of rows and columns, samples per pair, the
-// estimator (contour or Monte Carlo), the seed, the mode. One invocation per pair; the estimators are
-// shaders/shared/form_factor_visibility.h.
+// estimator (contour or Monte Carlo), the seed, the mode. One invocation per pair; the
+// estimators are shaders/shared/form_factor_visibility.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 

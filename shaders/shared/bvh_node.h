@@ -17,7 +17,7 @@
 // a kernel may pick another by defining BVH_LAYOUT before including the scene bindings.
 #define BVH_LAYOUT_BVH2 0
 #define BVH_LAYOUT_BVH8Q 1
-#define BVH_DEFAULT_LAYOUT BVH_LAYOUT_BVH2
+#define BVH_DEFAULT_LAYOUT BVH_LAYOUT_BVH8Q
 #ifndef BVH_LAYOUT
 #define BVH_LAYOUT BVH_DEFAULT_LAYOUT
 #endif

@@ -3,8 +3,9 @@
 //
 //   contour:     F_ij ~ 1/N sum_k F(x_k -> j) V(x_k, y_k): the notes' kernel integrated over
 //                j exactly (Lambert), over i by N stratified points x_k; one visibility ray
-//                per point, to a stratified point y_k of the part of j above x's horizon. No singularity for patches that
-//                touch, so neighbours along a room's edges come out right.
+//                per point, to a stratified point y_k of the part of j above x's horizon. No
+//                singularity for patches that touch, so neighbours along a room's edges
+//                come out right.
 //   monte_carlo: F_ij ~ A_j/N sum_k cos cos / (pi r^2) V(x_k, y_k): the notes' formula sampled
 //                over both areas.
 //

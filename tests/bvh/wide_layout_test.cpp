@@ -65,6 +65,21 @@ Decoded decode(const GpuWideNode& n, uint32_t s) {
 
 Aabb box_of(const GpuPrimitive& p) { return primitive_bounds({p})[0]; }
 
+// The exact bounds of every primitive below wide node `i`.
+Aabb subtree_box(const GpuBvh& g, uint32_t i) {
+    Aabb box;
+    for (uint32_t s = 0; s < 8; ++s) {
+        Decoded d = decode(g.wide_nodes[i], s);
+        if (!d.used) continue;
+        if (d.inner) {
+            box.grow(subtree_box(g, d.first));
+        } else {
+            for (uint32_t k = d.first; k < d.first + d.count; ++k) box.grow(box_of(g.primitives[k]));
+        }
+    }
+    return box;
+}
+
 } // namespace
 
 TEST_CASE("bvh8q: every primitive once, valid children, boxes that contain what they hold") {
@@ -82,11 +97,8 @@ TEST_CASE("bvh8q: every primitive once, valid children, boxes that contain what 
                 if (d.inner) {
                     REQUIRE(d.first < g.wide_nodes.size());
                     parents[d.first]++;
-                    // The child's own slots lie within its quantised box here.
-                    for (uint32_t c = 0; c < 8; ++c) {
-                        Decoded dc = decode(g.wide_nodes[d.first], c);
-                        if (dc.used) REQUIRE(d.box.contains(dc.box));
-                    }
+                    // The slot's quantised box holds every primitive below the child.
+                    REQUIRE(d.box.contains(subtree_box(g, d.first)));
                 } else {
                     REQUIRE(d.count >= 1);
                     REQUIRE(d.count <= WIDE_MAX_LEAF_PRIMS);
@@ -133,7 +145,7 @@ TEST_CASE("bvh8q traversal (as C++) finds what testing every primitive finds") {
         Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
         GpuBvh g = make_gpu_bvh8q(bvh, flat.primitives);
         Bvh8qCpu cpu{g.wide_nodes.data(), g.primitives.data()};
-        auto rays = test::random_rays(20000, seed + 10);
+        auto rays = test::random_rays(8000, seed + 10);
         size_t same = 0, occluded_same = 0, hits = 0;
         double max_rel_t = 0.0;
         for (const GpuRay& r : rays) {

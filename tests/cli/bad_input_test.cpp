@@ -25,7 +25,7 @@ struct BadRender {
     const char* what;
     std::string scene_text; // written to scene.<ext> and passed as the scene, unless empty
     const char* ext;
-    std::string args;       // more arguments
+    std::string args; // more arguments
     std::vector<std::string> expected;
 };
 
@@ -55,7 +55,8 @@ void check_render_rejected(const BadRender& c, const fs::path& dir) {
     RunResult r = run_lantern("render " + scene + defaults + c.args + " -o " + quoted(out));
     INFO(r.output);
     CHECK(r.exit_code == 2);
-    for (const auto& s : c.expected) CHECK_THAT(r.output, Catch::Contains(s));
+    for (const auto& s : c.expected)
+        CHECK_THAT(r.output, Catch::Contains(s));
     CHECK_THAT(r.output, !Catch::Contains("internal error"));
     CHECK(test::read_file(out) == kPrevious);
     CHECK_FALSE(fs::exists(dir / "out.png"));
@@ -76,45 +77,82 @@ TEST_CASE("cli: malformed scenes and models exit 2 and name the place") {
     write_file(dir / "broken.png", "not a png\n");
     write_file(dir / "truncated.exr", std::string("\x76\x2f\x31\x01\x02\0\0\0channels", 16));
     const std::vector<BadRender> cases = {
-        {"JSON syntax: trailing comma", "{\n  \"film\": { \"width\": 16, }\n}\n", ".json", "",
+        {"JSON syntax: trailing comma",
+         "{\n  \"film\": { \"width\": 16, }\n}\n",
+         ".json",
+         "",
          {"scene.json:2:", "expected"}},
-        {"JSON syntax: unterminated string", "{ \"film\": { \"width\": \"16 } }", ".json", "",
+        {"JSON syntax: unterminated string",
+         "{ \"film\": { \"width\": \"16 } }",
+         ".json",
+         "",
          {"scene.json:1:"}},
         {"empty file", " ", ".json", "", {"scene.json"}},
-        {"binary garbage as JSON", std::string("\x89PNG\r\n\x1a\n\0\0", 10), ".json", "", {"scene.json:1:1"}},
+        {"binary garbage as JSON",
+         std::string("\x89PNG\r\n\x1a\n\0\0", 10),
+         ".json",
+         "",
+         {"scene.json:1:1"}},
         {"schema: unknown key", "{ \"flim\": { \"width\": 16 } }", ".json", "", {"flim", "film"}},
-        {"schema: wrong type", "{ \"film\": { \"spp\": \"many\" } }", ".json", "",
+        {"schema: wrong type",
+         "{ \"film\": { \"spp\": \"many\" } }",
+         ".json",
+         "",
          {"film.spp", "expected a number"}},
-        {"zero resolution in the scene", "{ \"film\": { \"width\": 0 } }", ".json", "",
+        {"zero resolution in the scene",
+         "{ \"film\": { \"width\": 0 } }",
+         ".json",
+         "",
          {"film.width", "[1, 16384]"}},
-        {"negative spp in the scene", "{ \"film\": { \"spp\": -4 } }", ".json", "",
+        {"negative spp in the scene",
+         "{ \"film\": { \"spp\": -4 } }",
+         ".json",
+         "",
          {"film.spp", "-4"}},
         {"overflowing number in a transform",
          "{ \"materials\": { \"m\": { \"type\": \"diffuse\", \"albedo\": [1,1,1] } },\n"
          "  \"shapes\": [ { \"type\": \"sphere\", \"center\": [0,0,5], \"radius\": 1,\n"
          "    \"material\": \"m\", \"transform\": { \"scale\": [1e999, 1, 1] } } ] }",
-         ".json", "", {"scene.json:3:", "1e999"}},
+         ".json",
+         "",
+         {"scene.json:3:", "1e999"}},
         {"unknown material type",
-         "{ \"materials\": { \"m\": { \"type\": \"velvet\", \"albedo\": [1,1,1] } } }", ".json", "",
+         "{ \"materials\": { \"m\": { \"type\": \"velvet\", \"albedo\": [1,1,1] } } }",
+         ".json",
+         "",
          {"materials.m.type", "velvet"}},
         {"missing glTF referenced from a scene",
-         "{ \"shapes\": [ { \"type\": \"mesh\", \"file\": \"nowhere.glb\" } ] }", ".json", "",
+         "{ \"shapes\": [ { \"type\": \"mesh\", \"file\": \"nowhere.glb\" } ] }",
+         ".json",
+         "",
          {"nowhere.glb"}},
         {"broken binary glTF", std::string("glTF\x02\0\0\0garbage", 15), ".glb", "", {"scene.glb"}},
         {"glTF accessor out of range",
-         test::read_file(test::source_path("tests/data/scenes/bad-accessor.gltf")), ".gltf", "",
+         test::read_file(test::source_path("tests/data/scenes/bad-accessor.gltf")),
+         ".gltf",
+         "",
          {"scene.gltf"}},
         {"NaN vertex in a glTF buffer", kNanTriangle, ".gltf", "", {"scene.gltf", "not finite"}},
-        {"texture that is not an image", textured_scene("broken.png"), ".json", "",
+        {"texture that is not an image",
+         textured_scene("broken.png"),
+         ".json",
+         "",
          {"scene.json:1:", "textures.t.file", "broken.png"}},
-        {"truncated EXR texture", textured_scene("truncated.exr"), ".json", "",
+        {"truncated EXR texture",
+         textured_scene("truncated.exr"),
+         ".json",
+         "",
          {"textures.t.file", "truncated.exr"}},
-        {"missing texture file", textured_scene("nowhere.png"), ".json", "",
+        {"missing texture file",
+         textured_scene("nowhere.png"),
+         ".json",
+         "",
          {"textures.t.file", "nowhere.png"}},
         {"a directory as the scene", "", "", quoted(dir), {"lantern: error:"}},
         {"a missing scene file", "", "", quoted(dir / "missing.json"), {"missing.json"}},
     };
-    for (const BadRender& c : cases) check_render_rejected(c, dir);
+    for (const BadRender& c : cases)
+        check_render_rejected(c, dir);
 }
 
 TEST_CASE("cli: absurd render parameters exit 2 and name the option") {
@@ -128,8 +166,13 @@ TEST_CASE("cli: absurd render parameters exit 2 and name the option") {
         {"negative spp", "", "", "--spp -3", {"--spp"}},
         {"negative time", "", "", "--time -1", {"--time"}},
         {"NaN time", "", "", "--time nan", {"--time"}},
+        {"zero time", "", "", "--time 0", {"--time '0'", "positive number of seconds"}},
+        {"time that is not a number", "", "", "--time soon", {"--time 'soon'"}},
         {"negative seed offset", "", "", "--seed-offset -1", {"--seed-offset"}},
-        {"seed offset past the last sample", "", "", "--seed-offset 4294967295 --spp 2",
+        {"seed offset past the last sample",
+         "",
+         "",
+         "--seed-offset 4294967295 --spp 2",
          {"--seed-offset", "last sample"}},
         {"empty crop", "", "", "--crop 0,0,0,4", {"--crop", "at least 1"}},
         {"crop outside the frame", "", "", "--crop 4,4,8,8", {"--crop", "outside the 8x8 frame"}},
@@ -146,7 +189,8 @@ TEST_CASE("cli: absurd render parameters exit 2 and name the option") {
         {"zero samples per pass", "", "", "--samples-per-pass 0", {"--samples-per-pass"}},
         {"unknown progress mode", "", "", "--progress loud", {"--progress"}},
     };
-    for (const BadRender& c : cases) check_render_rejected(c, dir);
+    for (const BadRender& c : cases)
+        check_render_rejected(c, dir);
 
     // The output name itself.
     RunResult r = run_lantern("render -q --res 8x8 --spp 1 -o " + quoted(dir / "out.txt"));
@@ -192,19 +236,37 @@ TEST_CASE("cli: bad inputs to merge, assemble and diff exit 2 and leave the outp
     auto in = [&](const char* name) { return quoted(dir / name) + " "; };
     const std::vector<BadTool> cases = {
         {"merge of one file", "merge " + in("a.exr") + o, {"inputs", "At least 2"}},
-        {"merge of a missing file", "merge " + in("a.exr") + in("gone.exr") + o, {"gone.exr", "does not exist"}},
-        {"merge of a text file", "merge " + in("a.exr") + in("text.exr") + o, {"text.exr", "not an OpenEXR file"}},
+        {"merge of a missing file",
+         "merge " + in("a.exr") + in("gone.exr") + o,
+         {"gone.exr", "does not exist"}},
+        {"merge of a text file",
+         "merge " + in("a.exr") + in("text.exr") + o,
+         {"text.exr", "not an OpenEXR file"}},
         {"merge of a truncated EXR", "merge " + in("a.exr") + in("cut.exr") + o, {"cut.exr"}},
-        {"merge without a sample count", "merge " + in("a.exr") + in("nospp.exr") + o, {"nospp.exr", "lantern:spp"}},
-        {"merge of different sizes", "merge " + in("a.exr") + in("small.exr") + o, {"small.exr", "4x4"}},
-        {"merge into a PNG", "merge " + in("a.exr") + in("b.exr") + "-o " + quoted(dir / "m.png"), {".exr"}},
-        {"assemble of overlapping parts", "assemble " + in("top.exr") + in("bottom.exr") + o, {"overlaps"}},
+        {"merge without a sample count",
+         "merge " + in("a.exr") + in("nospp.exr") + o,
+         {"nospp.exr", "lantern:spp"}},
+        {"merge of different sizes",
+         "merge " + in("a.exr") + in("small.exr") + o,
+         {"small.exr", "4x4"}},
+        {"merge into a PNG",
+         "merge " + in("a.exr") + in("b.exr") + "-o " + quoted(dir / "m.png"),
+         {".exr"}},
+        {"assemble of overlapping parts",
+         "assemble " + in("top.exr") + in("bottom.exr") + o,
+         {"overlaps"}},
         {"assemble with a gap", "assemble " + in("top.exr") + o, {"uncovered", "--allow-gaps"}},
-        {"assemble of parts of other frames", "assemble " + in("top.exr") + in("small.exr") + o, {"small.exr", "frame"}},
+        {"assemble of parts of other frames",
+         "assemble " + in("top.exr") + in("small.exr") + o,
+         {"small.exr", "frame"}},
         {"diff of different sizes", "diff " + in("a.exr") + in("small.exr"), {"small.exr", "4x4"}},
         {"diff of a truncated EXR", "diff " + in("cut.exr") + in("a.exr"), {"cut.exr"}},
-        {"diff heat map that is not a PNG", "diff " + in("a.exr") + in("b.exr") + "--heatmap " + quoted(out), {"--heatmap", ".png"}},
-        {"diff with a negative threshold", "diff " + in("a.exr") + in("b.exr") + "--max-flip -1", {"--max-flip"}},
+        {"diff heat map that is not a PNG",
+         "diff " + in("a.exr") + in("b.exr") + "--heatmap " + quoted(out),
+         {"--heatmap", ".png"}},
+        {"diff with a negative threshold",
+         "diff " + in("a.exr") + in("b.exr") + "--max-flip -1",
+         {"--max-flip"}},
     };
     for (const BadTool& c : cases) {
         INFO(c.what);
@@ -212,7 +274,8 @@ TEST_CASE("cli: bad inputs to merge, assemble and diff exit 2 and leave the outp
         RunResult r = run_lantern(c.args);
         INFO(r.output);
         CHECK(r.exit_code == 2);
-        for (const auto& s : c.expected) CHECK_THAT(r.output, Catch::Contains(s));
+        for (const auto& s : c.expected)
+            CHECK_THAT(r.output, Catch::Contains(s));
         CHECK_THAT(r.output, !Catch::Contains("internal error"));
         CHECK(test::read_file(out) == kPrevious);
         CHECK(test::temporary_files(dir).empty());

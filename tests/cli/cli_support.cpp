@@ -13,22 +13,25 @@ namespace fs = std::filesystem;
 namespace lantern::test {
 
 RunResult run_lantern(const std::string& args, const std::string& env) {
-    std::string cmd = env + (env.empty() ? "" : " ") + "\"" + LANTERN_CLI_PATH + "\" " + args +
-                      " 2>&1";
+    std::string cmd =
+        env + (env.empty() ? "" : " ") + "\"" + LANTERN_CLI_PATH + "\" " + args + " 2>&1";
     RunResult r;
     auto t0 = std::chrono::steady_clock::now();
     FILE* pipe = popen(cmd.c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::array<char, 4096> buf;
     size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+        r.output.append(buf.data(), n);
     int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }
 
-std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+std::string quoted(const fs::path& p) {
+    return "\"" + p.string() + "\"";
+}
 
 void write_file(const fs::path& p, const std::string& text) {
     std::ofstream f(p, std::ios::binary);

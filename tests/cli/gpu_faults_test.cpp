@@ -34,8 +34,9 @@ TEST_CASE("cli: a lost device is reported with the pass and the sizes of its dis
     fs::path out = dir / "out.exr";
     test::write_file(out, "previous render");
     // Skip the scene uploads: the loss happens during a sample pass.
-    RunResult r = run_lantern("render --res 24x16 --spp 40 --samples-per-pass 1 -q -o " + quoted(out),
-                              "LANTERN_INJECT_FAULT=device-lost:24");
+    RunResult r =
+        run_lantern("render --res 24x16 --spp 40 --samples-per-pass 1 -q -o " + quoted(out),
+                    "LANTERN_INJECT_FAULT=device-lost:24");
     check_failed_cleanly(r, dir, out);
     CHECK_THAT(r.output, Catch::Contains("VK_ERROR_DEVICE_LOST"));
     CHECK_THAT(r.output, Catch::Contains("during pass"));
@@ -57,7 +58,8 @@ TEST_CASE("cli: running out of device memory names the allocation and its size")
 TEST_CASE("cli: a frame beyond the storage-buffer range fails with a message, not a crash") {
     RunResult devices = run_lantern("devices");
     std::smatch m;
-    REQUIRE(std::regex_search(devices.output, m, std::regex("storage buffers up to ([0-9]+) bytes")));
+    REQUIRE(
+        std::regex_search(devices.output, m, std::regex("storage buffers up to ([0-9]+) bytes")));
     const uint64_t limit = std::stoull(m[1]);
     // The accumulation image holds 16 bytes per pixel of the frame.
     const uint64_t rows = limit / (16 * 16384) + 1;
@@ -68,8 +70,8 @@ TEST_CASE("cli: a frame beyond the storage-buffer range fails with a message, no
     fs::path dir = test::temp_dir("cli-too-big");
     fs::path out = dir / "out.exr";
     test::write_file(out, "previous render");
-    RunResult r = run_lantern("render --res 16384x" + std::to_string(rows) + " --spp 1 -q -o " +
-                              quoted(out));
+    RunResult r =
+        run_lantern("render --res 16384x" + std::to_string(rows) + " --spp 1 -q -o " + quoted(out));
     check_failed_cleanly(r, dir, out);
     CHECK_THAT(r.output, Catch::Contains("the accumulation image needs"));
     CHECK_THAT(r.output, Catch::Contains("storage-buffer limit"));

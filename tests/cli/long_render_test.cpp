@@ -98,7 +98,8 @@ TEST_CASE("cli: tiles and crops are exactly the pixels of the full render and as
         CHECK(crop.placement.y == 5);
         bool same = true;
         for (uint32_t y = 0; y < 12; ++y)
-            for (uint32_t x = 0; x < 20; ++x) same = same && crop.rgb.at(x, y) == full.rgb.at(x + 7, y + 5);
+            for (uint32_t x = 0; x < 20; ++x)
+                same = same && crop.rgb.at(x, y) == full.rgb.at(x + 7, y + 5);
         CHECK(same);
     }
 }
@@ -114,7 +115,8 @@ TEST_CASE("cli: the same scene, seed and device give a byte-identical EXR") {
         CHECK(one.size() > 1000);
         CHECK(one == two);
         if (std::string(backend) == "embree") {
-            render_to(dir / "other.exr", std::string("--res 32x24 --spp 4 --seed 6 --backend ") + backend);
+            render_to(dir / "other.exr",
+                      std::string("--res 32x24 --spp 4 --seed 6 --backend ") + backend);
             CHECK(test::read_file(dir / "other.exr") != one);
         }
     }
@@ -123,8 +125,8 @@ TEST_CASE("cli: the same scene, seed and device give a byte-identical EXR") {
 TEST_CASE("cli: --time stops the render by time and records why it stopped") {
     fs::path dir = test::temp_dir("cli-time");
     fs::path out = dir / "t.exr";
-    RunResult r = run_lantern("render --res 32x32 --time 1 --samples-per-pass 1 --no-png -o " +
-                              quoted(out));
+    RunResult r =
+        run_lantern("render --res 32x32 --time 1 --samples-per-pass 1 --no-png -o " + quoted(out));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("time limit reached"));
@@ -139,13 +141,16 @@ TEST_CASE("cli: --time stops the render by time and records why it stopped") {
     CHECK(text_meta(f, "lantern:stopped") == "time limit");
     CHECK(find_int(f.meta, "lantern:spp").value_or(0) >= 2);
     // With --spp as well, whichever comes first ends it: here the sample count.
-    RunResult quick =
-        run_lantern("render --backend embree --res 8x8 --time 100 --spp 2 -q --no-png -o " + quoted(out));
+    RunResult quick = run_lantern(
+        "render --backend embree --res 8x8 --time 100 --spp 2 -q --no-png -o " + quoted(out));
     REQUIRE(quick.exit_code == 0);
     CHECK(find_int(read_exr(out.string()).meta, "lantern:spp") == 2);
 }
 
-TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendered so far") {
+namespace {
+
+void interrupt_render(const char* backend) {
+    INFO(backend);
     fs::path dir = test::temp_dir("cli-sigint");
     fs::path out = dir / "partial.exr";
     int err_pipe[2];
@@ -157,10 +162,9 @@ TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendere
         close(err_pipe[0]);
         close(err_pipe[1]);
         const std::string o = out.string();
-        execl(LANTERN_CLI_PATH, LANTERN_CLI_PATH, "render", "--backend", "embree", "--res", "32x32",
-              "--spp", "1000000",
-              "--samples-per-pass", "1", "--progress", "lines", "--no-png", "-o", o.c_str(),
-              static_cast<char*>(nullptr));
+        execl(LANTERN_CLI_PATH, LANTERN_CLI_PATH, "render", "--backend", backend, "--res", "32x32",
+              "--spp", "1000000", "--samples-per-pass", "1", "--progress", "lines", "--no-png",
+              "-o", o.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(err_pipe[1]);
@@ -191,6 +195,14 @@ TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendere
     CHECK(spp < 1000000);
     CHECK(text_meta(f, "lantern:stopped") == "interrupted");
     double sum = 0.0;
-    for (float v : f.rgb.rgb) sum += v;
+    for (float v : f.rgb.rgb)
+        sum += v;
     CHECK(sum > 0.0);
+}
+
+} // namespace
+
+TEST_CASE("cli: Ctrl-C stops after the current pass and writes the image rendered so far") {
+    interrupt_render("gpu");
+    interrupt_render("embree");
 }

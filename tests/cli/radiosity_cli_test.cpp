@@ -19,8 +19,10 @@ namespace {
 
 // scenes/radiosity/cornell-box.json with `integrator` replaced (coarse, to stay fast).
 fs::path cornell_with(const fs::path& dir, const std::string& name, const std::string& integrator) {
-    std::string text = lantern::test::read_file(lantern::test::source_path("scenes/radiosity/cornell-box.json"));
-    text = std::regex_replace(text, std::regex(R"("integrator": \{[^}]*\})"), "\"integrator\": " + integrator);
+    std::string text =
+        lantern::test::read_file(lantern::test::source_path("scenes/radiosity/cornell-box.json"));
+    text = std::regex_replace(text, std::regex(R"("integrator": \{[^}]*\})"),
+                              "\"integrator\": " + integrator);
     fs::path p = dir / name;
     lantern::test::write_file(p, text);
     return p;
@@ -30,8 +32,9 @@ fs::path cornell_with(const fs::path& dir, const std::string& name, const std::s
 
 TEST_CASE("cli: render --integrator radiosity renders the Cornell box on both backends") {
     fs::path dir = lantern::test::temp_dir("radiosity-cli");
-    fs::path scene = cornell_with(dir, "coarse.json",
-                                  R"({"type": "path", "patch_size": 240, "samples": 4, "adaptive": false})");
+    fs::path scene =
+        cornell_with(dir, "coarse.json",
+                     R"({"type": "path", "patch_size": 240, "samples": 4, "adaptive": false})");
     glm::dvec3 means[2];
     int k = 0;
     for (const char* backend : {"gpu", "embree"}) {
@@ -53,9 +56,10 @@ TEST_CASE("cli: render --integrator radiosity renders the Cornell box on both ba
 
 TEST_CASE("cli: radiosity's bad inputs exit with 2 and say what is wrong") {
     fs::path dir = lantern::test::temp_dir("radiosity-cli-bad");
-    fs::path bad_solver = cornell_with(dir, "solver.json", R"({"type": "radiosity", "solver": "sor"})");
-    RunResult r = run_lantern("render " + lantern::test::quoted(bad_solver) + " --backend embree -q -o " +
-                              lantern::test::quoted(dir / "a.exr"));
+    fs::path bad_solver =
+        cornell_with(dir, "solver.json", R"({"type": "radiosity", "solver": "sor"})");
+    RunResult r = run_lantern("render " + lantern::test::quoted(bad_solver) +
+                              " --backend embree -q -o " + lantern::test::quoted(dir / "a.exr"));
     CHECK(r.exit_code == 2);
     CHECK(r.output.find("integrator.solver") != std::string::npos);
     fs::path too_fine = cornell_with(dir, "fine.json", R"({"type": "radiosity", "patch_size": 1})");

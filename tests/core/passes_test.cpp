@@ -22,10 +22,13 @@ TEST_CASE("passes cover the sample range in order, from the sample offset") {
         progress.push_back(done);
     };
     RenderStats s;
-    run_passes(o, 64, 64, [&](uint32_t begin, uint32_t count, uint32_t index) {
-        CHECK(index == seen.size());
-        seen.push_back({begin, count});
-    }, s);
+    run_passes(
+        o, 64, 64,
+        [&](uint32_t begin, uint32_t count, uint32_t index) {
+            CHECK(index == seen.size());
+            seen.push_back({begin, count});
+        },
+        s);
     CHECK(seen == std::vector<std::pair<uint32_t, uint32_t>>{{100, 4}, {104, 4}, {108, 2}});
     CHECK(progress == std::vector<uint32_t>{4, 8, 10});
     CHECK(s.samples_per_pixel == 10);
@@ -40,7 +43,8 @@ TEST_CASE("the default plan bounds the path samples of a pass by the budget") {
     o.spp = 1000;
     o.dispatch_budget = 1 << 16;
     RenderStats s;
-    run_passes(o, 128, 128, [](uint32_t, uint32_t, uint32_t) {}, s);
+    run_passes(
+        o, 128, 128, [](uint32_t, uint32_t, uint32_t) {}, s);
     CHECK(s.samples_per_pass == 4); // 65536 / (128·128)
     CHECK(s.passes == 250);
     // Big frames are tiled: the budget applies to one tile of kTileSize².
@@ -54,9 +58,12 @@ TEST_CASE("cancelling stops after the current pass") {
     o.samples_per_pass = 1;
     o.cancel = &cancel;
     RenderStats s;
-    run_passes(o, 8, 8, [&](uint32_t, uint32_t, uint32_t index) {
-        if (index == 4) cancel = true;
-    }, s);
+    run_passes(
+        o, 8, 8,
+        [&](uint32_t, uint32_t, uint32_t index) {
+            if (index == 4) cancel = true;
+        },
+        s);
     CHECK(s.samples_per_pixel == 5);
     CHECK(s.cancelled);
 }
@@ -68,9 +75,12 @@ TEST_CASE("the time limit ends the render before a pass that would overrun it") 
     o.time_limit_s = 0.25;
     RenderStats s;
     auto t0 = std::chrono::steady_clock::now();
-    run_passes(o, 8, 8, [](uint32_t, uint32_t, uint32_t) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    }, s);
+    run_passes(
+        o, 8, 8,
+        [](uint32_t, uint32_t, uint32_t) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(40));
+        },
+        s);
     double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     CHECK(s.timed_out);
     CHECK(s.samples_per_pixel >= 2);
@@ -79,7 +89,8 @@ TEST_CASE("the time limit ends the render before a pass that would overrun it") 
     // At least one pass runs, however short the limit.
     o.time_limit_s = 1e-9;
     RenderStats one;
-    run_passes(o, 8, 8, [](uint32_t, uint32_t, uint32_t) {}, one);
+    run_passes(
+        o, 8, 8, [](uint32_t, uint32_t, uint32_t) {}, one);
     CHECK(one.samples_per_pixel == 1);
 }
 

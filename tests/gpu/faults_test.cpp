@@ -23,7 +23,8 @@ Scene small_box(uint32_t w, uint32_t h) {
 Image crop_of(const Image& full, PixelRect r) {
     Image out = make_image(r.width, r.height);
     for (uint32_t y = 0; y < r.height; ++y)
-        for (uint32_t x = 0; x < r.width; ++x) out.set(x, y, full.at(r.x + x, r.y + y));
+        for (uint32_t x = 0; x < r.width; ++x)
+            out.set(x, y, full.at(r.x + x, r.y + y));
     return out;
 }
 
@@ -52,7 +53,8 @@ TEST_CASE("the pass plan is tuned per device and keeps every dispatch within its
     const vk::Context& ctx = test::gpu_context();
     const uint64_t budget = gpu::dispatch_budget_for(ctx);
     CHECK(budget >= kDefaultDispatchBudget);
-    if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) CHECK(budget == kDefaultDispatchBudget);
+    if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU)
+        CHECK(budget == kDefaultDispatchBudget);
     // A tile is at most kTileSize² pixels, so a pass of budget / tile samples stays in budget.
     for (uint32_t side : {1u, 37u, 512u, 4000u}) {
         uint32_t per_pass = samples_per_pass(side, side, 1u << 20, budget);

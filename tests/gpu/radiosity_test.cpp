@@ -31,6 +31,7 @@ BothMatrices both_matrices(Scene scene) {
     const uint32_t n = uint32_t(b.mesh.elements.size());
     gpu::SceneBuffers buffers(test::gpu_context(), scene, flat);
     gpu::RadiosityFormFactors gff(test::gpu_context(), buffers, scene.radiosity, 11);
+    gff.rays_per_submit = 20000; // many submissions, as a large mesh would take
     gff.set_mesh(b.mesh);
     b.gpu = test::all_rows(gff, n);
     cpu::EmbreeScene embree(flat);
@@ -124,7 +125,8 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
         glm::dvec3 mg = mean_rgb(gi), mc = mean_rgb(ci);
         INFO("solver " << int(solver) << ": gpu " << mg.x << " " << mg.y << " " << mg.z
                        << ", embree " << mc.x << " " << mc.y << " " << mc.z);
-        for (int k = 0; k < 3; ++k) CHECK(std::abs(mg[k] - mc[k]) <= 0.002 * mc[k]);
+        for (int k = 0; k < 3; ++k)
+            CHECK(std::abs(mg[k] - mc[k]) <= 0.002 * mc[k]);
         CHECK(g.solve().stats.elements == c.solve().stats.elements);
         CHECK(g.solve().stats.converged);
         // Pixel by pixel: the same primary rays and the same Gouraud data.
@@ -139,6 +141,7 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
     glm::dvec3 mg = mean_rgb(gpu::Radiosity(test::gpu_context(), scene).render(o));
     glm::dvec3 mc = mean_rgb(cpu::Radiosity(scene).render(o));
     INFO("final gather: gpu " << mg.x << ", embree " << mc.x);
-    for (int k = 0; k < 3; ++k) CHECK(std::abs(mg[k] - mc[k]) <= 0.005 * mc[k]);
+    for (int k = 0; k < 3; ++k)
+        CHECK(std::abs(mg[k] - mc[k]) <= 0.005 * mc[k]);
     CHECK_NO_VALIDATION_MESSAGES();
 }

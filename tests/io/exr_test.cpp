@@ -239,7 +239,8 @@ TEST_CASE("A header that claims more bytes or pixels than the file holds is an I
     write_exr(big_string, make_image(4, 3), {}, meta);
     // "lantern:scene\0string\0" then the size.
     patch_int(big_string, std::string("lantern:scene\0string\0", 21), 21, 0x7fffff00);
-    CHECK_THROWS_WITH(read_exr(big_string), Catch::Contains("claims") && Catch::Contains("lantern:scene"));
+    CHECK_THROWS_WITH(read_exr(big_string),
+                      Catch::Contains("claims") && Catch::Contains("lantern:scene"));
 
     const std::string big_window = dir + "/window.exr";
     write_exr(big_window, make_image(4, 3), {}, {});

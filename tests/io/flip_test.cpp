@@ -12,7 +12,8 @@ namespace {
 Image filled(uint32_t w, uint32_t h, glm::vec3 c) {
     Image img = make_image(w, h);
     for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x) img.set(x, y, c);
+        for (uint32_t x = 0; x < w; ++x)
+            img.set(x, y, c);
     return img;
 }
 
@@ -57,7 +58,8 @@ TEST_CASE("FLIP grows with the amount of noise and sees edges") {
 
     // A thin bright line the reference lacks is visible where it is, not far away.
     Image line = ref;
-    for (uint32_t y = 0; y < 32; ++y) line.set(16, y, glm::vec3(0.9f));
+    for (uint32_t y = 0; y < 32; ++y)
+        line.set(16, y, glm::vec3(0.9f));
     FlipResult f = flip_error(line, ref);
     CHECK(f.error[5 * 32 + 16] > 0.3f);
     CHECK(f.error[5 * 32 + 1] < 0.05f);
@@ -76,7 +78,9 @@ TEST_CASE("FLIP compares display values: exposure matters, and sizes must match"
 TEST_CASE("the error heat map runs from dark to bright") {
     std::vector<uint8_t> bytes = error_heatmap({0.0f, 0.5f, 1.0f});
     REQUIRE(bytes.size() == 9);
-    auto lum = [&](int i) { return 0.2126 * bytes[3 * i] + 0.7152 * bytes[3 * i + 1] + 0.0722 * bytes[3 * i + 2]; };
+    auto lum = [&](int i) {
+        return 0.2126 * bytes[3 * i] + 0.7152 * bytes[3 * i + 1] + 0.0722 * bytes[3 * i + 2];
+    };
     CHECK(lum(0) < 10);
     CHECK(lum(0) < lum(1));
     CHECK(lum(1) < lum(2));

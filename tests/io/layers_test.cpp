@@ -32,7 +32,8 @@ std::set<std::string> channel_names(const std::string& path) {
 
 Image ramp(uint32_t w, uint32_t h) {
     Image img = make_image(w, h);
-    for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = float(i) * 0.25f;
+    for (size_t i = 0; i < img.rgb.size(); ++i)
+        img.rgb[i] = float(i) * 0.25f;
     return img;
 }
 
@@ -40,10 +41,12 @@ Image ramp(uint32_t w, uint32_t h) {
 
 TEST_CASE("AOV layers carry the conventional EXR channel names") {
     const size_t n = 6;
-    std::vector<ImageLayer> layers = {make_aov_layer(Aov::alpha, n), make_aov_layer(Aov::albedo, n),
-                                      make_aov_layer(Aov::normal, n), make_aov_layer(Aov::depth, n),
-                                      make_aov_layer(Aov::ao, n), make_aov_layer(Aov::steps, n)};
-    for (const ImageLayer& l : layers) CHECK(l.data.size() == n * l.channels.size());
+    std::vector<ImageLayer> layers = {
+        make_aov_layer(Aov::alpha, n),  make_aov_layer(Aov::albedo, n),
+        make_aov_layer(Aov::normal, n), make_aov_layer(Aov::depth, n),
+        make_aov_layer(Aov::ao, n),     make_aov_layer(Aov::steps, n)};
+    for (const ImageLayer& l : layers)
+        CHECK(l.data.size() == n * l.channels.size());
     const std::string path = test::temp_dir("aov-names") + "/aov.exr";
     write_exr(path, ramp(3, 2), layers, {});
     CHECK(channel_names(path) == std::set<std::string>{"R", "G", "B", "A", "albedo.R", "albedo.G",
@@ -93,7 +96,8 @@ TEST_CASE("a crop keeps its place in the frame (data window inside display windo
     write_exr(path, img, {}, {});
     ExrFile whole = read_exr(path);
     CHECK(whole.placement.is_whole_frame(4, 3));
-    CHECK_THROWS_AS(write_exr(path, img, {}, {}, FramePlacement{5, 5, 2, 0}), std::invalid_argument);
+    CHECK_THROWS_AS(write_exr(path, img, {}, {}, FramePlacement{5, 5, 2, 0}),
+                    std::invalid_argument);
 }
 
 TEST_CASE("write_render_files clamps NaN and Inf to 0, counts them and records the count") {
@@ -102,8 +106,9 @@ TEST_CASE("write_render_files clamps NaN and Inf to 0, counts them and records t
     beauty.rgb[1] = std::nanf("");
     beauty.rgb[5] = std::numeric_limits<float>::infinity();
     beauty.rgb[6] = -std::numeric_limits<float>::infinity();
-    std::vector<ImageLayer> layers = {ImageLayer{"normal", {"X", "Y", "Z"}, std::vector<float>(12, 0.5f)},
-                                      make_aov_layer(Aov::depth, 4)};
+    std::vector<ImageLayer> layers = {
+        ImageLayer{"normal", {"X", "Y", "Z"}, std::vector<float>(12, 0.5f)},
+        make_aov_layer(Aov::depth, 4)};
     layers[0].data[3] = std::nanf("");
     RenderFiles files;
     files.exr = dir + "/r.exr";
@@ -116,7 +121,8 @@ TEST_CASE("write_render_files clamps NaN and Inf to 0, counts them and records t
     CHECK(counts.total() == 4);
     CHECK(fs::exists(files.png));
     ExrFile back = read_exr(files.exr);
-    for (float v : back.rgb.rgb) CHECK(std::isfinite(v));
+    for (float v : back.rgb.rgb)
+        CHECK(std::isfinite(v));
     CHECK(back.rgb.rgb[1] == 0.0f);
     CHECK(back.rgb.rgb[5] == 0.0f);
     CHECK(back.rgb.rgb[2] == 0.5f);

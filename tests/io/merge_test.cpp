@@ -15,9 +15,11 @@ NamedExr render_like(const std::string& name, uint32_t w, uint32_t h, float valu
     NamedExr r;
     r.path = name;
     r.file.rgb = make_image(w, h);
-    for (float& v : r.file.rgb.rgb) v = value;
+    for (float& v : r.file.rgb.rgb)
+        v = value;
     r.file.layers.push_back(ImageLayer{"", {"Z"}, std::vector<float>(size_t(w) * h, value * 10)});
-    r.file.meta.ints = {{"lantern:spp", spp}, {"lantern:sample_offset", offset}, {"lantern:seed", seed}};
+    r.file.meta.ints = {
+        {"lantern:spp", spp}, {"lantern:sample_offset", offset}, {"lantern:seed", seed}};
     r.file.meta.strings = {{"lantern:scene", "box.json"}};
     return r;
 }
@@ -26,11 +28,13 @@ NamedExr render_like(const std::string& name, uint32_t w, uint32_t h, float valu
 
 TEST_CASE("merge weights each run by its sample count") {
     std::vector<std::string> warnings;
-    ExrFile m = merge_renders({render_like("a", 3, 2, 1.0f, 8, 0), render_like("b", 3, 2, 3.0f, 24, 8)},
-                              warnings);
+    ExrFile m = merge_renders(
+        {render_like("a", 3, 2, 1.0f, 8, 0), render_like("b", 3, 2, 3.0f, 24, 8)}, warnings);
     CHECK(warnings.empty());
-    for (float v : m.rgb.rgb) CHECK(v == Approx(2.5f)); // (8·1 + 24·3) / 32
-    for (float v : m.layers.at(0).data) CHECK(v == Approx(25.0f));
+    for (float v : m.rgb.rgb)
+        CHECK(v == Approx(2.5f)); // (8·1 + 24·3) / 32
+    for (float v : m.layers.at(0).data)
+        CHECK(v == Approx(25.0f));
     CHECK(find_int(m.meta, "lantern:spp") == 32);
     CHECK(find_int(m.meta, "lantern:sample_offset") == 0); // 0..7 and 8..31 join
     CHECK(find_int(m.meta, "lantern:seed") == 7);
@@ -47,8 +51,8 @@ TEST_CASE("merge records no sample offset for ranges that do not join, and warns
     REQUIRE(warnings.size() == 1);
     CHECK_THAT(warnings[0], Catch::Contains("share samples 4 to 7"));
     warnings.clear();
-    ExrFile seeds = merge_renders({render_like("a", 1, 1, 1, 8, 0, 1), render_like("b", 1, 1, 1, 8, 0, 2)},
-                                  warnings);
+    ExrFile seeds = merge_renders(
+        {render_like("a", 1, 1, 1, 8, 0, 1), render_like("b", 1, 1, 1, 8, 0, 2)}, warnings);
     CHECK(warnings.empty()); // different seeds are independent samples
     CHECK_FALSE(find_int(seeds.meta, "lantern:seed").has_value());
 }
@@ -107,15 +111,17 @@ TEST_CASE("assemble puts parts where their data windows say") {
 
 TEST_CASE("assemble rejects overlaps, gaps (unless allowed) and parts of other frames") {
     std::vector<std::string> w;
-    CHECK_THROWS_WITH(assemble_parts({part("a", 4, 2, {0, 0, 4, 2}, 1), part("b", 4, 2, {3, 1, 1, 1}, 1)},
-                                     false, w),
-                      Catch::Contains("overlaps a at pixel (3,1)"));
+    CHECK_THROWS_WITH(
+        assemble_parts({part("a", 4, 2, {0, 0, 4, 2}, 1), part("b", 4, 2, {3, 1, 1, 1}, 1)}, false,
+                       w),
+        Catch::Contains("overlaps a at pixel (3,1)"));
     CHECK_THROWS_WITH(assemble_parts({part("a", 4, 2, {0, 0, 4, 1}, 1)}, false, w),
                       Catch::Contains("4 of the 8 pixels") && Catch::Contains("(0,1)"));
     ExrFile gappy = assemble_parts({part("a", 4, 2, {0, 0, 4, 1}, 1)}, true, w);
     CHECK(gappy.rgb.at(0, 1) == glm::vec3(0.0f));
     CHECK(w.size() == 1);
-    CHECK_THROWS_WITH(assemble_parts({part("a", 4, 2, {0, 0, 4, 1}, 1), part("b", 5, 2, {0, 1, 4, 1}, 1)},
-                                     false, w),
-                      Catch::Contains("5x2 frame"));
+    CHECK_THROWS_WITH(
+        assemble_parts({part("a", 4, 2, {0, 0, 4, 1}, 1), part("b", 5, 2, {0, 1, 4, 1}, 1)}, false,
+                       w),
+        Catch::Contains("5x2 frame"));
 }

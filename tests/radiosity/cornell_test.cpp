@@ -9,7 +9,8 @@
 
 using namespace lantern;
 
-TEST_CASE("radiosity Cornell box: image mean within 3 % of the path tracer's, Gouraud or gathered") {
+TEST_CASE(
+    "radiosity Cornell box: image mean within 3 % of the path tracer's, Gouraud or gathered") {
     Scene scene = builtin_cornell_box();
     scene.film.width = scene.film.height = 48;
     scene.max_depth = 64; // radiosity has every bounce; Russian roulette keeps this cheap
@@ -27,7 +28,8 @@ TEST_CASE("radiosity Cornell box: image mean within 3 % of the path tracer's, Go
     glm::dvec3 mr = mean_rgb(r), mp = mean_rgb(p);
     INFO("radiosity " << mr.x << " " << mr.y << " " << mr.z << " (" << stats.elements
                       << " patches), path tracer " << mp.x << " " << mp.y << " " << mp.z);
-    for (int c = 0; c < 3; ++c) CHECK(std::abs(mr[c] - mp[c]) <= 0.03 * mp[c]);
+    for (int c = 0; c < 3; ++c)
+        CHECK(std::abs(mr[c] - mp[c]) <= 0.03 * mp[c]);
 
     // The solution as the diffuse cache of a final gather: one bounce of path tracing into
     // it, so the same transport (with the cache's error one bounce further away).
@@ -36,5 +38,6 @@ TEST_CASE("radiosity Cornell box: image mean within 3 % of the path tracer's, Go
     o.spp = 512;
     glm::dvec3 mg = mean_rgb(gathered.render(o));
     INFO("final gather " << mg.x << " " << mg.y << " " << mg.z);
-    for (int c = 0; c < 3; ++c) CHECK(std::abs(mg[c] - mp[c]) <= 0.03 * mp[c]);
+    for (int c = 0; c < 3; ++c)
+        CHECK(std::abs(mg[c] - mp[c]) <= 0.03 * mp[c]);
 }

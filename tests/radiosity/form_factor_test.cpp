@@ -31,7 +31,8 @@ Measured measure(Scene scene, FormFactorMethod method, float patch_size, uint32_
     m.f01 = test::mesh_form_factor(scene, mesh, f, 0, 1);
     m.f10 = test::mesh_form_factor(scene, mesh, f, 1, 0);
     std::vector<uint32_t> on = test::element_meshes(scene, mesh);
-    for (size_t i = 0; i < on.size(); ++i) (on[i] == 0 ? m.area0 : m.area1) += mesh.elements[i].area;
+    for (size_t i = 0; i < on.size(); ++i)
+        (on[i] == 0 ? m.area0 : m.area1) += mesh.elements[i].area;
     return m;
 }
 
@@ -43,7 +44,8 @@ TEST_CASE("form factors: Lambert's point-to-polygon formula matches the kernel's
     // form of a differential area to a parallel rectangle is 4 x (the corner formula).
     glm::vec3 x(0.5f, 0.5f, 0.0f), n(0, 0, 1);
     glm::vec3 a(0, 0, 1), b(1, 0, 1), c(1, 1, 1), d(0, 1, 1);
-    double f = form_factor_point_triangle(x, n, a, b, c) + form_factor_point_triangle(x, n, a, c, d);
+    double f =
+        form_factor_point_triangle(x, n, a, b, c) + form_factor_point_triangle(x, n, a, c, d);
     double A = 0.5, B = 0.5; // corner rectangle sides over height 1
     double corner = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
                      B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /

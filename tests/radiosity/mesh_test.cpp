@@ -68,11 +68,13 @@ TEST_CASE("meshing: patches are at most the patch size and cover the surfaces") 
     FlatScene flat = flatten_scene(scene);
     radiosity::PatchMesh mesh = radiosity::build_patch_mesh(scene, flat, scene.radiosity);
     double area = 0.0;
-    for (uint32_t t = 0; t < flat.triangle_count; ++t) area += shader::primitive_area(flat.primitives[t]);
+    for (uint32_t t = 0; t < flat.triangle_count; ++t)
+        area += shader::primitive_area(flat.primitives[t]);
     double front = 0.0;
     for (const radiosity::Element& e : mesh.elements) {
         const radiosity::PatchNode& n = mesh.nodes[e.node];
-        for (int k = 0; k < 3; ++k) CHECK(glm::length(n.v[k] - n.v[(k + 1) % 3]) <= 100.0f * 1.0001f);
+        for (int k = 0; k < 3; ++k)
+            CHECK(glm::length(n.v[k] - n.v[(k + 1) % 3]) <= 100.0f * 1.0001f);
         if (e.side == 0) front += e.area;
     }
     CHECK(front == Approx(area).epsilon(1e-4));
@@ -126,23 +128,27 @@ TEST_CASE("adaptive subdivision: balanced trees, T-vertices followed, shading co
         CHECK(mesh.elements.size() > before);
     }
     // Each new element comes from the same side of an ancestor-or-self leaf.
-    for (size_t e = 0; e < origin.size(); ++e) REQUIRE(origin[e] != kInvalid);
+    for (size_t e = 0; e < origin.size(); ++e)
+        REQUIRE(origin[e] != kInvalid);
 
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> value(0.0f, 1.0f);
     std::vector<glm::vec3> radiance(mesh.elements.size());
-    for (glm::vec3& r : radiance) r = glm::vec3(value(rng), value(rng), value(rng));
+    for (glm::vec3& r : radiance)
+        r = glm::vec3(value(rng), value(rng), value(rng));
     radiosity::Shading shading = radiosity::make_shading(mesh, radiance);
 
     // Corners of leaves, per surface.
     const float q = mesh.quantum;
     auto key = [&](uint32_t surface, glm::vec3 p) {
-        return std::make_tuple(surface, std::llround(p.x / q), std::llround(p.y / q), std::llround(p.z / q));
+        return std::make_tuple(surface, std::llround(p.x / q), std::llround(p.y / q),
+                               std::llround(p.z / q));
     };
     std::set<std::tuple<uint32_t, long long, long long, long long>> corners;
     for (const radiosity::PatchNode& n : mesh.nodes)
         if (n.child == kInvalid)
-            for (const glm::vec3& v : n.v) corners.insert(key(mesh.roots[n.root].surface, v));
+            for (const glm::vec3& v : n.v)
+                corners.insert(key(mesh.roots[n.root].surface, v));
     size_t t_vertices = 0;
     for (size_t i = 0; i < mesh.elements.size(); ++i) {
         const radiosity::Element& e = mesh.elements[i];

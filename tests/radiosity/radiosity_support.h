@@ -27,6 +27,7 @@ inline Scene empty_scene() {
     s.integrator = "radiosity";
     s.film.width = s.film.height = 16;
     s.radiosity.adaptive = false;
+    s.radiosity.samples = 16; // the tolerances below are set for this many
     return s;
 }
 

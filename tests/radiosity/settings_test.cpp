@@ -32,7 +32,8 @@ TEST_CASE("radiosity settings: every key is read from the integrator object") {
         "solver": "progressive", "form_factors": "hemicube", "samples": 32,
         "hemicube_resolution": 128, "tolerance": 0.01, "max_iterations": 50, "shoot_batch": 4,
         "adaptive": false, "subdivision_levels": 3, "gradient_threshold": 0.5,
-        "max_patches": 999, "final_gather": true})"), "test.json", ".");
+        "max_patches": 999, "final_gather": true})"),
+                              "test.json", ".");
     const RadiositySettings& r = s.radiosity;
     CHECK(s.integrator == "radiosity");
     CHECK(r.patch_size == 0.25f);
@@ -60,15 +61,18 @@ TEST_CASE("radiosity settings: bad values name the key, its place and the choice
     InputError solver = error_of(R"({"type": "radiosity", "solver": "multigrid"})");
     CHECK(solver.json_path == "integrator.solver");
     CHECK(solver.line == 1);
-    CHECK(std::string(solver.what()).find("jacobi, gauss_seidel, progressive") != std::string::npos);
+    CHECK(std::string(solver.what()).find("jacobi, gauss_seidel, progressive") !=
+          std::string::npos);
     InputError method = error_of(R"({"type": "radiosity", "form_factors": "nusselt"})");
     CHECK(method.json_path == "integrator.form_factors");
     CHECK(std::string(method.what()).find("contour, monte_carlo, hemicube") != std::string::npos);
-    CHECK(error_of(R"({"type": "radiosity", "patch_size": 0})").json_path == "integrator.patch_size");
+    CHECK(error_of(R"({"type": "radiosity", "patch_size": 0})").json_path ==
+          "integrator.patch_size");
     CHECK(error_of(R"({"type": "radiosity", "samples": 0})").json_path == "integrator.samples");
     CHECK(error_of(R"({"type": "radiosity", "hemicube_resolution": 63})").json_path ==
           "integrator.hemicube_resolution");
-    CHECK(error_of(R"({"type": "radiosity", "tolerance": -1})").json_path == "integrator.tolerance");
+    CHECK(error_of(R"({"type": "radiosity", "tolerance": -1})").json_path ==
+          "integrator.tolerance");
     CHECK(error_of(R"({"type": "radiosity", "adaptive": 1})").json_path == "integrator.adaptive");
     // Unknown keys stay errors.
     InputError unknown = error_of(R"({"type": "radiosity", "patchsize": 1})");

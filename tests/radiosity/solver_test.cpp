@@ -109,7 +109,8 @@ TEST_CASE("form factors: rows sum to 1 in a closed room, also around an occluder
         for (uint32_t i = 0; i < n; ++i) {
             // Sides inside the block or above the lamp see closed pockets: every row counts.
             double sum = 0.0;
-            for (uint32_t j = 0; j < n; ++j) sum += f[size_t(i) * n + j];
+            for (uint32_t j = 0; j < n; ++j)
+                sum += f[size_t(i) * n + j];
             worst = std::max(worst, std::abs(sum - 1.0));
             mean += std::abs(sum - 1.0);
             counted++;

@@ -14,7 +14,8 @@ void add_assemble_command(CLI::App& app, AssembleArgs& a) {
                     "knows its place in the frame)");
     s->add_option("parts", a.inputs, "EXR files of the parts")->required();
     s->add_option("-o,--output", a.output, "The whole frame as EXR")->required();
-    s->add_flag("--allow-gaps", a.allow_gaps, "Leave pixels no part covers black instead of failing");
+    s->add_flag("--allow-gaps", a.allow_gaps,
+                "Leave pixels no part covers black instead of failing");
     s->add_flag("-q,--quiet", a.quiet, "No summary (warnings still appear)");
 }
 

@@ -52,9 +52,11 @@ struct Backends {
     Backends(vk::Context& ctx, const Scene& scene) : flat(flatten_scene(scene)) {
         mesh = radiosity::build_patch_mesh(scene, flat, scene.radiosity);
         buffers = std::make_unique<gpu::SceneBuffers>(ctx, scene, flat);
-        gpu = std::make_unique<gpu::RadiosityFormFactors>(ctx, *buffers, scene.radiosity, scene.film.seed);
+        gpu = std::make_unique<gpu::RadiosityFormFactors>(ctx, *buffers, scene.radiosity,
+                                                          scene.film.seed);
         embree = std::make_unique<cpu::EmbreeScene>(flat);
-        cpu = std::make_unique<cpu::RadiosityFormFactors>(*embree, flat, scene.radiosity, scene.film.seed);
+        cpu = std::make_unique<cpu::RadiosityFormFactors>(*embree, flat, scene.radiosity,
+                                                          scene.film.seed);
         gpu->set_mesh(mesh);
         cpu->set_mesh(mesh);
     }
@@ -74,8 +76,10 @@ bool time_rows(BenchEnv& env, const Scene& scene, const std::string& label, uint
     b.cpu->rows(ids, c);
     double error = relative_l1(g, c);
     if (!(error <= kMaxRelativeL1)) {
-        env.report.fail("radiosity", label + " " + variant + ": GPU form factors differ from "
-                                     "Embree's by a relative L1 of " + std::to_string(error));
+        env.report.fail("radiosity", label + " " + variant +
+                                         ": GPU form factors differ from "
+                                         "Embree's by a relative L1 of " +
+                                         std::to_string(error));
         return false;
     }
     const double pairs = double(rows) * n;
@@ -98,27 +102,29 @@ bool time_rows(BenchEnv& env, const Scene& scene, const std::string& label, uint
     const std::string metric = variant + " Mff/s";
     env.report.add({"radiosity", name, metric, "gpu (wall)", pairs / gpu_wall * 1e-6, "M/s"});
     if (gpu_kernel > 0.0)
-        env.report.add({"radiosity", name, metric, "gpu (kernel)", pairs / gpu_kernel * 1e-6, "M/s"});
+        env.report.add(
+            {"radiosity", name, metric, "gpu (kernel)", pairs / gpu_kernel * 1e-6, "M/s"});
     env.report.add({"radiosity", name, metric, "embree", pairs / cpu_wall * 1e-6, "M/s"});
-    env.report.add({"radiosity", name, variant + " ratio", "gpu (wall) / embree", cpu_wall / gpu_wall, "×"});
+    env.report.add(
+        {"radiosity", name, variant + " ratio", "gpu (wall) / embree", cpu_wall / gpu_wall, "×"});
     return true;
 }
 
 void bench_solvers(BenchEnv& env, Scene scene, const std::string& label) {
     Backends b(env.ctx, scene);
     const uint32_t n = b.n();
-    radiosity::SparseRows f = radiosity::gather_rows(n, b.gpu->preferred_batch(),
-                                                     [&](const std::vector<uint32_t>& ids, std::vector<float>& out) {
-                                                         b.gpu->rows(ids, out);
-                                                     });
+    radiosity::SparseRows f = radiosity::gather_rows(
+        n, b.gpu->preferred_batch(),
+        [&](const std::vector<uint32_t>& ids, std::vector<float>& out) { b.gpu->rows(ids, out); });
     const std::string name = label + ", " + std::to_string(n) + " patches";
     env.report.add({"radiosity", name, "patches", "uniform", double(n), ""});
-    env.report.add({"radiosity", name, "stored form factors", "sparse rows",
-                    double(f.nonzeros()), "of " + std::to_string(uint64_t(n) * n)});
+    env.report.add({"radiosity", name, "stored form factors", "sparse rows", double(f.nonzeros()),
+                    "of " + std::to_string(uint64_t(n) * n)});
     for (bool gs : {false, true}) {
         radiosity::SolveStats s;
         double t = median_of_runs(env.options, [&] {
-            radiosity::solve_iterative(b.mesh.elements, f, gs, scene.radiosity, scene.background, {}, s);
+            radiosity::solve_iterative(b.mesh.elements, f, gs, scene.radiosity, scene.background,
+                                       {}, s);
             return s.seconds;
         });
         const char* solver = gs ? "gauss-seidel" : "jacobi";
@@ -159,8 +165,10 @@ void bench_adaptive(BenchEnv& env, const Scene& scene, const std::string& label)
         }
         double t = seconds_since(t0);
         const char* variant = on_gpu ? "gpu" : "embree";
-        env.report.add({"radiosity", label, "patches before adaptive", variant, double(st.initial_elements), ""});
-        env.report.add({"radiosity", label, "patches after adaptive", variant, double(st.elements), ""});
+        env.report.add({"radiosity", label, "patches before adaptive", variant,
+                        double(st.initial_elements), ""});
+        env.report.add(
+            {"radiosity", label, "patches after adaptive", variant, double(st.elements), ""});
         env.report.add({"radiosity", label, "form-factor s", variant, st.form_factor_seconds, "s"});
         env.report.add({"radiosity", label, "solve s", variant, st.solve_seconds, "s"});
         env.report.add({"radiosity", label, "total s", variant, t, "s"});
@@ -185,7 +193,8 @@ void bench_accuracy(BenchEnv& env) {
             std::vector<float> f;
             b.gpu->rows(first_ids(b.n()), f);
             double value = radiosity::mesh_form_factor(s, b.mesh, f, 0, 1);
-            env.report.add({"radiosity", c.name + " (F = " + std::to_string(c.expected).substr(0, 8) + ")",
+            env.report.add({"radiosity",
+                            c.name + " (F = " + std::to_string(c.expected).substr(0, 8) + ")",
                             "relative error %", std::string(name) + ", gpu",
                             100.0 * (value - c.expected) / c.expected, "%"});
         }
@@ -201,7 +210,8 @@ void bench_against_path_tracer(BenchEnv& env, Scene scene) {
     glm::dvec3 mr = mean_rgb(r.render(o));
     o.spp = 256;
     glm::dvec3 mp = mean_rgb(cpu::PathTracer(scene).render(o));
-    const std::string name = "cornell-box 64x64, " + std::to_string(r.solve().stats.elements) + " patches";
+    const std::string name =
+        "cornell-box 64x64, " + std::to_string(r.solve().stats.elements) + " patches";
     const char* channel[] = {"R", "G", "B"};
     for (int k = 0; k < 3; ++k)
         env.report.add({"radiosity", name, "image mean vs path tracer %", channel[k],
@@ -216,12 +226,15 @@ void bench_radiosity(BenchEnv& env) {
     scene.radiosity.adaptive = false;
     scene.radiosity.patch_size = quick ? 240.0f : 0.0f; // 252 or 1008 patches
     scene.radiosity.samples = quick ? 4 : 16;
-    const std::string label = "cornell-box, " + std::to_string(scene.radiosity.samples) + " samples";
+    const std::string label =
+        "cornell-box, " + std::to_string(scene.radiosity.samples) + " samples";
     if (!time_rows(env, scene, label, quick ? 32 : 1u << 30, "contour")) return;
     Scene hemicube = scene;
     hemicube.radiosity.form_factors = FormFactorMethod::hemicube;
     hemicube.radiosity.hemicube_resolution = quick ? 16 : 64;
-    if (!time_rows(env, hemicube, "cornell-box, hemicube " + std::to_string(hemicube.radiosity.hemicube_resolution),
+    if (!time_rows(env, hemicube,
+                   "cornell-box, hemicube " +
+                       std::to_string(hemicube.radiosity.hemicube_resolution),
                    quick ? 8 : 256, "hemicube"))
         return;
     Scene solvers = scene;
@@ -232,7 +245,8 @@ void bench_radiosity(BenchEnv& env) {
         adaptive.radiosity.patch_size = 240.0f;
         adaptive.radiosity.samples = 4;
     }
-    bench_adaptive(env, adaptive, quick ? "cornell-box, patch 240, adaptive" : "cornell-box, defaults");
+    bench_adaptive(env, adaptive,
+                   quick ? "cornell-box, patch 240, adaptive" : "cornell-box, defaults");
     bench_accuracy(env);
     if (!quick) bench_against_path_tracer(env, builtin_cornell_box());
 }

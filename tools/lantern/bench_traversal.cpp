@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include <sys/resource.h>
+
 namespace lantern::cli {
 
 namespace {
@@ -44,6 +46,13 @@ std::vector<double> medians(const BenchOptions& o, size_t count,
 }
 
 uint32_t primary_size(const BenchOptions& o) { return o.quick ? 64 : 1024; }
+
+double process_cpu_seconds() {
+    rusage r{};
+    getrusage(RUSAGE_SELF, &r);
+    return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
+           1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
 
 } // namespace
 
@@ -104,26 +113,57 @@ void bench_bvh(BenchEnv& env) {
 
 void bench_traversal(BenchEnv& env) {
     const BenchOptions& o = env.options;
+    // On a CPU device (lavapipe) the GPU layouts and Embree share the same cores, so their
+    // process CPU time per ray is reported too: it is steadier than the wall clock on a busy
+    // machine. On a real GPU it would mean nothing.
+    const bool cpu_device = env.ctx.info().type == "cpu";
     for (const auto& s : bench_scenes(o)) {
         const FlatScene& flat = s->flat;
         cpu::EmbreeScene embree(flat);
         uint32_t size = primary_size(o);
         std::vector<RayBatch> batches = make_ray_batches(s->scene, flat, embree, size, size, 7);
         const std::string& n = s->name;
+        auto row = [&](const std::string& metric, const std::string& variant, double v,
+                       const std::string& unit) {
+            env.report.add({"traversal", n, metric, variant, v, unit});
+        };
 
+        // Embree on all threads, one ray at a time (rtcIntersect1) and as streams
+        // (rtcIntersect1M); the GPU is compared with the faster of the two.
         std::vector<std::vector<shader::GpuHit>> reference;
-        std::vector<double> embree_rate;
+        std::vector<double> embree_rate, embree_cpu_rate;
         for (const RayBatch& b : batches) {
             reference.push_back(embree.trace(b.rays, b.any_hit));
-            double ms = medians(o, 1, [&](std::vector<double>& out) {
+            const bool coherent = b.name == "primary";
+            double stream_agree = hit_agreement(embree.trace_stream(b.rays, b.any_hit, coherent),
+                                                reference.back(), b.any_hit);
+            std::vector<double> m = medians(o, 4, [&](std::vector<double>& out) {
+                double c0 = process_cpu_seconds();
                 auto t0 = std::chrono::steady_clock::now();
                 embree.trace(b.rays, b.any_hit);
                 out.push_back(ms_since(t0));
-            })[0];
-            double rate = double(b.rays.size()) / std::max(ms, 1e-6) * 1e-3;
-            embree_rate.push_back(rate);
-            env.report.add({"traversal", n, b.name + " Mrays/s", "embree (all threads)", rate, "Mrays/s"});
-            env.report.add({"traversal", n, b.name + " rays", "count", double(b.rays.size()), ""});
+                out.push_back(process_cpu_seconds() - c0);
+                c0 = process_cpu_seconds();
+                t0 = std::chrono::steady_clock::now();
+                embree.trace_stream(b.rays, b.any_hit, coherent);
+                out.push_back(ms_since(t0));
+                out.push_back(process_cpu_seconds() - c0);
+            });
+            const double rays = double(b.rays.size());
+            double single = rays / std::max(m[0], 1e-6) * 1e-3;
+            double stream = rays / std::max(m[2], 1e-6) * 1e-3;
+            const std::string metric = b.name + " Mrays/s";
+            row(metric, "embree rtcIntersect1 (all threads)", single, "Mrays/s");
+            row(metric, "embree rtcIntersect1M stream (all threads)", stream, "Mrays/s");
+            if (stream_agree < kRequiredAgreement)
+                env.report.fail("traversal", n + " " + b.name + ": Embree's stream and single-ray "
+                                                                "answers disagree");
+            bool use_stream = stream > single && stream_agree >= kRequiredAgreement;
+            embree_rate.push_back(use_stream ? stream : single);
+            embree_cpu_rate.push_back(rays / std::max(use_stream ? m[3] : m[1], 1e-9) * 1e-6);
+            if (cpu_device)
+                row(b.name + " Mrays/cpu-s", "embree (faster API)", embree_cpu_rate.back(), "Mrays/cpu-s");
+            row(b.name + " rays", "count", rays, "");
         }
 
         Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
@@ -135,8 +175,7 @@ void bench_traversal(BenchEnv& env) {
             for (size_t k = 0; k < batches.size(); ++k) {
                 auto hits = tracer.trace(batches[k].rays, batches[k].any_hit);
                 double agree = hit_agreement(hits, reference[k], batches[k].any_hit);
-                env.report.add({"traversal", n, batches[k].name + " agreement", l + " vs embree",
-                                100.0 * agree, "%"});
+                row(batches[k].name + " agreement", l + " vs embree", 100.0 * agree, "%");
                 if (agree < kRequiredAgreement) {
                     char what[256];
                     std::snprintf(what, sizeof what,
@@ -150,24 +189,28 @@ void bench_traversal(BenchEnv& env) {
             if (!valid) continue;
             for (size_t k = 0; k < batches.size(); ++k) {
                 const RayBatch& b = batches[k];
-                std::vector<double> m = medians(o, 2, [&](std::vector<double>& out) {
+                std::vector<double> m = medians(o, 3, [&](std::vector<double>& out) {
                     gpu::TraceTimes t;
+                    double c0 = process_cpu_seconds();
                     tracer.trace(b.rays, b.any_hit, t);
                     out.push_back(t.kernel_ms);
                     out.push_back(t.wall_ms);
+                    out.push_back(process_cpu_seconds() - c0);
                 });
                 double rays = double(b.rays.size());
                 double kernel = rays / std::max(m[0], 1e-6) * 1e-3;
                 double wall = rays / std::max(m[1], 1e-6) * 1e-3;
                 const std::string metric = b.name + " Mrays/s";
-                if (m[0] > 0.0)
-                    env.report.add({"traversal", n, metric, "gpu " + l + " (kernel)", kernel, "Mrays/s"});
-                env.report.add({"traversal", n, metric, "gpu " + l + " (wall)", wall, "Mrays/s"});
-                if (m[0] > 0.0)
-                    env.report.add({"traversal", n, b.name + " ratio gpu/embree", l + " (kernel)",
-                                    kernel / embree_rate[k], "×"});
-                env.report.add({"traversal", n, b.name + " ratio gpu/embree", l + " (wall)",
-                                wall / embree_rate[k], "×"});
+                const std::string ratio = b.name + " ratio gpu/embree";
+                if (m[0] > 0.0) row(metric, "gpu " + l + " (kernel)", kernel, "Mrays/s");
+                row(metric, "gpu " + l + " (wall)", wall, "Mrays/s");
+                if (m[0] > 0.0) row(ratio, l + " (kernel)", kernel / embree_rate[k], "×");
+                row(ratio, l + " (wall)", wall / embree_rate[k], "×");
+                if (cpu_device) {
+                    double cpu_rate = rays / std::max(m[2], 1e-9) * 1e-6;
+                    row(b.name + " Mrays/cpu-s", "gpu " + l + " (whole call)", cpu_rate, "Mrays/cpu-s");
+                    row(ratio, l + " (cpu time)", cpu_rate / embree_cpu_rate[k], "×");
+                }
             }
         }
     }

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -174,14 +175,21 @@ int run_render(const RenderArgs& a) {
     if (a.backend != "gpu" && a.backend != "embree")
         throw InputError("--backend '" + a.backend + "': expected gpu or embree");
     if (!std::isfinite(a.exposure)) throw InputError("--exposure must be a finite number");
-    const bool timed = a.time_limit != -1.0;
-    if (timed && !(std::isfinite(a.time_limit) && a.time_limit > 0.0))
-        throw InputError("--time must be a positive number of seconds");
-    const double time_limit = timed ? a.time_limit : 0.0;
+    const bool timed = !a.time_limit.empty();
+    double time_limit = 0.0;
+    if (timed) {
+        char* end = nullptr;
+        time_limit = std::strtod(a.time_limit.c_str(), &end);
+        if (end != a.time_limit.c_str() + a.time_limit.size() || !std::isfinite(time_limit) ||
+            time_limit <= 0.0)
+            throw InputError("--time '" + a.time_limit +
+                             "': expected a positive number of seconds");
+    }
     PngOptions png_options;
     png_options.exposure = a.exposure;
     png_options.tonemap = parse_tonemap(a.tonemap);
-    const ProgressMode progress_mode = a.quiet ? ProgressMode::none : parse_progress_mode(a.progress);
+    const ProgressMode progress_mode =
+        a.quiet ? ProgressMode::none : parse_progress_mode(a.progress);
     OutputPaths out = output_paths(a);
 
     Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
@@ -218,7 +226,6 @@ int run_render(const RenderArgs& a) {
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
     install_sigint_handler();
     RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
-    std::signal(SIGINT, SIG_DFL);
     bar.finish();
     crop_to_region(result, w, h, options.crop);
     const RenderStats& stats = result.stats;
@@ -242,6 +249,8 @@ int run_render(const RenderArgs& a) {
     files.png_options = png_options;
     files.placement = FramePlacement{w, h, int32_t(options.crop.x), int32_t(options.crop.y)};
     NonfiniteCounts bad = write_render_files(files, result.beauty, result.layers, meta);
+    // Only now: a first Ctrl-C while the files are written must not leave a temporary file.
+    std::signal(SIGINT, SIG_DFL);
 
     if (!a.quiet) {
         std::string region = options.crop == PixelRect{0, 0, w, h}
@@ -250,11 +259,14 @@ int run_render(const RenderArgs& a) {
                                        std::to_string(options.crop.height) + " at " +
                                        std::to_string(options.crop.x) + "," +
                                        std::to_string(options.crop.y) + ")";
-        std::fprintf(stderr, "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp)%s\n",
-                     w, h, region.c_str(), stats.samples_per_pixel, a.backend.c_str(),
+        const char* stopped = stats.cancelled   ? ", interrupted"
+                              : stats.timed_out ? ", time limit reached"
+                                                : "";
+        std::fprintf(stderr,
+                     "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp)%s\n", w,
+                     h, region.c_str(), stats.samples_per_pixel, a.backend.c_str(),
                      device_name.c_str(), format_seconds(stats.seconds).c_str(), stats.passes,
-                     stats.samples_per_pass,
-                     stats.cancelled ? ", interrupted" : stats.timed_out ? ", time limit reached" : "");
+                     stats.samples_per_pass, stopped);
         for (const std::string* p : {&out.exr, &out.png})
             if (!p->empty()) std::fprintf(stderr, "lantern: wrote %s\n", p->c_str());
     }
@@ -328,14 +340,14 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                                   "with --time]")
         ->check(CLI::Range(1u, 1000000u));
     r->add_option("--time", a.time_limit,
-                  "Stop after about this many seconds (before a pass that would overrun it), "
-                  "or at --spp, whichever comes first");
+                  "SECONDS: stop after about this many seconds (before a pass that would "
+                  "overrun it), or at --spp, whichever comes first");
     r->add_option("--res", a.resolution, "Resolution WIDTHxHEIGHT, e.g. 256x256 [default: the scene's]");
     r->add_option("--seed", a.seed, "Random seed [default: the scene's film.seed]")
         ->check(CLI::Range(int64_t(0), int64_t(UINT32_MAX)));
     r->add_option("--seed-offset", a.seed_offset,
-                  "Index of the first sample: runs of N spp at offsets 0, N, 2N... are parts of one "
-                  "run, and `lantern merge` joins them exactly [default: 0]");
+                  "Index of the first sample: runs of N spp at offsets 0, N, 2N... are parts of "
+                  "one run, and `lantern merge` joins them exactly [default: 0]");
     r->add_option("--crop", a.crop,
                   "Render only the rectangle X,Y,WIDTH,HEIGHT of the frame (pixels from the top "
                   "left); the EXR keeps its place in the frame for `lantern assemble`");

@@ -15,7 +15,7 @@ struct RenderArgs {
     uint32_t spp = 0;    // 0 → the scene's
     int64_t seed = -1;   // <0 → the scene's
     uint32_t seed_offset = 0;
-    double time_limit = -1.0; // seconds; < 0 → none (not given)
+    std::string time_limit;   // seconds; "" → none
     std::string crop;        // "X,Y,W,H"
     std::string tile;        // "I/N"
     uint32_t samples_per_pass = 0;

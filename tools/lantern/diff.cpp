@@ -21,16 +21,19 @@ void add_diff_command(CLI::App& app, DiffArgs& a) {
     d->add_option("test", a.test, "The EXR to judge")->required();
     d->add_option("reference", a.reference, "The reference EXR")->required();
     d->add_option("--heatmap", a.heatmap, "Write the per-pixel FLIP error as a PNG heat map");
-    d->add_option("--exposure", a.exposure,
-                  "Exposure in stops applied to both before the perceptual comparison [default: 0]");
-    d->add_option("--tonemap", a.tonemap, "Tone map before the perceptual comparison: clamp or filmic")
+    d->add_option(
+        "--exposure", a.exposure,
+        "Exposure in stops applied to both before the perceptual comparison [default: 0]");
+    d->add_option("--tonemap", a.tonemap,
+                  "Tone map before the perceptual comparison: clamp or filmic")
         ->check(CLI::IsMember({"clamp", "filmic"}));
     d->add_option("--ppd", a.pixels_per_degree,
                   "Pixels per degree of visual angle for FLIP [default: 67, a 4K monitor at 0.7 m]")
         ->check(CLI::Range(1.0, 1000.0));
     d->add_option("--max-flip", a.max_flip, "Fail (exit 3) when the mean FLIP error exceeds this")
         ->check(CLI::NonNegativeNumber);
-    d->add_option("--max-rel-mse", a.max_rel_mse, "Fail (exit 3) when the relative MSE exceeds this")
+    d->add_option("--max-rel-mse", a.max_rel_mse,
+                  "Fail (exit 3) when the relative MSE exceeds this")
         ->check(CLI::NonNegativeNumber);
 }
 
@@ -39,7 +42,8 @@ int run_diff(const DiffArgs& a) {
     if (!a.heatmap.empty()) {
         // Checked first so that a typo does not cost the comparison.
         std::string ext = a.heatmap.size() >= 4 ? a.heatmap.substr(a.heatmap.size() - 4) : "";
-        for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+        for (char& c : ext)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
         if (ext != ".png") throw InputError("--heatmap '" + a.heatmap + "': must end in .png");
     }
     ExrFile test = read_exr(a.test);
@@ -82,7 +86,8 @@ int run_diff(const DiffArgs& a) {
         over = true;
     }
     if (a.max_rel_mse >= 0.0 && !(d.relative_mse <= a.max_rel_mse)) {
-        std::printf("FAIL: relative MSE %.6g exceeds --max-rel-mse %g\n", d.relative_mse, a.max_rel_mse);
+        std::printf("FAIL: relative MSE %.6g exceeds --max-rel-mse %g\n", d.relative_mse,
+                    a.max_rel_mse);
         over = true;
     }
     return over ? kExitDiffers : kExitOk;

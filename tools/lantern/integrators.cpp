@@ -58,8 +58,8 @@ const std::vector<IntegratorEntry>& integrators() {
          "refraction, an ambient term (the scene's integrator.ambient)",
          render_whitted},
         {"radiosity",
-         "radiosity: patches with adaptive subdivision, form factors with ray-traced "
-         "visibility, Gauss-Seidel / Jacobi / progressive solution, Gouraud display",
+         "the notes' radiosity: patches with adaptive subdivision, form factors with "
+         "ray-traced visibility, Gauss-Seidel / Jacobi / progressive solution, Gouraud display",
          render_radiosity},
         {"ao",
          "ray-traced ambient occlusion (the notes' A_p by Monte Carlo) at the first hit: "

@@ -34,7 +34,8 @@ ProgressBar::ProgressBar(std::string label, uint64_t pixels, ProgressMode mode, 
 void ProgressBar::update(uint32_t done, uint32_t total) {
     passes_++;
     if (mode_ == ProgressMode::none || total == 0) return;
-    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     double fraction = double(done) / double(total);
     double rate = elapsed > 0.0 ? double(done) * double(pixels_) / elapsed : 0.0;
     double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
