@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A short libFuzzer run of the scene parser, glTF import and image-texture decoding, part
-# of CI (the README's test command runs it after ctest). Builds the fuzz targets with clang,
+# of CI (the README's test command runs it before ctest). Builds the fuzz targets with clang,
 # AddressSanitizer and coverage instrumentation in their own build directory, then fuzzes
 # each for a few seconds from a seed corpus: the scenes under scenes/, the test scenes and
 # models under tests/data/scenes/, the images under fuzz/seeds/texture/, and

@@ -126,7 +126,7 @@ TEST_CASE("cli: --time stops the render by time and records why it stopped") {
     fs::path dir = test::temp_dir("cli-time");
     fs::path out = dir / "t.exr";
     RunResult r =
-        run_lantern("render --res 32x32 --time 1 --samples-per-pass 1 --no-png -o " + quoted(out));
+        run_lantern("render --res 32x32 --time 1 --no-png -o " + quoted(out));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("time limit reached"));

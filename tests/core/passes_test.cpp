@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -101,4 +102,29 @@ TEST_CASE("a crop must lie inside the frame") {
     CHECK(resolve_crop(o, 10, 5) == o.crop);
     o.crop = PixelRect{3, 1, 8, 4};
     CHECK_THROWS_AS(resolve_crop(o, 10, 5), InputError);
+}
+
+TEST_CASE("with a time limit and no fixed pass size, passes grow from one sample to fit it") {
+    RenderOptions o;
+    o.spp = 100000;
+    o.time_limit_s = 0.3;
+    o.dispatch_budget = uint64_t(64) * 64 * 50; // planned: 50 samples per pass
+    std::vector<uint32_t> counts;
+    RenderStats s;
+    auto t0 = std::chrono::steady_clock::now();
+    run_passes(
+        o, 64, 64,
+        [&](uint32_t, uint32_t count, uint32_t) {
+            counts.push_back(count);
+            std::this_thread::sleep_for(std::chrono::milliseconds(2) * count);
+        },
+        s);
+    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    REQUIRE(counts.size() >= 2);
+    CHECK(counts.front() == 1);
+    CHECK(*std::max_element(counts.begin(), counts.end()) > 1);
+    CHECK(*std::max_element(counts.begin(), counts.end()) <= 50);
+    CHECK(s.timed_out);
+    CHECK(elapsed <= 0.3 + 0.1);
+    CHECK(elapsed >= 0.15);
 }
