@@ -28,9 +28,9 @@ struct BvhBuildOptions {
     uint32_t max_leaf_size = 4;
     uint32_t max_depth = 56; // below shader::BVH_STACK_SIZE
     uint32_t bin_count = 32;
-    float traversal_cost = 1.0f;   // relative to one primitive test
+    float traversal_cost = 1.0f; // relative to one primitive test
     float intersection_cost = 1.0f;
-    bool parallel = true;          // tbb tasks for subtrees and binning of large ranges
+    bool parallel = true; // tbb tasks for subtrees and binning of large ranges
 };
 
 // Binned SAH build (Wald 2007) over primitive boxes, on all cores. The result does not

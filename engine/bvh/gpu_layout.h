@@ -28,12 +28,14 @@ std::vector<Aabb> primitive_bounds(const std::vector<shader::GpuPrimitive>& prim
 
 struct GpuBvh {
     BvhLayout layout = BvhLayout::bvh2;
-    std::vector<shader::GpuBvhNode> nodes;       // bvh2
-    std::vector<shader::GpuWideNode> wide_nodes; // bvh8q
+    std::vector<shader::GpuBvhNode> nodes;        // bvh2
+    std::vector<shader::GpuWideNode> wide_nodes;  // bvh8q
     std::vector<shader::GpuPrimitive> primitives; // in the layout's leaf order
     uint32_t depth = 0; // levels of GPU nodes below the root (the traversal stack's need)
 
-    size_t node_count() const { return layout == BvhLayout::bvh2 ? nodes.size() : wide_nodes.size(); }
+    size_t node_count() const {
+        return layout == BvhLayout::bvh2 ? nodes.size() : wide_nodes.size();
+    }
     size_t node_bytes() const {
         return layout == BvhLayout::bvh2 ? nodes.size() * sizeof(shader::GpuBvhNode)
                                          : wide_nodes.size() * sizeof(shader::GpuWideNode);

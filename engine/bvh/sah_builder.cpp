@@ -19,7 +19,7 @@ namespace lantern {
 namespace {
 
 constexpr uint32_t kMaxBins = 64;
-constexpr uint32_t kTaskThreshold = 4096;      // smaller ranges build on one thread
+constexpr uint32_t kTaskThreshold = 4096; // smaller ranges build on one thread
 constexpr uint32_t kParallelBinThreshold = 1u << 16;
 
 struct Bins {
@@ -153,8 +153,8 @@ struct Builder {
                 acc.grow(bins.box[axis][b]);
                 count += bins.count[axis][b];
                 if (count == 0 || right_count[b + 1] == 0) continue;
-                float cost = acc.half_area() * float(count) +
-                             right_area[b + 1] * float(right_count[b + 1]);
+                float cost =
+                    acc.half_area() * float(count) + right_area[b + 1] * float(right_count[b + 1]);
                 if (cost < best.cost) {
                     best.cost = cost;
                     best.axis = axis;
@@ -265,7 +265,8 @@ double bvh_sah_cost(const Bvh& bvh, const BvhBuildOptions& options) {
 
 size_t bvh_leaf_count(const Bvh& bvh) {
     size_t n = 0;
-    for (const BvhNode& node : bvh.nodes) n += node.is_leaf() && !node.bounds.empty();
+    for (const BvhNode& node : bvh.nodes)
+        n += node.is_leaf() && !node.bounds.empty();
     return n;
 }
 

@@ -4,9 +4,9 @@
 // Collapse: by the dynamic programme of Ylitie et al. (section 3.1), which picks for every
 // canonical subtree the SAH-cheapest way to become at most i slots (i = 1..8) of its parent:
 // one leaf slot (at most three primitives), one wide node, or a split of the budget between
-// its two children. A canonical leaf of more primitives becomes slots of three. Slots are then assigned by direction:
-// slot s prefers the child whose centre lies farthest along (±1, ±1, ±1) with the signs
-// of s's bits (1: +), so that a ray of octant o meets slot o first.
+// its two children. A canonical leaf of more primitives becomes slots of three. Slots are then
+// assigned by direction: slot s prefers the child whose centre lies farthest along (±1, ±1, ±1)
+// with the signs of s's bits (1: +), so that a ray of octant o meets slot o first.
 #include "bvh/gpu_layout.h"
 
 #include <algorithm>
@@ -181,7 +181,8 @@ struct Collapser {
 
     Aabb range_box(uint32_t begin, uint32_t count) const {
         Aabb box;
-        for (uint32_t i = begin; i < begin + count; ++i) box.grow(prim_boxes[bvh.prim_order[i]]);
+        for (uint32_t i = begin; i < begin + count; ++i)
+            box.grow(prim_boxes[bvh.prim_order[i]]);
         return box;
     }
 
@@ -196,7 +197,8 @@ struct Collapser {
             // The best distribution of all eight slots between the two children.
             float best = std::numeric_limits<float>::infinity();
             for (uint32_t a = 1; a < kArity; ++a) {
-                float v = choice[node.first].cost[a - 1] + choice[node.first + 1].cost[kArity - a - 1];
+                float v =
+                    choice[node.first].cost[a - 1] + choice[node.first + 1].cost[kArity - a - 1];
                 if (v < best) {
                     best = v;
                     split = uint8_t(a);
@@ -272,8 +274,10 @@ struct Collapser {
                 int qlo = std::clamp(int(ql), 0, 255);
                 int qhi = std::clamp(int(qh), 0, 255);
                 // Decoded exactly as the traversal does; widen until it contains the box.
-                while (qlo > 0 && origin[a] + scale[a] * float(qlo) > slots[c].box.min[a]) --qlo;
-                while (qhi < 255 && origin[a] + scale[a] * float(qhi) < slots[c].box.max[a]) ++qhi;
+                while (qlo > 0 && origin[a] + scale[a] * float(qlo) > slots[c].box.min[a])
+                    --qlo;
+                while (qhi < 255 && origin[a] + scale[a] * float(qhi) < slots[c].box.max[a])
+                    ++qhi;
                 set_byte(lo[a][0], lo[a][1], s, uint32_t(qlo));
                 set_byte(hi[a][0], hi[a][1], s, uint32_t(qhi));
             }
@@ -308,10 +312,12 @@ struct Collapser {
             out.depth = std::max(out.depth, depth);
             std::vector<Slot> slots = make_slots(k);
             Aabb box;
-            for (const Slot& s : slots) box.grow(s.box);
+            for (const Slot& s : slots)
+                box.grow(s.box);
             std::vector<int> slot_of = assign_slots(slots, box);
             std::vector<int> child_at(8, -1);
-            for (size_t c = 0; c < slots.size(); ++c) child_at[slot_of[c]] = int(c);
+            for (size_t c = 0; c < slots.size(); ++c)
+                child_at[slot_of[c]] = int(c);
 
             GpuWideNode n{};
             children.clear();

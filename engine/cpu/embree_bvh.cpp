@@ -27,7 +27,8 @@ void* create_node(RTCThreadLocalAllocator alloc, unsigned int child_count, void*
 
 void set_children(void* node_ptr, void** children, unsigned int count, void*) {
     auto* node = static_cast<BuildNode*>(node_ptr);
-    for (unsigned i = 0; i < count && i < 2; ++i) node->children[i] = static_cast<BuildNode*>(children[i]);
+    for (unsigned i = 0; i < count && i < 2; ++i)
+        node->children[i] = static_cast<BuildNode*>(children[i]);
 }
 
 void set_bounds(void* node_ptr, const RTCBounds** bounds, unsigned int count, void*) {
@@ -159,7 +160,8 @@ Bvh build_embree_bvh(const std::vector<shader::GpuPrimitive>& prims, const Embre
             BvhNode& n = out.nodes[it.index];
             n.first = uint32_t(out.prim_order.size());
             n.count = it.node->prim_count;
-            for (uint32_t i = 0; i < it.node->prim_count; ++i) out.prim_order.push_back(it.node->prims[i]);
+            for (uint32_t i = 0; i < it.node->prim_count; ++i)
+                out.prim_order.push_back(it.node->prims[i]);
             continue;
         }
         uint32_t left = uint32_t(out.nodes.size());

@@ -204,53 +204,53 @@ std::vector<shader::GpuHit> EmbreeScene::trace_stream(const std::vector<shader::
                                                       bool any_hit, bool coherent) const {
     constexpr size_t kChunk = 256;
     std::vector<shader::GpuHit> hits(rays.size());
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, rays.size(), 4 * kChunk), [&](const tbb::blocked_range<size_t>& r) {
-            RTCIntersectContext context;
-            rtcInitIntersectContext(&context);
-            context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
-                                     : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-            RTCRayHit batch[kChunk];
-            for (size_t begin = r.begin(); begin < r.end(); begin += kChunk) {
-                size_t n = std::min(kChunk, r.end() - begin);
-                for (size_t k = 0; k < n; ++k) {
-                    const shader::GpuRay& ray = rays[begin + k];
-                    RTCRayHit& rh = batch[k];
-                    rh = RTCRayHit{};
-                    rh.ray.org_x = ray.origin_tmin.x;
-                    rh.ray.org_y = ray.origin_tmin.y;
-                    rh.ray.org_z = ray.origin_tmin.z;
-                    rh.ray.dir_x = ray.direction_tmax.x;
-                    rh.ray.dir_y = ray.direction_tmax.y;
-                    rh.ray.dir_z = ray.direction_tmax.z;
-                    rh.ray.tnear = 0.0f;
-                    rh.ray.tfar = ray.direction_tmax.w;
-                    rh.ray.mask = 0xffffffffu;
-                    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-                }
-                if (any_hit) {
-                    // RTCRayHit starts with an RTCRay, so the stride covers both uses.
-                    rtcOccluded1M(scene_, &context, &batch[0].ray, unsigned(n), sizeof(RTCRayHit));
-                } else {
-                    rtcIntersect1M(scene_, &context, batch, unsigned(n), sizeof(RTCRayHit));
-                }
-                for (size_t k = 0; k < n; ++k) {
-                    const RTCRayHit& rh = batch[k];
-                    shader::GpuHit h{rays[begin + k].direction_tmax.w, shader::INVALID_ID, 0.0f, 0.0f};
-                    if (any_hit) {
-                        if (rh.ray.tfar < 0.0f) h.prim = 0;
-                    } else if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-                        h.t = rh.ray.tfar;
-                        h.u = rh.hit.u;
-                        h.v = rh.hit.v;
-                        h.prim = rh.hit.geomID == kTriangleGeometry ? rh.hit.primID
-                                                                    : flat_.triangle_count + rh.hit.primID;
-                    }
-                    hits[begin + k] = h;
-                }
+    auto run = [&](const tbb::blocked_range<size_t>& r) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.flags =
+            coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+        RTCRayHit batch[kChunk];
+        for (size_t begin = r.begin(); begin < r.end(); begin += kChunk) {
+            size_t n = std::min(kChunk, r.end() - begin);
+            for (size_t k = 0; k < n; ++k) {
+                const shader::GpuRay& ray = rays[begin + k];
+                RTCRayHit& rh = batch[k];
+                rh = RTCRayHit{};
+                rh.ray.org_x = ray.origin_tmin.x;
+                rh.ray.org_y = ray.origin_tmin.y;
+                rh.ray.org_z = ray.origin_tmin.z;
+                rh.ray.dir_x = ray.direction_tmax.x;
+                rh.ray.dir_y = ray.direction_tmax.y;
+                rh.ray.dir_z = ray.direction_tmax.z;
+                rh.ray.tnear = 0.0f;
+                rh.ray.tfar = ray.direction_tmax.w;
+                rh.ray.mask = 0xffffffffu;
+                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
             }
-        });
+            // RTCRayHit starts with its RTCRay, so one stride serves both calls.
+            if (any_hit)
+                rtcOccluded1M(scene_, &context, &batch[0].ray, unsigned(n), sizeof(RTCRayHit));
+            else
+                rtcIntersect1M(scene_, &context, batch, unsigned(n), sizeof(RTCRayHit));
+            for (size_t k = 0; k < n; ++k) {
+                const RTCRayHit& rh = batch[k];
+                shader::GpuHit h{rays[begin + k].direction_tmax.w, shader::INVALID_ID, 0.0f, 0.0f};
+                if (any_hit) {
+                    if (rh.ray.tfar < 0.0f) h.prim = 0;
+                } else if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+                    h.t = rh.ray.tfar;
+                    h.u = rh.hit.u;
+                    h.v = rh.hit.v;
+                    h.prim = rh.hit.geomID == kTriangleGeometry
+                                 ? rh.hit.primID
+                                 : flat_.triangle_count + rh.hit.primID;
+                }
+                hits[begin + k] = h;
+            }
+        }
+    };
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4 * kChunk), run);
     return hits;
 }
 

@@ -50,16 +50,16 @@ void RayTracer::make_pipeline() {
     }
 }
 
-std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays,
-                                             bool any_hit, double* device_ms) {
+std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays, bool any_hit,
+                                             double* device_ms) {
     TraceTimes times;
     auto hits = trace(rays, any_hit, times);
     if (device_ms) *device_ms = times.kernel_ms;
     return hits;
 }
 
-std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays,
-                                             bool any_hit, TraceTimes& times) {
+std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays, bool any_hit,
+                                             TraceTimes& times) {
     auto t0 = std::chrono::steady_clock::now();
     vk::Buffer ray_buffer = vk::make_buffer(ctx_, rays, "the rays");
     vk::Buffer hit_buffer(ctx_, std::max<size_t>(rays.size(), 1) * sizeof(shader::GpuHit),
@@ -76,8 +76,8 @@ std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& 
         for (uint64_t begin = 0; begin < rays.size(); begin += max_rays) {
             uint32_t count = uint32_t(std::min<uint64_t>(max_rays, rays.size() - begin));
             shader::RayBatchParams p{uint32_t(begin), count, any_hit ? 1u : 0u, 0u};
-            pipeline_->record_dispatch(cmd, (count + TRACE_GROUP_SIZE - 1) / TRACE_GROUP_SIZE, 1,
-                                       1, &p);
+            pipeline_->record_dispatch(cmd, (count + TRACE_GROUP_SIZE - 1) / TRACE_GROUP_SIZE, 1, 1,
+                                       &p);
         }
         timer.record_end(cmd);
     });

@@ -88,7 +88,8 @@ Topology subdivide_once(const Topology& in) {
 
     for (size_t i = 0; i < sorted.size();) {
         size_t j = i;
-        while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
+        while (j < sorted.size() && sorted[j].key == sorted[i].key)
+            ++j;
         uint32_t a = uint32_t(sorted[i].key >> 32), b = uint32_t(sorted[i].key & 0xffffffffu);
         const glm::dvec3& pa = in.positions[a];
         const glm::dvec3& pb = in.positions[b];
@@ -113,7 +114,8 @@ Topology subdivide_once(const Topology& in) {
         valence[b]++;
         uint32_t index = uint32_t(out.positions.size());
         out.positions.push_back(odd);
-        for (size_t k = i; k < j; ++k) side_vertex[3 * sorted[k].face + sorted[k].corner] = index;
+        for (size_t k = i; k < j; ++k)
+            side_vertex[3 * sorted[k].face + sorted[k].corner] = index;
         i = j;
     }
 
@@ -156,8 +158,10 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
     Topology topo;
     std::vector<uint32_t> remap = weld(mesh.positions, topo);
     topo.indices.resize(mesh.indices.size());
-    for (size_t i = 0; i < mesh.indices.size(); ++i) topo.indices[i] = remap.at(mesh.indices[i]);
-    for (uint32_t l = 0; l < levels; ++l) topo = subdivide_once(topo);
+    for (size_t i = 0; i < mesh.indices.size(); ++i)
+        topo.indices[i] = remap.at(mesh.indices[i]);
+    for (uint32_t l = 0; l < levels; ++l)
+        topo = subdivide_once(topo);
 
     const size_t nf_in = mesh.triangle_count();
     const size_t per = size_t(1) << (2 * levels); // output triangles per input triangle
@@ -171,7 +175,8 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
     }
     if (mesh.uvs.empty()) {
         out.positions.reserve(topo.positions.size());
-        for (const glm::dvec3& p : topo.positions) out.positions.push_back(glm::vec3(p));
+        for (const glm::dvec3& p : topo.positions)
+            out.positions.push_back(glm::vec3(p));
         out.indices = std::move(topo.indices);
         return out;
     }
@@ -193,7 +198,8 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
         }
         size_t parent = t / per;
         glm::dvec2 uv[3];
-        for (int k = 0; k < 3; ++k) uv[k] = glm::dvec2(mesh.uvs[mesh.indices[3 * parent + k]]);
+        for (int k = 0; k < 3; ++k)
+            uv[k] = glm::dvec2(mesh.uvs[mesh.indices[3 * parent + k]]);
         for (int k = 0; k < 3; ++k) {
             out.indices.push_back(uint32_t(out.positions.size()));
             out.positions.push_back(glm::vec3(topo.positions[topo.indices[3 * t + k]]));
@@ -204,7 +210,8 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
 }
 
 void loop_subdivide_scene(Scene& scene, uint32_t levels) {
-    for (TriangleMesh& mesh : scene.meshes) mesh = loop_subdivide(mesh, levels);
+    for (TriangleMesh& mesh : scene.meshes)
+        mesh = loop_subdivide(mesh, levels);
 }
 
 } // namespace lantern

@@ -63,7 +63,8 @@ ComputePipeline::ComputePipeline(Context& ctx, const uint32_t* spirv, size_t spi
           "vkCreateComputePipelines");
 
     std::vector<VkDescriptorPoolSize> ps;
-    for (VkDescriptorType t : {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}) {
+    for (VkDescriptorType t :
+         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}) {
         uint32_t n = uint32_t(std::count(types_.begin(), types_.end(), t));
         if (n) ps.push_back({t, n});
     }
@@ -108,12 +109,14 @@ void ComputePipeline::bind(const std::vector<const Buffer*>& buffers) {
         writes[i].pBufferInfo = &infos[i];
         if (types_[i] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
             const VkDeviceSize texel = 16; // RGBA32UI
-            VkDeviceSize limit = VkDeviceSize(ctx_.properties().limits.maxTexelBufferElements) * texel;
+            VkDeviceSize limit =
+                VkDeviceSize(ctx_.properties().limits.maxTexelBufferElements) * texel;
             VkBufferViewCreateInfo vi{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
             vi.buffer = buffers[i]->handle();
             vi.format = VK_FORMAT_R32G32B32A32_UINT;
             vi.range = std::min(buffers[i]->size(), limit) / texel * texel;
-            check(vkCreateBufferView(ctx_.device(), &vi, nullptr, &views_[i]), "vkCreateBufferView");
+            check(vkCreateBufferView(ctx_.device(), &vi, nullptr, &views_[i]),
+                  "vkCreateBufferView");
             writes[i].pBufferInfo = nullptr;
             writes[i].pTexelBufferView = &views_[i];
         }

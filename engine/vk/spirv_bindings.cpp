@@ -22,11 +22,11 @@ std::vector<VkDescriptorType> binding_descriptor_types(const uint32_t* spirv, si
                                                        uint32_t binding_count) {
     std::vector<VkDescriptorType> types(binding_count, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
     const size_t words = spirv_bytes / 4;
-    std::unordered_map<uint32_t, uint32_t> binding_of;   // variable id → binding
-    std::unordered_map<uint32_t, uint32_t> pointee;      // pointer type id → pointee type id
-    std::unordered_map<uint32_t, uint32_t> sampled_of;   // sampled-image type id → image type
-    std::unordered_map<uint32_t, bool> buffer_image;     // image type id → sampled buffer image
-    std::unordered_map<uint32_t, uint32_t> type_of;      // variable id → pointer type id
+    std::unordered_map<uint32_t, uint32_t> binding_of; // variable id → binding
+    std::unordered_map<uint32_t, uint32_t> pointee;    // pointer type id → pointee type id
+    std::unordered_map<uint32_t, uint32_t> sampled_of; // sampled-image type id → image type
+    std::unordered_map<uint32_t, bool> buffer_image;   // image type id → sampled buffer image
+    std::unordered_map<uint32_t, uint32_t> type_of;    // variable id → pointer type id
     for (size_t i = kHeaderWords; i < words;) {
         uint32_t count = spirv[i] >> 16, op = spirv[i] & 0xffffu;
         if (count == 0 || i + count > words) break;
@@ -47,7 +47,8 @@ std::vector<VkDescriptorType> binding_descriptor_types(const uint32_t* spirv, si
         auto s = sampled_of.find(p->second);
         if (s == sampled_of.end()) continue;
         auto b = buffer_image.find(s->second);
-        if (b != buffer_image.end() && b->second) types[binding] = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        if (b != buffer_image.end() && b->second)
+            types[binding] = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     }
     return types;
 }

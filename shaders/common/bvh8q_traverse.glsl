@@ -103,7 +103,8 @@ INLINE uint bvh8q_intersect_node(GpuWideNode n, vec3 origin, vec3 inv_dir, uint 
         float leave = min(min(tfx, tfy), min(tfz, t_max)) * 1.00000024f;
         uint meta = ((s < 4u ? n.index.z : n.index.w) >> (8u * (s & 3u))) & 0xffu;
         bool inner = ((imask >> s) & 1u) != 0u;
-        uint bits = inner ? (1u << (WIDE_INNER_BIT + (s ^ inv_oct))) : ((meta >> 5u) << (meta & 31u));
+        uint bits = inner ? (1u << (WIDE_INNER_BIT + (s ^ inv_oct)))
+                          : ((meta >> 5u) << (meta & 31u));
         hits |= enter <= leave ? bits : 0u;
     }
     return hits;
@@ -224,9 +225,7 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
     u = 0.0f;
     v = 0.0f;
     while (true) {
-        bool no_children = (group_bits & 0xff000000u) == 0u;
-        if (no_children && depth == 0u && prim_bits == 0u && next_bits == 0u) break;
-        bool pop = no_children && depth > 0u;
+        bool pop = (group_bits & 0xff000000u) == 0u && depth > 0u;
         group_base = pop ? sb0 : group_base;
         group_bits = pop ? sm0 : group_bits;
         BVH8Q_SHIFT(pop, 0, 1) BVH8Q_SHIFT(pop, 1, 2) BVH8Q_SHIFT(pop, 2, 3)
@@ -287,6 +286,10 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
                 if (any_hit) return true;
             }
         }
+        // Checked at the end, so that a ray never spends a pass finding out it is done (a
+        // ray that misses the root takes one pass, not two).
+        if ((group_bits & 0xff000000u) == 0u && depth == 0u && prim_bits == 0u && next_bits == 0u)
+            break;
     }
     return prim_index != INVALID_ID;
 }

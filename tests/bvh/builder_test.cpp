@@ -25,7 +25,8 @@ TEST_CASE("the parallel build equals the single-threaded build") {
     bool same = true;
     for (size_t i = 0; i < a.nodes.size(); ++i)
         same = same && a.nodes[i].first == b.nodes[i].first &&
-               a.nodes[i].count == b.nodes[i].count && a.nodes[i].bounds.min == b.nodes[i].bounds.min &&
+               a.nodes[i].count == b.nodes[i].count &&
+               a.nodes[i].bounds.min == b.nodes[i].bounds.min &&
                a.nodes[i].bounds.max == b.nodes[i].bounds.max;
     CHECK(same);
 }
@@ -77,8 +78,10 @@ TEST_CASE("Embree's builder output is a valid canonical BVH") {
             REQUIRE(n.first + 1 < bvh.nodes.size());
             continue;
         }
-        for (uint32_t i = n.first; i < n.first + n.count; ++i) seen[bvh.prim_order[i]]++;
+        for (uint32_t i = n.first; i < n.first + n.count; ++i)
+            seen[bvh.prim_order[i]]++;
     }
-    for (int c : seen) REQUIRE(c >= 1); // spatial splits may reference a primitive twice
+    for (int c : seen)
+        REQUIRE(c >= 1); // spatial splits may reference a primitive twice
     CHECK(bvh_sah_cost(bvh) > 0.0);
 }

@@ -55,7 +55,8 @@ namespace lantern::test {
 
 // The reference answer by testing every primitive (shared/intersect.h): the closest hit's
 // global id and t, or for any-hit rays prim 0 when anything is hit.
-inline shader::GpuHit brute_force_hit(const FlatScene& flat, const shader::GpuRay& ray, bool any_hit) {
+inline shader::GpuHit brute_force_hit(const FlatScene& flat, const shader::GpuRay& ray,
+                                      bool any_hit) {
     glm::vec3 o(ray.origin_tmin), d(ray.direction_tmax);
     shader::GpuHit hit{ray.direction_tmax.w, shader::INVALID_ID, 0.0f, 0.0f};
     for (const shader::GpuPrimitive& p : flat.primitives) {

@@ -53,8 +53,10 @@ Decoded decode(const GpuWideNode& n, uint32_t s) {
         d.count = uint32_t(__builtin_popcount(meta >> 5));
     }
     glm::vec3 origin(n.origin_exp);
-    uint32_t lo[3][2] = {{n.q_lo_xy.x, n.q_lo_xy.y}, {n.q_lo_xy.z, n.q_lo_xy.w}, {n.q_lo_z_hi_x.x, n.q_lo_z_hi_x.y}};
-    uint32_t hi[3][2] = {{n.q_lo_z_hi_x.z, n.q_lo_z_hi_x.w}, {n.q_hi_yz.x, n.q_hi_yz.y}, {n.q_hi_yz.z, n.q_hi_yz.w}};
+    uint32_t lo[3][2] = {
+        {n.q_lo_xy.x, n.q_lo_xy.y}, {n.q_lo_xy.z, n.q_lo_xy.w}, {n.q_lo_z_hi_x.x, n.q_lo_z_hi_x.y}};
+    uint32_t hi[3][2] = {
+        {n.q_lo_z_hi_x.z, n.q_lo_z_hi_x.w}, {n.q_hi_yz.x, n.q_hi_yz.y}, {n.q_hi_yz.z, n.q_hi_yz.w}};
     for (int a = 0; a < 3; ++a) {
         float scale = uintBitsToFloat(((ew >> (8 * a)) & 0xffu) << 23);
         d.box.min[a] = origin[a] + scale * float(byte_of(lo[a][0], lo[a][1], s));
@@ -63,7 +65,9 @@ Decoded decode(const GpuWideNode& n, uint32_t s) {
     return d;
 }
 
-Aabb box_of(const GpuPrimitive& p) { return primitive_bounds({p})[0]; }
+Aabb box_of(const GpuPrimitive& p) {
+    return primitive_bounds({p})[0];
+}
 
 // The exact bounds of every primitive below wide node `i`.
 Aabb subtree_box(const GpuBvh& g, uint32_t i) {
@@ -74,7 +78,8 @@ Aabb subtree_box(const GpuBvh& g, uint32_t i) {
         if (d.inner) {
             box.grow(subtree_box(g, d.first));
         } else {
-            for (uint32_t k = d.first; k < d.first + d.count; ++k) box.grow(box_of(g.primitives[k]));
+            for (uint32_t k = d.first; k < d.first + d.count; ++k)
+                box.grow(box_of(g.primitives[k]));
         }
     }
     return box;
@@ -110,8 +115,10 @@ TEST_CASE("bvh8q: every primitive once, valid children, boxes that contain what 
                 }
             }
         }
-        for (int c : seen) REQUIRE(c == 1);
-        for (size_t i = 1; i < parents.size(); ++i) REQUIRE(parents[i] == 1);
+        for (int c : seen)
+            REQUIRE(c == 1);
+        for (size_t i = 1; i < parents.size(); ++i)
+            REQUIRE(parents[i] == 1);
         CHECK(parents[0] == 0);
         CHECK(g.depth <= bvh.depth);
     }
@@ -122,7 +129,8 @@ TEST_CASE("bvh8q: the collapse fills its nodes (at least 5 of 8 slots on average
     GpuBvh g = make_gpu_bvh8q(build_bvh(primitive_bounds(flat.primitives)), flat.primitives);
     size_t used = 0;
     for (const GpuWideNode& node : g.wide_nodes)
-        for (uint32_t s = 0; s < 8; ++s) used += decode(node, s).used;
+        for (uint32_t s = 0; s < 8; ++s)
+            used += decode(node, s).used;
     double mean = double(used) / double(g.wide_nodes.size());
     INFO("mean slots used " << mean << " over " << g.wide_nodes.size() << " nodes");
     CHECK(mean >= 5.0);

@@ -34,8 +34,8 @@ Agreement agree(const std::vector<shader::GpuHit>& gpu, const std::vector<shader
         a.same++;
         if (any_hit || !g) continue;
         a.hits++;
-        a.max_t_error = std::max(a.max_t_error,
-                                 double(std::abs(gpu[i].t - ref[i].t) / (1.0f + ref[i].t)));
+        a.max_t_error =
+            std::max(a.max_t_error, double(std::abs(gpu[i].t - ref[i].t) / (1.0f + ref[i].t)));
     }
     return a;
 }
@@ -43,9 +43,8 @@ Agreement agree(const std::vector<shader::GpuHit>& gpu, const std::vector<shader
 std::vector<shader::GpuHit> brute_force(const FlatScene& flat,
                                         const std::vector<shader::GpuRay>& rays, bool any_hit) {
     std::vector<shader::GpuHit> hits(rays.size());
-    tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
-        hits[i] = test::brute_force_hit(flat, rays[i], any_hit);
-    });
+    tbb::parallel_for(size_t(0), rays.size(),
+                      [&](size_t i) { hits[i] = test::brute_force_hit(flat, rays[i], any_hit); });
     return hits;
 }
 
@@ -102,7 +101,8 @@ TEST_CASE("every GPU layout agrees with Embree on the Stanford bunny (10^5 rando
     cpu::EmbreeScene embree(flat);
     // Rays from around the bunny's box, towards and through it.
     Aabb box;
-    for (const auto& p : flat.primitives) box.grow(glm::vec3(p.p0));
+    for (const auto& p : flat.primitives)
+        box.grow(glm::vec3(p.p0));
     auto rays = test::random_rays(100000, 9, 1.0f);
     for (auto& r : rays) {
         glm::vec3 o = box.center() + glm::vec3(r.origin_tmin) * box.extent();
@@ -114,8 +114,8 @@ TEST_CASE("every GPU layout agrees with Embree on the Stanford bunny (10^5 rando
         gpu::RayTracer tracer(test::gpu_context(), scene, layout);
         Agreement c = agree(tracer.trace(rays, false), closest, false);
         Agreement o = agree(tracer.trace(rays, true), occluded, true);
-        INFO(layout_name(layout) << ": closest " << c.same << " / " << c.rays << " (hits "
-                                 << c.hits << "), any-hit " << o.same);
+        INFO(layout_name(layout) << ": closest " << c.same << " / " << c.rays << " (hits " << c.hits
+                                 << "), any-hit " << o.same);
         CHECK(c.fraction() >= 0.9999);
         CHECK(c.hits > rays.size() / 20);
         CHECK(c.max_t_error <= 1e-4);
@@ -132,7 +132,8 @@ TEST_CASE("a GPU layout over an empty scene misses everything") {
         gpu::RayTracer tracer(test::gpu_context(), scene, layout);
         auto hits = tracer.trace(rays, false);
         size_t misses = 0;
-        for (const auto& h : hits) misses += h.prim == shader::INVALID_ID;
+        for (const auto& h : hits)
+            misses += h.prim == shader::INVALID_ID;
         CHECK(misses == rays.size());
         CHECK_NO_VALIDATION_MESSAGES();
     }

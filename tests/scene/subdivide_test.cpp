@@ -28,7 +28,8 @@ TriangleMesh grid(int n) {
     TriangleMesh m;
     int side = 2 * n + 1;
     for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) m.positions.push_back(glm::vec3(float(x - n), float(y - n), 0.0f));
+        for (int x = 0; x < side; ++x)
+            m.positions.push_back(glm::vec3(float(x - n), float(y - n), 0.0f));
     for (int y = 0; y + 1 < side; ++y)
         for (int x = 0; x + 1 < side; ++x) {
             uint32_t a = uint32_t(y * side + x), b = a + 1, c = a + uint32_t(side), d = c + 1;
@@ -61,14 +62,17 @@ TEST_CASE("Loop subdivision of a tetrahedron: counts, closed, Euler characterist
     CHECK(m.triangle_count() == 16);
     CHECK(m.positions.size() == 4 + 6); // V + E
     auto uses = edge_uses(m);
-    for (const auto& [edge, n] : uses) REQUIRE(n == 2);
+    for (const auto& [edge, n] : uses)
+        REQUIRE(n == 2);
     CHECK(long(m.positions.size()) - long(uses.size()) + long(m.triangle_count()) == 2);
     TriangleMesh m3 = loop_subdivide(tetrahedron(), 3);
     CHECK(m3.triangle_count() == 4 * 64);
-    for (const auto& [edge, n] : edge_uses(m3)) REQUIRE(n == 2);
+    for (const auto& [edge, n] : edge_uses(m3))
+        REQUIRE(n == 2);
 }
 
-TEST_CASE("Loop subdivision on a regular grid: even 5/8 v + 1/16 of the ring, odd 3/8 3/8 1/8 1/8") {
+TEST_CASE(
+    "Loop subdivision on a regular grid: even 5/8 v + 1/16 of the ring, odd 3/8 3/8 1/8 1/8") {
     TriangleMesh g = grid(3);
     size_t centre = vertex_index(g, glm::vec3(0.0f));
     g.positions[centre].z = 1.0f; // lift the centre vertex
@@ -106,7 +110,8 @@ TEST_CASE("Loop subdivision boundary rules: midpoints and 3/4 v + 1/8 (neighbour
     CHECK(vertex_index(m, glm::vec3(-1.875f, -1.875f, 0.0f)) != size_t(-1));
     // The mesh keeps one boundary loop: edges used once form the outer square.
     size_t boundary = 0;
-    for (const auto& [e, n] : edge_uses(m)) boundary += n == 1;
+    for (const auto& [e, n] : edge_uses(m))
+        boundary += n == 1;
     CHECK(boundary == 4 * 8);
 }
 
@@ -116,9 +121,11 @@ TEST_CASE("Loop subdivision stays inside the convex hull and shrinks towards the
     // The tetrahedron's faces are planes n.x <= 1 with the four normals below.
     const glm::vec3 normals[4] = {{1, 1, -1}, {1, -1, 1}, {-1, 1, 1}, {-1, -1, -1}};
     for (const glm::vec3& p : m.positions)
-        for (const glm::vec3& n : normals) REQUIRE(glm::dot(n, p) <= 1.0f + 1e-5f);
+        for (const glm::vec3& n : normals)
+            REQUIRE(glm::dot(n, p) <= 1.0f + 1e-5f);
     float max_r = 0.0f;
-    for (const glm::vec3& p : m.positions) max_r = std::max(max_r, glm::length(p));
+    for (const glm::vec3& p : m.positions)
+        max_r = std::max(max_r, glm::length(p));
     CHECK(max_r < std::sqrt(3.0f) - 0.1f); // the corners are cut
 }
 

@@ -81,8 +81,8 @@ std::vector<RayBatch> make_ray_batches(const Scene& scene, const FlatScene& flat
             batches[1].rays.push_back(make_ray(origin, to_light / dist, dist * (1.0f - 1e-4f)));
 
         glm::vec3 local = shader::sample_cosine_hemisphere(glm::vec2(uni(rng), uni(rng)));
-        batches[2].rays.push_back(make_ray(origin, glm::normalize(shader::to_world(local, n)),
-                                           shader::FLOAT_MAX));
+        batches[2].rays.push_back(
+            make_ray(origin, glm::normalize(shader::to_world(local, n)), shader::FLOAT_MAX));
     }
     return batches;
 }

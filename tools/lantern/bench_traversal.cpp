@@ -38,14 +38,18 @@ std::vector<double> medians(const BenchOptions& o, size_t count,
         std::vector<double> one;
         f(one);
         if (i < o.warmup) continue;
-        for (size_t k = 0; k < count && k < one.size(); ++k) samples[k].push_back(one[k]);
+        for (size_t k = 0; k < count && k < one.size(); ++k)
+            samples[k].push_back(one[k]);
     }
     std::vector<double> out;
-    for (auto& s : samples) out.push_back(median(s));
+    for (auto& s : samples)
+        out.push_back(median(s));
     return out;
 }
 
-uint32_t primary_size(const BenchOptions& o) { return o.quick ? 64 : 1024; }
+uint32_t primary_size(const BenchOptions& o) {
+    return o.quick ? 64 : 1024;
+}
 
 double process_cpu_seconds() {
     rusage r{};
@@ -88,7 +92,8 @@ void bench_bvh(BenchEnv& env) {
         row("build ms", "embree scene commit (high quality, for tracing)", scene_ms, "ms");
         row("SAH cost", "ours", bvh_sah_cost(ours), "");
         row("SAH cost", "embree high (binary)", bvh_sah_cost(theirs), "");
-        row("SAH cost", "ratio ours / embree", bvh_sah_cost(ours) / std::max(1e-9, bvh_sah_cost(theirs)), "×");
+        row("SAH cost", "ratio ours / embree",
+            bvh_sah_cost(ours) / std::max(1e-9, bvh_sah_cost(theirs)), "×");
         row("depth", "ours", ours.depth, "");
         row("nodes", "ours canonical (binary)", double(ours.nodes.size()), "");
         row("leaves", "ours canonical", double(bvh_leaf_count(ours)), "");
@@ -102,10 +107,18 @@ void bench_bvh(BenchEnv& env) {
             std::string l = layout_name(layout);
             row("nodes", l, double(g.node_count()), "");
             row("depth", l, double(g.depth), "");
+            // What the traversal reads, and all the device holds for it: bvh8q reads a texel
+            // copy of the primitives beside the primitive array the shading reads.
+            const double prim_bytes = double(g.primitives.size() * sizeof(shader::GpuPrimitive));
+            const double traversal_bytes = layout == BvhLayout::bvh8q
+                                               ? double(bvh8q_texels(g).size() * 16)
+                                               : double(g.node_bytes()) + prim_bytes;
+            const double device_bytes =
+                layout == BvhLayout::bvh8q ? traversal_bytes + prim_bytes : traversal_bytes;
             row("bytes/triangle", l + " nodes", double(g.node_bytes()) / tris, "B");
-            row("bytes/triangle", l + " nodes + primitives",
-                double(g.node_bytes() + g.primitives.size() * sizeof(shader::GpuPrimitive)) / tris,
-                "B");
+            row("bytes/triangle", l + " read by the traversal", traversal_bytes / tris, "B");
+            row("bytes/triangle", l + " on the device (with the shading primitives)",
+                device_bytes / tris, "B");
             row("convert ms", l, convert_ms, "ms");
         }
     }
@@ -156,13 +169,15 @@ void bench_traversal(BenchEnv& env) {
             row(metric, "embree rtcIntersect1 (all threads)", single, "Mrays/s");
             row(metric, "embree rtcIntersect1M stream (all threads)", stream, "Mrays/s");
             if (stream_agree < kRequiredAgreement)
-                env.report.fail("traversal", n + " " + b.name + ": Embree's stream and single-ray "
-                                                                "answers disagree");
+                env.report.fail("traversal", n + " " + b.name +
+                                                 ": Embree's stream and single-ray "
+                                                 "answers disagree");
             bool use_stream = stream > single && stream_agree >= kRequiredAgreement;
             embree_rate.push_back(use_stream ? stream : single);
             embree_cpu_rate.push_back(rays / std::max(use_stream ? m[3] : m[1], 1e-9) * 1e-6);
             if (cpu_device)
-                row(b.name + " Mrays/cpu-s", "embree (faster API)", embree_cpu_rate.back(), "Mrays/cpu-s");
+                row(b.name + " Mrays/cpu-s", "embree (faster API)", embree_cpu_rate.back(),
+                    "Mrays/cpu-s");
             row(b.name + " rays", "count", rays, "");
         }
 
@@ -208,7 +223,8 @@ void bench_traversal(BenchEnv& env) {
                 row(ratio, l + " (wall)", wall / embree_rate[k], "×");
                 if (cpu_device) {
                     double cpu_rate = rays / std::max(m[2], 1e-9) * 1e-6;
-                    row(b.name + " Mrays/cpu-s", "gpu " + l + " (whole call)", cpu_rate, "Mrays/cpu-s");
+                    row(b.name + " Mrays/cpu-s", "gpu " + l + " (whole call)", cpu_rate,
+                        "Mrays/cpu-s");
                     row(ratio, l + " (cpu time)", cpu_rate / embree_cpu_rate[k], "×");
                 }
             }
