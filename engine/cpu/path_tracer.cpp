@@ -1,6 +1,7 @@
 #include "cpu/path_tracer.h"
 
 #include "cpu/scene_context.h"
+#include "io/accumulation.h"
 #include "io/first_hit_aovs.h"
 #include "shared/bsdf.h"
 #include "shared/camera.h"
@@ -66,12 +67,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                 }
         });
     }, local);
-    Image image = make_image(window.width, window.height);
-    for (uint32_t y = 0; y < window.height; ++y)
-        for (uint32_t x = 0; x < window.width; ++x) {
-            glm::vec4 s = sums[size_t(y) * window.width + x];
-            image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
-        }
+    Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
     if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/first_hit_aovs.h"
+#include "io/accumulation.h"
 #include "shared/bindings.h"
 #include "vk/timer.h"
 
@@ -86,11 +87,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
         std::vector<glm::vec4> sums(size_t(w) * window.height);
         accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
                        VkDeviceSize(window.y) * w * sizeof(glm::vec4));
-        for (uint32_t y = 0; y < window.height; ++y)
-            for (uint32_t x = 0; x < window.width; ++x) {
-                glm::vec4 s = sums[size_t(y) * w + window.x + x];
-                image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
-            }
+        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
         if (aovs) {
             std::vector<glm::vec4> rows(2 * sums.size());
             aov.download(rows.data(), rows.size() * sizeof(glm::vec4),

@@ -1,5 +1,6 @@
 #include "gpu/radiosity.h"
 
+#include "io/accumulation.h"
 #include "shared/radiosity_bindings.h"
 #include "vk/timer.h"
 
@@ -84,11 +85,7 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
         std::vector<glm::vec4> sums(size_t(w) * window.height);
         accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
                        VkDeviceSize(window.y) * w * sizeof(glm::vec4));
-        for (uint32_t y = 0; y < window.height; ++y)
-            for (uint32_t x = 0; x < window.width; ++x) {
-                glm::vec4 s = sums[size_t(y) * w + window.x + x];
-                image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
-            }
+        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
     }
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
