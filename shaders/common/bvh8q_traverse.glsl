@@ -16,13 +16,12 @@
 //
 // Shaped for CPU Vulkan drivers (lavapipe), which run a subgroup as SIMD lanes and execute
 // every branch of a loop body for all lanes: the body is one straight pass (a visit and a
-// test side by side); the node groups still to visit
-// are kept in eight registers shifted by selects, since indexed local arrays become
-// per-lane memory loops there, and only deeper entries spill to a memory stack; nodes and
-// primitives are read by texel fetches (vector gathers) instead of storage-buffer loads
-// (per-lane loops). The triangle test is shared/intersect.h intersect_triangle with its
-// per-ray half (axis permutation and shear) hoisted out of the loop and its permutation done
-// by selects; it computes the same values.
+// test side by side); the node groups still to visit are kept in eight registers shifted
+// by selects, since indexed local arrays become per-lane memory loops there, and only
+// deeper entries spill to a memory stack; nodes and primitives are read by texel fetches
+// (vector gathers) instead of storage-buffer loads (per-lane loops). The triangle test is
+// shared/intersect.h intersect_triangle with its per-ray half (axis permutation and shear)
+// hoisted out of the loop and its permutation done by selects; it computes the same values.
 //
 // Slab test per child: t = q * (scale / d) + (origin - o) / d with the near and far planes
 // chosen per axis by the ray's direction signs once per node; the far distance is widened
@@ -239,9 +238,10 @@ INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT
 
         // Visit the next child of the node group, unless two primitive groups are pending.
         bool visit = next_bits == 0u && (group_bits & 0xff000000u) != 0u;
-        uint pos = uint(findMSB(group_bits));
+        // (Masked so that the shifts stay defined when there is nothing to visit.)
+        uint pos = uint(findMSB(group_bits)) & 31u;
         uint rest = group_bits & ~(1u << pos);
-        uint slot = (pos - WIDE_INNER_BIT) ^ inv_oct;
+        uint slot = ((pos - WIDE_INNER_BIT) ^ inv_oct) & 7u;
         uint child = group_base + uint(bitCount(rest & ((1u << slot) - 1u) & 0xffu));
         bool push = visit && (rest & 0xff000000u) != 0u;
         if (push && depth >= BVH8Q_REGS) {
