@@ -7,6 +7,7 @@
 #include "shared/camera.h"
 #include "shared/noise.h"
 #include "shared/rng.h"
+#include "shared/pixel_sample.h"
 #include "shared/sobol.h"
 #include "shared/surface.h"
 

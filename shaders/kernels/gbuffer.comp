@@ -10,6 +10,7 @@
 #include "shared/ao_data.h"
 #include "shared/camera.h"
 #include "shared/rng.h"
+#include "shared/pixel_sample.h"
 #include "shared/sobol.h"
 #include "shared/surface.h"
 

@@ -11,6 +11,7 @@
 #include "shared/camera.h"
 #include "shared/radiosity_data.h"
 #include "shared/rng.h"
+#include "shared/pixel_sample.h"
 #include "shared/sobol.h"
 #include "shared/surface.h"
 

@@ -339,20 +339,13 @@ INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
     albedo_sum = vec3(0.0f);
     normal_depth_sum = vec4(0.0f);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
-        SampleKey key;
-        key.pixel = y * frame.width + x;
-        key.sample_index = s;
-        key.seed = frame.seed;
-        key.pad = 0u;
-        vec2 film = vec2(float(x), float(y)) + pixel_jitter(key);
         vec3 origin;
         vec3 dir;
-        camera_ray(frame, film, sample_2d(key, 0u, DIM_LENS_U), origin, dir);
+        SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
         FirstHit aov;
         vec3 c = frame.integrator == INTEGRATOR_WHITTED ? whitted_radiance(origin, dir, key, aov)
                                                         : path_radiance(origin, dir, key, aov);
-        if (any(isnan(c)) || any(isinf(c))) c = vec3(0.0f);
-        radiance_sum += c;
+        radiance_sum += finite_or_black(c);
         albedo_sum += aov.albedo;
         normal_depth_sum += vec4(aov.normal, aov.depth);
     }

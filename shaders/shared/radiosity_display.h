@@ -68,18 +68,10 @@ INLINE vec3 radiosity_radiance(vec3 origin, vec3 dir, SampleKey key, uint mode) 
 INLINE vec3 radiosity_pixel_sum(uint x, uint y, uint sample_begin, uint sample_count, uint mode) {
     vec3 sum = vec3(0.0f);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
-        SampleKey key;
-        key.pixel = y * frame.width + x;
-        key.sample_index = s;
-        key.seed = frame.seed;
-        key.pad = 0u;
-        vec2 film = vec2(float(x), float(y)) + pixel_jitter(key);
         vec3 origin;
         vec3 dir;
-        camera_ray(frame, film, sample_2d(key, 0u, DIM_LENS_U), origin, dir);
-        vec3 c = radiosity_radiance(origin, dir, key, mode);
-        if (any(isnan(c)) || any(isinf(c))) c = vec3(0.0f);
-        sum += c;
+        SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
+        sum += finite_or_black(radiosity_radiance(origin, dir, key, mode));
     }
     return sum;
 }
