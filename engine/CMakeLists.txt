@@ -27,7 +27,17 @@ target_link_libraries(lantern_scene PRIVATE stb)
 lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
 target_include_directories(lantern_io PRIVATE /usr/include/stb)
 lantern_module(bvh DEPS lantern_scene TBB::tbb)
-lantern_module(vk DEPS lantern_core Vulkan::Vulkan)
+set(shader_sources_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp")
+file(GLOB_RECURSE shader_source_files CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/shaders/*.comp"
+     "${CMAKE_SOURCE_DIR}/shaders/*.glsl" "${CMAKE_SOURCE_DIR}/shaders/*.h")
+add_custom_command(
+  OUTPUT "${shader_sources_cpp}"
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}/shaders -DOUTPUT=${shader_sources_cpp}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shader_sources.cmake
+  DEPENDS ${shader_source_files} "${CMAKE_SOURCE_DIR}/cmake/embed_shader_sources.cmake"
+  VERBATIM)
+lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glslang::glslang
+               glslang::SPIRV glslang::glslang-default-resource-limits)
 lantern_module(radiosity DEPS lantern_scene)
 lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders lantern_radiosity)
 lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb lantern_radiosity)

@@ -1,0 +1,41 @@
+// Load-time compilation of the kernels with the glslang library, for kernels whose source
+// depends on the scene (the SDF distance functions a scene file defines). Sources come from
+// the shaders/ tree embedded at build time (vk/embedded_shaders.h), so `lantern` needs no
+// files beside it; `files` replace or add files by path, which is how generated code enters.
+// The options match the build-time compile (glslangValidator -V --target-env vulkan1.1), so
+// a kernel compiled here without replacements is the kernel embedded as SPIR-V.
+//
+// Results are cached by a hash of the embedded tree, the kernel path and the replaced files:
+// in memory for the process and on disk in $LANTERN_SHADER_CACHE, else
+// $XDG_CACHE_HOME/lantern/spirv, else $HOME/.cache/lantern/spirv ("off" disables the disk
+// cache; a cache directory that cannot be written is skipped silently).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lantern::vk {
+
+struct ShaderFile {
+    std::string path; // as #include names it, e.g. "generated/sdf_scene.glsl"
+    std::string text;
+};
+
+// Compiles kernel_path (relative to shaders/, e.g. "kernels/pathtrace.comp"). Throws
+// std::runtime_error with glslang's log (file names and lines) when it does not compile.
+std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
+                                     const std::vector<ShaderFile>& files = {});
+
+// What compile_kernel did since the process started (for tests and --verbose output).
+struct ShaderCompilerStats {
+    uint32_t compiled = 0;    // by glslang
+    uint32_t memory_hits = 0; // from the in-process cache
+    uint32_t disk_hits = 0;   // from the on-disk cache
+};
+ShaderCompilerStats shader_compiler_stats();
+
+// The on-disk cache directory compile_kernel uses now ("" when disabled).
+std::string shader_cache_directory();
+
+} // namespace lantern::vk
