@@ -1,4 +1,5 @@
 #include "cpu/radiosity.h"
+#include "cpu/scene_context.h"
 
 #include "shared/camera.h"
 #include "shared/radiosity_data.h"
@@ -18,7 +19,7 @@ using namespace shader;
 namespace {
 
 // The C++ context of the shared display (see shared/radiosity_display.h).
-struct DisplayContext {
+struct DisplayContext : EmbreeQueries {
     FrameParams frame;
     const GpuPrimitive* primitives;
     const GpuMaterial* materials;
@@ -26,12 +27,6 @@ struct DisplayContext {
     const GpuPatchNode* patch_nodes;
     const GpuElementShading* element_shading;
     const vec4* vertex_radiance;
-    const EmbreeScene* embree;
-
-    bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
-                       float& v) const {
-        return embree->closest(o, d, t_max, t, prim_index, u, v);
-    }
 
 #include "shared/patch_lookup.h"
 #include "shared/radiosity_display.h"
@@ -57,14 +52,14 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     const radiosity::RadiositySolution& sol = solve();
     std::vector<GpuPatchNode> nodes = radiosity::gpu_patch_nodes(sol.mesh);
-    const DisplayContext ctx{frame_,
+    const DisplayContext ctx{{embree_.get()},
+                             frame_,
                              flat_.primitives.data(),
                              flat_.materials.data(),
                              sol.mesh.root_node_of_prim.data(),
                              nodes.data(),
                              sol.shading.elements.data(),
-                             sol.shading.vertex_radiance.data(),
-                             embree_.get()};
+                             sol.shading.vertex_radiance.data()};
     const uint32_t mode = scene_.radiosity.final_gather ? DISPLAY_FINAL_GATHER : DISPLAY_GOURAUD;
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);

@@ -1,4 +1,5 @@
 #include "cpu/radiosity_form_factors.h"
+#include "cpu/scene_context.h"
 
 #include "radiosity/hemicube.h"
 #include "shared/form_factor.h"
@@ -17,18 +18,11 @@ namespace {
 
 // The C++ context of the shared estimators (see their headers): GLSL's buffers are member
 // arrays, the ray queries go to Embree. Primitive indices are global ids here.
-struct FormFactorContext {
+struct FormFactorContext : EmbreeQueries {
     const GpuElement* elements;
     const GpuPrimitive* primitives;
     const uint32_t* patch_roots;
     const GpuPatchNode* patch_nodes;
-    const EmbreeScene* embree;
-
-    bool trace_closest(vec3 o, vec3 d, float t_max, float& t, uint& prim_index, float& u,
-                       float& v) const {
-        return embree->closest(o, d, t_max, t, prim_index, u, v);
-    }
-    bool trace_occluded(vec3 o, vec3 d, float t_max) const { return embree->occluded(o, d, t_max); }
 
 #include "shared/form_factor_visibility.h"
 #include "shared/patch_lookup.h"
@@ -53,8 +47,8 @@ void RadiosityFormFactors::set_mesh(const radiosity::PatchMesh& mesh) {
 
 void RadiosityFormFactors::query(const std::vector<uint32_t>& rows, Query query,
                                  std::vector<float>& out) {
-    const FormFactorContext ctx{elements_.data(), flat_.primitives.data(), roots_.data(),
-                                nodes_.data(), &embree_};
+    const FormFactorContext ctx{{&embree_}, elements_.data(), flat_.primitives.data(),
+                                roots_.data(), nodes_.data()};
     const uint32_t n = uint32_t(elements_.size());
     const uint32_t count = uint32_t(rows.size());
     if (settings_.form_factors == FormFactorMethod::hemicube) {

@@ -9,16 +9,9 @@
 
 namespace lantern::cpu {
 
-struct SceneContext {
-    shader::FrameParams frame;
-    const shader::GpuPrimitive* primitives;
-    const shader::GpuMaterial* materials;
-    const shader::GpuEmitter* emitters;
-    const shader::GpuPointLight* point_lights;
-    const shader::GpuTexture* textures;
-    const glm::vec4* texels;
-    const shader::GpuTriangleShading* shading;
-    const float* env_cdf;
+// The two ray queries that GLSL answers with its BVH traversal, answered by Embree: the base
+// of every C++ context (the scene's, the radiosity estimators' and display's).
+struct EmbreeQueries {
     const EmbreeScene* embree;
 
     bool trace_closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim_index,
@@ -30,9 +23,22 @@ struct SceneContext {
     }
 };
 
+struct SceneContext : EmbreeQueries {
+    shader::FrameParams frame;
+    const shader::GpuPrimitive* primitives;
+    const shader::GpuMaterial* materials;
+    const shader::GpuEmitter* emitters;
+    const shader::GpuPointLight* point_lights;
+    const shader::GpuTexture* textures;
+    const glm::vec4* texels;
+    const shader::GpuTriangleShading* shading;
+    const float* env_cdf;
+};
+
 inline SceneContext make_scene_context(const shader::FrameParams& frame, const FlatScene& flat,
                                        const EmbreeScene& embree) {
-    return SceneContext{frame,
+    return SceneContext{{&embree},
+                        frame,
                         flat.primitives.data(),
                         flat.materials.data(),
                         flat.emitters.data(),
@@ -40,8 +46,7 @@ inline SceneContext make_scene_context(const shader::FrameParams& frame, const F
                         flat.textures.data(),
                         flat.texels.data(),
                         flat.shading.data(),
-                        flat.env_cdf.data(),
-                        &embree};
+                        flat.env_cdf.data()};
 }
 
 } // namespace lantern::cpu

@@ -64,7 +64,7 @@ TEST_CASE("glass, glossy, textured and spot-lit objects: GPU agrees with Embree"
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
-TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambient; GPU = Embree") {
+TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambient, GPU = Embree") {
     Scene scene = mixed_scene();
     scene.integrator = "whitted";
     Image gpu = test::render_gpu(scene, 4);

@@ -43,7 +43,7 @@ TEST_CASE("a kernel compiled at load time is the kernel compiled at build time",
           words_of(lantern_spv_trace_rays_bvh8q, sizeof(lantern_spv_trace_rays_bvh8q)));
 }
 
-TEST_CASE("replaced and added files take part; errors name the file", "[shader_compiler]") {
+TEST_CASE("replaced and added files take part, and errors name the file", "[shader_compiler]") {
     std::vector<uint32_t> a = vk::compile_kernel(
         "test/scale.comp", {{"test/scale.comp", scale_kernel},
                             {"test/scale_factor.glsl", "float scale(float x) { return 2.0 * x; }"}});
