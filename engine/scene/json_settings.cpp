@@ -51,6 +51,18 @@ void read_ao(const JsonField& field, AoSettings& ao) {
     if (auto f = field.find("ao_blur")) ao.blur = uint32_t(f->as_integer(0, 8));
 }
 
+// The photon mapper's keys (read whatever the type, like the radiosity ones).
+void read_photon(const JsonField& field, PhotonSettings& p) {
+    if (auto f = field.find("photons")) p.photons = uint32_t(f->as_integer(1, 1u << 26));
+    if (auto f = field.find("photon_radius")) p.radius = f->as_float_min(0.0f, true);
+    if (auto f = field.find("photon_alpha")) {
+        p.alpha = f->as_float_range(0.0f, 1.0f);
+        if (p.alpha <= 0.0f || p.alpha >= 1.0f)
+            f->fail("expected a number strictly between 0 and 1 (progressive photon mapping's alpha)");
+    }
+    if (auto f = field.find("photon_final_gather")) p.final_gather = uint32_t(f->as_integer(0, 256));
+}
+
 } // namespace
 
 Film read_film(const JsonField& field) {
@@ -91,12 +103,14 @@ void read_integrator(const JsonField& field, Scene& scene) {
                        "hemicube_resolution", "tolerance", "max_iterations", "shoot_batch",
                        "adaptive", "subdivision_levels", "gradient_threshold", "max_patches",
                        "final_gather", "ambient", "ao_radius", "ao_distance", "ao_bias",
-                       "ao_samples", "ao_blur"});
+                       "ao_samples", "ao_blur", "photons", "photon_radius", "photon_alpha",
+                       "photon_final_gather"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));
     if (auto f = field.find("ambient")) scene.ambient = f->as_float_min(0.0f, true);
     read_radiosity(field, scene.radiosity);
     read_ao(field, scene.ao);
+    read_photon(field, scene.photon);
 }
 
 } // namespace lantern::scene_json

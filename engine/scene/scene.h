@@ -173,6 +173,16 @@ struct AoSettings {
     uint32_t blur = 2;         // SSAO depth-aware blur radius in pixels; 0: no blur
 };
 
+// The photon mapper (integrator "photon"; the integrator object's photon_* keys,
+// docs/photon-mapping.md). Progressive: every image pass traces a fresh photon map, with a
+// radius that shrinks as r²_{i+1} = r²_i (i + alpha) / (i + 1).
+struct PhotonSettings {
+    uint32_t photons = 100000;        // photons emitted per pass, over all lights
+    float radius = 0.0f;              // gather radius of the first pass; 0: automatic
+    float alpha = 2.0f / 3.0f;        // progressive photon mapping's alpha, in (0, 1)
+    uint32_t final_gather = 0;        // final-gather rays per camera sample; 0: none
+};
+
 struct Scene {
     std::string source; // file it came from, for messages
     Camera camera;
@@ -181,6 +191,7 @@ struct Scene {
     uint32_t max_depth = 8;
     RadiositySettings radiosity;
     AoSettings ao;
+    PhotonSettings photon;
     glm::vec3 background{0.0f}; // radiance of a uniform environment seen by escaping rays
     Environment environment;    // an image environment, which replaces `background`
     float ambient = 0.1f;       // strength of the Whitted integrator's ambient term

@@ -2,8 +2,10 @@
 
 #include "core/error.h"
 #include "cpu/path_tracer.h"
+#include "cpu/photon_mapper.h"
 #include "cpu/radiosity.h"
 #include "gpu/path_tracer.h"
+#include "gpu/photon_mapper.h"
 #include "gpu/radiosity.h"
 #include "render_ao.h"
 
@@ -45,6 +47,19 @@ RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* 
     return out;
 }
 
+RenderOutput render_photon(const Scene& scene, Backend backend, vk::Context* ctx,
+                           const RenderOptions& options) {
+    RenderOutput out;
+    if (backend == Backend::gpu) {
+        gpu::PhotonMapper mapper(*ctx, scene);
+        out.beauty = mapper.render(options, &out.stats);
+    } else {
+        cpu::PhotonMapper mapper(scene);
+        out.beauty = mapper.render(options, &out.stats);
+    }
+    return out;
+}
+
 } // namespace
 
 const std::vector<IntegratorEntry>& integrators() {
@@ -69,6 +84,11 @@ const std::vector<IntegratorEntry>& integrators() {
          "screen-space ambient occlusion from a G-buffer: ao_samples kernel points within "
          "ao_radius, range check, falloff, depth-aware blur; grey image and 'ao' layer",
          render_ssao},
+        {"photon",
+         "progressive photon mapping: global and caustic maps in a hashed grid, direct light "
+         "by next-event estimation, specular paths ray traced; integrator.photons per pass "
+         "(one pass per sample), photon_radius, photon_alpha, photon_final_gather",
+         render_photon},
     };
     return table;
 }

@@ -1,0 +1,310 @@
+#include "gpu/photon_mapper.h"
+
+#include "core/error.h"
+#include "io/accumulation.h"
+#include "shared/bindings.h"
+#include "shared/photon_bindings.h"
+#include "vk/timer.h"
+
+#include "shaders/photon_count.spv.h"
+#include "shaders/photon_gather.spv.h"
+#include "shaders/photon_scan.spv.h"
+#include "shaders/photon_scan_add.spv.h"
+#include "shaders/photon_scatter.spv.h"
+#include "shaders/photon_trace.spv.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+namespace lantern::gpu {
+
+namespace {
+
+// Photons per trace dispatch (DESIGN decision 5): a few tens of milliseconds on lavapipe.
+constexpr uint32_t kPhotonBatch = 1u << 16;
+
+uint32_t groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
+
+// The levels of the multi-level prefix sum over `n` values: where each level's values
+// start and how many there are; the last level fits one block.
+struct ScanLevel {
+    uint32_t offset;
+    uint32_t count;
+};
+
+std::vector<ScanLevel> scan_levels(uint32_t n) {
+    std::vector<ScanLevel> levels{{0, n}};
+    while (levels.back().count > PHOTON_SCAN_BLOCK)
+        levels.push_back({levels.back().offset + levels.back().count,
+                          groups(levels.back().count, PHOTON_SCAN_BLOCK)});
+    return levels;
+}
+
+// uints the cell buffer needs for a table of `table_size` entries: the counts (+ the end
+// offset) and every level's block sums, plus the top level's single total.
+uint32_t cell_words(uint32_t table_size) {
+    const ScanLevel top = scan_levels(table_size + 1).back();
+    return top.offset + top.count + 1;
+}
+
+void fill_zero(VkCommandBuffer cmd, const vk::Buffer& b) {
+    vkCmdFillBuffer(cmd, b.handle(), 0, VK_WHOLE_SIZE, 0);
+}
+
+} // namespace
+
+// One map on the device: its photons as traced, and the grid built over them.
+struct PhotonMapper::DeviceMap {
+    uint32_t capacity = 0;   // photons the buffers hold
+    uint32_t table_size = 0; // of the last build
+    vk::Buffer photons, bucket, index, cells, cursor;
+
+    DeviceMap(vk::Context& ctx, uint32_t cap) : capacity(cap) {
+        const uint32_t table = photon_table_size(cap);
+        photons = vk::Buffer(ctx, VkDeviceSize(cap) * sizeof(shader::GpuPhoton), "a photon map");
+        bucket = vk::Buffer(ctx, VkDeviceSize(cap) * 4, "the photons' grid entries");
+        index = vk::Buffer(ctx, VkDeviceSize(cap) * 4, "a photon map's cell order");
+        cells = vk::Buffer(ctx, VkDeviceSize(cell_words(table)) * 4, "a photon grid's cells");
+        cursor = vk::Buffer(ctx, VkDeviceSize(table) * 4, "a photon grid's cursors");
+    }
+};
+
+PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
+    : ctx_(ctx), flat_(flatten_scene(scene)), settings_(scene.photon) {
+    check_photon_settings(settings_, scene.source);
+    max_bounces_ = std::min(scene.max_depth, shader::PHOTON_MAX_BOUNCES);
+    bounds_ = scene_bounding_sphere(flat_);
+    radius0_ = initial_photon_radius(settings_, flat_);
+    lights_host_ = photon_lights(flat_, bounds_);
+    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
+    lights_ = vk::make_buffer(ctx, lights_host_, "the photon lights");
+    counters_ = vk::Buffer(ctx, 16, "the photon counters");
+    // Room for a few stored photons per emitted one; trace_pass grows a map that overflows.
+    maps_[0] = std::make_unique<DeviceMap>(ctx, std::max(1024u, settings_.photons * 2));
+    maps_[1] = std::make_unique<DeviceMap>(ctx, std::max(1024u, settings_.photons / 2));
+    auto make = [&](const uint32_t* spv, size_t bytes, uint32_t bindings, uint32_t push,
+                    const char* name) {
+        return std::make_unique<vk::ComputePipeline>(ctx, spv, bytes, bindings, push, name);
+    };
+    trace_ = make(lantern_spv_photon_trace, sizeof(lantern_spv_photon_trace),
+                  PHOTON_TRACE_BINDING_COUNT, sizeof(shader::PhotonParams), "photon_trace");
+    count_ = make(lantern_spv_photon_count, sizeof(lantern_spv_photon_count),
+                  PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_count");
+    scan_ = make(lantern_spv_photon_scan, sizeof(lantern_spv_photon_scan),
+                 PHOTON_BUILD_BINDING_COUNT, sizeof(shader::ScanParams), "photon_scan");
+    scan_add_ = make(lantern_spv_photon_scan_add, sizeof(lantern_spv_photon_scan_add),
+                     PHOTON_BUILD_BINDING_COUNT, sizeof(shader::ScanParams), "photon_scan_add");
+    scatter_ = make(lantern_spv_photon_scatter, sizeof(lantern_spv_photon_scatter),
+                    PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_scatter");
+    gather_ = make(lantern_spv_photon_gather, sizeof(lantern_spv_photon_gather),
+                   PHOTON_GATHER_BINDING_COUNT, sizeof(shader::GatherParams), "photon_gather");
+}
+
+PhotonMapper::~PhotonMapper() = default;
+
+void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
+    stored_[0] = stored_[1] = 0;
+    if (lights_host_.empty()) return; // nothing emits: empty maps
+    const uint64_t max_photons =
+        ctx_.properties().limits.maxStorageBufferRange / sizeof(shader::GpuPhoton);
+    vk::GpuTimer timer(ctx_);
+    for (;;) {
+        auto bindings = buffers_->bindings();
+        bindings.push_back(&lights_);
+        bindings.push_back(&maps_[0]->photons);
+        bindings.push_back(&maps_[1]->photons);
+        bindings.push_back(&counters_);
+        trace_->bind(bindings);
+        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.record_begin(cmd);
+            fill_zero(cmd, counters_);
+            vk::full_barrier(cmd);
+            for (uint32_t begin = 0; begin < settings_.photons; begin += kPhotonBatch) {
+                shader::PhotonParams p{};
+                p.photon_begin = begin;
+                p.photon_count = std::min(kPhotonBatch, settings_.photons - begin);
+                p.photons_per_pass = settings_.photons;
+                p.pass = pass;
+                p.global_capacity = maps_[0]->capacity;
+                p.caustic_capacity = maps_[1]->capacity;
+                p.light_count = uint32_t(lights_host_.size());
+                p.max_bounces = max_bounces_;
+                p.bounds = bounds_;
+                trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1, 1,
+                                        &p);
+            }
+            timer.record_end(cmd);
+        });
+        stats.trace_ms += timer.elapsed_ms();
+        uint32_t counts[4];
+        counters_.download(counts, sizeof counts);
+        bool grown = false;
+        for (int m = 0; m < 2; ++m) {
+            if (counts[m] <= maps_[m]->capacity) continue;
+            if (counts[m] > max_photons)
+                throw DeviceError("photon pass " + std::to_string(pass) + " stores " +
+                                  std::to_string(counts[m]) + " photons in one map, more than " +
+                                  std::to_string(max_photons) +
+                                  " the device's storage buffers hold; lower integrator.photons");
+            uint32_t cap = uint32_t(std::min<uint64_t>(max_photons, uint64_t(counts[m]) * 5 / 4));
+            maps_[m] = std::make_unique<DeviceMap>(ctx_, cap);
+            grown = true;
+        }
+        if (!grown) {
+            stored_[0] = counts[0];
+            stored_[1] = counts[1];
+            break;
+        }
+    }
+    stats.photons_traced += settings_.photons;
+    stats.photons_stored += uint64_t(stored_[0]) + stored_[1];
+}
+
+void PhotonMapper::build_map(DeviceMap& map, uint32_t count, float cell_size, VkCommandBuffer cmd) {
+    map.table_size = photon_table_size(count);
+    fill_zero(cmd, map.cells);
+    fill_zero(cmd, map.cursor);
+    vk::full_barrier(cmd);
+    if (count == 0) return;
+    const uint32_t max_groups = vk::max_groups_per_dispatch(ctx_);
+    const uint32_t chunk = max_groups * PHOTON_BUILD_GROUP_SIZE;
+    for (uint32_t first = 0; first < count; first += chunk) {
+        shader::GridParams g{first, std::min(chunk, count - first), map.table_size, cell_size};
+        count_->record_dispatch(cmd, groups(g.count, PHOTON_BUILD_GROUP_SIZE), 1, 1, &g);
+    }
+    // Exclusive prefix sum of the table_size + 1 counts: scan every level up, add back down.
+    const std::vector<ScanLevel> levels = scan_levels(map.table_size + 1);
+    for (size_t k = 0; k < levels.size(); ++k) {
+        uint32_t sums = levels[k].offset + levels[k].count;
+        shader::ScanParams s{levels[k].offset, levels[k].count, sums, 0};
+        scan_->record_dispatch(cmd, groups(s.count, PHOTON_SCAN_BLOCK), 1, 1, &s);
+    }
+    for (size_t k = levels.size() - 1; k-- > 0;) {
+        shader::ScanParams s{levels[k].offset, levels[k].count, levels[k + 1].offset, 0};
+        scan_add_->record_dispatch(cmd, groups(s.count, PHOTON_SCAN_BLOCK), 1, 1, &s);
+    }
+    for (uint32_t first = 0; first < count; first += chunk) {
+        shader::GridParams g{first, std::min(chunk, count - first), map.table_size, cell_size};
+        scatter_->record_dispatch(cmd, groups(g.count, PHOTON_BUILD_GROUP_SIZE), 1, 1, &g);
+    }
+}
+
+void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
+    vk::GpuTimer timer(ctx_);
+    // The build kernels share one binding layout; each map is bound (and built) in turn, so
+    // each gets its own submission.
+    for (int m = 0; m < 2; ++m) {
+        DeviceMap& map = *maps_[m];
+        const std::vector<const vk::Buffer*> b = {&map.photons, &map.cells, &map.bucket,
+                                                  &map.cursor, &map.index};
+        count_->bind(b);
+        scan_->bind(b);
+        scan_add_->bind(b);
+        scatter_->bind(b);
+        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.record_begin(cmd);
+            build_map(map, stored_[m], 2.0f * radius, cmd);
+            timer.record_end(cmd);
+        });
+        stats.build_ms += timer.elapsed_ms();
+    }
+}
+
+void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius,
+                          vk::Buffer& accum, PhotonStats& stats) {
+    auto bindings = buffers_->bindings();
+    bindings.push_back(&accum);
+    for (int m = 0; m < 2; ++m) {
+        bindings.push_back(&maps_[m]->photons);
+        bindings.push_back(&maps_[m]->cells);
+        bindings.push_back(&maps_[m]->index);
+    }
+    gather_->bind(bindings);
+    vk::GpuTimer timer(ctx_);
+    const uint32_t x_end = window.x + window.width, y_end = window.y + window.height;
+    ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+        timer.record_begin(cmd);
+        for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
+            for (uint32_t tx = window.x; tx < x_end; tx += kTileSize) {
+                shader::GatherParams g{};
+                g.tile_x = tx;
+                g.tile_y = ty;
+                g.sample_index = sample;
+                g.final_gather = settings_.final_gather;
+                g.radius = radius;
+                g.cell_size = 2.0f * radius;
+                g.global_table_size = maps_[0]->table_size;
+                g.caustic_table_size = maps_[1]->table_size;
+                g.global_count = stored_[0];
+                g.caustic_count = stored_[1];
+                uint32_t tw = std::min(kTileSize, x_end - tx);
+                uint32_t th = std::min(kTileSize, y_end - ty);
+                gather_->record_dispatch(cmd, groups(tw, PATHTRACE_GROUP_X),
+                                         groups(th, PATHTRACE_GROUP_Y), 1, &g);
+            }
+        timer.record_end(cmd);
+    });
+    stats.gather_ms += timer.elapsed_ms();
+    stats.gather_queries += window.pixel_count();
+}
+
+Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
+                           PhotonStats* photon_stats) {
+    auto t0 = std::chrono::steady_clock::now();
+    const shader::FrameParams& frame = buffers_->frame();
+    const uint32_t w = frame.width, h = frame.height;
+    const PixelRect window = resolve_crop(options, w, h);
+    vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
+    accum.fill_zero();
+    RenderOptions plan = options;
+    plan.samples_per_pass = 1; // every camera sample has its own photon pass
+    RenderStats local;
+    local.window = window;
+    PhotonStats ps;
+    run_passes(plan, w, h, [&](uint32_t begin, uint32_t count, uint32_t index) {
+        try {
+            for (uint32_t s = begin; s < begin + count; ++s) {
+                const float radius = progressive_radius(radius0_, settings_.alpha, s);
+                trace_pass(s, ps);
+                build_maps(radius, ps);
+                gather(window, s, radius, accum, ps);
+            }
+        } catch (const DeviceError& e) {
+            throw DeviceError(std::string(e.what()) + "; during photon pass " +
+                              std::to_string(index + 1) + " (" + std::to_string(settings_.photons) +
+                              " photons in batches of " + std::to_string(kPhotonBatch) + ", " +
+                              std::to_string(window.width) + "x" + std::to_string(window.height) +
+                              " pixels; integrator.photons lowers the work per pass)");
+        }
+    }, local);
+    local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
+    Image image = make_image(window.width, window.height);
+    if (window.pixel_count() > 0) {
+        std::vector<glm::vec4> sums(size_t(w) * window.height);
+        accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
+                       VkDeviceSize(window.y) * w * sizeof(glm::vec4));
+        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
+    }
+    local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stats) *stats = local;
+    if (photon_stats) *photon_stats = ps;
+    return image;
+}
+
+PhotonMaps PhotonMapper::trace(uint32_t pass) {
+    PhotonStats ps;
+    trace_pass(pass, ps);
+    PhotonMaps maps;
+    maps.global = maps_[0]->photons.download_vector<shader::GpuPhoton>(stored_[0]);
+    maps.caustic = maps_[1]->photons.download_vector<shader::GpuPhoton>(stored_[1]);
+    maps.emitted = total_photon_power(lights_host_);
+    return maps;
+}
+
+void PhotonMapper::trace_and_build(uint32_t pass, float radius, PhotonStats& stats) {
+    trace_pass(pass, stats);
+    build_maps(radius, stats);
+}
+
+} // namespace lantern::gpu

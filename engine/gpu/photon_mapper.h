@@ -1,0 +1,55 @@
+// Host driver of the photon-mapping kernels: per image pass, photon_trace (batches of
+// bounded size) fills the global and caustic maps, photon_count / photon_scan /
+// photon_scan_add / photon_scatter build each map's hashed grid, and photon_gather adds one
+// camera sample per pixel (tiles) with that pass's shrinking radius (progressive photon
+// mapping, docs/photon-mapping.md).
+#pragma once
+
+#include "core/render.h"
+#include "gpu/scene_buffers.h"
+#include "io/image.h"
+#include "scene/photon_setup.h"
+#include "vk/pipeline.h"
+
+#include <memory>
+
+namespace lantern::gpu {
+
+class PhotonMapper {
+  public:
+    // InputError on bad photon settings (check_photon_settings).
+    PhotonMapper(vk::Context& ctx, const Scene& scene);
+    ~PhotonMapper();
+    // options.spp passes, each with a fresh photon map of scene.photon.photons photons and
+    // one camera sample per pixel; photon pass i is sample index i.
+    Image render(const RenderOptions& options, RenderStats* stats = nullptr,
+                 PhotonStats* photon_stats = nullptr);
+    // The photons of pass `pass`, as the kernel stored them (tests).
+    PhotonMaps trace(uint32_t pass);
+    // Traces pass `pass` and builds both grids for `radius`; no camera pass (benchmarks).
+    void trace_and_build(uint32_t pass, float radius, PhotonStats& stats);
+    float initial_radius() const { return radius0_; }
+
+  private:
+    struct DeviceMap;
+    void trace_pass(uint32_t pass, PhotonStats& stats);
+    void build_map(DeviceMap& map, uint32_t count, float cell_size, VkCommandBuffer cmd);
+    void build_maps(float radius, PhotonStats& stats);
+    void gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
+                PhotonStats& stats);
+
+    vk::Context& ctx_;
+    FlatScene flat_;
+    PhotonSettings settings_;
+    uint32_t max_bounces_ = 8;
+    glm::vec4 bounds_{0.0f};
+    float radius0_ = 0.0f;
+    std::vector<shader::GpuPhotonLight> lights_host_;
+    std::unique_ptr<SceneBuffers> buffers_;
+    vk::Buffer lights_, counters_;
+    std::unique_ptr<DeviceMap> maps_[2];
+    uint32_t stored_[2] = {0, 0};
+    std::unique_ptr<vk::ComputePipeline> trace_, count_, scan_, scan_add_, scatter_, gather_;
+};
+
+} // namespace lantern::gpu

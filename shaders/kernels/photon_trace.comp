@@ -1,0 +1,50 @@
+// photon_trace: traces one batch of photons (shared/photon_trace.h) and appends the ones
+// stored at diffuse hits to the global or the caustic map, in whatever order invocations
+// finish (each photon carries its id: photon index × PHOTON_MAX_BOUNCES + bounce).
+// Inputs: the scene buffers; the photon lights (power and pick CDF). Outputs: the two
+// photon arrays and their counters (a count beyond the capacity means "grow and retrace").
+// Parameters (push constants, PhotonParams): the batch's photon range, the pass, N, the
+// capacities, the scene's bounding sphere. One invocation per photon.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/photon_bindings.h"
+#include "shared/camera.h"
+#include "shared/rng.h"
+#include "shared/pixel_sample.h"
+#include "shared/sobol.h"
+#include "shared/surface.h"
+#include "shared/photon_data.h"
+
+layout(local_size_x = PHOTON_TRACE_GROUP_SIZE) in;
+
+#include "kernels/scene_bindings.glsl"
+layout(std430, binding = BINDING_PHOTON_LIGHTS) readonly buffer PhotonLightBuffer { GpuPhotonLight photon_lights[]; };
+layout(std430, binding = BINDING_GLOBAL_PHOTONS) writeonly buffer GlobalBuffer { GpuPhoton global_photons[]; };
+layout(std430, binding = BINDING_CAUSTIC_PHOTONS) writeonly buffer CausticBuffer { GpuPhoton caustic_photons[]; };
+layout(std430, binding = BINDING_PHOTON_COUNTERS) buffer CounterBuffer { uint photon_counters[]; };
+layout(push_constant) uniform PushConstants { PhotonParams params; };
+
+#include "common/bvh_traverse.glsl"
+#include "shared/bsdf.h"
+#include "shared/noise.h"
+#include "shared/texture_eval.h"
+#include "shared/environment.h"
+#include "shared/path_integrator.h"
+
+void store_photon(uint map, GpuPhoton p) {
+    uint i = atomicAdd(photon_counters[map], 1u);
+    if (map == PHOTON_MAP_GLOBAL) {
+        if (i < params.global_capacity) global_photons[i] = p;
+    } else if (i < params.caustic_capacity) {
+        caustic_photons[i] = p;
+    }
+}
+
+#include "shared/photon_trace.h"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= params.photon_count) return;
+    trace_photon(params, params.photon_begin + i, frame.seed);
+}

@@ -1,0 +1,186 @@
+// The photon-mapping gather, written once: the notes' rendering pass. A camera ray is
+// traced through specular surfaces (mirror, smooth glass) to its first diffuse point P;
+// there the radiance is direct light by next-event estimation (no MIS: the maps hold no
+// direct photons), plus caustics straight from the caustic map, plus indirect light from
+// the global map — read at P, or (final gather) at the points that `final_gather` BSDF
+// rays from P reach. Each map read sums f · Φ · K over the photons within the radius, K
+// the Epanechnikov kernel of shared/photon_grid.h; photons farther than a tenth of r from
+// P's tangent plane are left out (they lie on another surface).
+//
+// Included INSIDE a kernel context after shared/path_integrator.h; the context provides
+//   uint photon_cell_begin(uint map, uint entry);  // first of the entry's photons ...
+//   uint photon_cell_end(uint map, uint entry);    // ... and one past its last
+//   GpuPhoton photon_at(uint map, uint i);        // the i-th photon in cell order
+
+struct PhotonLookup {
+    float radius;
+    float cell_size;
+    uint table_size;
+    uint count; // photons in the map (0: skip it)
+};
+
+INLINE vec3 photon_estimate(uint map, PhotonLookup lk, ShadingPoint sp, vec3 wo) {
+    vec3 sum = vec3(0.0f);
+    if (lk.count == 0u) return sum;
+    float r2 = lk.radius * lk.radius;
+    PhotonBuckets b = photon_lookup_buckets(sp.position, lk.cell_size, lk.table_size);
+    for (uint k = 0u; k < b.count; ++k) {
+        uint end = photon_cell_end(map, b.entry[k]);
+        for (uint i = photon_cell_begin(map, b.entry[k]); i < end; ++i) {
+            GpuPhoton ph = photon_at(map, i);
+            vec3 d = vec3(ph.position) - sp.position;
+            float d2 = dot(d, d);
+            if (d2 >= r2 || abs(dot(d, sp.geo_normal)) > PHOTON_DISC_THICKNESS * lk.radius) continue;
+            vec3 wi = -vec3(ph.direction);
+            float c = abs(dot(sp.normal, wi));
+            if (!(c > 0.0f)) continue;
+            vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi) / c;
+            sum += f * vec3(ph.power) * photon_kernel(d2, r2);
+        }
+    }
+    return sum;
+}
+
+// Direct light at a non-delta point: every punctual light, and one sample of an emitter
+// or the environment map, each weighted 1 (the photon maps do not hold this light).
+INLINE vec3 photon_direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
+    vec3 result = vec3(0.0f);
+    for (uint i = 0u; i < frame.point_light_count; ++i) {
+        vec3 wi;
+        float dist;
+        vec3 li = punctual_incident(point_lights[i], sp.position, wi, dist);
+        if (is_black(li)) continue;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f)) continue;
+        if (trace_occluded(spawn_origin(sp, wi), wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX))
+            continue;
+        result += f * li;
+    }
+    float p_env = environment_selection_probability();
+    if (frame.emitter_count == 0u && p_env == 0.0f) return result;
+    vec2 u = sample_2d(key, bounce, DIM_LIGHT_U);
+    if (sample_1d(key, bounce, DIM_LIGHT_KIND) < p_env) {
+        vec3 wi;
+        float pdf;
+        if (!sample_environment(u, wi, pdf)) return result;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
+        return result + f * environment_radiance(wi) / (p_env * pdf);
+    }
+    GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
+    SurfacePoint y = sample_primitive(emitter.prim, u);
+    vec3 to_light = y.position - sp.position;
+    float dist2 = dot(to_light, to_light);
+    if (!(dist2 > 0.0f)) return result;
+    float dist = sqrt(dist2);
+    vec3 wi = to_light / dist;
+    ShadingPoint light = shading_point(emitter.prim, y);
+    vec3 le = emitted_radiance(light.material, y.normal, -wi);
+    if (is_black(le)) return result;
+    vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+    if (is_black(f)) return result;
+    vec3 o = spawn_origin(sp, wi);
+    if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
+    float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
+    if (!(light_pdf > 0.0f)) return result;
+    return result + f * le / light_pdf;
+}
+
+// Radiance leaving a non-delta point towards wo, without its emission: direct light,
+// caustics and the global map's indirect light.
+INLINE vec3 photon_surface_radiance(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce,
+                                    PhotonLookup global_map, PhotonLookup caustic_map) {
+    return photon_direct_light(sp, wo, key, bounce) +
+           photon_estimate(PHOTON_MAP_CAUSTIC, caustic_map, sp, wo) +
+           photon_estimate(PHOTON_MAP_GLOBAL, global_map, sp, wo);
+}
+
+// The indirect light at sp by `rays` BSDF samples, each followed through specular bounces
+// to a non-delta point whose outgoing radiance the maps give. Dimensions: bounce
+// max_depth + 1 + 5 ray + hop (hop 0 the ray itself, 1..4 its specular hops), beyond
+// the camera path's.
+INLINE vec3 photon_final_gather(ShadingPoint sp, vec3 wo, SampleKey key, uint rays,
+                                PhotonLookup global_map, PhotonLookup caustic_map) {
+    vec3 sum = vec3(0.0f);
+    for (uint r = 0u; r < rays; ++r) {
+        uint dim_bounce = frame.max_depth + 1u + r * 5u;
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, dim_bounce, DIM_BSDF_U), sample_1d(key, dim_bounce, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) continue;
+        vec3 weight = bs.weight;
+        vec3 origin = spawn_origin(sp, bs.wi);
+        vec3 dir = bs.wi;
+        for (uint hop = 0u; hop < 4u; ++hop) {
+            float t;
+            uint prim_index;
+            float u;
+            float v;
+            if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) break;
+            GpuPrimitive prim = primitives[prim_index];
+            SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
+            ShadingPoint y = shading_point(prim, s);
+            vec3 wy = -dir;
+            if (!material_is_delta(y.material)) {
+                // the emission seen here is direct light at sp, which NEE took already
+                if (material_type(y.material) != MATERIAL_GOOCH)
+                    sum += weight * photon_surface_radiance(y, wy, key, dim_bounce + 1u + hop,
+                                                            global_map, caustic_map);
+                break;
+            }
+            vec3 uh = vec3(sample_2d(key, dim_bounce + 1u + hop, DIM_BSDF_U),
+                           sample_1d(key, dim_bounce + 1u + hop, DIM_BSDF_PICK));
+            if (!bsdf_sample(y.material, y.normal, wy, uh, bs)) break;
+            weight *= bs.weight;
+            origin = spawn_origin(y, bs.wi);
+            dir = bs.wi;
+        }
+    }
+    return sum / float(max(rays, 1u));
+}
+
+// Radiance along a camera ray: emission seen directly or through specular bounces, and at
+// the first non-delta point what the maps and next-event estimation give.
+INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gather,
+                            PhotonLookup global_map, PhotonLookup caustic_map) {
+    vec3 radiance = vec3(0.0f);
+    vec3 throughput = vec3(1.0f);
+    for (uint bounce = 0u; bounce < frame.max_depth; ++bounce) {
+        float t;
+        uint prim_index;
+        float u;
+        float v;
+        if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
+            radiance += throughput * environment_radiance(dir);
+            break;
+        }
+        GpuPrimitive prim = primitives[prim_index];
+        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -dir;
+        radiance += throughput * emitted_radiance(sp.material, s.normal, wo);
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
+                                                 gooch_light_direction(sp.position, wo));
+            break;
+        }
+        if (!material_is_delta(sp.material)) {
+            vec3 l;
+            if (final_gather > 0u)
+                l = photon_direct_light(sp, wo, key, bounce) +
+                    photon_estimate(PHOTON_MAP_CAUSTIC, caustic_map, sp, wo) +
+                    photon_final_gather(sp, wo, key, final_gather, global_map, caustic_map);
+            else
+                l = photon_surface_radiance(sp, wo, key, bounce, global_map, caustic_map);
+            radiance += throughput * l;
+            break;
+        }
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
+        throughput *= bs.weight;
+        origin = spawn_origin(sp, bs.wi);
+        dir = bs.wi;
+    }
+    return radiance;
+}
