@@ -41,8 +41,14 @@ uint photon_cell_begin(uint map, uint entry) {
 uint photon_cell_end(uint map, uint entry) {
     return map == PHOTON_MAP_GLOBAL ? global_cells[entry + 1u] : caustic_cells[entry + 1u];
 }
+// (An if, not ?:, which glslang compiles to a store of mismatched struct types.)
 GpuPhoton photon_at(uint map, uint i) {
-    return map == PHOTON_MAP_GLOBAL ? global_photons[global_index[i]] : caustic_photons[caustic_index[i]];
+    GpuPhoton p;
+    if (map == PHOTON_MAP_GLOBAL)
+        p = global_photons[global_index[i]];
+    else
+        p = caustic_photons[caustic_index[i]];
+    return p;
 }
 
 #include "shared/photon_gather.h"
