@@ -1,5 +1,6 @@
 #include "bench.h"
 #include "bench_ao.h"
+#include "bench_photon.h"
 #include "bench_radiosity.h"
 #include "bench_traversal.h"
 
@@ -77,6 +78,8 @@ const std::vector<BenchSection>& bench_sections() {
          bench_ao},
         {"radiosity", "form factors/s with visibility GPU vs Embree, solve times, patch counts, "
                       "closed-form accuracy", bench_radiosity},
+        {"photon", "photon mapping: photons traced/s, map build Mphotons/s, gather queries/s, "
+                   "GPU vs Embree", bench_photon},
     };
     return table;
 }
