@@ -4,6 +4,7 @@
 #include "support.h"
 
 #include "cpu/path_tracer.h"
+#include "cpu/photon_kdtree.h"
 #include "cpu/photon_mapper.h"
 #include "io/compare.h"
 #include "scene/loader.h"
@@ -106,7 +107,7 @@ TEST_CASE("photon mapping (Embree): closed spheres of known radiance, L = 1 with
     }
 }
 
-TEST_CASE("photon grid: the 2x2x2 entries around a point hold every photon within the radius") {
+TEST_CASE("photon grid and kd-tree: radius queries find exactly the photons brute force finds") {
     Scene scene = load("scenes/cornell-box.json", 20000, 16);
     cpu::PhotonMapper mapper(scene);
     PhotonMaps maps = mapper.trace(0);
@@ -115,6 +116,7 @@ TEST_CASE("photon grid: the 2x2x2 entries around a point hold every photon withi
     const float r = mapper.initial_radius();
     cpu::PhotonGrid grid = cpu::build_photon_grid(photons, 2.0f * r);
     CHECK(grid.cells.back() == photons.size());
+    cpu::PhotonKdTree tree(photons); // the alternative the bench measures
     std::mt19937 rng(7);
     std::uniform_int_distribution<size_t> pick(0, photons.size() - 1);
     std::uniform_real_distribution<float> jitter(-r, r);
@@ -133,6 +135,9 @@ TEST_CASE("photon grid: the 2x2x2 entries around a point hold every photon withi
                 if (glm::dot(d, d) < r * r) CHECK(grid_found.insert(grid.index[j]).second);
             }
         CHECK(brute == grid_found);
+        std::set<uint32_t> tree_found;
+        tree.within(p, r, [&](uint32_t i) { CHECK(tree_found.insert(i).second); });
+        CHECK(brute == tree_found);
         found_total += brute.size();
     }
     CHECK(found_total > 300);

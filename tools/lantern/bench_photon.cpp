@@ -1,12 +1,17 @@
 #include "bench_photon.h"
 
+#include "cpu/photon_kdtree.h"
 #include "cpu/photon_mapper.h"
 #include "gpu/photon_mapper.h"
 #include "io/compare.h"
 #include "scene/loader.h"
 
+#include "shared/photon_grid.h"
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <random>
 #include <string>
 
 namespace lantern::cli {
@@ -116,11 +121,93 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     add("gather queries", rg.gather, rc.gather, "Mqueries/s");
 }
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The choice of structure: the hashed grid against a balanced kd-tree, built and queried
+// (photons within the gather radius of points near the photons) on one CPU thread over the
+// same global map, after checking that both find the same photons.
+void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
+    const bool quick = env.options.quick;
+    scene.photon.photons = quick ? (1u << 14) : (1u << 19);
+    cpu::PhotonMapper mapper(scene);
+    const PhotonMaps maps = mapper.trace(0);
+    const std::vector<shader::GpuPhoton>& photons = maps.global;
+    if (photons.empty()) return;
+    const float r = mapper.initial_radius();
+    std::mt19937 rng(1);
+    std::uniform_int_distribution<size_t> pick(0, photons.size() - 1);
+    std::uniform_real_distribution<float> jitter(-r, r);
+    std::vector<glm::vec3> queries(quick ? 2000 : 100000);
+    for (auto& q : queries)
+        q = glm::vec3(photons[pick(rng)].position) + glm::vec3(jitter(rng), jitter(rng), jitter(rng));
+    const float r2 = r * r;
+    auto grid_query = [&](const cpu::PhotonGrid& g) {
+        uint64_t found = 0;
+        for (const glm::vec3& q : queries) {
+            shader::PhotonBuckets b = shader::photon_lookup_buckets(q, g.cell_size, g.table_size);
+            for (uint32_t k = 0; k < b.count; ++k)
+                for (uint32_t j = g.cells[b.entry[k]]; j < g.cells[b.entry[k] + 1]; ++j) {
+                    glm::vec3 d = glm::vec3(photons[g.index[j]].position) - q;
+                    found += glm::dot(d, d) < r2;
+                }
+        }
+        return found;
+    };
+    auto kd_query = [&](const cpu::PhotonKdTree& t) {
+        uint64_t found = 0;
+        for (const glm::vec3& q : queries) t.within(q, r, [&](uint32_t) { ++found; });
+        return found;
+    };
+    const uint64_t found_grid = grid_query(cpu::build_photon_grid(photons, 2.0f * r));
+    const uint64_t found_kd = kd_query(cpu::PhotonKdTree(photons));
+    if (found_grid != found_kd) {
+        env.report.fail("photon", name + ": the grid found " + std::to_string(found_grid) +
+                                      " photons within the radius, the kd-tree " +
+                                      std::to_string(found_kd));
+        return;
+    }
+    std::vector<double> grid_build, kd_build, grid_q, kd_q;
+    for (uint32_t i = 0; i < env.options.warmup + std::max(env.options.runs, 1u); ++i) {
+        auto t0 = std::chrono::steady_clock::now();
+        cpu::PhotonGrid g = cpu::build_photon_grid(photons, 2.0f * r);
+        const double gb = ms_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        cpu::PhotonKdTree t(photons);
+        const double kb = ms_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        const bool same = grid_query(g) == found_grid;
+        const double gq = ms_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        const bool same_kd = kd_query(t) == found_kd;
+        const double kq = ms_since(t0);
+        if (!same || !same_kd) {
+            env.report.fail("photon", name + ": a structure's query changed between runs");
+            return;
+        }
+        if (i < env.options.warmup) continue;
+        grid_build.push_back(1e-3 * double(photons.size()) / gb);
+        kd_build.push_back(1e-3 * double(photons.size()) / kb);
+        grid_q.push_back(1e-3 * double(queries.size()) / gq);
+        kd_q.push_back(1e-3 * double(queries.size()) / kq);
+    }
+    const std::string label = name + " " + std::to_string(photons.size()) +
+                              " global photons, 1 CPU thread";
+    env.report.add({"photon", label, "structure build", "hashed grid", median(grid_build), "Mphotons/s"});
+    env.report.add({"photon", label, "structure build", "kd-tree", median(kd_build), "Mphotons/s"});
+    env.report.add({"photon", label, "radius query", "hashed grid", median(grid_q), "Mqueries/s"});
+    env.report.add({"photon", label, "radius query", "kd-tree", median(kd_q), "Mqueries/s"});
+    env.report.add({"photon", label, "photons per query", "both",
+                    double(found_grid) / double(queries.size()), ""});
+}
+
 } // namespace
 
 void bench_photon(BenchEnv& env) {
     bench_scene(env, "cornell-box", builtin_cornell_box());
     bench_scene(env, "caustic", load_scene_json(kCausticScene, "caustic (bench)", ""));
+    bench_structures(env, "cornell-box", builtin_cornell_box());
 }
 
 } // namespace lantern::cli
