@@ -1,5 +1,6 @@
 // The photon-mapping gather, written once: the notes' rendering pass. A camera ray is
-// traced through specular surfaces (mirror, smooth glass) to its first diffuse point P;
+// traced through specular surfaces to its first diffuse point P (mirrors followed, smooth
+// glass split into a transmitted path and a reflected branch, see photon_radiance);
 // there the radiance is direct light by next-event estimation (no MIS: the maps hold no
 // direct photons), plus caustics straight from the caustic map, plus indirect light from
 // the global map — read at P, or (final gather) at the points that `final_gather` BSDF
@@ -138,8 +139,59 @@ INLINE vec3 photon_final_gather(ShadingPoint sp, vec3 wo, SampleKey key, uint ra
     return sum / float(max(rays, 1u));
 }
 
+// Where the random numbers of the reflected branches begin: past the camera path's
+// bounces and the final gather's (at most 256 rays of 5 hops each).
+INLINE uint photon_branch_dims(uint bounce) { return frame.max_depth * (bounce + 2u) + 1282u; }
+
+// A reflected branch of a glass split: followed through delta surfaces by BSDF sampling for
+// at most `hops` hits to its first non-delta point, where the maps and next-event
+// estimation give its radiance (the global map read there, no final gather); with every
+// emission it sees on the way.
+INLINE vec3 photon_branch_radiance(vec3 origin, vec3 dir, SampleKey key, uint dims, uint hops,
+                                   PhotonLookup global_map, PhotonLookup caustic_map) {
+    vec3 radiance = vec3(0.0f);
+    vec3 weight = vec3(1.0f);
+    for (uint hop = 0u; hop < hops; ++hop) {
+        float t;
+        uint prim_index;
+        float u;
+        float v;
+        if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
+            radiance += weight * environment_radiance(dir);
+            break;
+        }
+        GpuPrimitive prim = primitives[prim_index];
+        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -dir;
+        radiance += weight * emitted_radiance(sp.material, s.normal, wo);
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += weight * gooch_shade(sp.material, sp.normal, wo,
+                                             gooch_light_direction(sp.position, wo));
+            break;
+        }
+        if (!material_is_delta(sp.material)) {
+            radiance += weight * photon_surface_radiance(sp, wo, key, dims + hop, global_map,
+                                                         caustic_map);
+            break;
+        }
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, dims + hop, DIM_BSDF_U), sample_1d(key, dims + hop, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
+        weight *= bs.weight;
+        origin = spawn_origin(sp, bs.wi);
+        dir = bs.wi;
+    }
+    return radiance;
+}
+
 // Radiance along a camera ray: emission seen directly or through specular bounces, and at
-// the first non-delta point what the maps and next-event estimation give.
+// the first non-delta point what the maps and next-event estimation give. Mirrors are
+// followed; smooth glass is split — the transmitted ray continues the path with weight
+// (1 − F) tint / η², the reflected one is a branch of weight F — so that the rare camera
+// samples whose Fresnel reflection finds a small bright lamp are not left to chance (they
+// were the fireflies of the caustic scene's convergence runs).
 INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gather,
                             PhotonLookup global_map, PhotonLookup caustic_map) {
     vec3 radiance = vec3(0.0f);
@@ -174,6 +226,27 @@ INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gat
                 l = photon_surface_radiance(sp, wo, key, bounce, global_map, caustic_map);
             radiance += throughput * l;
             break;
+        }
+        if (type == MATERIAL_GLASS) {
+            float c = dot(sp.normal, wo);
+            float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
+            vec3 n = c >= 0.0f ? sp.normal : -sp.normal;
+            float fr = fresnel_dielectric(abs(c), eta);
+            vec3 wt;
+            if (fr < 1.0f && refract_direction(wo, n, eta, wt)) {
+                vec3 wr = reflect_direction(wo, n);
+                if (fr > 0.0f)
+                    radiance += (throughput * fr) *
+                                photon_branch_radiance(spawn_origin(sp, wr), wr, key,
+                                                       photon_branch_dims(bounce),
+                                                       frame.max_depth - bounce - 1u, global_map,
+                                                       caustic_map);
+                throughput *= (1.0f - fr) * vec3(sp.material.base_color) / (eta * eta);
+                origin = spawn_origin(sp, wt);
+                dir = wt;
+                continue;
+            }
+            // total internal reflection: the sampled reflection below
         }
         BsdfSample bs;
         vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));

@@ -99,8 +99,10 @@ TEST_CASE("photon maps: GPU and Embree agree in counts and power region by regio
 }
 
 TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell box)") {
-    for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json"}) {
-        Scene scene = load(file, 30000, 24);
+    for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json", "final gather"}) {
+        const bool final_gather = std::string(file) == "final gather";
+        Scene scene = load(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
+        if (final_gather) scene.photon.final_gather = 4;
         Image g = render_gpu_photon(scene, 3);
         Image c = render_embree_photon(scene, 3);
         ImageDiff d = compare_images(g, c);
