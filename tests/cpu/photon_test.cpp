@@ -145,7 +145,7 @@ TEST_CASE("photon grid and kd-tree: radius queries find exactly the photons brut
 
 TEST_CASE("progressive photon mapping (Embree) converges to the path-traced caustic") {
     // 32x32 pixels; error = relative MSE to a 4096-spp path-traced image, averaged over three
-    // seeds (a single low-pass render can hold a firefly: the lamp seen through the glass)
+    // seeds (docs/photon-mapping.md has the 64x64 table)
     Scene scene = load("scenes/caustic.json", 100000, 32);
     cpu::PathTracer path(scene);
     RenderOptions o;
