@@ -21,8 +21,17 @@ namespace lantern::gpu {
 
 namespace {
 
-// Photons per trace dispatch (DESIGN decision 5): a few tens of milliseconds on lavapipe.
+// Photons per trace dispatch and dispatches per submission (DESIGN decision 5): a batch is
+// a few tens of milliseconds on lavapipe, a submission about a million photons.
 constexpr uint32_t kPhotonBatch = 1u << 16;
+constexpr uint32_t kBatchesPerSubmit = 16;
+
+// Photons one map's buffer may hold: the device's storage-buffer range.
+uint32_t max_map_photons(const vk::Context& ctx) {
+    return uint32_t(std::min<uint64_t>(ctx.properties().limits.maxStorageBufferRange /
+                                           sizeof(shader::GpuPhoton),
+                                       UINT32_MAX));
+}
 
 uint32_t groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
 
@@ -81,8 +90,11 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
     lights_ = vk::make_buffer(ctx, lights_host_, "the photon lights");
     counters_ = vk::Buffer(ctx, 16, "the photon counters");
     // Room for a few stored photons per emitted one; trace_pass grows a map that overflows.
-    maps_[0] = std::make_unique<DeviceMap>(ctx, std::max(1024u, settings_.photons * 2));
-    maps_[1] = std::make_unique<DeviceMap>(ctx, std::max(1024u, settings_.photons / 2));
+    const uint64_t most = max_map_photons(ctx);
+    maps_[0] = std::make_unique<DeviceMap>(
+        ctx, uint32_t(std::clamp<uint64_t>(uint64_t(settings_.photons) * 2, 1024, most)));
+    maps_[1] = std::make_unique<DeviceMap>(
+        ctx, uint32_t(std::clamp<uint64_t>(settings_.photons / 2, 1024, most)));
     auto make = [&](const uint32_t* spv, size_t bytes, uint32_t bindings, uint32_t push,
                     const char* name) {
         return std::make_unique<vk::ComputePipeline>(ctx, spv, bytes, bindings, push, name);
@@ -106,8 +118,8 @@ PhotonMapper::~PhotonMapper() = default;
 void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
     stored_[0] = stored_[1] = 0;
     if (lights_host_.empty()) return; // nothing emits: empty maps
-    const uint64_t max_photons =
-        ctx_.properties().limits.maxStorageBufferRange / sizeof(shader::GpuPhoton);
+    const uint64_t max_photons = max_map_photons(ctx_);
+    const uint32_t per_submit = kPhotonBatch * kBatchesPerSubmit;
     vk::GpuTimer timer(ctx_);
     for (;;) {
         auto bindings = buffers_->bindings();
@@ -116,27 +128,33 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
         bindings.push_back(&maps_[1]->photons);
         bindings.push_back(&counters_);
         trace_->bind(bindings);
-        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-            timer.record_begin(cmd);
-            fill_zero(cmd, counters_);
-            vk::full_barrier(cmd);
-            for (uint32_t begin = 0; begin < settings_.photons; begin += kPhotonBatch) {
-                shader::PhotonParams p{};
-                p.photon_begin = begin;
-                p.photon_count = std::min(kPhotonBatch, settings_.photons - begin);
-                p.photons_per_pass = settings_.photons;
-                p.pass = pass;
-                p.global_capacity = maps_[0]->capacity;
-                p.caustic_capacity = maps_[1]->capacity;
-                p.light_count = uint32_t(lights_host_.size());
-                p.max_bounces = max_bounces_;
-                p.bounds = bounds_;
-                trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1, 1,
-                                        &p);
-            }
-            timer.record_end(cmd);
-        });
-        stats.trace_ms += timer.elapsed_ms();
+        for (uint32_t first = 0; first < settings_.photons; first += per_submit) {
+            const uint32_t last = settings_.photons - first > per_submit ? first + per_submit
+                                                                         : settings_.photons;
+            ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+                timer.record_begin(cmd);
+                if (first == 0) {
+                    fill_zero(cmd, counters_);
+                    vk::full_barrier(cmd);
+                }
+                for (uint32_t begin = first; begin < last; begin += kPhotonBatch) {
+                    shader::PhotonParams p{};
+                    p.photon_begin = begin;
+                    p.photon_count = std::min(kPhotonBatch, last - begin);
+                    p.photons_per_pass = settings_.photons;
+                    p.pass = pass;
+                    p.global_capacity = maps_[0]->capacity;
+                    p.caustic_capacity = maps_[1]->capacity;
+                    p.light_count = uint32_t(lights_host_.size());
+                    p.max_bounces = max_bounces_;
+                    p.bounds = bounds_;
+                    trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE),
+                                            1, 1, &p);
+                }
+                timer.record_end(cmd);
+            });
+            stats.trace_ms += timer.elapsed_ms();
+        }
         uint32_t counts[4];
         counters_.download(counts, sizeof counts);
         bool grown = false;

@@ -164,3 +164,27 @@ TEST_CASE("progressive photon mapping (Embree) converges to the path-traced caus
     CHECK(error[2] < error[1]);
     CHECK(error[2] < 0.4 * error[0]);
 }
+
+TEST_CASE("photon mapping (Embree): a crop and runs at sample offsets equal the whole render") {
+    // pass i is sample i (its photons and its radius), so a render splits into crops and
+    // sample ranges like the path tracer's
+    Scene scene = load("scenes/caustic.json", 5000, 16);
+    cpu::PhotonMapper mapper(scene);
+    RenderOptions all;
+    all.spp = 4;
+    const Image whole = mapper.render(all);
+    RenderOptions crop = all;
+    crop.crop = PixelRect{3, 5, 8, 6};
+    const Image part = mapper.render(crop);
+    for (uint32_t y = 0; y < 6; ++y)
+        for (uint32_t x = 0; x < 8; ++x)
+            for (int c = 0; c < 3; ++c)
+                CHECK(part.rgb[(size_t(y) * 8 + x) * 3 + c] ==
+                      whole.rgb[(size_t(y + 5) * 16 + x + 3) * 3 + c]);
+    RenderOptions first = all, second = all;
+    first.spp = second.spp = 2;
+    second.sample_offset = 2;
+    const Image a = mapper.render(first), b = mapper.render(second);
+    for (size_t i = 0; i < whole.rgb.size(); ++i)
+        CHECK(0.5f * (a.rgb[i] + b.rgb[i]) == Approx(whole.rgb[i]).epsilon(1e-5).margin(1e-6));
+}
