@@ -80,7 +80,8 @@ PhotonGrid build_photon_grid(const std::vector<GpuPhoton>& photons, float cell_s
     }
     std::vector<uint32_t> cursor(g.cells.begin(), g.cells.end() - 1);
     g.index.resize(photons.size());
-    for (size_t i = 0; i < photons.size(); ++i) g.index[cursor[bucket[i]]++] = uint32_t(i);
+    for (size_t i = 0; i < photons.size(); ++i)
+        g.index[cursor[bucket[i]]++] = uint32_t(i);
     return g;
 }
 
@@ -116,7 +117,8 @@ PhotonMaps PhotonMapper::trace(uint32_t pass) const {
         ctx.out[PHOTON_MAP_GLOBAL] = &global[b];
         ctx.out[PHOTON_MAP_CAUSTIC] = &caustic[b];
         const uint32_t end = std::min(settings_.photons, (b + 1) * kPhotonBlock);
-        for (uint32_t i = b * kPhotonBlock; i < end; ++i) ctx.trace_photon(params, i, frame_.seed);
+        for (uint32_t i = b * kPhotonBlock; i < end; ++i)
+            ctx.trace_photon(params, i, frame_.seed);
     });
     for (uint32_t b = 0; b < blocks; ++b) {
         maps.global.insert(maps.global.end(), global[b].begin(), global[b].end());
@@ -149,49 +151,54 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     RenderStats local;
     local.window = window;
     PhotonStats ps;
-    run_passes(plan, w, h, [&](uint32_t begin, uint32_t count, uint32_t) {
-        for (uint32_t s = begin; s < begin + count; ++s) {
-            const float radius = progressive_radius(radius0_, settings_.alpha, s);
-            auto tp = std::chrono::steady_clock::now();
-            const PhotonMaps maps = trace(s);
-            ps.trace_ms += ms_since(tp);
-            ps.photons_traced += settings_.photons;
-            ps.photons_stored += maps.global.size() + maps.caustic.size();
-            tp = std::chrono::steady_clock::now();
-            const PhotonGrid grid[2] = {build_photon_grid(maps.global, 2.0f * radius),
-                                        build_photon_grid(maps.caustic, 2.0f * radius)};
-            ps.build_ms += ms_since(tp);
-            tp = std::chrono::steady_clock::now();
-            GatherContext ctx{make_scene_context(frame_, flat_, *embree_)};
-            const std::vector<GpuPhoton>* photons[2] = {&maps.global, &maps.caustic};
-            GatherContext::PhotonLookup lookup[2];
-            for (int m = 0; m < 2; ++m) {
-                ctx.photons[m] = photons[m]->data();
-                ctx.cells[m] = grid[m].cells.data();
-                ctx.index[m] = grid[m].index.data();
-                lookup[m].radius = radius;
-                lookup[m].cell_size = 2.0f * radius;
-                lookup[m].table_size = grid[m].table_size;
-                lookup[m].count = uint32_t(photons[m]->size());
+    run_passes(
+        plan, w, h,
+        [&](uint32_t begin, uint32_t count, uint32_t) {
+            for (uint32_t s = begin; s < begin + count; ++s) {
+                const float radius = progressive_radius(radius0_, settings_.alpha, s);
+                auto tp = std::chrono::steady_clock::now();
+                const PhotonMaps maps = trace(s);
+                ps.trace_ms += ms_since(tp);
+                ps.photons_traced += settings_.photons;
+                ps.photons_stored += maps.global.size() + maps.caustic.size();
+                tp = std::chrono::steady_clock::now();
+                const PhotonGrid grid[2] = {build_photon_grid(maps.global, 2.0f * radius),
+                                            build_photon_grid(maps.caustic, 2.0f * radius)};
+                ps.build_ms += ms_since(tp);
+                tp = std::chrono::steady_clock::now();
+                GatherContext ctx{make_scene_context(frame_, flat_, *embree_)};
+                const std::vector<GpuPhoton>* photons[2] = {&maps.global, &maps.caustic};
+                GatherContext::PhotonLookup lookup[2];
+                for (int m = 0; m < 2; ++m) {
+                    ctx.photons[m] = photons[m]->data();
+                    ctx.cells[m] = grid[m].cells.data();
+                    ctx.index[m] = grid[m].index.data();
+                    lookup[m].radius = radius;
+                    lookup[m].cell_size = 2.0f * radius;
+                    lookup[m].table_size = grid[m].table_size;
+                    lookup[m].count = uint32_t(photons[m]->size());
+                }
+                tbb::parallel_for(
+                    tbb::blocked_range<uint32_t>(0, window.height),
+                    [&](const tbb::blocked_range<uint32_t>& rows) {
+                        GatherContext local_ctx = ctx;
+                        for (uint32_t y = rows.begin(); y != rows.end(); ++y)
+                            for (uint32_t x = 0; x < window.width; ++x) {
+                                vec3 origin, dir;
+                                SampleKey key = pixel_sample_ray(frame_, window.x + x, window.y + y,
+                                                                 s, origin, dir);
+                                vec3 c = local_ctx.photon_radiance(
+                                    origin, dir, key, settings_.final_gather,
+                                    lookup[PHOTON_MAP_GLOBAL], lookup[PHOTON_MAP_CAUSTIC]);
+                                sums[size_t(y) * window.width + x] +=
+                                    glm::vec4(finite_or_black(c), 1.0f);
+                            }
+                    });
+                ps.gather_ms += ms_since(tp);
+                ps.gather_queries += window.pixel_count();
             }
-            tbb::parallel_for(tbb::blocked_range<uint32_t>(0, window.height),
-                              [&](const tbb::blocked_range<uint32_t>& rows) {
-                GatherContext local_ctx = ctx;
-                for (uint32_t y = rows.begin(); y != rows.end(); ++y)
-                    for (uint32_t x = 0; x < window.width; ++x) {
-                        vec3 origin, dir;
-                        SampleKey key = pixel_sample_ray(frame_, window.x + x, window.y + y, s,
-                                                         origin, dir);
-                        vec3 c = local_ctx.photon_radiance(origin, dir, key, settings_.final_gather,
-                                                           lookup[PHOTON_MAP_GLOBAL],
-                                                           lookup[PHOTON_MAP_CAUSTIC]);
-                        sums[size_t(y) * window.width + x] += glm::vec4(finite_or_black(c), 1.0f);
-                    }
-            });
-            ps.gather_ms += ms_since(tp);
-            ps.gather_queries += window.pixel_count();
-        }
-    }, local);
+        },
+        local);
     Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;

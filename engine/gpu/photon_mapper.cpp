@@ -28,12 +28,13 @@ constexpr uint32_t kBatchesPerSubmit = 16;
 
 // Photons one map's buffer may hold: the device's storage-buffer range.
 uint32_t max_map_photons(const vk::Context& ctx) {
-    return uint32_t(std::min<uint64_t>(ctx.properties().limits.maxStorageBufferRange /
-                                           sizeof(shader::GpuPhoton),
-                                       UINT32_MAX));
+    return uint32_t(std::min<uint64_t>(
+        ctx.properties().limits.maxStorageBufferRange / sizeof(shader::GpuPhoton), UINT32_MAX));
 }
 
-uint32_t groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
+uint32_t groups(uint64_t n, uint32_t size) {
+    return uint32_t((n + size - 1) / size);
+}
 
 // The levels of the multi-level prefix sum over `n` values: where each level's values
 // start and how many there are; the last level fits one block.
@@ -129,8 +130,8 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
         bindings.push_back(&counters_);
         trace_->bind(bindings);
         for (uint32_t first = 0; first < settings_.photons; first += per_submit) {
-            const uint32_t last = settings_.photons - first > per_submit ? first + per_submit
-                                                                         : settings_.photons;
+            const uint32_t last =
+                settings_.photons - first > per_submit ? first + per_submit : settings_.photons;
             ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
                 timer.record_begin(cmd);
                 if (first == 0) {
@@ -148,8 +149,8 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
                     p.light_count = uint32_t(lights_host_.size());
                     p.max_bounces = max_bounces_;
                     p.bounds = bounds_;
-                    trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE),
-                                            1, 1, &p);
+                    trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1,
+                                            1, &p);
                 }
                 timer.record_end(cmd);
             });
@@ -229,8 +230,8 @@ void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
     }
 }
 
-void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius,
-                          vk::Buffer& accum, PhotonStats& stats) {
+void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
+                          PhotonStats& stats) {
     auto bindings = buffers_->bindings();
     bindings.push_back(&accum);
     for (int m = 0; m < 2; ++m) {
@@ -280,22 +281,26 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     RenderStats local;
     local.window = window;
     PhotonStats ps;
-    run_passes(plan, w, h, [&](uint32_t begin, uint32_t count, uint32_t index) {
-        try {
-            for (uint32_t s = begin; s < begin + count; ++s) {
-                const float radius = progressive_radius(radius0_, settings_.alpha, s);
-                trace_pass(s, ps);
-                build_maps(radius, ps);
-                gather(window, s, radius, accum, ps);
+    run_passes(
+        plan, w, h,
+        [&](uint32_t begin, uint32_t count, uint32_t index) {
+            try {
+                for (uint32_t s = begin; s < begin + count; ++s) {
+                    const float radius = progressive_radius(radius0_, settings_.alpha, s);
+                    trace_pass(s, ps);
+                    build_maps(radius, ps);
+                    gather(window, s, radius, accum, ps);
+                }
+            } catch (const DeviceError& e) {
+                throw DeviceError(
+                    std::string(e.what()) + "; during photon pass " + std::to_string(index + 1) +
+                    " (" + std::to_string(settings_.photons) + " photons in batches of " +
+                    std::to_string(kPhotonBatch) + ", " + std::to_string(window.width) + "x" +
+                    std::to_string(window.height) +
+                    " pixels; integrator.photons lowers the work per pass)");
             }
-        } catch (const DeviceError& e) {
-            throw DeviceError(std::string(e.what()) + "; during photon pass " +
-                              std::to_string(index + 1) + " (" + std::to_string(settings_.photons) +
-                              " photons in batches of " + std::to_string(kPhotonBatch) + ", " +
-                              std::to_string(window.width) + "x" + std::to_string(window.height) +
-                              " pixels; integrator.photons lowers the work per pass)");
-        }
-    }, local);
+        },
+        local);
     local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
     Image image = make_image(window.width, window.height);
     if (window.pixel_count() > 0) {

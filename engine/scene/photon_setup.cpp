@@ -5,17 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace lantern {
 
 namespace {
-
-float uint_bits(uint32_t v) {
-    float f;
-    std::memcpy(&f, &v, sizeof f);
-    return f;
-}
 
 // Power of a punctual light (see photon_lights).
 glm::vec3 punctual_power(const shader::GpuPointLight& l, float bounds_radius) {
@@ -35,16 +28,20 @@ glm::vec3 punctual_power(const shader::GpuPointLight& l, float bounds_radius) {
 
 void check_photon_settings(const PhotonSettings& s, const std::string& file) {
     if (s.photons == 0)
-        throw InputError(file, "integrator.photons", 0, 0, "expected at least 1 photon per pass but found 0");
+        throw InputError(file, "integrator.photons", 0, 0,
+                         "expected at least 1 photon per pass but found 0");
     if (!(s.radius >= 0.0f) || !std::isfinite(s.radius))
         throw InputError(file, "integrator.photon_radius", 0, 0,
-                         "expected a radius >= 0 (0: automatic) but found " + std::to_string(s.radius));
+                         "expected a radius >= 0 (0: automatic) but found " +
+                             std::to_string(s.radius));
     if (!(s.alpha > 0.0f && s.alpha < 1.0f))
         throw InputError(file, "integrator.photon_alpha", 0, 0,
-                         "expected a number strictly between 0 and 1 but found " + std::to_string(s.alpha));
+                         "expected a number strictly between 0 and 1 but found " +
+                             std::to_string(s.alpha));
     if (s.final_gather > 256)
         throw InputError(file, "integrator.photon_final_gather", 0, 0,
-                         "expected at most 256 final-gather rays but found " + std::to_string(s.final_gather));
+                         "expected at most 256 final-gather rays but found " +
+                             std::to_string(s.final_gather));
 }
 
 std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::vec4 bounds) {
@@ -54,19 +51,23 @@ std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::ve
     for (size_t i = 0; i < flat.emitters.size(); ++i) {
         const auto& e = flat.emitters[i];
         const glm::vec4 le = flat.materials[shader::prim_material(e.prim)].emission;
-        power.push_back(glm::vec3(le) * (shader::primitive_area(e.prim) * pi * (le.w != 0.0f ? 2.0f : 1.0f)));
+        power.push_back(glm::vec3(le) *
+                        (shader::primitive_area(e.prim) * pi * (le.w != 0.0f ? 2.0f : 1.0f)));
         shader::GpuPhotonLight l{};
-        l.info = glm::vec4(uint_bits(shader::PHOTON_LIGHT_EMITTER), uint_bits(uint32_t(i)), 0.0f, 0.0f);
+        l.info = glm::vec4(glm::uintBitsToFloat(shader::PHOTON_LIGHT_EMITTER),
+                           glm::uintBitsToFloat(uint32_t(i)), 0.0f, 0.0f);
         lights.push_back(l);
     }
     for (size_t i = 0; i < flat.point_lights.size(); ++i) {
         power.push_back(punctual_power(flat.point_lights[i], bounds.w));
         shader::GpuPhotonLight l{};
-        l.info = glm::vec4(uint_bits(shader::PHOTON_LIGHT_PUNCTUAL), uint_bits(uint32_t(i)), 0.0f, 0.0f);
+        l.info = glm::vec4(glm::uintBitsToFloat(shader::PHOTON_LIGHT_PUNCTUAL),
+                           glm::uintBitsToFloat(uint32_t(i)), 0.0f, 0.0f);
         lights.push_back(l);
     }
     double total = 0.0;
-    for (const auto& p : power) total += std::max(0.0, double(p.x + p.y + p.z));
+    for (const auto& p : power)
+        total += std::max(0.0, double(p.x + p.y + p.z));
     std::vector<shader::GpuPhotonLight> kept;
     double cumulative = 0.0;
     for (size_t i = 0; i < lights.size() && total > 0.0; ++i) {
@@ -84,7 +85,8 @@ std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::ve
 
 glm::vec3 total_photon_power(const std::vector<shader::GpuPhotonLight>& lights) {
     glm::vec3 sum(0.0f);
-    for (const auto& l : lights) sum += glm::vec3(l.power);
+    for (const auto& l : lights)
+        sum += glm::vec3(l.power);
     return sum;
 }
 
@@ -108,8 +110,10 @@ glm::vec4 scene_bounding_sphere(const FlatScene& flat) {
 float initial_photon_radius(const PhotonSettings& settings, const FlatScene& flat) {
     if (settings.radius > 0.0f) return settings.radius;
     double area = 0.0;
-    for (const auto& p : flat.primitives) area += shader::primitive_area(p);
-    const double r = std::sqrt(50.0 * area / (3.14159265358979 * double(std::max(settings.photons, 1u))));
+    for (const auto& p : flat.primitives)
+        area += shader::primitive_area(p);
+    const double r =
+        std::sqrt(50.0 * area / (3.14159265358979 * double(std::max(settings.photons, 1u))));
     const float fallback = 0.01f * scene_bounding_sphere(flat).w;
     return r > 0.0 && std::isfinite(r) ? float(r) : fallback;
 }
@@ -117,13 +121,15 @@ float initial_photon_radius(const PhotonSettings& settings, const FlatScene& fla
 float progressive_radius(float r0, float alpha, uint32_t pass) {
     // ∏_{i=1}^{pass} (i + α) / (i + 1) = Γ(pass + 1 + α) / Γ(1 + α) / Γ(pass + 2)
     const double j = double(pass);
-    const double log_ratio = std::lgamma(j + 1.0 + alpha) - std::lgamma(1.0 + alpha) - std::lgamma(j + 2.0);
+    const double log_ratio =
+        std::lgamma(j + 1.0 + alpha) - std::lgamma(1.0 + alpha) - std::lgamma(j + 2.0);
     return float(double(r0) * std::sqrt(std::exp(log_ratio)));
 }
 
 uint32_t photon_table_size(uint32_t photons) {
     uint32_t t = 1024;
-    while (t < photons && t < (1u << 22)) t *= 2;
+    while (t < photons && t < (1u << 22))
+        t *= 2;
     return t;
 }
 

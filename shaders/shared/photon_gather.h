@@ -31,7 +31,8 @@ INLINE vec3 photon_estimate(uint map, PhotonLookup lk, ShadingPoint sp, vec3 wo)
             GpuPhoton ph = photon_at(map, i);
             vec3 d = vec3(ph.position) - sp.position;
             float d2 = dot(d, d);
-            if (d2 >= r2 || abs(dot(d, sp.geo_normal)) > PHOTON_DISC_THICKNESS * lk.radius) continue;
+            if (d2 >= r2 || abs(dot(d, sp.geo_normal)) > PHOTON_DISC_THICKNESS * lk.radius)
+                continue;
             vec3 wi = -vec3(ph.direction);
             float c = abs(dot(sp.normal, wi));
             if (!(c > 0.0f)) continue;
@@ -53,7 +54,8 @@ INLINE vec3 photon_direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bo
         if (is_black(li)) continue;
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
         if (is_black(f)) continue;
-        if (trace_occluded(spawn_origin(sp, wi), wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX))
+        float reach = dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX;
+        if (trace_occluded(spawn_origin(sp, wi), wi, reach))
             continue;
         result += f * li;
     }
@@ -106,7 +108,8 @@ INLINE vec3 photon_final_gather(ShadingPoint sp, vec3 wo, SampleKey key, uint ra
     for (uint r = 0u; r < rays; ++r) {
         uint dim_bounce = frame.max_depth + 1u + r * 5u;
         BsdfSample bs;
-        vec3 ub = vec3(sample_2d(key, dim_bounce, DIM_BSDF_U), sample_1d(key, dim_bounce, DIM_BSDF_PICK));
+        vec3 ub = vec3(sample_2d(key, dim_bounce, DIM_BSDF_U),
+                       sample_1d(key, dim_bounce, DIM_BSDF_PICK));
         if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) continue;
         vec3 weight = bs.weight;
         vec3 origin = spawn_origin(sp, bs.wi);
@@ -177,7 +180,8 @@ INLINE vec3 photon_branch_radiance(vec3 origin, vec3 dir, SampleKey key, uint di
             break;
         }
         BsdfSample bs;
-        vec3 ub = vec3(sample_2d(key, dims + hop, DIM_BSDF_U), sample_1d(key, dims + hop, DIM_BSDF_PICK));
+        vec3 ub = vec3(sample_2d(key, dims + hop, DIM_BSDF_U),
+                       sample_1d(key, dims + hop, DIM_BSDF_PICK));
         if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
         weight *= bs.weight;
         origin = spawn_origin(sp, bs.wi);

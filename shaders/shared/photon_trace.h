@@ -5,6 +5,9 @@
 // specular bounces came before (L S+ D), in the global map after a diffuse bounce
 // (L D (S|D)* D); a direct hit (L D) is left to the gather's next-event estimation.
 //
+// Emission: area lights by their (untextured) power, the photon scaled by the emission
+// texture where it leaves; spots within their cone by cos^m; directional lights from a
+// disc of the scene's bounding radius.
 // Materials: diffuse pd = max(albedo); mirror ps = max(colour); smooth glass ps = F,
 // pt = (1 − F) max(tint) with F the Fresnel reflectance. A chosen event scales the power by
 // reflectance / probability, which is at most 1 per channel (the max), so a photon's power
@@ -76,6 +79,13 @@ INLINE PhotonState emit_photon(PhotonParams params, SampleKey key) {
     if (kind == PHOTON_LIGHT_EMITTER) {
         GpuPrimitive prim = emitters[index].prim;
         SurfacePoint y = sample_primitive(prim, up);
+        // an emission texture scales the power where the photon leaves (the light's power
+        // is the untextured one; the point is uniform on its area, so this stays unbiased)
+        vec3 le = vec3(materials[prim_material(prim)].emission);
+        vec3 textured = vec3(shading_point(prim, y).material.emission);
+        ph.power *= vec3(le.x > 0.0f ? textured.x / le.x : 0.0f,
+                         le.y > 0.0f ? textured.y / le.y : 0.0f,
+                         le.z > 0.0f ? textured.z / le.z : 0.0f);
         vec3 n = y.normal;
         bool two_sided = materials[prim_material(prim)].emission.w != 0.0f;
         if (two_sided && sample_1d(key, 0u, DIM_BSDF_PICK) < 0.5f) n = -n;
@@ -89,7 +99,8 @@ INLINE PhotonState emit_photon(PhotonParams params, SampleKey key) {
         vec3 d = vec3(l.direction);
         vec2 disk = sample_concentric_disk(up) * params.bounds.w;
         ph.dir = d;
-        ph.origin = vec3(params.bounds) + to_world(vec3(disk.x, disk.y, -2.0f * params.bounds.w), d);
+        vec3 behind = vec3(disk.x, disk.y, -2.0f * params.bounds.w);
+        ph.origin = vec3(params.bounds) + to_world(behind, d);
         return ph;
     }
     ph.origin = vec3(l.position);
@@ -122,7 +133,8 @@ INLINE void trace_photon(PhotonParams params, uint photon_index, uint seed) {
         bool delta = material_is_delta(sp.material);
         if (!delta && (diffuse_before || bounce > 0u)) {
             GpuPhoton stored;
-            stored.position = vec4(sp.position, uintBitsToFloat(photon_index * PHOTON_MAX_BOUNCES + bounce));
+            uint id = photon_index * PHOTON_MAX_BOUNCES + bounce;
+            stored.position = vec4(sp.position, uintBitsToFloat(id));
             stored.direction = vec4(ph.dir, 0.0f);
             stored.power = vec4(ph.power, 0.0f);
             store_photon(diffuse_before ? PHOTON_MAP_GLOBAL : PHOTON_MAP_CAUSTIC, stored);

@@ -55,10 +55,12 @@ TEST_CASE("cli: render --integrator photon renders the caustic scene on both bac
 
 TEST_CASE("cli: the scene's integrator type photon renders the Cornell box") {
     fs::path dir = lantern::test::temp_dir("photon-cli-type");
-    fs::path scene = scene_with(dir, "scenes/cornell-box.json", "cornell.json",
-                                R"({"type": "photon", "photons": 10000, "photon_final_gather": 2})");
+    fs::path scene =
+        scene_with(dir, "scenes/cornell-box.json", "cornell.json",
+                   R"({"type": "photon", "photons": 10000, "photon_final_gather": 2})");
     fs::path out = dir / "out.exr";
-    RunResult r = run_lantern("render " + quoted(scene) + " --res 24x24 --spp 2 -q -o " + quoted(out));
+    RunResult r =
+        run_lantern("render " + quoted(scene) + " --res 24x24 --spp 2 -q -o " + quoted(out));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     lantern::ExrFile f = lantern::read_exr(out.string());

@@ -88,7 +88,8 @@ TEST_CASE("photon map power: in a closed grey room each bounce keeps albedo time
         CHECK(p.power.x == Approx(per_photon).epsilon(1e-5));
     }
     for (uint32_t b = 1; b <= 4; ++b) {
-        const double expected = n * std::pow(0.5, b), sigma = std::sqrt(expected * (1.0 - std::pow(0.5, b)));
+        const double expected = n * std::pow(0.5, b),
+                     sigma = std::sqrt(expected * (1.0 - std::pow(0.5, b)));
         INFO("bounce " << b << ": " << count[b] << " stored, expected " << expected);
         CHECK(std::abs(double(count[b]) - expected) < 4.0 * sigma);
     }
@@ -97,8 +98,8 @@ TEST_CASE("photon map power: in a closed grey room each bounce keeps albedo time
 TEST_CASE("photon mapping (Embree): closed spheres of known radiance, L = 1 within 2%") {
     // ../shared/reference/analytic.md: a point light of intensity π in a sphere of albedo
     // 0.5, and a sphere of albedo 0.5 emitting 0.5: L = 1 with all bounces
-    for (const char* file : {"scenes/furnace/point-light-sphere.json",
-                             "scenes/furnace/emitting-sphere.json"}) {
+    for (const char* file :
+         {"scenes/furnace/point-light-sphere.json", "scenes/furnace/emitting-sphere.json"}) {
         Scene scene = load(file, 50000, 16);
         glm::dvec3 m = mean_rgb(render_photon(scene, 8));
         INFO(file << ": mean " << m.x << " " << m.y << " " << m.z);
@@ -122,7 +123,8 @@ TEST_CASE("photon grid and kd-tree: radius queries find exactly the photons brut
     std::uniform_real_distribution<float> jitter(-r, r);
     size_t found_total = 0;
     for (int q = 0; q < 300; ++q) {
-        glm::vec3 p = glm::vec3(photons[pick(rng)].position) + glm::vec3(jitter(rng), jitter(rng), jitter(rng));
+        glm::vec3 p = glm::vec3(photons[pick(rng)].position) +
+                      glm::vec3(jitter(rng), jitter(rng), jitter(rng));
         std::set<uint32_t> brute, grid_found;
         for (uint32_t i = 0; i < photons.size(); ++i) {
             glm::vec3 d = glm::vec3(photons[i].position) - p;
@@ -156,7 +158,8 @@ TEST_CASE("progressive photon mapping (Embree) converges to the path-traced caus
     for (uint32_t seed = 1; seed <= 3; ++seed) {
         scene.film.seed = seed;
         for (int k = 0; k < 3; ++k)
-            error[k] += compare_images(render_photon(scene, passes[k]), reference).relative_mse / 3.0;
+            error[k] +=
+                compare_images(render_photon(scene, passes[k]), reference).relative_mse / 3.0;
     }
     WARN("caustic.json 32x32, 100k photons per pass, relative MSE to the path-traced image: "
          << error[0] << " (1 pass), " << error[1] << " (4), " << error[2] << " (16)");

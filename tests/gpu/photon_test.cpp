@@ -48,7 +48,8 @@ struct Regions {
 Regions regions(const std::vector<shader::GpuPhoton>& photons, glm::vec3 lo, glm::vec3 hi) {
     Regions r;
     for (const auto& p : photons) {
-        glm::ivec3 c = glm::clamp(glm::ivec3((glm::vec3(p.position) - lo) / (hi - lo) * 4.0f), 0, 3);
+        glm::ivec3 c =
+            glm::clamp(glm::ivec3((glm::vec3(p.position) - lo) / (hi - lo) * 4.0f), 0, 3);
         int i = c.x + 4 * c.y + 16 * c.z;
         r.count[i] += 1.0;
         r.power[i] += p.power.x;
@@ -89,9 +90,11 @@ TEST_CASE("photon maps: GPU and Embree agree in counts and power region by regio
             }
             // the same random numbers: nearly all photons are the same photons
             std::set<uint32_t> ids;
-            for (const auto& p : b) ids.insert(shader::floatBitsToUint(p.position.w));
+            for (const auto& p : b)
+                ids.insert(shader::floatBitsToUint(p.position.w));
             size_t same = 0;
-            for (const auto& p : a) same += ids.count(shader::floatBitsToUint(p.position.w));
+            for (const auto& p : a)
+                same += ids.count(shader::floatBitsToUint(p.position.w));
             CHECK(double(same) >= 0.95 * nb);
         }
     }
@@ -101,12 +104,14 @@ TEST_CASE("photon maps: GPU and Embree agree in counts and power region by regio
 TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell box)") {
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json", "final gather"}) {
         const bool final_gather = std::string(file) == "final gather";
-        Scene scene = load(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
+        Scene scene =
+            load(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
         if (final_gather) scene.photon.final_gather = 4;
         Image g = render_gpu_photon(scene, 3);
         Image c = render_embree_photon(scene, 3);
         ImageDiff d = compare_images(g, c);
-        INFO(file << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " " << d.mean_b);
+        INFO(file << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " "
+                  << d.mean_b);
         CHECK(d.mean_b > 0.01);
         CHECK(d.relative_mse < 1e-3);
         CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
@@ -115,8 +120,8 @@ TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell b
 }
 
 TEST_CASE("photon mapping (GPU): closed spheres of known radiance, L = 1 within 2%") {
-    for (const char* file : {"scenes/furnace/point-light-sphere.json",
-                             "scenes/furnace/emitting-sphere.json"}) {
+    for (const char* file :
+         {"scenes/furnace/point-light-sphere.json", "scenes/furnace/emitting-sphere.json"}) {
         Scene scene = load(file, 50000, 16);
         glm::dvec3 m = mean_rgb(render_gpu_photon(scene, 8));
         INFO(file << ": mean " << m.x << " " << m.y << " " << m.z);
@@ -130,7 +135,8 @@ TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and re
     // albedo 0.9: about 9 stored photons per emitted one, beyond the first allocation;
     // L = (0.9 / r²) / (1 - 0.9) = 9 for intensity π
     Scene scene = load("scenes/furnace/point-light-sphere.json", 20000, 16);
-    for (auto& m : scene.materials) m.albedo = glm::vec3(0.9f);
+    for (auto& m : scene.materials)
+        m.albedo = glm::vec3(0.9f);
     PhotonMaps g = gpu::PhotonMapper(test::gpu_context(), scene).trace(0);
     PhotonMaps c = cpu::PhotonMapper(scene).trace(0);
     INFO(g.global.size() << " GPU, " << c.global.size() << " Embree photons");
@@ -153,7 +159,7 @@ TEST_CASE("progressive photon mapping (GPU) converges to the path-traced caustic
     const double e1 = compare_images(render_gpu_photon(scene, 1), reference).relative_mse;
     const double e16 = compare_images(render_gpu_photon(scene, 16), reference).relative_mse;
     WARN("GPU, caustic.json 32x32, 100k photons per pass: relative MSE " << e1 << " (1 pass), "
-                                                                        << e16 << " (16 passes)");
+                                                                         << e16 << " (16 passes)");
     CHECK(e16 < 0.5 * e1);
     CHECK_NO_VALIDATION_MESSAGES();
 }

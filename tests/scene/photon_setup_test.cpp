@@ -20,8 +20,10 @@ std::string scene_with(const std::string& integrator, const std::string& lights 
     return R"({"materials": {"lamp": {"type": "diffuse", "emission": [2, 3, 4]}},
  "shapes": [{"type": "quad", "material": "lamp",
              "corners": [[0, 0, 0], [2, 0, 0], [2, 0, 3], [0, 0, 3]]}],
- "lights": [)" + lights + R"(],
- "integrator": )" + integrator + "}";
+ "lights": [)" +
+           lights + R"(],
+ "integrator": )" +
+           integrator + "}";
 }
 
 } // namespace
@@ -63,8 +65,10 @@ TEST_CASE("photon setup: bad photon keys in a scene file name file, path and pla
                          "integrator.photon_radius", "-1", "expected");
     check_scene_error_at(scene_with(R"({"type": "photon", "photon_alpha": 1})"),
                          "integrator.photon_alpha", "1}", "strictly between 0 and 1");
-    Scene s = load_scene_json(scene_with(R"({"type": "photon", "photons": 1234, "photon_radius": 0.25,
-        "photon_alpha": 0.5, "photon_final_gather": 8})"), "good.json", "");
+    Scene s =
+        load_scene_json(scene_with(R"({"type": "photon", "photons": 1234, "photon_radius": 0.25,
+        "photon_alpha": 0.5, "photon_final_gather": 8})"),
+                        "good.json", "");
     CHECK(s.integrator == "photon");
     CHECK(s.photon.photons == 1234);
     CHECK(s.photon.radius == 0.25f);
@@ -74,7 +78,8 @@ TEST_CASE("photon setup: bad photon keys in a scene file name file, path and pla
 
 TEST_CASE("photon setup: lights emit their power and are picked in proportion to it") {
     Scene scene = load_scene_json(
-        scene_with(R"("photon")", R"({"type": "point", "position": [0, 1, 0], "intensity": [1, 1, 1]},
+        scene_with(R"("photon")",
+                   R"({"type": "point", "position": [0, 1, 0], "intensity": [1, 1, 1]},
             {"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "intensity": [2, 2, 2],
              "cone_angle": 60, "exponent": 0})"),
         "lights.json", "");
@@ -87,9 +92,12 @@ TEST_CASE("photon setup: lights emit their power and are picked in proportion to
         uint32_t kind = shader::floatBitsToUint(l.info.x);
         uint32_t index = shader::floatBitsToUint(l.info.y);
         p_sum += l.power.w;
-        if (kind == shader::PHOTON_LIGHT_EMITTER) area += glm::vec3(l.power);
-        else if (index == 0) point = glm::vec3(l.power);
-        else spot = glm::vec3(l.power);
+        if (kind == shader::PHOTON_LIGHT_EMITTER)
+            area += glm::vec3(l.power);
+        else if (index == 0)
+            point = glm::vec3(l.power);
+        else
+            spot = glm::vec3(l.power);
     }
     // area × π × Le (one-sided); 4π I; a hard cone of half-angle 60°: 2π (1 − cos 60°) I
     CHECK(area.x == Approx(6.0f * kPi * 2.0f).epsilon(1e-5));
@@ -101,8 +109,9 @@ TEST_CASE("photon setup: lights emit their power and are picked in proportion to
     const glm::vec3 total = total_photon_power(lights);
     CHECK(total.x == Approx(area.x + point.x + spot.x).epsilon(1e-5));
     for (const auto& l : lights) // probability ∝ summed power
-        CHECK(l.power.w == Approx((l.power.x + l.power.y + l.power.z) /
-                                  (total.x + total.y + total.z)).epsilon(1e-4));
+        CHECK(l.power.w ==
+              Approx((l.power.x + l.power.y + l.power.z) / (total.x + total.y + total.z))
+                  .epsilon(1e-4));
 }
 
 TEST_CASE("photon setup: the radius shrinks as r²(i+1) = r²(i) (i + alpha) / (i + 1)") {
@@ -119,7 +128,8 @@ TEST_CASE("photon setup: the radius shrinks as r²(i+1) = r²(i) (i + alpha) / (
 }
 
 TEST_CASE("photon setup: automatic radius and table size") {
-    Scene scene = load_scene_json(scene_with(R"({"type": "photon", "photons": 1000})"), "r.json", "");
+    Scene scene =
+        load_scene_json(scene_with(R"({"type": "photon", "photons": 1000})"), "r.json", "");
     FlatScene flat = flatten_scene(scene);
     // 50 photons in a disc when 1000 spread over the 6 m² quad: π r² = 50 × 6 / 1000
     CHECK(initial_photon_radius(scene.photon, flat) == Approx(std::sqrt(0.3 / kPi)).epsilon(1e-4));

@@ -113,8 +113,9 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     auto add = [&](const char* metric, double gpu_value, double cpu_value, const char* unit) {
         env.report.add({"photon", label, metric, "gpu", gpu_value, unit});
         env.report.add({"photon", label, metric, "embree", cpu_value, unit});
-        if (cpu_value > 0.0) env.report.add({"photon", label, metric, "ratio gpu/embree",
-                                             gpu_value / cpu_value, "×"});
+        if (cpu_value > 0.0)
+            env.report.add(
+                {"photon", label, metric, "ratio gpu/embree", gpu_value / cpu_value, "×"});
     };
     add("photons traced", rg.trace, rc.trace, "Mphotons/s");
     add("map build", rg.build, rc.build, "Mphotons/s");
@@ -141,7 +142,8 @@ void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
     std::uniform_real_distribution<float> jitter(-r, r);
     std::vector<glm::vec3> queries(quick ? 2000 : 100000);
     for (auto& q : queries)
-        q = glm::vec3(photons[pick(rng)].position) + glm::vec3(jitter(rng), jitter(rng), jitter(rng));
+        q = glm::vec3(photons[pick(rng)].position) +
+            glm::vec3(jitter(rng), jitter(rng), jitter(rng));
     const float r2 = r * r;
     auto grid_query = [&](const cpu::PhotonGrid& g) {
         uint64_t found = 0;
@@ -157,7 +159,8 @@ void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
     };
     auto kd_query = [&](const cpu::PhotonKdTree& t) {
         uint64_t found = 0;
-        for (const glm::vec3& q : queries) t.within(q, r, [&](uint32_t) { ++found; });
+        for (const glm::vec3& q : queries)
+            t.within(q, r, [&](uint32_t) { ++found; });
         return found;
     };
     const uint64_t found_grid = grid_query(cpu::build_photon_grid(photons, 2.0f * r));
@@ -192,9 +195,10 @@ void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
         grid_q.push_back(1e-3 * double(queries.size()) / gq);
         kd_q.push_back(1e-3 * double(queries.size()) / kq);
     }
-    const std::string label = name + " " + std::to_string(photons.size()) +
-                              " global photons, 1 CPU thread";
-    env.report.add({"photon", label, "structure build", "hashed grid", median(grid_build), "Mphotons/s"});
+    const std::string label =
+        name + " " + std::to_string(photons.size()) + " global photons, 1 CPU thread";
+    env.report.add(
+        {"photon", label, "structure build", "hashed grid", median(grid_build), "Mphotons/s"});
     env.report.add({"photon", label, "structure build", "kd-tree", median(kd_build), "Mphotons/s"});
     env.report.add({"photon", label, "radius query", "hashed grid", median(grid_q), "Mqueries/s"});
     env.report.add({"photon", label, "radius query", "kd-tree", median(kd_q), "Mqueries/s"});
