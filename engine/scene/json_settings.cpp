@@ -58,9 +58,11 @@ void read_photon(const JsonField& field, PhotonSettings& p) {
     if (auto f = field.find("photon_alpha")) {
         p.alpha = f->as_float_range(0.0f, 1.0f);
         if (p.alpha <= 0.0f || p.alpha >= 1.0f)
-            f->fail("expected a number strictly between 0 and 1 (progressive photon mapping's alpha)");
+            f->fail("expected a number strictly between 0 and 1 (progressive photon mapping's "
+                    "alpha)");
     }
-    if (auto f = field.find("photon_final_gather")) p.final_gather = uint32_t(f->as_integer(0, 256));
+    if (auto f = field.find("photon_final_gather"))
+        p.final_gather = uint32_t(f->as_integer(0, 256));
 }
 
 } // namespace
