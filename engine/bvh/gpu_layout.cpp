@@ -40,7 +40,10 @@ std::vector<Aabb> primitive_bounds(const std::vector<GpuPrimitive>& prims) {
     std::vector<Aabb> out(prims.size());
     for (size_t i = 0; i < prims.size(); ++i) {
         const GpuPrimitive& p = prims[i];
-        if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
+        if (shader::prim_kind(p) == shader::PRIM_SDF) { // p0, p1: its box
+            out[i].grow(glm::vec3(p.p0));
+            out[i].grow(glm::vec3(p.p1));
+        } else if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
             glm::vec3 c(p.p0);
             float r = p.p1.x;
             out[i].grow(c - glm::vec3(r));

@@ -1,6 +1,7 @@
 #include "cpu/embree_scene.h"
 
 #include "core/error.h"
+#include "sdf/marcher.h"
 #include "shared/intersect.h"
 
 #include <tbb/parallel_for.h>
@@ -16,6 +17,7 @@ namespace {
 
 const unsigned kTriangleGeometry = 0;
 const unsigned kSphereGeometry = 1;
+const unsigned kSdfGeometry = 2;
 
 struct SphereGeometry {
     const shader::GpuPrimitive* spheres; // the FlatScene's sphere primitives
@@ -70,7 +72,70 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+// SDF objects: user geometry whose box is the object's and whose test is the sphere
+// tracer of shared/sphere_trace.h over the CPU evaluator (sdf::Marcher).
+struct SdfGeometry {
+    const shader::GpuPrimitive* prims; // the FlatScene's PRIM_SDF primitives
+    const FlatScene* flat;
+};
+
+void sdf_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+    const shader::GpuPrimitive& p = g->prims[args->primID];
+    *args->bounds_o = RTCBounds{p.p0.x, p.p0.y, p.p0.z, 0.0f, p.p1.x, p.p1.y, p.p1.z, 0.0f};
+}
+
+bool sdf_hit(const SdfGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i,
+             float& t, float& u, float& v) {
+    glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    sdf::Marcher m{g->flat->sdf_objects.data(), uint32_t(g->flat->sdf_objects.size())};
+    bool hit = m.sdf_intersect_primitive(g->prims[prim], o, d, RTCRayN_tfar(ray, n, i), t, u, v) &&
+               t >= RTCRayN_tnear(ray, n, i);
+    sdf_steps_counter() += m.sdf_steps_taken;
+    return hit;
+}
+
+void sdf_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        float t, u, v;
+        if (!sdf_hit(g, args->primID, ray, args->N, i, t, u, v)) continue;
+        RTCRayN_tfar(ray, args->N, i) = t;
+        RTCHitN_u(hit, args->N, i) = u;
+        RTCHitN_v(hit, args->N, i) = v;
+        RTCHitN_primID(hit, args->N, i) = args->primID;
+        RTCHitN_geomID(hit, args->N, i) = args->geomID;
+        RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+    }
+}
+
+void sdf_occluded(const RTCOccludedFunctionNArguments* args) {
+    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        float t, u, v;
+        if (sdf_hit(g, args->primID, args->ray, args->N, i, t, u, v))
+            RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+    }
+}
+
+// Global id of hit (geometry, primitive): triangles, then spheres, then SDF objects.
+uint32_t global_id(const FlatScene& flat, unsigned geom, unsigned prim) {
+    if (geom == kTriangleGeometry) return prim;
+    if (geom == kSphereGeometry) return flat.triangle_count + prim;
+    return flat.triangle_count + flat.sphere_count + prim;
+}
+
 } // namespace
+
+uint32_t& sdf_steps_counter() {
+    thread_local uint32_t steps = 0;
+    return steps;
+}
 
 EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
     auto t0 = std::chrono::steady_clock::now();
@@ -115,6 +180,20 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
         rtcReleaseGeometry(geom);
         sphere_user_ = user;
     }
+    if (!flat.sdf_objects.empty()) {
+        uint32_t first = flat.triangle_count + flat.sphere_count;
+        auto* user = new SdfGeometry{flat.primitives.data() + first, &flat};
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, unsigned(flat.sdf_objects.size()));
+        rtcSetGeometryUserData(geom, user);
+        rtcSetGeometryBoundsFunction(geom, sdf_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, sdf_intersect);
+        rtcSetGeometryOccludedFunction(geom, sdf_occluded);
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(scene_, geom, kSdfGeometry);
+        rtcReleaseGeometry(geom);
+        sdf_user_ = user;
+    }
     rtcCommitScene(scene_);
     RTCError error = rtcGetDeviceError(device_);
     if (error != RTC_ERROR_NONE) {
@@ -132,9 +211,11 @@ void EmbreeScene::release() {
     if (scene_) rtcReleaseScene(scene_);
     if (device_) rtcReleaseDevice(device_);
     delete static_cast<SphereGeometry*>(sphere_user_);
+    delete static_cast<SdfGeometry*>(sdf_user_);
     scene_ = nullptr;
     device_ = nullptr;
     sphere_user_ = nullptr;
+    sdf_user_ = nullptr;
 }
 
 bool EmbreeScene::closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim,
@@ -158,7 +239,7 @@ bool EmbreeScene::closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint3
     t = rh.ray.tfar;
     u = rh.hit.u;
     v = rh.hit.v;
-    prim = rh.hit.geomID == kTriangleGeometry ? rh.hit.primID : flat_.triangle_count + rh.hit.primID;
+    prim = global_id(flat_, rh.hit.geomID, rh.hit.primID);
     return true;
 }
 
@@ -242,9 +323,7 @@ std::vector<shader::GpuHit> EmbreeScene::trace_stream(const std::vector<shader::
                     h.t = rh.ray.tfar;
                     h.u = rh.hit.u;
                     h.v = rh.hit.v;
-                    h.prim = rh.hit.geomID == kTriangleGeometry
-                                 ? rh.hit.primID
-                                 : flat_.triangle_count + rh.hit.primID;
+                    h.prim = global_id(flat_, rh.hit.geomID, rh.hit.primID);
                 }
                 hits[begin + k] = h;
             }

@@ -1,6 +1,7 @@
 // The reference's ray queries: the flattened scene in Embree (triangles as Embree
-// triangles, spheres as user geometry calling shared/intersect.h). Primitive ids are the
-// global ids of FlatScene, like the GPU's.
+// triangles, spheres as user geometry calling shared/intersect.h, SDF objects as user
+// geometry marched by shared/sphere_trace.h). Primitive ids are the global ids of
+// FlatScene, like the GPU's.
 #pragma once
 
 #include "scene/flat_scene.h"
@@ -10,6 +11,9 @@
 #include <vector>
 
 namespace lantern::cpu {
+
+// Steps the SDF marches of this thread have taken (the step-count view reads and resets it).
+uint32_t& sdf_steps_counter();
 
 class EmbreeScene {
   public:
@@ -39,6 +43,7 @@ class EmbreeScene {
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     void* sphere_user_ = nullptr; // the spheres' user-geometry data
+    void* sdf_user_ = nullptr;    // the SDF objects' user-geometry data
     double build_ms_ = 0.0;
 };
 

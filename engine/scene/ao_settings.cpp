@@ -11,7 +11,10 @@ AoSettings resolve_ao_settings(const AoSettings& ao, const FlatScene& flat) {
     if (r.radius <= 0.0f) {
         glm::vec3 lo(shader::FLOAT_MAX), hi(-shader::FLOAT_MAX);
         for (const shader::GpuPrimitive& p : flat.primitives) {
-            if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
+            if (shader::prim_kind(p) == shader::PRIM_SDF) { // p0, p1: its box
+                lo = glm::min(lo, glm::vec3(p.p0));
+                hi = glm::max(hi, glm::vec3(p.p1));
+            } else if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
                 lo = glm::min(lo, glm::vec3(p.p0) - p.p1.x);
                 hi = glm::max(hi, glm::vec3(p.p0) + p.p1.x);
             } else {

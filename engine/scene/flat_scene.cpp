@@ -132,6 +132,15 @@ FlatScene flatten_scene(const Scene& scene) {
     for (const Sphere& s : scene.spheres)
         flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
     flat.sphere_count = uint32_t(scene.spheres.size());
+    for (size_t k = 0; k < scene.sdf_objects.size(); ++k) {
+        const SdfObject& o = scene.sdf_objects[k];
+        GpuPrimitive p;
+        p.p0 = glm::vec4(o.bounds_min, uint_bits(shader::PRIM_SDF));
+        p.p1 = glm::vec4(o.bounds_max, uint_bits(o.nodes[o.root].material));
+        p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f, uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+    }
+    flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
 

@@ -1,5 +1,6 @@
 // The Scene IR flattened into the arrays both backends trace and shade: one primitive list
-// (all triangles in mesh order, then all spheres; a primitive's index here is its global
+// (all triangles in mesh order, then all spheres, then one box per SDF object, whose trees
+// are kept beside it; a primitive's index here is its global
 // id), the materials, the emitters for next-event estimation and the point lights, in the
 // GPU's struct layouts (shaders/shared/scene_data.h).
 #pragma once
@@ -23,6 +24,7 @@ struct FlatScene {
     uint32_t env_cdf_width = 0, env_cdf_height = 0;
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
+    std::vector<SdfObject> sdf_objects; // PRIM_SDF primitive k marches sdf_objects[k]
 };
 
 FlatScene flatten_scene(const Scene& scene);

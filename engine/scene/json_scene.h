@@ -41,6 +41,8 @@ void load_images(const std::vector<PendingImage>& images, Scene& scene);
 // Needs the materials already read; appends glTF materials of referenced models.
 void read_shapes(const JsonField& field, const std::string& base_dir, Scene& scene);
 void read_lights(const JsonField& field, Scene& scene);
+// The "sdf" objects (docs/sdf.md); needs the materials already read.
+void read_sdf(const JsonField& field, Scene& scene);
 // An affine matrix from {"matrix"} or {"translate", "rotate", "scale"}.
 glm::mat4 read_transform(const JsonField& field);
 

@@ -30,7 +30,7 @@ Scene load_scene_json(const std::string& text, const std::string& source,
     JsonValue document = parse_json(text, source);
     JsonField root = JsonField::root(document, source);
     root.expect_keys({"description", "camera", "film", "integrator", "background",
-                      "environment", "textures", "materials", "shapes", "lights"});
+                      "environment", "textures", "materials", "shapes", "lights", "sdf"});
     if (root.has("background") && root.has("environment"))
         root.fail_at_key("environment",
                          "'environment' cannot be combined with 'background' (give one)");
@@ -47,6 +47,7 @@ Scene load_scene_json(const std::string& text, const std::string& source,
     std::vector<scene_json::PendingImage> images;
     if (auto f = root.find("textures")) images = scene_json::read_textures(*f, base_dir, scene);
     if (auto f = root.find("materials")) scene_json::read_materials(*f, scene);
+    if (auto f = root.find("sdf")) scene_json::read_sdf(*f, scene);
     if (auto f = root.find("shapes")) scene_json::read_shapes(*f, base_dir, scene);
     if (auto f = root.find("lights")) scene_json::read_lights(*f, scene);
     if (auto f = root.find("environment"))

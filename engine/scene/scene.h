@@ -2,6 +2,8 @@
 // Embree reference read exactly this; nothing here knows about Vulkan or Embree.
 #pragma once
 
+#include "scene/sdf_tree.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -189,6 +191,7 @@ struct Scene {
     std::vector<Sphere> spheres;
     std::vector<TriangleMesh> meshes;
     std::vector<PointLight> point_lights;
+    std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
 
     size_t triangle_count() const;
     // Any emissive material in use, punctual light, background or environment.

@@ -38,7 +38,14 @@ bool bvh2_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t
                 float ti;
                 float ui;
                 float vi;
-                if (intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi)) {
+#if SDF_OBJECT_COUNT > 0
+                bool hit = prim_kind(primitives[i]) == PRIM_SDF
+                               ? sdf_intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi)
+                               : intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi);
+#else
+                bool hit = intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi);
+#endif
+                if (hit) {
                     t = ti;
                     u = ui;
                     v = vi;

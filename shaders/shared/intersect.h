@@ -119,6 +119,9 @@ INLINE bool intersect_primitive(GpuPrimitive p, vec3 origin, vec3 dir, float t_m
         v = 0.0f;
         return intersect_sphere(origin, dir, vec3(p.p0), p.p1.x, t_max, t);
     }
+    // SDF objects are marched by the traversals of kernels that compile the scene's SDF
+    // functions (common/bvh*_traverse.glsl); anything else never hits them.
+    if (prim_kind(p) != PRIM_TRIANGLE) return false;
     return intersect_triangle(origin, dir, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
 }
 

@@ -31,7 +31,9 @@ INLINE ShadingPoint shading_point(GpuPrimitive prim, SurfacePoint s) {
     vec3 ns;
     vec2 uv;
     surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uv);
-    GpuMaterial raw = materials[prim_material(prim)];
+    // An SDF hit names its node's material in v (shared/sdf_hit.h).
+    uint material = prim_kind(prim) == PRIM_SDF ? uint(s.bary.y) : prim_material(prim);
+    GpuMaterial raw = materials[material];
     ns = apply_normal_map(raw, ns, prim, id, uv, s.position);
     if (dot(ns, s.normal) < 0.0f) ns = -ns;
     ShadingPoint sp;
@@ -82,6 +84,7 @@ INLINE float environment_selection_probability() {
 INLINE float emitter_solid_angle_pdf(GpuPrimitive prim, float dist, float cos_y) {
     if (frame.lights.x <= 0.0f || cos_y <= 0.0f) return 0.0f;
     float area = primitive_area(prim);
+    if (!(area > 0.0f)) return 0.0f; // not an emitter (SDF objects)
     float pick = area * luminance(vec3(materials[prim_material(prim)].emission)) / frame.lights.x;
     return (1.0f - environment_selection_probability()) * pick * dist * dist / (cos_y * area);
 }

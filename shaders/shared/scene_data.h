@@ -8,8 +8,10 @@ SHARED_BEGIN
 
 const uint PRIM_TRIANGLE = 0u;
 const uint PRIM_SPHERE = 1u;
+const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/sphere_trace.h
 
-// 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius.
+// 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
+// object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
 // p0.w = kind (PRIM_*), p1.w = material index, p2.w = global primitive id (the index in
 // the scene's flattened primitive list, the same for every backend), all as uint bits.
 struct GpuPrimitive {

@@ -87,10 +87,15 @@ INLINE void triangle_uvs(GpuTriangleShading s, OUT(vec2) t0, OUT(vec2) t1, OUT(v
 // The shading normal and texture coordinates at a hit with barycentric weights (u, v) of
 // vertices 1 and 2 (for spheres u, v are unused). The shading normal is the interpolated
 // vertex normal where the mesh has them, turned to the side of geo_normal; else geo_normal.
-// Spheres get spherical coordinates about their centre.
+// Spheres get spherical coordinates about their centre; SDF objects none (uv = 0: their
+// textures are the procedural ones of the position).
 INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position, vec3 geo_normal,
                                float u, float v, OUT(vec3) shading_normal, OUT(vec2) uv) {
     shading_normal = geo_normal;
+    if (prim_kind(prim) == PRIM_SDF) {
+        uv = vec2(0.0f);
+        return;
+    }
     if (prim_kind(prim) == PRIM_SPHERE) {
         vec3 d = position - vec3(prim.p0);
         float len = length(d);
@@ -118,6 +123,7 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(v
                                 OUT(vec3) dpdv) {
     dpdu = vec3(0.0f);
     dpdv = vec3(0.0f);
+    if (prim_kind(prim) == PRIM_SDF) return false;
     if (prim_kind(prim) == PRIM_SPHERE) {
         vec3 d = p - vec3(prim.p0);
         // u grows with the angle atan2(d.x, -d.z) about +Y; v grows from +Y downwards.
