@@ -1,0 +1,129 @@
+// SDF objects on the GPU: the generated GLSL of whole trees against the CPU evaluator at
+// random points (a test kernel compiled at load time with the scene's functions), and the
+// demo scenes rendered by the GPU against Embree.
+#include "gpu_support.h"
+#include "render_support.h"
+#include "support.h"
+
+#include "io/compare.h"
+#include "scene/loader.h"
+#include "sdf/codegen.h"
+#include "sdf/evaluate.h"
+#include "vk/buffer.h"
+#include "vk/pipeline.h"
+#include "vk/shader_compiler.h"
+
+#include <random>
+
+using namespace lantern;
+
+namespace {
+
+const char* eval_kernel = R"(#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "generated/sdf_scene.glsl"
+layout(local_size_x = 64) in;
+// In: xyz the point. Out: x the field, y the material bits, z the safe step.
+layout(std430, binding = 0) buffer Points { vec4 points[]; };
+layout(push_constant) uniform Push { uint count; uint object; } push;
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= push.count) return;
+    uint m;
+    vec3 p = points[i].xyz;
+    float d = sdf_object_field(push.object, p, m);
+    points[i] = vec4(d, uintBitsToFloat(m), sdf_object_distance(push.object, p), 0.0);
+}
+)";
+
+// Every node kind, with transforms (a non-uniform scale among them) and materials.
+const char* every_node = R"({
+  "materials": {"a": {"type": "diffuse"}, "b": {"type": "mirror"}, "c": {"type": "glass"}},
+  "sdf": [
+    {"material": "a", "root": {"type": "smooth_union", "radius": 0.2, "children": [
+      {"type": "twist", "rate": 1.2, "child": {"type": "box", "half_size": [0.3, 0.8, 0.3]}},
+      {"type": "bend", "rate": 0.7, "material": "b", "child": {"type": "capsule", "a": [-0.8, 0, 0], "b": [0.8, 0, 0], "radius": 0.15}},
+      {"type": "repeat_limited", "period": [0.6, 0, 0], "copies": [2, 0, 0], "transform": {"translate": [0, 1, 0]},
+       "child": {"type": "sphere", "radius": 0.2}},
+      {"type": "displace", "amplitude": 0.05, "frequency": 3, "material": "c",
+       "child": {"type": "torus", "major_radius": 0.7, "minor_radius": 0.1}},
+      {"type": "round", "radius": 0.05, "child": {"type": "cone", "radius": 0.4, "height": 0.8, "transform": {"translate": [1, 0.5, 0]}}},
+      {"type": "onion", "thickness": 0.03, "child": {"type": "octahedron", "size": 0.5, "transform": {"translate": [-1, 0, 0.5]}}},
+      {"type": "difference", "children": [
+        {"type": "ellipsoid", "radii": [0.5, 0.3, 0.4], "transform": {"translate": [0, -1, 0]}},
+        {"type": "capped_cylinder", "radius": 0.1, "half_height": 1, "material": "b"}]},
+      {"type": "smooth_intersection", "radius": 0.1, "children": [
+        {"type": "rounded_box", "half_size": [0.4, 0.4, 0.4], "radius": 0.1},
+        {"type": "sphere", "radius": 0.5, "transform": {"scale": [1.5, 0.8, 1], "rotate": [10, 20, 30]}}],
+       "transform": {"translate": [0, 0, -1]}},
+      {"type": "smooth_difference", "radius": 0.1, "children": [
+        {"type": "bezier", "points": [[-1, 0, 1], [0, 1, 1], [0.5, -1, 1], [1, 0, 1]], "radius": 0.1, "segments": 24},
+        {"type": "bezier", "points": [[-1, 0.2, 1], [0, 1.2, 1], [0.5, -0.8, 1], [1, 0.2, 1]], "radius": 0.05,
+         "method": "adaptive", "max_depth": 7, "flatness": 0.002}]}]}},
+    {"material": "b", "bounds": {"min": [-3, -2, -3], "max": [3, 2, 3]},
+     "root": {"type": "intersection", "children": [
+       {"type": "repeat", "period": [1.5, 0, 1.5], "child": {"type": "cylinder", "radius": 0.2}},
+       {"type": "plane", "normal": [0, 1, 0.2], "offset": 0.5}]}}
+  ]})";
+
+} // namespace
+
+TEST_CASE("sdf trees: the generated GLSL computes the CPU evaluator's field", "[sdf]") {
+    vk::Context& ctx = test::gpu_context();
+    Scene scene = load_scene_json(every_node, "every-node.json", "");
+    REQUIRE(scene.sdf_objects.size() == 2);
+    std::vector<uint32_t> spirv = vk::compile_kernel(
+        "test/sdf_eval.comp", {{"test/sdf_eval.comp", eval_kernel},
+                               {sdf::kGeneratedInclude, sdf::scene_glsl(scene.sdf_objects)}});
+    vk::ComputePipeline pipeline(ctx, spirv.data(), spirv.size() * sizeof(uint32_t), 1,
+                                 2 * sizeof(uint32_t), "sdf_eval");
+    const uint32_t count = 10000;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+    for (uint32_t object = 0; object < 2; ++object) {
+        const SdfObject& o = scene.sdf_objects[object];
+        std::vector<glm::vec4> points(count);
+        for (auto& p : points) p = glm::vec4(u(rng), u(rng), u(rng), 0.0f);
+        vk::Buffer buffer(ctx, count * sizeof(glm::vec4), "points");
+        buffer.upload_vector(points);
+        pipeline.bind({&buffer});
+        uint32_t push[2] = {count, object};
+        ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+            pipeline.record_dispatch(cmd, (count + 63) / 64, 1, 1, push);
+        });
+        std::vector<glm::vec4> out = buffer.download_vector<glm::vec4>(count);
+        double worst = 0.0;
+        size_t material_mismatches = 0;
+        for (uint32_t i = 0; i < count; ++i) {
+            uint32_t m;
+            float d = sdf::field(o, glm::vec3(points[i]), &m);
+            worst = std::max(worst, double(std::abs(out[i].x - d)));
+            if (glm::floatBitsToUint(out[i].y) != m) ++material_mismatches;
+            CHECK(out[i].z == Approx(sdf::safe_distance(o, glm::vec3(points[i]))).margin(1e-4));
+        }
+        INFO("object " << object << ": largest difference " << worst << ", materials differing "
+                       << material_mismatches);
+        CHECK(worst <= 1e-4);
+        // Only where two children are equally near can rounding pick the other.
+        CHECK(material_mismatches <= count / 1000);
+    }
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("sdf scenes: the GPU renders the demo scenes as Embree does", "[sdf]") {
+    for (const char* name : {"csg", "smooth-blend", "twisted-box", "cube-grid", "soft-shadows"}) {
+        Scene scene = load_scene_file(test::source_path(std::string("scenes/sdf/") + name + ".json"));
+        scene.film.width = scene.film.height = 32;
+        for (const char* integrator : {"whitted", "path"}) {
+            scene.integrator = integrator;
+            Image gpu = test::render_gpu(scene, 2);
+            Image cpu = test::render_embree(scene, 2);
+            ImageDiff d = compare_images(gpu, cpu);
+            INFO(name << " (" << integrator << "): relative MSE " << d.relative_mse << ", means "
+                      << d.mean_a << " / " << d.mean_b);
+            CHECK(d.relative_mse <= 1e-3);
+            CHECK(d.mean_b > 0.02);
+        }
+    }
+    CHECK_NO_VALIDATION_MESSAGES();
+}
