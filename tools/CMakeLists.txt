@@ -13,3 +13,4 @@ target_link_libraries(lantern PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(lantern PRIVATE LANTERN_COMMIT="${lantern_commit}")
 # Where `lantern bench` finds ../shared/data (BenchOptions.shared_dir overrides it).
 target_compile_definitions(lantern PRIVATE LANTERN_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+target_compile_definitions(lantern PRIVATE LANTERN_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes") # bench sdf

@@ -113,7 +113,11 @@ void sdf_intersect(const RTCIntersectFunctionNArguments* args) {
     }
 }
 
+// Set by EmbreeScene::occluded_surfaces for the query it makes on this thread.
+thread_local bool skip_sdf_objects = false;
+
 void sdf_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (skip_sdf_objects) return;
     const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
@@ -258,6 +262,13 @@ bool EmbreeScene::occluded(glm::vec3 o, glm::vec3 d, float t_max) const {
     ray.mask = 0xffffffffu;
     rtcOccluded1(scene_, &context, &ray);
     return ray.tfar < 0.0f;
+}
+
+bool EmbreeScene::occluded_surfaces(glm::vec3 o, glm::vec3 d, float t_max) const {
+    skip_sdf_objects = true;
+    bool hit = occluded(o, d, t_max);
+    skip_sdf_objects = false;
+    return hit;
 }
 
 std::vector<shader::GpuHit> EmbreeScene::trace(const std::vector<shader::GpuRay>& rays,

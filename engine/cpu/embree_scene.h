@@ -25,6 +25,8 @@ class EmbreeScene {
     bool closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim, float& u,
                  float& v) const;
     bool occluded(glm::vec3 o, glm::vec3 d, float t_max) const;
+    // The same, with SDF objects letting the ray through (their soft shadow is marched).
+    bool occluded_surfaces(glm::vec3 o, glm::vec3 d, float t_max) const;
 
     // A batch on all cores (tbb). Same semantics as gpu::RayTracer::trace.
     std::vector<shader::GpuHit> trace(const std::vector<shader::GpuRay>& rays, bool any_hit) const;

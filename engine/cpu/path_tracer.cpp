@@ -3,6 +3,7 @@
 #include "cpu/scene_context.h"
 #include "io/accumulation.h"
 #include "io/first_hit_aovs.h"
+#include "sdf/marcher.h"
 #include "shared/bsdf.h"
 #include "shared/camera.h"
 #include "shared/noise.h"
@@ -23,11 +24,20 @@ using namespace shader;
 namespace {
 
 // The C++ context of the shared integrator: what GLSL has as buffers and functions, this
-// struct has as members. See the header of shared/path_integrator.h.
-struct IntegratorContext : SceneContext {
+// struct has as members. See the header of shared/path_integrator.h. The SDF marcher gives
+// it the soft shadows and SDF ambient occlusion of shared/sphere_trace.h; the camera ray's
+// steps are those Embree's SDF user geometry counts on this thread.
+struct IntegratorContext : SceneContext, sdf::Marcher {
+    bool trace_occluded_surfaces(vec3 o, vec3 d, float t_max) const {
+        return embree->occluded_surfaces(o, d, t_max);
+    }
+    void sdf_steps_reset() const { sdf_steps_counter() = 0; }
+    uint sdf_steps_read() const { return sdf_steps_counter(); }
+#define SDF_CONTEXT 1
 #include "shared/texture_eval.h"
 #include "shared/environment.h"
 #include "shared/path_integrator.h"
+#undef SDF_CONTEXT
 };
 
 } // namespace
@@ -42,7 +52,8 @@ PathTracer::~PathTracer() = default;
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                          std::vector<ImageLayer>* aovs) {
     auto t0 = std::chrono::steady_clock::now();
-    IntegratorContext ctx{make_scene_context(frame_, flat_, *embree_)};
+    IntegratorContext ctx{make_scene_context(frame_, flat_, *embree_),
+                          sdf::Marcher{flat_.sdf_objects.data(), uint32_t(flat_.sdf_objects.size())}};
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
@@ -57,19 +68,19 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
             IntegratorContext local_ctx = ctx;
             for (uint32_t y = rows.begin(); y != rows.end(); ++y)
                 for (uint32_t x = 0; x < window.width; ++x) {
-                    vec3 radiance, albedo;
-                    vec4 normal_depth;
+                    vec3 radiance;
+                    vec4 albedo, normal_depth;
                     local_ctx.pixel_samples(window.x + x, window.y + y, begin, count, radiance,
                                             albedo, normal_depth);
                     size_t i = size_t(y) * window.width + x;
                     sums[i] += glm::vec4(radiance, float(count));
-                    aov_sums[2 * i] += glm::vec4(albedo, 0.0f);
+                    aov_sums[2 * i] += albedo;
                     aov_sums[2 * i + 1] += normal_depth;
                 }
         });
     }, local);
     Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
-    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums);
+    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums, !flat_.sdf_objects.empty());
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

@@ -117,7 +117,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                     crop_aovs.push_back(rows[2 * i]);
                     crop_aovs.push_back(rows[2 * i + 1]);
                 }
-            *aovs = first_hit_aov_layers(crop_sums, crop_aovs);
+            *aovs = first_hit_aov_layers(crop_sums, crop_aovs, !flat_.sdf_objects.empty());
         }
     }
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -7,11 +7,13 @@
 namespace lantern {
 
 std::vector<ImageLayer> first_hit_aov_layers(const std::vector<glm::vec4>& radiance_sums,
-                                             const std::vector<glm::vec4>& aov_sums) {
+                                             const std::vector<glm::vec4>& aov_sums,
+                                             bool sdf_steps) {
     const size_t n = radiance_sums.size();
     ImageLayer albedo = make_aov_layer(Aov::albedo, n);
     ImageLayer normal = make_aov_layer(Aov::normal, n);
     ImageLayer depth = make_aov_layer(Aov::depth, n);
+    ImageLayer steps = make_aov_layer(Aov::steps, sdf_steps ? n : 0);
     for (size_t i = 0; i < n; ++i) {
         float count = radiance_sums[i].w;
         if (!(count > 0.0f)) continue;
@@ -24,7 +26,9 @@ std::vector<ImageLayer> first_hit_aov_layers(const std::vector<glm::vec4>& radia
             normal.data[3 * i + c] = nrm[c];
         }
         depth.data[i] = aov_sums[2 * i + 1].w / count;
+        if (sdf_steps) steps.data[i] = aov_sums[2 * i].w / count;
     }
+    if (sdf_steps) return {albedo, normal, depth, steps};
     return {albedo, normal, depth};
 }
 

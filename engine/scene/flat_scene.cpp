@@ -197,8 +197,11 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.emitter_count = uint32_t(flat.emitters.size());
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
-    f.integrator =
-        scene.integrator == "whitted" ? shader::INTEGRATOR_WHITTED : shader::INTEGRATOR_PATH;
+    f.integrator = scene.integrator == "whitted"     ? shader::INTEGRATOR_WHITTED
+                   : scene.integrator == "sdf-steps" ? shader::INTEGRATOR_SDF_STEPS
+                                                     : shader::INTEGRATOR_PATH;
+    f.sdf = glm::vec4(scene.sdf_render.soft_shadow_k, scene.sdf_render.improved_penumbra ? 1.0f : 0.0f,
+                      scene.sdf_render.ao_distance, 0.0f);
     f.lights = glm::vec4(0.0f);
     f.lights.y = resolve_ao_settings(scene.ao, flat).max_distance; // the Whitted ambient's AO
     for (const shader::GpuEmitter& e : flat.emitters)

@@ -91,12 +91,21 @@ void read_integrator(const JsonField& field, Scene& scene) {
                        "hemicube_resolution", "tolerance", "max_iterations", "shoot_batch",
                        "adaptive", "subdivision_levels", "gradient_threshold", "max_patches",
                        "final_gather", "ambient", "ao_radius", "ao_distance", "ao_bias",
-                       "ao_samples", "ao_blur"});
+                       "ao_samples", "ao_blur", "sdf_soft_shadows", "sdf_penumbra",
+                       "sdf_ao_distance"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));
     if (auto f = field.find("ambient")) scene.ambient = f->as_float_min(0.0f, true);
     read_radiosity(field, scene.radiosity);
     read_ao(field, scene.ao);
+    // SDF soft shadows and ambient occlusion (docs/sdf.md).
+    if (auto f = field.find("sdf_soft_shadows")) scene.sdf_render.soft_shadow_k = f->as_float_min(0.0f, true);
+    if (auto f = field.find("sdf_ao_distance")) scene.sdf_render.ao_distance = f->as_float_min(0.0f, true);
+    if (auto f = field.find("sdf_penumbra")) {
+        const std::string& s = f->as_string();
+        if (s != "plain" && s != "improved") f->fail("unknown penumbra '" + s + "' (expected plain or improved)");
+        scene.sdf_render.improved_penumbra = s == "improved";
+    }
 }
 
 } // namespace lantern::scene_json

@@ -192,6 +192,7 @@ struct Scene {
     std::vector<TriangleMesh> meshes;
     std::vector<PointLight> point_lights;
     std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
+    SdfRenderSettings sdf_render;
 
     size_t triangle_count() const;
     // Any emissive material in use, punctual light, background or environment.

@@ -75,6 +75,13 @@ struct SdfObject {
     SdfNormals normals = SdfNormals::tetrahedron;
 };
 
+// How the Whitted integrator treats SDF objects (the scene's integrator keys sdf_*).
+struct SdfRenderSettings {
+    float soft_shadow_k = 0.0f;    // the notes' k of the soft shadows; 0: hard shadows
+    bool improved_penumbra = false; // the improved estimate instead of k·d/t
+    float ao_distance = 0.0f;       // reach of the SDF ambient occlusion; 0: ray-traced AO
+};
+
 // Box of node `index` in its parent's frame (components ±inf where unbounded) and an upper
 // bound of how fast its field changes per unit of distance.
 void sdf_node_bounds(const SdfObject& object, uint32_t index, glm::vec3& lo, glm::vec3& hi);

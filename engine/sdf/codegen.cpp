@@ -188,7 +188,8 @@ std::string scene_glsl(const std::vector<SdfObject>& objects) {
         out << "    d = min(d, max(sdf_object_distance(" << k << "u, p), sdf_box_distance(p, "
             << lit(objects[k].bounds_min) << ", " << lit(objects[k].bounds_max) << ")));\n";
     out << "    return d;\n}\n\n"
-        << "uint sdf_steps_taken = 0u;\n";
+        << "uint sdf_steps_taken = 0u;\n"
+        << "bool sdf_skip_objects = false; // trace_occluded_surfaces: rays that pass SDFs\n";
     return out.str();
 }
 

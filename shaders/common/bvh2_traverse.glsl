@@ -40,7 +40,8 @@ bool bvh2_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t
                 float vi;
 #if SDF_OBJECT_COUNT > 0
                 bool hit = prim_kind(primitives[i]) == PRIM_SDF
-                               ? sdf_intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi)
+                               ? !sdf_skip_objects &&
+                                     sdf_intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi)
                                : intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi);
 #else
                 bool hit = intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi);

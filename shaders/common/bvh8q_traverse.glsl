@@ -187,7 +187,8 @@ INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 
         return intersect_sphere(origin, dir, vec3(p.p0), p.p1.x, t_max, t);
     }
 #if SDF_OBJECT_COUNT > 0
-    if (prim_kind(p) == PRIM_SDF) return sdf_intersect_primitive(p, origin, dir, t_max, t, u, v);
+    if (prim_kind(p) == PRIM_SDF)
+        return !sdf_skip_objects && sdf_intersect_primitive(p, origin, dir, t_max, t, u, v);
 #endif
     if (prim_kind(p) != PRIM_TRIANGLE) return false; // SDF objects without their functions
 #endif

@@ -13,3 +13,17 @@
 #else
 #include "common/bvh2_traverse.glsl"
 #endif
+
+#if SDF_OBJECT_COUNT > 0
+// What the integrators' SDF features need besides the march (shared/path_integrator.h).
+#define SDF_CONTEXT 1
+// Shadow rays that only triangles and spheres stop (the SDF soft shadow handles the rest).
+bool trace_occluded_surfaces(vec3 origin, vec3 dir, float t_max) {
+    sdf_skip_objects = true;
+    bool hit = trace_occluded(origin, dir, t_max);
+    sdf_skip_objects = false;
+    return hit;
+}
+void sdf_steps_reset() { sdf_steps_taken = 0u; }
+uint sdf_steps_read() { return sdf_steps_taken; }
+#endif

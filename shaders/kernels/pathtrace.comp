@@ -1,5 +1,6 @@
 // pathtrace: adds `sample_count` samples per pixel of one tile to the accumulation buffer
-// (rgb = sum of radiance, w = number of samples) and the AOV sums (albedo; normal, depth).
+// (rgb = sum of radiance, w = number of samples) and the AOV sums (albedo, camera-ray
+// sphere-tracing steps; normal, depth).
 // Inputs: the scene buffers (BVH, primitives, materials, emitters, punctual lights,
 // textures, triangle shading, environment tables, frame parameters). Parameters (push
 // constants): the tile origin and the sample range. One invocation per pixel; the
@@ -33,11 +34,11 @@ void main() {
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
     if (x >= frame.width || y >= frame.height) return;
     vec3 radiance;
-    vec3 albedo;
+    vec4 albedo_steps;
     vec4 normal_depth;
-    pixel_samples(x, y, pass.sample_begin, pass.sample_count, radiance, albedo, normal_depth);
+    pixel_samples(x, y, pass.sample_begin, pass.sample_count, radiance, albedo_steps, normal_depth);
     uint pixel = y * frame.width + x;
     accum[pixel] += vec4(radiance, float(pass.sample_count));
-    aov[2u * pixel] += vec4(albedo, 0.0f);
+    aov[2u * pixel] += albedo_steps;
     aov[2u * pixel + 1u] += normal_depth;
 }

@@ -14,6 +14,11 @@
 //   context-included).
 // In GLSL the context is the kernel file; in C++ it is a struct (engine/cpu), so these
 // become member functions reading member arrays. No include guard: each context includes it.
+// A context with SDF objects defines SDF_CONTEXT and provides shared/sphere_trace.h's
+// functions, trace_occluded_surfaces (a shadow ray that SDF objects let through),
+// sdf_steps_reset and sdf_steps_read (the steps the marches took since the reset): then the
+// Whitted integrator has the notes' soft shadows and SDF ambient occlusion, the camera
+// ray's step count is an AOV, and INTEGRATOR_SDF_STEPS is the step-count view.
 
 #include "shared/ao.h" // the Whitted ambient's occlusion (context-included too)
 
@@ -73,6 +78,19 @@ INLINE vec3 punctual_incident(GpuPointLight l, vec3 p, OUT(vec3) wi, OUT(float) 
     return li;
 }
 
+// Visibility of a punctual light at distance dist along wi from o: a hard shadow, or, for
+// the Whitted integrator with soft shadows on, the notes' soft shadow of the SDF objects
+// (shared/sphere_trace.h) times the hard shadow of everything else.
+INLINE float punctual_visibility(vec3 o, vec3 wi, float dist) {
+#ifdef SDF_CONTEXT
+    if (frame.integrator == INTEGRATOR_WHITTED && frame.sdf.x > 0.0f) {
+        if (trace_occluded_surfaces(o, wi, dist)) return 0.0f;
+        return sdf_soft_shadow(o, wi, dist, frame.sdf.x, frame.sdf.y > 0.5f);
+    }
+#endif
+    return trace_occluded(o, wi, dist) ? 0.0f : 1.0f;
+}
+
 // Probability that next-event estimation picks the environment map (else the emitters).
 INLINE float environment_selection_probability() {
     if (!environment_has_map()) return 0.0f;
@@ -116,8 +134,9 @@ INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
         if (is_black(f)) continue;
         vec3 o = spawn_origin(sp, wi);
-        if (trace_occluded(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX)) continue;
-        result += f * li;
+        float visible = punctual_visibility(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX);
+        if (!(visible > 0.0f)) continue;
+        result += f * li * visible;
     }
     float p_env = environment_selection_probability();
     if (frame.emitter_count == 0u && p_env == 0.0f) return result;
@@ -174,12 +193,39 @@ struct FirstHit {
     vec3 albedo;
     vec3 normal;
     float depth; // distance along the camera ray; 0 on a miss
+    float steps; // sphere-tracing steps of the camera ray (SDF_CONTEXT; else 0)
 };
 
 INLINE void clear_aov(OUT(FirstHit) a) {
     a.albedo = vec3(0.0f);
     a.normal = vec3(0.0f);
     a.depth = 0.0f;
+    a.steps = 0.0f;
+}
+
+// The camera ray's query, counting its sphere-tracing steps into the AOV.
+INLINE bool trace_camera_ray(vec3 origin, vec3 dir, OUT(float) t, OUT(uint) prim_index,
+                             OUT(float) u, OUT(float) v, INOUT(FirstHit) aov) {
+#ifdef SDF_CONTEXT
+    sdf_steps_reset();
+    bool hit = trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+    aov.steps = float(sdf_steps_read());
+    return hit;
+#else
+    return trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+#endif
+}
+
+// The ambient term's occlusion: the notes' SDF march along the normal when the scene asks
+// for it (it sees the SDF objects only), else the ray-traced estimate of shared/ao.h.
+INLINE float ambient_visibility(ShadingPoint sp, vec3 wo, SampleKey key, uint depth) {
+#ifdef SDF_CONTEXT
+    if (frame.sdf.z > 0.0f) {
+        vec3 n = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+        return sdf_ambient_occlusion(offset_origin(sp.position, n), n, frame.sdf.z);
+    }
+#endif
+    return ambient_occlusion_at(sp.position, sp.geo_normal, sp.normal, wo, key, depth);
 }
 
 // ---- path tracing ----
@@ -195,7 +241,9 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         uint prim_index;
         float u;
         float v;
-        if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
+        bool hit = bounce == 0u ? trace_camera_ray(origin, dir, t, prim_index, u, v, aov)
+                                : trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+        if (!hit) {
             float w = 1.0f;
             if (!prev_delta && environment_has_map())
                 w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
@@ -272,7 +320,9 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         uint prim_index;
         float u;
         float v;
-        if (!trace_closest(r.origin, r.dir, FLOAT_MAX, t, prim_index, u, v)) {
+        bool hit = first ? trace_camera_ray(r.origin, r.dir, t, prim_index, u, v, aov)
+                         : trace_closest(r.origin, r.dir, FLOAT_MAX, t, prim_index, u, v);
+        if (!hit) {
             radiance += r.weight * environment_radiance(r.dir);
             first = false;
             continue;
@@ -329,27 +379,56 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         // and the ambient term
         radiance += r.weight * direct_light(sp, wo, key, r.depth);
         radiance += r.weight * material_albedo(sp.material) * frame.background.w *
-                    ambient_occlusion_at(sp.position, sp.geo_normal, sp.normal, wo, key, r.depth);
+                    ambient_visibility(sp, wo, key, r.depth);
     }
     return radiance;
 }
 
+// ---- the notes' step-count view ----
+
+// A heat ramp of a camera ray's sphere-tracing steps: black (none) through blue and red to
+// yellow at SDF_STEPS_VIEW_MAX or more.
+const float SDF_STEPS_VIEW_MAX = 64.0f;
+
+INLINE vec3 steps_color(float steps) {
+    float x = clamp(steps / SDF_STEPS_VIEW_MAX, 0.0f, 1.0f);
+    return vec3(clamp(3.0f * x - 1.0f, 0.0f, 1.0f), clamp(3.0f * x - 2.0f, 0.0f, 1.0f),
+                clamp(3.0f * x, 0.0f, 1.0f) * clamp(2.0f - 3.0f * x, 0.0f, 1.0f));
+}
+
+INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    float t;
+    uint prim_index;
+    float u;
+    float v;
+    if (trace_camera_ray(origin, dir, t, prim_index, u, v, aov)) aov.depth = t;
+    return steps_color(aov.steps);
+}
+
 // The sums over samples [sample_begin, sample_begin + sample_count) of pixel (x, y): of
-// radiance, and of the AOVs (albedo; normal and depth). A non-finite sample counts as black.
+// radiance, and of the AOVs (albedo and camera-ray steps; normal and depth). A non-finite
+// sample counts as black.
 INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
-                          OUT(vec3) radiance_sum, OUT(vec3) albedo_sum, OUT(vec4) normal_depth_sum) {
+                          OUT(vec3) radiance_sum, OUT(vec4) albedo_steps_sum,
+                          OUT(vec4) normal_depth_sum) {
     radiance_sum = vec3(0.0f);
-    albedo_sum = vec3(0.0f);
+    albedo_steps_sum = vec4(0.0f);
     normal_depth_sum = vec4(0.0f);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
         vec3 origin;
         vec3 dir;
         SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
         FirstHit aov;
-        vec3 c = frame.integrator == INTEGRATOR_WHITTED ? whitted_radiance(origin, dir, key, aov)
-                                                        : path_radiance(origin, dir, key, aov);
+        vec3 c;
+        if (frame.integrator == INTEGRATOR_WHITTED)
+            c = whitted_radiance(origin, dir, key, aov);
+        else if (frame.integrator == INTEGRATOR_SDF_STEPS)
+            c = steps_view(origin, dir, aov);
+        else
+            c = path_radiance(origin, dir, key, aov);
         radiance_sum += finite_or_black(c);
-        albedo_sum += aov.albedo;
+        albedo_steps_sum += vec4(aov.albedo, aov.steps);
         normal_depth_sum += vec4(aov.normal, aov.depth);
     }
 }

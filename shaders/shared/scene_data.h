@@ -102,8 +102,9 @@ STATIC_ASSERT_SIZE(GpuPointLight, 48);
 // Integrators a kernel may run (FrameParams.integrator).
 const uint INTEGRATOR_PATH = 0u;
 const uint INTEGRATOR_WHITTED = 1u;
+const uint INTEGRATOR_SDF_STEPS = 2u; // the notes' step-count view of the camera rays
 
-// 144 bytes: what a kernel needs to know about the frame.
+// 160 bytes: what a kernel needs to know about the frame.
 struct FrameParams {
     vec4 camera_position;  // w: distance to the viewing plane (half-height 1)
     vec4 camera_direction; // unit; w: thin-lens aperture radius
@@ -124,8 +125,11 @@ struct FrameParams {
     vec4 lights; // x: total emitter power (sum of area × luminance of emission, the
                  // normaliser of the emitter pick probability); y: reach of the Whitted
                  // ambient's occlusion rays (shared/ao.h; 0: unoccluded); zw: unused
+    vec4 sdf;    // Whitted with SDF objects: x: the notes' soft-shadow k (0: hard shadows),
+                 // y: 1 for the improved penumbra estimate, z: reach of the SDF ambient
+                 // occlusion (0: the ray-traced one); w: unused
 };
-STATIC_ASSERT_SIZE(FrameParams, 144);
+STATIC_ASSERT_SIZE(FrameParams, 160);
 
 // 16 bytes of push constants per dispatch of the path tracer: a tile of the image and a
 // range of sample indices.

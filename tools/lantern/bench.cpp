@@ -1,6 +1,7 @@
 #include "bench.h"
 #include "bench_ao.h"
 #include "bench_radiosity.h"
+#include "bench_sdf.h"
 #include "bench_traversal.h"
 
 #include "core/error.h"
@@ -77,6 +78,8 @@ const std::vector<BenchSection>& bench_sections() {
          bench_ao},
         {"radiosity", "form factors/s with visibility GPU vs Embree, solve times, patch counts, "
                       "closed-form accuracy", bench_radiosity},
+        {"sdf", "SDF demo scenes: ms per frame GPU vs Embree, mean sphere-tracing steps per "
+                "camera ray", bench_sdf},
     };
     return table;
 }

@@ -32,6 +32,17 @@ RenderOutput render_whitted(const Scene& scene, Backend backend, vk::Context* ct
     return render_path(whitted, backend, ctx, options);
 }
 
+// The notes' step-count view runs in the path-tracing kernel too (INTEGRATOR_SDF_STEPS).
+RenderOutput render_sdf_steps(const Scene& scene, Backend backend, vk::Context* ctx,
+                              const RenderOptions& options) {
+    if (scene.sdf_objects.empty())
+        throw InputError(scene.source, "sdf", 0, 0,
+                         "the sdf-steps view needs SDF objects, and the scene has none");
+    Scene view = scene;
+    view.integrator = "sdf-steps";
+    return render_path(view, backend, ctx, options);
+}
+
 RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* ctx,
                               const RenderOptions& options) {
     RenderOutput out;
@@ -69,6 +80,10 @@ const std::vector<IntegratorEntry>& integrators() {
          "screen-space ambient occlusion from a G-buffer: ao_samples kernel points within "
          "ao_radius, range check, falloff, depth-aware blur; grey image and 'ao' layer",
          render_ssao},
+        {"sdf-steps",
+         "the notes' step-count view of sphere tracing: each camera ray's SDF steps as a heat "
+         "ramp (black none, yellow 64 or more); the mean is the 'steps' layer",
+         render_sdf_steps},
     };
     return table;
 }

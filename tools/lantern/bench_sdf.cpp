@@ -1,0 +1,71 @@
+#include "bench_sdf.h"
+
+#include "cpu/path_tracer.h"
+#include "gpu/path_tracer.h"
+#include "io/compare.h"
+#include "scene/loader.h"
+
+namespace lantern::cli {
+
+namespace {
+
+// Mean of the 'steps' layer over every pixel, or (marching_only) over the pixels whose
+// camera ray marched at all.
+double mean_steps(const std::vector<ImageLayer>& layers, bool marching_only) {
+    for (const ImageLayer& l : layers) {
+        if (l.channels.size() != 1 || l.channels[0] != "steps" || l.data.empty()) continue;
+        double sum = 0.0;
+        size_t n = 0;
+        for (float v : l.data) {
+            if (marching_only && !(v > 0.0f)) continue;
+            sum += v;
+            ++n;
+        }
+        return n ? sum / double(n) : 0.0;
+    }
+    return 0.0;
+}
+
+} // namespace
+
+void bench_sdf(BenchEnv& env) {
+    for (const char* name : {"csg", "smooth-blend", "twisted-box", "cube-grid", "soft-shadows"}) {
+        Scene scene = load_scene_file(std::string(LANTERN_SCENES_DIR) + "/sdf/" + name + ".json");
+        uint32_t size = env.options.quick ? 32 : 128;
+        scene.film.width = scene.film.height = size;
+        RenderOptions ro;
+        ro.spp = env.options.quick ? 1 : scene.film.spp;
+        const std::string label = std::string(name) + " " + std::to_string(size) + "x" +
+                                  std::to_string(size) + " " + std::to_string(ro.spp) + " spp " +
+                                  scene.integrator;
+        gpu::PathTracer gpu_tracer(env.ctx, scene); // compiles the scene's kernel (cached)
+        cpu::PathTracer cpu_tracer(scene);
+        std::vector<ImageLayer> gpu_layers, cpu_layers;
+        Image gpu_image = gpu_tracer.render(ro, nullptr, &gpu_layers);
+        Image cpu_image = cpu_tracer.render(ro, nullptr, &cpu_layers);
+        ImageDiff d = compare_images(gpu_image, cpu_image);
+        if (!(d.relative_mse <= 1e-3)) {
+            env.report.fail("sdf", label + ": GPU image differs from Embree's (relative MSE " +
+                                       std::to_string(d.relative_mse) + ")");
+            continue;
+        }
+        double gpu_s = median_of_runs(env.options, [&] {
+            RenderStats s;
+            gpu_tracer.render(ro, &s);
+            return s.seconds;
+        });
+        double cpu_s = median_of_runs(env.options, [&] {
+            RenderStats s;
+            cpu_tracer.render(ro, &s);
+            return s.seconds;
+        });
+        env.report.add({"sdf", label, "ms/frame", "gpu (wall)", gpu_s * 1e3, "ms"});
+        env.report.add({"sdf", label, "ms/frame", "embree", cpu_s * 1e3, "ms"});
+        env.report.add({"sdf", label, "steps/camera ray", "gpu", mean_steps(gpu_layers, false), "steps"});
+        env.report.add({"sdf", label, "steps/camera ray", "embree", mean_steps(cpu_layers, false), "steps"});
+        env.report.add({"sdf", label, "steps/marching ray", "gpu", mean_steps(gpu_layers, true), "steps"});
+        env.report.add({"sdf", label, "steps/marching ray", "embree", mean_steps(cpu_layers, true), "steps"});
+    }
+}
+
+} // namespace lantern::cli
