@@ -143,8 +143,10 @@ INLINE float sdf_soft_shadow(vec3 origin, vec3 wi, float dist, float k, bool imp
             return 0.0f;
         } else if (t > 0.0f) {
             float estimate = k * d / t;
-            if (improved && prev < FLOAT_MAX) {
-                float y = d * d / (2.0f * prev);
+            // (Where the distance more than doubled in one step, as when leaving a surface,
+            // the two spheres do not meet and the plain estimate stands.)
+            float y = d * d / (2.0f * prev);
+            if (improved && prev < FLOAT_MAX && y < d) {
                 float h = sqrt(max(d * d - y * y, 0.0f));
                 estimate = k * h / max(t - y, 1e-6f);
             }

@@ -48,3 +48,23 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
     CHECK_THAT(r.output, Catch::Contains("minor_radius"));
     CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("cli: the sdf-steps view writes the step counts, and needs SDF objects") {
+    fs::path dir = lantern::test::temp_dir("cli-sdf-steps");
+    fs::path out = dir / "steps.exr";
+    std::string scene = quoted(fs::path(lantern::test::source_path("scenes/sdf/cube-grid.json")));
+    RunResult r = run_lantern("render " + scene + " --integrator sdf-steps --backend embree"
+                              " --res 16x16 --spp 1 -q -o " + quoted(out));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    lantern::ExrFile exr = lantern::read_exr(out.string());
+    bool has_steps = false;
+    for (const auto& layer : exr.layers)
+        for (const auto& c : layer.channels) has_steps = has_steps || c == "steps";
+    CHECK(has_steps);
+    RunResult none = run_lantern("render --integrator sdf-steps --res 8x8 --spp 1 -q -o " +
+                                 quoted(dir / "box.exr"));
+    INFO(none.output);
+    CHECK(none.exit_code == 2);
+    CHECK_THAT(none.output, Catch::Contains("needs SDF objects"));
+}

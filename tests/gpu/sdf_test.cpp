@@ -5,6 +5,8 @@
 #include "render_support.h"
 #include "support.h"
 
+#include "cpu/path_tracer.h"
+#include "gpu/path_tracer.h"
 #include "io/compare.h"
 #include "scene/loader.h"
 #include "sdf/codegen.h"
@@ -125,5 +127,41 @@ TEST_CASE("sdf scenes: the GPU renders the demo scenes as Embree does", "[sdf]")
             CHECK(d.mean_b > 0.02);
         }
     }
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows them", "[sdf]") {
+    Scene scene = load_scene_file(test::source_path("scenes/sdf/twisted-box.json"));
+    scene.film.width = scene.film.height = 32;
+    RenderOptions o;
+    o.spp = 1;
+    auto steps_of = [](const std::vector<ImageLayer>& layers) {
+        for (const ImageLayer& l : layers)
+            if (l.channels.size() == 1 && l.channels[0] == "steps") return l.data;
+        return std::vector<float>();
+    };
+    std::vector<ImageLayer> gpu_layers, cpu_layers;
+    gpu::PathTracer(test::gpu_context(), scene).render(o, nullptr, &gpu_layers);
+    cpu::PathTracer(scene).render(o, nullptr, &cpu_layers);
+    std::vector<float> g = steps_of(gpu_layers), c = steps_of(cpu_layers);
+    REQUIRE(g.size() == 32u * 32u);
+    REQUIRE(c.size() == g.size());
+    double gs = 0, cs = 0;
+    size_t marched = 0;
+    for (size_t i = 0; i < g.size(); ++i) {
+        gs += g[i];
+        cs += c[i];
+        if (c[i] > 0) ++marched;
+    }
+    INFO("mean steps: gpu " << gs / g.size() << ", embree " << cs / c.size());
+    CHECK(marched > g.size() / 10);
+    CHECK(gs == Approx(cs).epsilon(0.02));
+    // The view: the ramp of those counts, the same on both backends.
+    scene.integrator = "sdf-steps";
+    Image gpu_view = test::render_gpu(scene, 1), cpu_view = test::render_embree(scene, 1);
+    ImageDiff d = compare_images(gpu_view, cpu_view);
+    INFO("view relative MSE " << d.relative_mse);
+    CHECK(d.relative_mse <= 1e-2);
+    CHECK(d.mean_b > 0.0);
     CHECK_NO_VALIDATION_MESSAGES();
 }

@@ -1,0 +1,77 @@
+// The sphere tracer of shared/sphere_trace.h in its C++ context (sdf::Marcher): hits and
+// misses against the closed form, marching out of a surface and inside a solid, normals,
+// the notes' soft shadows and SDF ambient occlusion.
+#include "sdf/marcher.h"
+#include "sdf_test_util.h"
+
+using namespace lantern;
+using test::sdf_object;
+
+namespace {
+
+sdf::Marcher marcher_of(const std::vector<SdfObject>& objects) {
+    return sdf::Marcher{objects.data(), uint32_t(objects.size())};
+}
+
+shader::GpuPrimitive box_prim(const SdfObject& o, uint32_t index) {
+    shader::GpuPrimitive p;
+    p.p0 = glm::vec4(o.bounds_min, glm::uintBitsToFloat(shader::PRIM_SDF));
+    p.p1 = glm::vec4(o.bounds_max, 0.0f);
+    p.p2 = glm::vec4(glm::uintBitsToFloat(index), 0.0f, 0.0f, 0.0f);
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("sdf march: hits a sphere where the closed form does, with its normal", "[sdf]") {
+    std::vector<SdfObject> objects = {sdf_object(R"({"type": "sphere", "radius": 1})")};
+    sdf::Marcher m = marcher_of(objects);
+    shader::GpuPrimitive prim = box_prim(objects[0], 0);
+    for (float y : {0.0f, 0.3f, 0.7f, 0.95f}) {
+        glm::vec3 o(-3.0f, y, 0.0f), d(1.0f, 0.0f, 0.0f);
+        float t, u, v;
+        REQUIRE(m.sdf_intersect_primitive(prim, o, d, 1e30f, t, u, v));
+        float exact = 3.0f - std::sqrt(1.0f - y * y);
+        CHECK(t == Approx(exact).margin(1e-3));
+        glm::vec3 n = shader::sdf_decode_normal(u);
+        CHECK(glm::dot(n, glm::normalize(o + t * d)) > 0.999f);
+        CHECK(v == 0.0f); // material 0
+    }
+    float t, u, v;
+    CHECK_FALSE(m.sdf_intersect_primitive(prim, {-3, 1.05f, 0}, {1, 0, 0}, 1e30f, t, u, v));
+    CHECK_FALSE(m.sdf_intersect_primitive(prim, {-3, 0, 0}, {1, 0, 0}, 1.5f, t, u, v)); // t_max
+    // A ray leaving the surface outwards misses; one refracted inwards finds the far side.
+    CHECK_FALSE(m.sdf_intersect_primitive(prim, {-1.00002f, 0, 0}, {-1, 0, 0}, 1e30f, t, u, v));
+    REQUIRE(m.sdf_intersect_primitive(prim, {-0.99998f, 0, 0}, {1, 0, 0}, 1e30f, t, u, v));
+    CHECK(t == Approx(2.0f).margin(1e-3));
+    CHECK(m.sdf_steps_taken > 0u);
+}
+
+TEST_CASE("sdf march: the notes' soft shadows and SDF ambient occlusion", "[sdf]") {
+    std::vector<SdfObject> objects = {
+        sdf_object(R"({"type": "sphere", "radius": 0.5, "transform": {"translate": [0, 1, 0]}})"),
+        sdf_object(R"({"type": "plane", "normal": [0, 1, 0], "offset": 0})",
+                   R"("bounds": {"min": [-5, -1, -5], "max": [5, 0, 5]}, )")};
+    sdf::Marcher m = marcher_of(objects);
+    glm::vec3 up(0, 1, 0);
+    for (bool improved : {false, true}) {
+        // Towards a light at y = 3 from points on the ground further and further from under
+        // the sphere: blocked, then a penumbra that brightens, then lit.
+        CHECK(m.sdf_soft_shadow({0, 0.001f, 0}, up, 3.0f, 8.0f, improved) == 0.0f);
+        float previous = 0.0f;
+        for (float x : {0.75f, 0.85f, 0.95f, 1.05f}) {
+            glm::vec3 p(x, 0.001f, 0.0f);
+            glm::vec3 to_light = glm::vec3(0, 3, 0) - p;
+            float s = m.sdf_soft_shadow(p, glm::normalize(to_light), glm::length(to_light), 8.0f, improved);
+            INFO("x " << x << " improved " << improved << ": " << s);
+            CHECK(s > previous);
+            CHECK(s <= 1.0f);
+            previous = s;
+        }
+        glm::vec3 far(4.0f, 0.001f, 4.0f);
+        CHECK(m.sdf_soft_shadow(far, up, 3.0f, 8.0f, improved) == Approx(1.0f));
+    }
+    // Open ground is unoccluded; the ground under the sphere's side is not.
+    CHECK(m.sdf_ambient_occlusion({4, 0.001f, 4}, up, 0.5f) == Approx(1.0f).margin(1e-3));
+    CHECK(m.sdf_ambient_occlusion({0.45f, 0.001f, 0}, up, 0.8f) < 0.8f);
+}
