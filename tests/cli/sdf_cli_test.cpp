@@ -49,7 +49,7 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
     CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("cli: the sdf-steps view writes the step counts, and needs SDF objects") {
+TEST_CASE("cli: the sdf-steps view writes the step counts, and needs SDF objects; ao refuses them") {
     fs::path dir = lantern::test::temp_dir("cli-sdf-steps");
     fs::path out = dir / "steps.exr";
     std::string scene = quoted(fs::path(lantern::test::source_path("scenes/sdf/cube-grid.json")));
@@ -67,4 +67,10 @@ TEST_CASE("cli: the sdf-steps view writes the step counts, and needs SDF objects
     INFO(none.output);
     CHECK(none.exit_code == 2);
     CHECK_THAT(none.output, Catch::Contains("needs SDF objects"));
+    // Integrators whose kernels do not march SDF objects refuse them rather than drop them.
+    RunResult ao = run_lantern("render " + scene + " --integrator ao --res 8x8 --spp 1 -q -o " +
+                               quoted(dir / "ao.exr"));
+    INFO(ao.output);
+    CHECK(ao.exit_code == 2);
+    CHECK_THAT(ao.output, Catch::Contains("does not render SDF objects"));
 }
