@@ -85,8 +85,8 @@ void sdf_bounds(const RTCBoundsFunctionArguments* args) {
     *args->bounds_o = RTCBounds{p.p0.x, p.p0.y, p.p0.z, 0.0f, p.p1.x, p.p1.y, p.p1.z, 0.0f};
 }
 
-bool sdf_hit(const SdfGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i,
-             float& t, float& u, float& v) {
+bool sdf_hit(const SdfGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i, float& t,
+             float& u, float& v) {
     glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
     glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
     sdf::Marcher m{g->flat->sdf_objects.data(), uint32_t(g->flat->sdf_objects.size())};

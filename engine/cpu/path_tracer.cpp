@@ -52,8 +52,9 @@ PathTracer::~PathTracer() = default;
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                          std::vector<ImageLayer>* aovs) {
     auto t0 = std::chrono::steady_clock::now();
-    IntegratorContext ctx{make_scene_context(frame_, flat_, *embree_),
-                          sdf::Marcher{flat_.sdf_objects.data(), uint32_t(flat_.sdf_objects.size())}};
+    IntegratorContext ctx{
+        make_scene_context(frame_, flat_, *embree_),
+        sdf::Marcher{flat_.sdf_objects.data(), uint32_t(flat_.sdf_objects.size())}};
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));

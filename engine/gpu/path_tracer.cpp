@@ -23,10 +23,9 @@ PathTracer::PathTracer(vk::Context& ctx, const Scene& scene)
     : ctx_(ctx), flat_(flatten_scene(scene)) {
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
     if (flat_.sdf_objects.empty()) {
-        pipeline_ = std::make_unique<vk::ComputePipeline>(ctx, lantern_spv_pathtrace,
-                                                          sizeof(lantern_spv_pathtrace),
-                                                          PATHTRACE_BINDING_COUNT,
-                                                          sizeof(shader::PassParams), "pathtrace");
+        pipeline_ = std::make_unique<vk::ComputePipeline>(
+            ctx, lantern_spv_pathtrace, sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
+            sizeof(shader::PassParams), "pathtrace");
         return;
     }
     // The scene's SDF functions go into the kernel at load time (cached by hash).
@@ -37,10 +36,9 @@ PathTracer::PathTracer(vk::Context& ctx, const Scene& scene)
     } catch (const std::runtime_error& e) {
         throw DeviceError(std::string("the scene's SDF kernel does not compile: ") + e.what());
     }
-    pipeline_ = std::make_unique<vk::ComputePipeline>(ctx, spirv.data(),
-                                                      spirv.size() * sizeof(uint32_t),
-                                                      PATHTRACE_BINDING_COUNT,
-                                                      sizeof(shader::PassParams), "pathtrace");
+    pipeline_ = std::make_unique<vk::ComputePipeline>(
+        ctx, spirv.data(), spirv.size() * sizeof(uint32_t), PATHTRACE_BINDING_COUNT,
+        sizeof(shader::PassParams), "pathtrace");
 }
 
 PathTracer::~PathTracer() = default;

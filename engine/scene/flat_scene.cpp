@@ -137,7 +137,8 @@ FlatScene flatten_scene(const Scene& scene) {
         GpuPrimitive p;
         p.p0 = glm::vec4(o.bounds_min, uint_bits(shader::PRIM_SDF));
         p.p1 = glm::vec4(o.bounds_max, uint_bits(o.nodes[o.root].material));
-        p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f, uint_bits(uint32_t(flat.primitives.size())));
+        p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f,
+                         uint_bits(uint32_t(flat.primitives.size())));
         flat.primitives.push_back(p);
     }
     flat.sdf_objects = scene.sdf_objects;
@@ -200,8 +201,9 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.integrator = scene.integrator == "whitted"     ? shader::INTEGRATOR_WHITTED
                    : scene.integrator == "sdf-steps" ? shader::INTEGRATOR_SDF_STEPS
                                                      : shader::INTEGRATOR_PATH;
-    f.sdf = glm::vec4(scene.sdf_render.soft_shadow_k, scene.sdf_render.improved_penumbra ? 1.0f : 0.0f,
-                      scene.sdf_render.ao_distance, 0.0f);
+    f.sdf =
+        glm::vec4(scene.sdf_render.soft_shadow_k, scene.sdf_render.improved_penumbra ? 1.0f : 0.0f,
+                  scene.sdf_render.ao_distance, 0.0f);
     f.lights = glm::vec4(0.0f);
     f.lights.y = resolve_ao_settings(scene.ao, flat).max_distance; // the Whitted ambient's AO
     for (const shader::GpuEmitter& e : flat.emitters)

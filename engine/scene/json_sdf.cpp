@@ -57,11 +57,14 @@ class SdfReader {
             n.kind = SdfKind::sphere;
             n.a.x = positive("radius");
         } else if (t == "box" || t == "rounded_box" || t == "ellipsoid") {
-            n.kind = t == "box" ? SdfKind::box : t == "ellipsoid" ? SdfKind::ellipsoid
-                                                                  : SdfKind::rounded_box;
+            n.kind = t == "box"         ? SdfKind::box
+                     : t == "ellipsoid" ? SdfKind::ellipsoid
+                                        : SdfKind::rounded_box;
             const char* size = t == "ellipsoid" ? "radii" : "half_size";
-            if (t == "rounded_box") keys({size, "radius"});
-            else keys({size});
+            if (t == "rounded_box")
+                keys({size, "radius"});
+            else
+                keys({size});
             n.a = glm::vec4(positive_vec3(size), 0.0f);
             if (t == "rounded_box") {
                 JsonField r = f.get("radius");
@@ -113,7 +116,7 @@ class SdfReader {
                    t == "smooth_union" || t == "smooth_intersection" || t == "smooth_difference") {
             bool smooth = t.rfind("smooth_", 0) == 0;
             std::string op = smooth ? t.substr(7) : t;
-            n.kind = op == "union" ? SdfKind::union_op
+            n.kind = op == "union"          ? SdfKind::union_op
                      : op == "intersection" ? SdfKind::intersection_op
                                             : SdfKind::difference_op;
             if (smooth) {
@@ -125,7 +128,8 @@ class SdfReader {
             JsonField c = f.get("children");
             c.require_array();
             if (c.size() < 2) c.fail("expected at least two child nodes");
-            for (size_t i = 0; i < c.size(); ++i) kids.push_back(c.at(i));
+            for (size_t i = 0; i < c.size(); ++i)
+                kids.push_back(c.at(i));
         } else if (t == "twist" || t == "bend") {
             keys({"child", "rate"});
             n.kind = t == "twist" ? SdfKind::twist : SdfKind::bend;
@@ -133,8 +137,10 @@ class SdfReader {
             kids.push_back(f.get("child"));
         } else if (t == "repeat" || t == "repeat_limited") {
             n.kind = t == "repeat" ? SdfKind::repeat : SdfKind::repeat_limited;
-            if (t == "repeat") keys({"child", "period"});
-            else keys({"child", "period", "copies"});
+            if (t == "repeat")
+                keys({"child", "period"});
+            else
+                keys({"child", "period", "copies"});
             JsonField p = f.get("period");
             glm::vec3 period = p.as_vec3_range(0.0f, std::numeric_limits<float>::max());
             if (!(period.x > 0.0f || period.y > 0.0f || period.z > 0.0f))
@@ -164,7 +170,8 @@ class SdfReader {
         } else {
             type.fail("unknown SDF node type '" + t + "' (expected one of: " + node_types + ")");
         }
-        for (const JsonField& k : kids) n.children.push_back(node(k, n.material));
+        for (const JsonField& k : kids)
+            n.children.push_back(node(k, n.material));
         object_.nodes[index] = n;
         return index;
     }
@@ -179,12 +186,14 @@ class SdfReader {
         for (const JsonMember& member : f.value().members) {
             const std::string& key = member.key;
             bool ok = false;
-            for (const char* a : allowed) ok = ok || key == a;
+            for (const char* a : allowed)
+                ok = ok || key == a;
             if (!ok) {
                 std::string list;
-                for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-                f.fail_at_key(key, "unknown key '" + key + "' for this node type (allowed: " +
-                                       list + ")");
+                for (const char* a : allowed)
+                    list += std::string(list.empty() ? "" : ", ") + a;
+                f.fail_at_key(key, "unknown key '" + key +
+                                       "' for this node type (allowed: " + list + ")");
             }
         }
     }
@@ -195,16 +204,21 @@ class SdfReader {
         pts.require_array();
         if (pts.size() != 4) pts.fail("expected four control points");
         glm::vec3 p[4];
-        for (size_t i = 0; i < 4; ++i) p[i] = pts.at(i).as_vec3();
+        for (size_t i = 0; i < 4; ++i)
+            p[i] = pts.at(i).as_vec3();
         float radius = f.get("radius").as_float_min(0.0f, false);
         bool adaptive = false;
         if (auto m = f.find("method")) {
             const std::string& s = m->as_string();
-            if (s == "adaptive") adaptive = true;
-            else if (s != "iterative") m->fail("unknown method '" + s + "' (expected iterative or adaptive)");
+            if (s == "adaptive")
+                adaptive = true;
+            else if (s != "iterative")
+                m->fail("unknown method '" + s + "' (expected iterative or adaptive)");
         }
         if (adaptive && f.has("segments"))
-            f.fail_at_key("segments", "'segments' is for the iterative method (adaptive takes max_depth, flatness)");
+            f.fail_at_key(
+                "segments",
+                "'segments' is for the iterative method (adaptive takes max_depth, flatness)");
         if (!adaptive && (f.has("max_depth") || f.has("flatness")))
             f.fail_at_key(f.has("max_depth") ? "max_depth" : "flatness",
                           "'max_depth' and 'flatness' are for the adaptive method");
@@ -230,8 +244,10 @@ void read_object(const JsonField& f, Scene& scene) {
     if (auto n = f.find("name")) o.name = n->as_string();
     if (auto n = f.find("normals")) {
         const std::string& s = n->as_string();
-        if (s == "central") o.normals = SdfNormals::central;
-        else if (s != "tetrahedron") n->fail("unknown normals '" + s + "' (expected tetrahedron or central)");
+        if (s == "central")
+            o.normals = SdfNormals::central;
+        else if (s != "tetrahedron")
+            n->fail("unknown normals '" + s + "' (expected tetrahedron or central)");
     }
     SdfReader reader(scene, o);
     uint32_t material = reader.material(f.get("material"));
@@ -262,7 +278,8 @@ void read_object(const JsonField& f, Scene& scene) {
 
 void read_sdf(const JsonField& field, Scene& scene) {
     field.require_array();
-    for (size_t i = 0; i < field.size(); ++i) read_object(field.at(i), scene);
+    for (size_t i = 0; i < field.size(); ++i)
+        read_object(field.at(i), scene);
 }
 
 } // namespace lantern::scene_json

@@ -99,11 +99,14 @@ void read_integrator(const JsonField& field, Scene& scene) {
     read_radiosity(field, scene.radiosity);
     read_ao(field, scene.ao);
     // SDF soft shadows and ambient occlusion (docs/sdf.md).
-    if (auto f = field.find("sdf_soft_shadows")) scene.sdf_render.soft_shadow_k = f->as_float_min(0.0f, true);
-    if (auto f = field.find("sdf_ao_distance")) scene.sdf_render.ao_distance = f->as_float_min(0.0f, true);
+    if (auto f = field.find("sdf_soft_shadows"))
+        scene.sdf_render.soft_shadow_k = f->as_float_min(0.0f, true);
+    if (auto f = field.find("sdf_ao_distance"))
+        scene.sdf_render.ao_distance = f->as_float_min(0.0f, true);
     if (auto f = field.find("sdf_penumbra")) {
         const std::string& s = f->as_string();
-        if (s != "plain" && s != "improved") f->fail("unknown penumbra '" + s + "' (expected plain or improved)");
+        if (s != "plain" && s != "improved")
+            f->fail("unknown penumbra '" + s + "' (expected plain or improved)");
         scene.sdf_render.improved_penumbra = s == "improved";
     }
 }

@@ -20,7 +20,8 @@ double smallest_eigenvalue(const double s[3][3]) {
     double p = std::sqrt(p2 / 6.0);
     double b[3][3];
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) b[i][j] = (s[i][j] - (i == j ? q : 0.0)) / p;
+        for (int j = 0; j < 3; ++j)
+            b[i][j] = (s[i][j] - (i == j ? q : 0.0)) / p;
     double det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) -
                  b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
                  b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
@@ -38,7 +39,8 @@ void transform_box(const SdfNode& node, glm::vec3& lo, glm::vec3& hi) {
     // The inverse rows map parent to local; the box's corners go the other way.
     glm::mat4 inv(1.0f);
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) inv[c][r] = node.inverse_rows[r][c];
+        for (int c = 0; c < 4; ++c)
+            inv[c][r] = node.inverse_rows[r][c];
     glm::mat4 m = glm::inverse(inv);
     glm::vec3 nlo(kInf), nhi(-kInf);
     for (int k = 0; k < 8; ++k) {
@@ -63,7 +65,9 @@ float max_corner_length(glm::vec3 lo, glm::vec3 hi, bool radial_only) {
 
 } // namespace
 
-bool sdf_is_leaf(SdfKind kind) { return uint32_t(kind) <= uint32_t(SdfKind::bezier); }
+bool sdf_is_leaf(SdfKind kind) {
+    return uint32_t(kind) <= uint32_t(SdfKind::bezier);
+}
 
 bool sdf_is_combination(SdfKind kind) {
     return kind == SdfKind::union_op || kind == SdfKind::intersection_op ||
@@ -72,9 +76,11 @@ bool sdf_is_combination(SdfKind kind) {
 
 const char* sdf_kind_name(SdfKind kind) {
     static const char* names[] = {
-        "sphere", "box", "rounded_box", "cylinder", "capped_cylinder", "torus", "capsule",
-        "cone", "plane", "ellipsoid", "octahedron", "bezier", "union", "intersection",
-        "difference", "twist", "bend", "repeat", "repeat_limited", "displace", "round", "onion"};
+        "sphere",     "box",     "rounded_box", "cylinder",       "capped_cylinder",
+        "torus",      "capsule", "cone",        "plane",          "ellipsoid",
+        "octahedron", "bezier",  "union",       "intersection",   "difference",
+        "twist",      "bend",    "repeat",      "repeat_limited", "displace",
+        "round",      "onion"};
     return names[uint32_t(kind)];
 }
 
@@ -91,10 +97,16 @@ void sdf_node_bounds(const SdfObject& object, uint32_t index, glm::vec3& lo, glm
         sdf_node_bounds(object, n.children[i], l, h);
     };
     switch (n.kind) {
-    case SdfKind::sphere: lo = glm::vec3(-n.a.x); hi = glm::vec3(n.a.x); break;
+    case SdfKind::sphere:
+        lo = glm::vec3(-n.a.x);
+        hi = glm::vec3(n.a.x);
+        break;
     case SdfKind::box:
     case SdfKind::rounded_box:
-    case SdfKind::ellipsoid: lo = -a; hi = a; break;
+    case SdfKind::ellipsoid:
+        lo = -a;
+        hi = a;
+        break;
     case SdfKind::cylinder:
         lo = glm::vec3(-n.a.x, -kInf, -n.a.x);
         hi = glm::vec3(n.a.x, kInf, n.a.x);
@@ -117,11 +129,19 @@ void sdf_node_bounds(const SdfObject& object, uint32_t index, glm::vec3& lo, glm
         lo = glm::vec3(-n.a.x, -n.a.y, -n.a.x);
         hi = glm::vec3(n.a.x, 0.0f, n.a.x);
         break;
-    case SdfKind::plane: lo = glm::vec3(-kInf); hi = glm::vec3(kInf); break;
-    case SdfKind::octahedron: lo = glm::vec3(-n.a.x); hi = glm::vec3(n.a.x); break;
+    case SdfKind::plane:
+        lo = glm::vec3(-kInf);
+        hi = glm::vec3(kInf);
+        break;
+    case SdfKind::octahedron:
+        lo = glm::vec3(-n.a.x);
+        hi = glm::vec3(n.a.x);
+        break;
     case SdfKind::bezier:
-        lo = glm::min(glm::min(a, glm::vec3(n.b)), glm::min(glm::vec3(n.c), glm::vec3(n.d))) - n.a.w;
-        hi = glm::max(glm::max(a, glm::vec3(n.b)), glm::max(glm::vec3(n.c), glm::vec3(n.d))) + n.a.w;
+        lo =
+            glm::min(glm::min(a, glm::vec3(n.b)), glm::min(glm::vec3(n.c), glm::vec3(n.d))) - n.a.w;
+        hi =
+            glm::max(glm::max(a, glm::vec3(n.b)), glm::max(glm::vec3(n.c), glm::vec3(n.d))) + n.a.w;
         break;
     case SdfKind::union_op:
     case SdfKind::intersection_op:
@@ -192,7 +212,8 @@ float sdf_node_lipschitz(const SdfObject& object, uint32_t index) {
     const SdfNode& n = object.nodes[index];
     if (sdf_is_leaf(n.kind)) return 1.0f;
     float l = 1.0f;
-    for (uint32_t c : n.children) l = std::max(l, sdf_node_lipschitz(object, c));
+    for (uint32_t c : n.children)
+        l = std::max(l, sdf_node_lipschitz(object, c));
     glm::vec3 lo, hi;
     switch (n.kind) {
     case SdfKind::twist:
@@ -208,7 +229,8 @@ float sdf_node_lipschitz(const SdfObject& object, uint32_t index) {
         // Gradient noise with unit lattice gradients changes by less than 3 per unit.
         l += 3.0f * std::abs(n.a.x) * std::abs(n.a.y);
         break;
-    default: break;
+    default:
+        break;
     }
     return l;
 }
@@ -221,7 +243,8 @@ void sdf_set_transform(SdfNode& node, const glm::mat4& m) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
             double sum = 0.0;
-            for (int k = 0; k < 3; ++k) sum += double(m[i][k]) * double(m[j][k]);
+            for (int k = 0; k < 3; ++k)
+                sum += double(m[i][k]) * double(m[j][k]);
             s[i][j] = sum; // (MᵀM)_ij with m[col][row]: columns i and j
         }
     node.distance_scale = float(std::sqrt(std::max(smallest_eigenvalue(s), 0.0)));

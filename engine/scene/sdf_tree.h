@@ -77,7 +77,7 @@ struct SdfObject {
 
 // How the Whitted integrator treats SDF objects (the scene's integrator keys sdf_*).
 struct SdfRenderSettings {
-    float soft_shadow_k = 0.0f;    // the notes' k of the soft shadows; 0: hard shadows
+    float soft_shadow_k = 0.0f;     // the notes' k of the soft shadows; 0: hard shadows
     bool improved_penumbra = false; // the improved estimate instead of k·d/t
     float ao_distance = 0.0f;       // reach of the SDF ambient occlusion; 0: ray-traced AO
 };

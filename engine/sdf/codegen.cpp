@@ -17,7 +17,9 @@ std::string lit(float x) {
     return s;
 }
 
-std::string lit(glm::vec3 v) { return "vec3(" + lit(v.x) + ", " + lit(v.y) + ", " + lit(v.z) + ")"; }
+std::string lit(glm::vec3 v) {
+    return "vec3(" + lit(v.x) + ", " + lit(v.y) + ", " + lit(v.z) + ")";
+}
 std::string lit(glm::vec4 v) {
     return "vec4(" + lit(v.x) + ", " + lit(v.y) + ", " + lit(v.z) + ", " + lit(v.w) + ")";
 }
@@ -42,12 +44,18 @@ class Emitter {
         glm::vec3 a(n.a), b(n.b), c(n.c), dd(n.d);
         std::string value;
         switch (n.kind) {
-        case SdfKind::sphere: value = "sdf_sphere(" + q + ", " + lit(n.a.x) + ")"; break;
-        case SdfKind::box: value = "sdf_box(" + q + ", " + lit(a) + ")"; break;
+        case SdfKind::sphere:
+            value = "sdf_sphere(" + q + ", " + lit(n.a.x) + ")";
+            break;
+        case SdfKind::box:
+            value = "sdf_box(" + q + ", " + lit(a) + ")";
+            break;
         case SdfKind::rounded_box:
             value = "sdf_rounded_box(" + q + ", " + lit(a) + ", " + lit(n.a.w) + ")";
             break;
-        case SdfKind::cylinder: value = "sdf_cylinder(" + q + ", " + lit(n.a.x) + ")"; break;
+        case SdfKind::cylinder:
+            value = "sdf_cylinder(" + q + ", " + lit(n.a.x) + ")";
+            break;
         case SdfKind::capped_cylinder:
             value = "sdf_capped_cylinder(" + q + ", " + lit(n.a.x) + ", " + lit(n.a.y) + ")";
             break;
@@ -63,10 +71,15 @@ class Emitter {
         case SdfKind::plane:
             value = "sdf_plane(" + q + ", " + lit(a) + ", " + lit(n.a.w) + ")";
             break;
-        case SdfKind::ellipsoid: value = "sdf_ellipsoid(" + q + ", " + lit(a) + ")"; break;
-        case SdfKind::octahedron: value = "sdf_octahedron(" + q + ", " + lit(n.a.x) + ")"; break;
+        case SdfKind::ellipsoid:
+            value = "sdf_ellipsoid(" + q + ", " + lit(a) + ")";
+            break;
+        case SdfKind::octahedron:
+            value = "sdf_octahedron(" + q + ", " + lit(n.a.x) + ")";
+            break;
         case SdfKind::bezier: {
-            std::string pts = lit(a) + ", " + lit(b) + ", " + lit(c) + ", " + lit(dd) + ", " + lit(n.a.w);
+            std::string pts =
+                lit(a) + ", " + lit(b) + ", " + lit(c) + ", " + lit(dd) + ", " + lit(n.a.w);
             std::string count = std::to_string(uint32_t(n.c.w)) + "u";
             value = n.b.w > 0.5f ? "sdf_bezier_adaptive(" + q + ", " + pts + ", " + count + ", " +
                                        lit(n.d.w) + ")"
@@ -90,7 +103,8 @@ class Emitter {
                 line("if (sdf_pick_" + std::string(name) + "(" + d + ", d" + ci + ") > 0.5) " + m +
                      " = m" + ci + ";");
                 line(d + " = " +
-                     (k > 0.0f ? "sdf_smooth_" + std::string(name) + "(" + d + ", d" + ci + ", " + lit(k) + ")"
+                     (k > 0.0f ? "sdf_smooth_" + std::string(name) + "(" + d + ", d" + ci + ", " +
+                                     lit(k) + ")"
                                : "sdf_" + std::string(name) + "(" + d + ", d" + ci + ")") +
                      ";");
             }

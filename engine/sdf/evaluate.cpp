@@ -20,17 +20,39 @@ float node_field(const SdfObject& o, uint32_t index, glm::vec3 p, uint32_t& mate
     float d = 0.0f;
     material = n.material;
     switch (n.kind) {
-    case SdfKind::sphere: d = s::sdf_sphere(q, n.a.x); break;
-    case SdfKind::box: d = s::sdf_box(q, a); break;
-    case SdfKind::rounded_box: d = s::sdf_rounded_box(q, a, n.a.w); break;
-    case SdfKind::cylinder: d = s::sdf_cylinder(q, n.a.x); break;
-    case SdfKind::capped_cylinder: d = s::sdf_capped_cylinder(q, n.a.x, n.a.y); break;
-    case SdfKind::torus: d = s::sdf_torus(q, n.a.x, n.a.y); break;
-    case SdfKind::capsule: d = s::sdf_capsule(q, a, b, n.a.w); break;
-    case SdfKind::cone: d = s::sdf_cone(q, n.a.x, n.a.y); break;
-    case SdfKind::plane: d = s::sdf_plane(q, a, n.a.w); break;
-    case SdfKind::ellipsoid: d = s::sdf_ellipsoid(q, a); break;
-    case SdfKind::octahedron: d = s::sdf_octahedron(q, n.a.x); break;
+    case SdfKind::sphere:
+        d = s::sdf_sphere(q, n.a.x);
+        break;
+    case SdfKind::box:
+        d = s::sdf_box(q, a);
+        break;
+    case SdfKind::rounded_box:
+        d = s::sdf_rounded_box(q, a, n.a.w);
+        break;
+    case SdfKind::cylinder:
+        d = s::sdf_cylinder(q, n.a.x);
+        break;
+    case SdfKind::capped_cylinder:
+        d = s::sdf_capped_cylinder(q, n.a.x, n.a.y);
+        break;
+    case SdfKind::torus:
+        d = s::sdf_torus(q, n.a.x, n.a.y);
+        break;
+    case SdfKind::capsule:
+        d = s::sdf_capsule(q, a, b, n.a.w);
+        break;
+    case SdfKind::cone:
+        d = s::sdf_cone(q, n.a.x, n.a.y);
+        break;
+    case SdfKind::plane:
+        d = s::sdf_plane(q, a, n.a.w);
+        break;
+    case SdfKind::ellipsoid:
+        d = s::sdf_ellipsoid(q, a);
+        break;
+    case SdfKind::octahedron:
+        d = s::sdf_octahedron(q, n.a.x);
+        break;
     case SdfKind::bezier:
         d = n.b.w > 0.5f ? s::sdf_bezier_adaptive(q, a, b, c, dd, n.a.w, uint32_t(n.c.w), n.d.w)
                          : s::sdf_bezier_iterative(q, a, b, c, dd, n.a.w, uint32_t(n.c.w));
@@ -56,8 +78,12 @@ float node_field(const SdfObject& o, uint32_t index, glm::vec3 p, uint32_t& mate
         }
         break;
     }
-    case SdfKind::twist: d = node_field(o, n.children[0], s::sdf_twist(q, n.a.x), material); break;
-    case SdfKind::bend: d = node_field(o, n.children[0], s::sdf_bend(q, n.a.x), material); break;
+    case SdfKind::twist:
+        d = node_field(o, n.children[0], s::sdf_twist(q, n.a.x), material);
+        break;
+    case SdfKind::bend:
+        d = node_field(o, n.children[0], s::sdf_bend(q, n.a.x), material);
+        break;
     case SdfKind::repeat:
         d = node_field(o, n.children[0], s::sdf_repeat(q, a), material);
         break;
@@ -67,8 +93,12 @@ float node_field(const SdfObject& o, uint32_t index, glm::vec3 p, uint32_t& mate
     case SdfKind::displace:
         d = node_field(o, n.children[0], q, material) + n.a.x * s::perlin_noise(q * n.a.y);
         break;
-    case SdfKind::round: d = s::sdf_round(node_field(o, n.children[0], q, material), n.a.x); break;
-    case SdfKind::onion: d = s::sdf_onion(node_field(o, n.children[0], q, material), n.a.x); break;
+    case SdfKind::round:
+        d = s::sdf_round(node_field(o, n.children[0], q, material), n.a.x);
+        break;
+    case SdfKind::onion:
+        d = s::sdf_onion(node_field(o, n.children[0], q, material), n.a.x);
+        break;
     }
     return n.has_transform ? d * n.distance_scale : d;
 }

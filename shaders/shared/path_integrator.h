@@ -134,7 +134,8 @@ INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
         if (is_black(f)) continue;
         vec3 o = spawn_origin(sp, wi);
-        float visible = punctual_visibility(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX);
+        float visible =
+            punctual_visibility(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX);
         if (!(visible > 0.0f)) continue;
         result += f * li * visible;
     }

@@ -8,13 +8,16 @@
 
 SHARED_BEGIN
 
-INLINE float sdf_sign_not_zero(float x) { return x >= 0.0f ? 1.0f : -1.0f; }
+INLINE float sdf_sign_not_zero(float x) {
+    return x >= 0.0f ? 1.0f : -1.0f;
+}
 
 INLINE float sdf_encode_normal(vec3 n) {
     float l1 = abs(n.x) + abs(n.y) + abs(n.z);
     vec2 e = vec2(n.x, n.y) / l1;
     if (n.z < 0.0f)
-        e = vec2((1.0f - abs(e.y)) * sdf_sign_not_zero(e.x), (1.0f - abs(e.x)) * sdf_sign_not_zero(e.y));
+        e = vec2((1.0f - abs(e.y)) * sdf_sign_not_zero(e.x),
+                 (1.0f - abs(e.x)) * sdf_sign_not_zero(e.y));
     vec2 q = clamp(e * 0.5f + vec2(0.5f), vec2(0.0f), vec2(1.0f)) * 16383.0f + vec2(0.5f);
     uint bits = 0x40000000u | (uint(q.x) << 14u) | uint(q.y);
     return uintBitsToFloat(bits);
@@ -22,8 +25,8 @@ INLINE float sdf_encode_normal(vec3 n) {
 
 INLINE vec3 sdf_decode_normal(float u) {
     uint bits = floatBitsToUint(u);
-    vec2 e = vec2(float((bits >> 14u) & 16383u), float(bits & 16383u)) * (2.0f / 16383.0f) -
-             vec2(1.0f);
+    vec2 e =
+        vec2(float((bits >> 14u) & 16383u), float(bits & 16383u)) * (2.0f / 16383.0f) - vec2(1.0f);
     vec3 n = vec3(e.x, e.y, 1.0f - abs(e.x) - abs(e.y));
     if (n.z < 0.0f) {
         float x = (1.0f - abs(e.y)) * sdf_sign_not_zero(e.x);

@@ -10,9 +10,15 @@
 
 SHARED_BEGIN
 
-INLINE float sdf_union(float a, float b) { return min(a, b); }
-INLINE float sdf_intersection(float a, float b) { return max(a, b); }
-INLINE float sdf_difference(float a, float b) { return max(a, -b); }
+INLINE float sdf_union(float a, float b) {
+    return min(a, b);
+}
+INLINE float sdf_intersection(float a, float b) {
+    return max(a, b);
+}
+INLINE float sdf_difference(float a, float b) {
+    return max(a, -b);
+}
 
 // The notes' smin (Quilez's polynomial blend) with blend radius k > 0: equals min(a, b)
 // where |a − b| >= k, and dips below it by at most k / 4 where they are close.
@@ -21,22 +27,40 @@ INLINE float sdf_smin(float a, float b, float k) {
     return mix(b, a, h) - k * h * (1.0f - h);
 }
 
-INLINE float sdf_smax(float a, float b, float k) { return -sdf_smin(-a, -b, k); }
+INLINE float sdf_smax(float a, float b, float k) {
+    return -sdf_smin(-a, -b, k);
+}
 
-INLINE float sdf_smooth_union(float a, float b, float k) { return sdf_smin(a, b, k); }
-INLINE float sdf_smooth_intersection(float a, float b, float k) { return sdf_smax(a, b, k); }
-INLINE float sdf_smooth_difference(float a, float b, float k) { return sdf_smax(a, -b, k); }
+INLINE float sdf_smooth_union(float a, float b, float k) {
+    return sdf_smin(a, b, k);
+}
+INLINE float sdf_smooth_intersection(float a, float b, float k) {
+    return sdf_smax(a, b, k);
+}
+INLINE float sdf_smooth_difference(float a, float b, float k) {
+    return sdf_smax(a, -b, k);
+}
 
 // Which child's material a combination shows: the one whose surface is the result's.
 // 1 picks b, 0 picks a.
-INLINE float sdf_pick_union(float a, float b) { return b < a ? 1.0f : 0.0f; }
-INLINE float sdf_pick_intersection(float a, float b) { return b > a ? 1.0f : 0.0f; }
-INLINE float sdf_pick_difference(float a, float b) { return -b > a ? 1.0f : 0.0f; }
+INLINE float sdf_pick_union(float a, float b) {
+    return b < a ? 1.0f : 0.0f;
+}
+INLINE float sdf_pick_intersection(float a, float b) {
+    return b > a ? 1.0f : 0.0f;
+}
+INLINE float sdf_pick_difference(float a, float b) {
+    return -b > a ? 1.0f : 0.0f;
+}
 
 // Inflates the surface by r (rounds its edges).
-INLINE float sdf_round(float d, float r) { return d - r; }
+INLINE float sdf_round(float d, float r) {
+    return d - r;
+}
 // A shell of thickness 2t around the surface.
-INLINE float sdf_onion(float d, float t) { return abs(d) - t; }
+INLINE float sdf_onion(float d, float t) {
+    return abs(d) - t;
+}
 
 // The notes' twist: the point turns about the y axis by an angle growing with its height
 // (k radians per unit of y).

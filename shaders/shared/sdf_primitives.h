@@ -9,7 +9,9 @@
 SHARED_BEGIN
 
 // The notes' sphere: distance to the centre minus the radius.
-INLINE float sdf_sphere(vec3 p, float radius) { return length(p) - radius; }
+INLINE float sdf_sphere(vec3 p, float radius) {
+    return length(p) - radius;
+}
 
 // The notes' cube with half-extents b: outside, the distance to the nearest point of the
 // box; inside, minus the distance to the nearest face.
@@ -19,10 +21,14 @@ INLINE float sdf_box(vec3 p, vec3 b) {
 }
 
 // A box of half-extents b whose edges are rounded with radius r (r <= min(b)).
-INLINE float sdf_rounded_box(vec3 p, vec3 b, float r) { return sdf_box(p, b - vec3(r)) - r; }
+INLINE float sdf_rounded_box(vec3 p, vec3 b, float r) {
+    return sdf_box(p, b - vec3(r)) - r;
+}
 
 // Infinite cylinder about the y axis.
-INLINE float sdf_cylinder(vec3 p, float radius) { return length(vec2(p.x, p.z)) - radius; }
+INLINE float sdf_cylinder(vec3 p, float radius) {
+    return length(vec2(p.x, p.z)) - radius;
+}
 
 // Cylinder about the y axis from y = -half_height to +half_height: the 2D box distance in
 // the (radial, axial) half-plane.
@@ -75,7 +81,9 @@ INLINE float sdf_cone(vec3 p, float base_radius, float height) {
 }
 
 // Plane through the points with dot(p, n) = offset (n unit); positive on the side n points.
-INLINE float sdf_plane(vec3 p, vec3 n, float offset) { return dot(p, n) - offset; }
+INLINE float sdf_plane(vec3 p, vec3 n, float offset) {
+    return dot(p, n) - offset;
+}
 
 // Ellipsoid with semi-axes r, as a bound: (|p / r| − 1) grows at most 1 / min(r) per unit
 // of distance, so multiplying by min(r) gives a 1-Lipschitz function that is zero on the

@@ -27,10 +27,11 @@ INLINE float sdf_epsilon(float t, float scale) {
 }
 
 // The part of the ray inside the box [lo, hi], within [0, t_max].
-INLINE bool sdf_box_interval(vec3 lo, vec3 hi, vec3 origin, vec3 dir, float t_max,
-                             OUT(float) t0, OUT(float) t1) {
-    vec3 inv = vec3(1.0f / (dir.x != 0.0f ? dir.x : 1e-30f), 1.0f / (dir.y != 0.0f ? dir.y : 1e-30f),
-                    1.0f / (dir.z != 0.0f ? dir.z : 1e-30f));
+INLINE bool sdf_box_interval(vec3 lo, vec3 hi, vec3 origin, vec3 dir, float t_max, OUT(float) t0,
+                             OUT(float) t1) {
+    vec3 inv =
+        vec3(1.0f / (dir.x != 0.0f ? dir.x : 1e-30f), 1.0f / (dir.y != 0.0f ? dir.y : 1e-30f),
+             1.0f / (dir.z != 0.0f ? dir.z : 1e-30f));
     vec3 a = (lo - origin) * inv;
     vec3 b = (hi - origin) * inv;
     vec3 tn = min(a, b);

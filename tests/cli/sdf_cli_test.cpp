@@ -41,7 +41,8 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
   "sdf": [{"material": "m", "root": {"type": "union", "children": [
     {"type": "sphere", "radius": 1}, {"type": "torus", "major_radius": 1}]}}]})");
     fs::path out = dir / "out.exr";
-    RunResult r = run_lantern("render " + quoted(scene) + " --res 8x8 --spp 1 -q -o " + quoted(out));
+    RunResult r =
+        run_lantern("render " + quoted(scene) + " --res 8x8 --spp 1 -q -o " + quoted(out));
     INFO(r.output);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains("sdf[0].root.children[1]"));
@@ -49,18 +50,22 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
     CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("cli: the sdf-steps view writes the step counts, and needs SDF objects; ao refuses them") {
+TEST_CASE(
+    "cli: the sdf-steps view writes the step counts, and needs SDF objects; ao refuses them") {
     fs::path dir = lantern::test::temp_dir("cli-sdf-steps");
     fs::path out = dir / "steps.exr";
     std::string scene = quoted(fs::path(lantern::test::source_path("scenes/sdf/cube-grid.json")));
-    RunResult r = run_lantern("render " + scene + " --integrator sdf-steps --backend embree"
-                              " --res 16x16 --spp 1 -q -o " + quoted(out));
+    RunResult r = run_lantern("render " + scene +
+                              " --integrator sdf-steps --backend embree"
+                              " --res 16x16 --spp 1 -q -o " +
+                              quoted(out));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     lantern::ExrFile exr = lantern::read_exr(out.string());
     bool has_steps = false;
     for (const auto& layer : exr.layers)
-        for (const auto& c : layer.channels) has_steps = has_steps || c == "steps";
+        for (const auto& c : layer.channels)
+            has_steps = has_steps || c == "steps";
     CHECK(has_steps);
     RunResult none = run_lantern("render --integrator sdf-steps --res 8x8 --spp 1 -q -o " +
                                  quoted(dir / "box.exr"));

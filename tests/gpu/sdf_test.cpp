@@ -85,7 +85,8 @@ TEST_CASE("sdf trees: the generated GLSL computes the CPU evaluator's field", "[
     for (uint32_t object = 0; object < 2; ++object) {
         const SdfObject& o = scene.sdf_objects[object];
         std::vector<glm::vec4> points(count);
-        for (auto& p : points) p = glm::vec4(u(rng), u(rng), u(rng), 0.0f);
+        for (auto& p : points)
+            p = glm::vec4(u(rng), u(rng), u(rng), 0.0f);
         vk::Buffer buffer(ctx, count * sizeof(glm::vec4), "points");
         buffer.upload_vector(points);
         pipeline.bind({&buffer});
@@ -114,7 +115,8 @@ TEST_CASE("sdf trees: the generated GLSL computes the CPU evaluator's field", "[
 
 TEST_CASE("sdf scenes: the GPU renders the demo scenes as Embree does", "[sdf]") {
     for (const char* name : {"csg", "smooth-blend", "twisted-box", "cube-grid", "soft-shadows"}) {
-        Scene scene = load_scene_file(test::source_path(std::string("scenes/sdf/") + name + ".json"));
+        Scene scene =
+            load_scene_file(test::source_path(std::string("scenes/sdf/") + name + ".json"));
         scene.film.width = scene.film.height = 32;
         for (const char* integrator : {"whitted", "path"}) {
             scene.integrator = integrator;

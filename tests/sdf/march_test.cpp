@@ -62,7 +62,8 @@ TEST_CASE("sdf march: the notes' soft shadows and SDF ambient occlusion", "[sdf]
         for (float x : {0.75f, 0.85f, 0.95f, 1.05f}) {
             glm::vec3 p(x, 0.001f, 0.0f);
             glm::vec3 to_light = glm::vec3(0, 3, 0) - p;
-            float s = m.sdf_soft_shadow(p, glm::normalize(to_light), glm::length(to_light), 8.0f, improved);
+            float s = m.sdf_soft_shadow(p, glm::normalize(to_light), glm::length(to_light), 8.0f,
+                                        improved);
             INFO("x " << x << " improved " << improved << ": " << s);
             CHECK(s > previous);
             CHECK(s <= 1.0f);

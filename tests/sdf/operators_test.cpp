@@ -12,8 +12,10 @@ using test::sdf_object;
 
 namespace {
 
-const char* sphere_a = R"({"type": "sphere", "radius": 0.7, "transform": {"translate": [-0.4, 0, 0]}})";
-const char* box_b = R"({"type": "box", "half_size": [0.5, 0.6, 0.4], "material": "n", "transform": {"translate": [0.3, 0.1, 0]}})";
+const char* sphere_a =
+    R"({"type": "sphere", "radius": 0.7, "transform": {"translate": [-0.4, 0, 0]}})";
+const char* box_b =
+    R"({"type": "box", "half_size": [0.5, 0.6, 0.4], "material": "n", "transform": {"translate": [0.3, 0.1, 0]}})";
 
 std::string combine(const std::string& type, const std::string& extra = "") {
     return R"({"type": ")" + type + R"(", )" + extra + R"("children": [)" + sphere_a + ", " +
@@ -60,11 +62,15 @@ TEST_CASE("sdf operators: smooth blends stay within k/4 and tend to the sharp on
 
 TEST_CASE("sdf operators: rounding, onion shells and repetition", "[sdf]") {
     SdfObject box = sdf_object(R"({"type": "box", "half_size": [0.5, 0.5, 0.5]})");
-    SdfObject rounded = sdf_object(R"({"type": "round", "radius": 0.1, "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
-    SdfObject onion = sdf_object(R"({"type": "onion", "thickness": 0.05, "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
-    SdfObject grid = sdf_object(R"({"type": "repeat", "period": [2, 0, 3], "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})",
-                                R"("bounds": {"min": [-10, -1, -10], "max": [10, 1, 10]}, )");
-    SdfObject limited = sdf_object(R"({"type": "repeat_limited", "period": [2, 0, 0], "copies": [2, 0, 0], "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
+    SdfObject rounded = sdf_object(
+        R"({"type": "round", "radius": 0.1, "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
+    SdfObject onion = sdf_object(
+        R"({"type": "onion", "thickness": 0.05, "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
+    SdfObject grid = sdf_object(
+        R"({"type": "repeat", "period": [2, 0, 3], "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})",
+        R"("bounds": {"min": [-10, -1, -10], "max": [10, 1, 10]}, )");
+    SdfObject limited = sdf_object(
+        R"({"type": "repeat_limited", "period": [2, 0, 0], "copies": [2, 0, 0], "child": {"type": "box", "half_size": [0.5, 0.5, 0.5]}})");
     for (glm::vec3 p : random_points(10000, 3.0f, 8)) {
         float f = sdf::field(box, p);
         CHECK(sdf::field(rounded, p) == f - 0.1f);
@@ -74,21 +80,24 @@ TEST_CASE("sdf operators: rounding, onion shells and repetition", "[sdf]") {
         if (std::abs(p.x) < 1.0f && std::abs(p.z) < 1.5f) CHECK(sdf::field(grid, p) == f);
         // Bounded repetition: copies at x = -4..4; beyond, the field is the last copy's.
         if (p.x > 4.0f - 1.0f)
-            CHECK(sdf::field(limited, p) == Approx(sdf::field(box, p - glm::vec3(4, 0, 0))).margin(1e-6));
+            CHECK(sdf::field(limited, p) ==
+                  Approx(sdf::field(box, p - glm::vec3(4, 0, 0))).margin(1e-6));
     }
     CHECK(limited.bounds_min.x == Approx(-4.5f));
     CHECK(limited.bounds_max.x == Approx(4.5f));
 }
 
 TEST_CASE("sdf operators: distorted fields change no faster than their Lipschitz factor", "[sdf]") {
-    for (const std::string node :
-         {R"({"type": "twist", "rate": 1.5, "child": {"type": "box", "half_size": [0.6, 1.5, 0.6]}})",
-          R"({"type": "bend", "rate": 0.8, "child": {"type": "box", "half_size": [1.5, 0.3, 0.4]}})",
-          R"({"type": "displace", "amplitude": 0.1, "frequency": 4, "child": {"type": "sphere", "radius": 1}})"}) {
+    for (
+        const std::string node :
+        {R"({"type": "twist", "rate": 1.5, "child": {"type": "box", "half_size": [0.6, 1.5, 0.6]}})",
+         R"({"type": "bend", "rate": 0.8, "child": {"type": "box", "half_size": [1.5, 0.3, 0.4]}})",
+         R"({"type": "displace", "amplitude": 0.1, "frequency": 4, "child": {"type": "sphere", "radius": 1}})"}) {
         SdfObject o = sdf_object(node);
         INFO(node << ": lipschitz " << o.lipschitz);
         CHECK(o.lipschitz > 1.0f);
-        std::vector<glm::vec3> ps = random_points(5000, 2.0f, 9), qs = random_points(5000, 0.05f, 10);
+        std::vector<glm::vec3> ps = random_points(5000, 2.0f, 9),
+                               qs = random_points(5000, 0.05f, 10);
         float worst = 0.0f;
         for (size_t i = 0; i < ps.size(); ++i) {
             glm::vec3 q = ps[i] + qs[i];

@@ -19,8 +19,8 @@ namespace lantern::test {
 // A scene with one material "m" and one SDF object whose root is `node` (JSON text).
 inline Scene sdf_scene(const std::string& node, const std::string& object_extra = "") {
     std::string text = R"({"materials": {"m": {"type": "diffuse"}, "n": {"type": "mirror"}},
-                           "sdf": [{"material": "m", )" + object_extra +
-                       R"("root": )" + node + "}]}";
+                           "sdf": [{"material": "m", )" +
+                       object_extra + R"("root": )" + node + "}]}";
     return load_scene_json(text, "test.json", "");
 }
 
@@ -32,7 +32,8 @@ inline std::vector<glm::vec3> random_points(size_t n, float extent, uint32_t see
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(-extent, extent);
     std::vector<glm::vec3> out(n);
-    for (auto& p : out) p = glm::vec3(u(rng), u(rng), u(rng));
+    for (auto& p : out)
+        p = glm::vec3(u(rng), u(rng), u(rng));
     return out;
 }
 
@@ -57,7 +58,8 @@ inline double ellipsoid_distance(glm::dvec3 p, glm::dvec3 r) {
     }
     double t = 0.5 * (lo + hi);
     glm::dvec3 x;
-    for (int i = 0; i < 3; ++i) x[i] = r[i] * r[i] * q[i] / (t + r[i] * r[i]);
+    for (int i = 0; i < 3; ++i)
+        x[i] = r[i] * r[i] * q[i] / (t + r[i] * r[i]);
     double d = glm::length(q - x);
     glm::dvec3 w = q / r;
     return glm::dot(w, w) < 1.0 ? -d : d;

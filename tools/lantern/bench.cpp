@@ -79,7 +79,8 @@ const std::vector<BenchSection>& bench_sections() {
         {"radiosity", "form factors/s with visibility GPU vs Embree, solve times, patch counts, "
                       "closed-form accuracy", bench_radiosity},
         {"sdf", "SDF demo scenes: ms per frame GPU vs Embree, mean sphere-tracing steps per "
-                "camera ray", bench_sdf},
+                "camera ray",
+         bench_sdf},
     };
     return table;
 }

@@ -61,10 +61,14 @@ void bench_sdf(BenchEnv& env) {
         });
         env.report.add({"sdf", label, "ms/frame", "gpu (wall)", gpu_s * 1e3, "ms"});
         env.report.add({"sdf", label, "ms/frame", "embree", cpu_s * 1e3, "ms"});
-        env.report.add({"sdf", label, "steps/camera ray", "gpu", mean_steps(gpu_layers, false), "steps"});
-        env.report.add({"sdf", label, "steps/camera ray", "embree", mean_steps(cpu_layers, false), "steps"});
-        env.report.add({"sdf", label, "steps/marching ray", "gpu", mean_steps(gpu_layers, true), "steps"});
-        env.report.add({"sdf", label, "steps/marching ray", "embree", mean_steps(cpu_layers, true), "steps"});
+        env.report.add(
+            {"sdf", label, "steps/camera ray", "gpu", mean_steps(gpu_layers, false), "steps"});
+        env.report.add(
+            {"sdf", label, "steps/camera ray", "embree", mean_steps(cpu_layers, false), "steps"});
+        env.report.add(
+            {"sdf", label, "steps/marching ray", "gpu", mean_steps(gpu_layers, true), "steps"});
+        env.report.add(
+            {"sdf", label, "steps/marching ray", "embree", mean_steps(cpu_layers, true), "steps"});
     }
 }
 
