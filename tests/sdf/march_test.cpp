@@ -76,3 +76,22 @@ TEST_CASE("sdf march: the notes' soft shadows and SDF ambient occlusion", "[sdf]
     CHECK(m.sdf_ambient_occlusion({4, 0.001f, 4}, up, 0.5f) == Approx(1.0f).margin(1e-3));
     CHECK(m.sdf_ambient_occlusion({0.45f, 0.001f, 0}, up, 0.8f) < 0.8f);
 }
+
+TEST_CASE("sdf march: tetrahedron and central-difference normals are the gradient", "[sdf]") {
+    const char* torus = R"({"type": "torus", "major_radius": 1, "minor_radius": 0.3})";
+    for (const char* normals : {"tetrahedron", "central"}) {
+        std::vector<SdfObject> objects = {
+            sdf_object(torus, std::string(R"("normals": ")") + normals + "\", ")};
+        sdf::Marcher m = marcher_of(objects);
+        for (glm::vec3 p : test::random_points(200, 1.5f, 4)) {
+            glm::vec2 radial = glm::normalize(glm::vec2(p.x, p.z));
+            glm::vec3 ring(radial.x, 0.0f, radial.y);
+            // The nearest surface point's outward normal: from the ring towards p.
+            glm::vec3 exact = glm::normalize(p - ring);
+            glm::vec3 on_surface = ring + 0.3f * exact;
+            glm::vec3 n = m.sdf_normal(0, on_surface, 1e-4f);
+            INFO(normals);
+            CHECK(glm::dot(n, exact) > 0.9999f);
+        }
+    }
+}
