@@ -5,6 +5,8 @@
 #include "io/compare.h"
 #include "scene/loader.h"
 
+#include <vector>
+
 namespace lantern::cli {
 
 namespace {
@@ -29,7 +31,11 @@ double mean_steps(const std::vector<ImageLayer>& layers, bool marching_only) {
 } // namespace
 
 void bench_sdf(BenchEnv& env) {
-    for (const char* name : {"csg", "smooth-blend", "twisted-box", "cube-grid", "soft-shadows"}) {
+    // --quick (the ctest smoke run) validates one scene; tests/gpu/sdf_test.cpp checks all.
+    std::vector<const char*> names = {"csg", "smooth-blend", "twisted-box", "cube-grid",
+                                      "soft-shadows"};
+    if (env.options.quick) names.resize(1);
+    for (const char* name : names) {
         Scene scene = load_scene_file(std::string(LANTERN_SCENES_DIR) + "/sdf/" + name + ".json");
         uint32_t size = env.options.quick ? 32 : 128;
         scene.film.width = scene.film.height = size;
