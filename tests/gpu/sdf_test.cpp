@@ -15,6 +15,8 @@
 #include "vk/pipeline.h"
 #include "vk/shader_compiler.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <random>
 
 using namespace lantern;
@@ -165,5 +167,34 @@ TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows the
     INFO("view relative MSE " << d.relative_mse);
     CHECK(d.relative_mse <= 1e-2);
     CHECK(d.mean_b > 0.0);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sdf]") {
+    // The materials showcase with each analytic sphere replaced by the same SDF sphere.
+    Scene analytic = load_scene_file(test::source_path("scenes/materials-showcase.json"));
+    analytic.film.width = analytic.film.height = 32;
+    Scene scene = analytic;
+    for (const Sphere& s : scene.spheres) {
+        SdfObject o;
+        SdfNode n;
+        n.kind = SdfKind::sphere;
+        n.a.x = s.radius;
+        n.material = s.material;
+        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), s.center));
+        o.nodes.push_back(n);
+        sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
+        scene.sdf_objects.push_back(o);
+    }
+    scene.spheres.clear();
+    Image gpu = test::render_gpu(scene, 4);
+    Image cpu = test::render_embree(scene, 4);
+    Image reference = test::render_embree(analytic, 4);
+    ImageDiff backends = compare_images(gpu, cpu);
+    ImageDiff shapes = compare_images(cpu, reference);
+    INFO("GPU vs Embree relative MSE " << backends.relative_mse << "; SDF vs analytic spheres "
+                                       << shapes.relative_mse);
+    CHECK(backends.relative_mse <= 1e-3);
+    CHECK(shapes.relative_mse <= 1e-2);
     CHECK_NO_VALIDATION_MESSAGES();
 }
