@@ -222,7 +222,7 @@ class SdfReader {
         if (!adaptive && (f.has("max_depth") || f.has("flatness")))
             f.fail_at_key(f.has("max_depth") ? "max_depth" : "flatness",
                           "'max_depth' and 'flatness' are for the adaptive method");
-        float count = 16.0f;
+        float count = 50.0f; // the notes: "in the demo, 50 steps suffices"
         float flatness = 1e-3f;
         if (auto s = f.find("segments")) count = float(s->as_integer(1, 1024));
         if (adaptive) {
