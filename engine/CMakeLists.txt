@@ -39,6 +39,9 @@ add_custom_command(
 lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glslang::glslang
                glslang::SPIRV glslang::glslang-default-resource-limits)
 lantern_module(radiosity DEPS lantern_scene)
-lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders lantern_radiosity lantern_sdf)
+lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders lantern_radiosity)
+lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb lantern_radiosity)
+# SDF trees: code generation for the GPU path tracer, the evaluator for the Embree reference.
 lantern_module(sdf DEPS lantern_scene)
-lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb lantern_radiosity lantern_sdf)
+target_link_libraries(lantern_gpu PUBLIC lantern_sdf)
+target_link_libraries(lantern_cpu PUBLIC lantern_sdf)

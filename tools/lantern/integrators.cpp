@@ -11,16 +11,6 @@ namespace lantern::cli {
 
 namespace {
 
-// Only the path-tracing kernel compiles a scene's SDF functions; the other integrators
-// would render its SDF objects as if they were not there.
-void reject_sdf_objects(const Scene& scene, const char* integrator) {
-    if (!scene.sdf_objects.empty())
-        throw InputError(scene.source, "sdf", 0, 0,
-                         std::string("the ") + integrator +
-                             " integrator does not render SDF objects (path, whitted and "
-                             "sdf-steps do)");
-}
-
 RenderOutput render_path(const Scene& scene, Backend backend, vk::Context* ctx,
                          const RenderOptions& options) {
     RenderOutput out;
@@ -69,6 +59,14 @@ RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* 
 
 } // namespace
 
+void reject_sdf_objects(const Scene& scene, const char* integrator) {
+    if (!scene.sdf_objects.empty())
+        throw InputError(scene.source, "sdf", 0, 0,
+                         std::string("the ") + integrator +
+                             " integrator does not render SDF objects (path, whitted and "
+                             "sdf-steps do)");
+}
+
 const std::vector<IntegratorEntry>& integrators() {
     static const std::vector<IntegratorEntry> table = {
         {"path",
@@ -86,17 +84,11 @@ const std::vector<IntegratorEntry>& integrators() {
         {"ao",
          "ray-traced ambient occlusion (the notes' A_p by Monte Carlo) at the first hit: "
          "integrator.ao_samples rays per sample within ao_distance; grey image and 'ao' layer",
-         [](const Scene& s, Backend b, vk::Context* c, const RenderOptions& o) {
-             reject_sdf_objects(s, "ao");
-             return render_ao(s, b, c, o);
-         }},
+         render_ao},
         {"ssao",
          "screen-space ambient occlusion from a G-buffer: ao_samples kernel points within "
          "ao_radius, range check, falloff, depth-aware blur; grey image and 'ao' layer",
-         [](const Scene& s, Backend b, vk::Context* c, const RenderOptions& o) {
-             reject_sdf_objects(s, "ssao");
-             return render_ssao(s, b, c, o);
-         }},
+         render_ssao},
         {"sdf-steps",
          "the notes' step-count view of sphere tracing: each camera ray's SDF steps as a heat "
          "ramp (black none, yellow 64 or more); the mean is the 'steps' layer",

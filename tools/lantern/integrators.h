@@ -32,4 +32,8 @@ const std::vector<IntegratorEntry>& integrators();
 // Throws InputError naming the known ones when `name` is not among them.
 const IntegratorEntry& find_integrator(const std::string& name);
 
+// Only the path-tracing kernel compiles a scene's SDF functions; the other integrators
+// would render its SDF objects as if they were not there, so they call this first.
+void reject_sdf_objects(const Scene& scene, const char* integrator);
+
 } // namespace lantern::cli
