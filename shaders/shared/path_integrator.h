@@ -204,17 +204,19 @@ INLINE void clear_aov(OUT(FirstHit) a) {
     a.steps = 0.0f;
 }
 
-// The camera ray's query, counting its sphere-tracing steps into the AOV.
-INLINE bool trace_camera_ray(vec3 origin, vec3 dir, OUT(float) t, OUT(uint) prim_index,
-                             OUT(float) u, OUT(float) v, INOUT(FirstHit) aov) {
+// A ray's closest hit; for the camera ray (`camera`), its sphere-tracing steps go into
+// the AOV. One call site of the traversal per integrator loop: a second copy of it, inlined,
+// slows the triangle-only kernel on lavapipe.
+INLINE bool trace_counted(bool camera, vec3 origin, vec3 dir, OUT(float) t, OUT(uint) prim_index,
+                          OUT(float) u, OUT(float) v, INOUT(FirstHit) aov) {
 #ifdef SDF_CONTEXT
-    sdf_steps_reset();
-    bool hit = trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
-    aov.steps = float(sdf_steps_read());
-    return hit;
-#else
-    return trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+    if (camera) sdf_steps_reset();
 #endif
+    bool hit = trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+#ifdef SDF_CONTEXT
+    if (camera) aov.steps = float(sdf_steps_read());
+#endif
+    return hit;
 }
 
 // The ambient term's occlusion: the notes' SDF march along the normal when the scene asks
@@ -242,9 +244,7 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         uint prim_index;
         float u;
         float v;
-        bool hit = bounce == 0u ? trace_camera_ray(origin, dir, t, prim_index, u, v, aov)
-                                : trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
-        if (!hit) {
+        if (!trace_counted(bounce == 0u, origin, dir, t, prim_index, u, v, aov)) {
             float w = 1.0f;
             if (!prev_delta && environment_has_map())
                 w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
@@ -321,9 +321,7 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         uint prim_index;
         float u;
         float v;
-        bool hit = first ? trace_camera_ray(r.origin, r.dir, t, prim_index, u, v, aov)
-                         : trace_closest(r.origin, r.dir, FLOAT_MAX, t, prim_index, u, v);
-        if (!hit) {
+        if (!trace_counted(first, r.origin, r.dir, t, prim_index, u, v, aov)) {
             radiance += r.weight * environment_radiance(r.dir);
             first = false;
             continue;
@@ -385,7 +383,9 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
     return radiance;
 }
 
-// ---- the notes' step-count view ----
+// ---- the notes' step-count view (a scene with SDF objects only) ----
+
+#ifdef SDF_CONTEXT
 
 // A heat ramp of a camera ray's sphere-tracing steps: black (none) through blue and red to
 // yellow at SDF_STEPS_VIEW_MAX or more.
@@ -403,9 +403,10 @@ INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
     uint prim_index;
     float u;
     float v;
-    if (trace_camera_ray(origin, dir, t, prim_index, u, v, aov)) aov.depth = t;
+    if (trace_counted(true, origin, dir, t, prim_index, u, v, aov)) aov.depth = t;
     return steps_color(aov.steps);
 }
+#endif
 
 // The sums over samples [sample_begin, sample_begin + sample_count) of pixel (x, y): of
 // radiance, and of the AOVs (albedo and camera-ray steps; normal and depth). A non-finite
@@ -424,8 +425,10 @@ INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
         vec3 c;
         if (frame.integrator == INTEGRATOR_WHITTED)
             c = whitted_radiance(origin, dir, key, aov);
+#ifdef SDF_CONTEXT
         else if (frame.integrator == INTEGRATOR_SDF_STEPS)
             c = steps_view(origin, dir, aov);
+#endif
         else
             c = path_radiance(origin, dir, key, aov);
         radiance_sum += finite_or_black(c);
