@@ -134,9 +134,15 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.sphere_count = uint32_t(scene.spheres.size());
     for (size_t k = 0; k < scene.sdf_objects.size(); ++k) {
         const SdfObject& o = scene.sdf_objects[k];
+        // A hair of room: a surface that touches its (tight) box must not be lost to
+        // rounding where the march reaches the box's far face.
+        glm::vec3 extent = o.bounds_max - o.bounds_min;
+        glm::vec3 far = glm::max(glm::abs(o.bounds_min), glm::abs(o.bounds_max));
+        float reach = glm::max(far.x, glm::max(far.y, far.z));
+        glm::vec3 pad = 1e-4f * extent + glm::vec3(1e-5f * (1.0f + reach));
         GpuPrimitive p;
-        p.p0 = glm::vec4(o.bounds_min, uint_bits(shader::PRIM_SDF));
-        p.p1 = glm::vec4(o.bounds_max, uint_bits(o.nodes[o.root].material));
+        p.p0 = glm::vec4(o.bounds_min - pad, uint_bits(shader::PRIM_SDF));
+        p.p1 = glm::vec4(o.bounds_max + pad, uint_bits(o.nodes[o.root].material));
         p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f,
                          uint_bits(uint32_t(flat.primitives.size())));
         flat.primitives.push_back(p);

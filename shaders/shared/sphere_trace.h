@@ -41,10 +41,46 @@ INLINE bool sdf_box_interval(vec3 lo, vec3 hi, vec3 origin, vec3 dir, float t_ma
     return t0 <= t1;
 }
 
+// Polishes a hit of the march at t, where f = side · field is in [0, eps): the march stops
+// up to eps short of the surface, farther than the offset of a secondary ray's origin
+// (shared/surface.h), so a ray refracted from there would start outside and hit the same
+// surface again. First more sphere-tracing steps, which never cross the surface, until f is
+// a thousandth of eps (one or two steps unless the ray is grazing); failing that, brackets
+// the crossing between t and t + 4·eps and narrows it, alternating regula falsi and
+// bisection, and returns the end nearer the surface. A ray that does not cross within the
+// bracket (very grazing, or a solid thinner than it) keeps its t.
+INLINE float sdf_refine_hit(uint object, vec3 origin, vec3 dir, float side, float t, float f,
+                            float eps) {
+    for (uint i = 0u; i < 16u && f > 1e-3f * eps; ++i) {
+        t += f;
+        f = side * sdf_object_distance(object, origin + t * dir);
+    }
+    if (f <= 1e-3f * eps) return t;
+    float ta = t;
+    float fa = f;
+    float tb = t + 4.0f * eps;
+    float fb = side * sdf_object_distance(object, origin + tb * dir);
+    if (!(fb < 0.0f)) return t;
+    for (uint i = 0u; i < 10u; ++i) {
+        float tm = (i & 1u) == 0u ? ta + (tb - ta) * fa / (fa - fb) : 0.5f * (ta + tb);
+        if (!(tm > ta && tm < tb)) tm = 0.5f * (ta + tb);
+        float fm = side * sdf_object_distance(object, origin + tm * dir);
+        if (fm >= 0.0f) {
+            ta = tm;
+            fa = fm;
+        } else {
+            tb = tm;
+            fb = fm;
+        }
+    }
+    return fa <= -fb ? ta : tb;
+}
+
 // Marches object `object` along origin + t·dir over [t0, t1]. The march follows the field
 // on the side of the surface it starts on (so refracted rays find their way out), and a
 // ray that starts on the surface (a secondary ray, t0 = 0) first has to leave it before a
-// hit counts. Gives up after SDF_MAX_STEPS (the notes' step limit: a miss).
+// hit counts. Gives up after SDF_MAX_STEPS (the notes' step limit: a miss). A hit is
+// polished by sdf_refine_hit (its evaluations are not counted as steps).
 INLINE bool sdf_march(uint object, vec3 origin, vec3 dir, float t0, float t1, OUT(float) t_hit) {
     float scale = 1.0f + max(max(abs(origin.x), abs(origin.y)), abs(origin.z));
     float t = t0;
@@ -64,7 +100,7 @@ INLINE bool sdf_march(uint object, vec3 origin, vec3 dir, float t0, float t1, OU
         if (leaving) {
             leaving = f < eps;
         } else if (f < eps) {
-            t_hit = t;
+            t_hit = sdf_refine_hit(object, origin, dir, side, t, f, eps);
             return true;
         }
         t += max(f, leaving ? eps : 0.0f);

@@ -2,6 +2,8 @@
 // misses against the closed form, marching out of a surface and inside a solid, normals,
 // the notes' soft shadows and SDF ambient occlusion.
 #include "sdf/marcher.h"
+#include "scene/flat_scene.h"
+#include "shared/surface.h"
 #include "sdf_test_util.h"
 
 using namespace lantern;
@@ -94,4 +96,43 @@ TEST_CASE("sdf march: tetrahedron and central-difference normals are the gradien
             CHECK(glm::dot(n, exact) > 0.9999f);
         }
     }
+}
+
+TEST_CASE("sdf march: rays leaving a hit point do not hit the surface again", "[sdf]") {
+    // Hit points lie within the relative epsilon of the surface, on either side; a ray
+    // spawned from one (offset as the integrators do, shared/surface.h) must reach the
+    // far side of the solid (inwards) or escape (outwards). The sphere's box is tight: its
+    // far pole touches the box's face (flatten_scene pads it a hair).
+    Scene scene = test::sdf_scene(
+        R"({"type": "sphere", "radius": 1, "transform": {"translate": [0, 0, 5]}})");
+    FlatScene flat = flatten_scene(scene);
+    const std::vector<SdfObject>& objects = flat.sdf_objects;
+    sdf::Marcher m = marcher_of(objects);
+    shader::GpuPrimitive prim = flat.primitives.back();
+    size_t hits = 0, self_hits = 0, escapes_missed = 0;
+    // Down to a cosine of incidence of 0.1 (very grazing rays may keep a hit short of the
+    // surface: shared/sphere_trace.h, sdf_refine_hit).
+    for (float y = 0.0f; y < 0.995f; y += 0.0007f) {
+        glm::vec3 o(0, y, -5), d(0, 0, 1);
+        float t, u, v;
+        if (!m.sdf_intersect_primitive(prim, o, d, 1e30f, t, u, v)) continue;
+        ++hits;
+        glm::vec3 p = o + t * d;
+        glm::vec3 n = shader::sdf_decode_normal(u);
+        glm::vec3 inward = glm::normalize(d - 0.3f * n);
+        float t2;
+        if (m.sdf_intersect_primitive(prim, shader::offset_origin(p, -n), inward, 1e30f, t2, u, v)) {
+            if (t2 < 1e-2f) ++self_hits;
+        } else {
+            ++self_hits; // lost inside
+        }
+        glm::vec3 outward = glm::reflect(d, n);
+        if (m.sdf_intersect_primitive(prim, shader::offset_origin(p, n), outward, 1e30f, t2, u, v))
+            ++escapes_missed;
+    }
+    INFO(hits << " hits, " << self_hits << " inward rays hit their own start, " << escapes_missed
+              << " reflected rays hit the sphere again");
+    CHECK(hits > 1000);
+    CHECK(self_hits == 0);
+    CHECK(escapes_missed == 0);
 }
