@@ -41,46 +41,10 @@ INLINE bool sdf_box_interval(vec3 lo, vec3 hi, vec3 origin, vec3 dir, float t_ma
     return t0 <= t1;
 }
 
-// Polishes a hit of the march at t, where f = side · field is in [0, eps): the march stops
-// up to eps short of the surface, farther than the offset of a secondary ray's origin
-// (shared/surface.h), so a ray refracted from there would start outside and hit the same
-// surface again. First more sphere-tracing steps, which never cross the surface, until f is
-// a thousandth of eps (one or two steps unless the ray is grazing); failing that, brackets
-// the crossing between t and t + 4·eps and narrows it, alternating regula falsi and
-// bisection, and returns the end nearer the surface. A ray that does not cross within the
-// bracket (very grazing, or a solid thinner than it) keeps its t.
-INLINE float sdf_refine_hit(uint object, vec3 origin, vec3 dir, float side, float t, float f,
-                            float eps) {
-    for (uint i = 0u; i < 16u && f > 1e-3f * eps; ++i) {
-        t += f;
-        f = side * sdf_object_distance(object, origin + t * dir);
-    }
-    if (f <= 1e-3f * eps) return t;
-    float ta = t;
-    float fa = f;
-    float tb = t + 4.0f * eps;
-    float fb = side * sdf_object_distance(object, origin + tb * dir);
-    if (!(fb < 0.0f)) return t;
-    for (uint i = 0u; i < 10u; ++i) {
-        float tm = (i & 1u) == 0u ? ta + (tb - ta) * fa / (fa - fb) : 0.5f * (ta + tb);
-        if (!(tm > ta && tm < tb)) tm = 0.5f * (ta + tb);
-        float fm = side * sdf_object_distance(object, origin + tm * dir);
-        if (fm >= 0.0f) {
-            ta = tm;
-            fa = fm;
-        } else {
-            tb = tm;
-            fb = fm;
-        }
-    }
-    return fa <= -fb ? ta : tb;
-}
-
 // Marches object `object` along origin + t·dir over [t0, t1]. The march follows the field
 // on the side of the surface it starts on (so refracted rays find their way out), and a
 // ray that starts on the surface (a secondary ray, t0 = 0) first has to leave it before a
-// hit counts. Gives up after SDF_MAX_STEPS (the notes' step limit: a miss). A hit is
-// polished by sdf_refine_hit (its evaluations are not counted as steps).
+// hit counts. Gives up after SDF_MAX_STEPS (the notes' step limit: a miss).
 INLINE bool sdf_march(uint object, vec3 origin, vec3 dir, float t0, float t1, OUT(float) t_hit) {
     float scale = 1.0f + max(max(abs(origin.x), abs(origin.y)), abs(origin.z));
     float t = t0;
@@ -100,7 +64,7 @@ INLINE bool sdf_march(uint object, vec3 origin, vec3 dir, float t0, float t1, OU
         if (leaving) {
             leaving = f < eps;
         } else if (f < eps) {
-            t_hit = sdf_refine_hit(object, origin, dir, side, t, f, eps);
+            t_hit = t;
             return true;
         }
         t += max(f, leaving ? eps : 0.0f);
@@ -110,10 +74,10 @@ INLINE bool sdf_march(uint object, vec3 origin, vec3 dir, float t0, float t1, OU
     return false;
 }
 
-// Unit outward normal from the field's gradient, by central differences (six samples) or
-// the tetrahedron trick (four samples at the corners of a tetrahedron, whose weighted sum
-// is the gradient up to a constant).
-INLINE vec3 sdf_normal(uint object, vec3 p, float h) {
+// The field's gradient, by central differences (six samples) or the tetrahedron trick
+// (four samples at the corners k_i of a tetrahedron: Σ k_i f(p + h k_i) = 4h ∇f to first
+// order, as Σ k_i k_iᵀ = 4I).
+INLINE vec3 sdf_gradient(uint object, vec3 p, float h) {
     if (sdf_object_normals(object) == SDF_NORMALS_CENTRAL) {
         vec3 g = vec3(sdf_object_distance(object, p + vec3(h, 0.0f, 0.0f)) -
                           sdf_object_distance(object, p - vec3(h, 0.0f, 0.0f)),
@@ -121,8 +85,7 @@ INLINE vec3 sdf_normal(uint object, vec3 p, float h) {
                           sdf_object_distance(object, p - vec3(0.0f, h, 0.0f)),
                       sdf_object_distance(object, p + vec3(0.0f, 0.0f, h)) -
                           sdf_object_distance(object, p - vec3(0.0f, 0.0f, h)));
-        float len = length(g);
-        return len > 0.0f ? g / len : vec3(0.0f, 1.0f, 0.0f);
+        return g / (2.0f * h);
     }
     vec3 k0 = vec3(1.0f, -1.0f, -1.0f);
     vec3 k1 = vec3(-1.0f, -1.0f, 1.0f);
@@ -132,6 +95,12 @@ INLINE vec3 sdf_normal(uint object, vec3 p, float h) {
              k1 * sdf_object_distance(object, p + h * k1) +
              k2 * sdf_object_distance(object, p + h * k2) +
              k3 * sdf_object_distance(object, p + h * k3);
+    return g / (4.0f * h);
+}
+
+// Unit outward normal: the normalised gradient.
+INLINE vec3 sdf_normal(uint object, vec3 p, float h) {
+    vec3 g = sdf_gradient(object, p, h);
     float len = length(g);
     return len > 0.0f ? g / len : vec3(0.0f, 1.0f, 0.0f);
 }
@@ -151,7 +120,23 @@ INLINE bool sdf_intersect_primitive(GpuPrimitive prim, vec3 origin, vec3 dir, fl
     vec3 p = origin + th * dir;
     float scale = 1.0f + max(max(abs(p.x), abs(p.y)), abs(p.z));
     float h = max(SDF_EPS_REL * th, 1e-4f * scale);
-    vec3 n = sdf_normal(object, p, h);
+    vec3 g = sdf_gradient(object, p, h);
+    float len = length(g);
+    vec3 n = len > 0.0f ? g / len : vec3(0.0f, 1.0f, 0.0f);
+    // The march stops up to its epsilon short of the surface: farther than a secondary
+    // ray's origin offset (shared/surface.h), so a ray refracted from there would start
+    // outside and hit the same surface again. One Newton step along the ray onto the zero
+    // set fixes that, where the ray meets the surface at a cosine of 0.1 or more (grazing
+    // hits keep the march's point).
+    float slope = dot(g, dir);
+    if (abs(slope) >= 0.1f * len) {
+        float dt = -sdf_object_distance(object, p) / slope;
+        if (dt > 0.0f && dt < 10.0f * h) {
+            th += dt;
+            p = origin + th * dir;
+        }
+    }
+    if (!(th < t_max)) return false;
     t = th;
     u = sdf_encode_normal(n);
     v = float(sdf_object_material(object, p));

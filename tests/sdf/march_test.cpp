@@ -110,8 +110,8 @@ TEST_CASE("sdf march: rays leaving a hit point do not hit the surface again", "[
     sdf::Marcher m = marcher_of(objects);
     shader::GpuPrimitive prim = flat.primitives.back();
     size_t hits = 0, self_hits = 0, escapes_missed = 0;
-    // Down to a cosine of incidence of 0.1 (very grazing rays may keep a hit short of the
-    // surface: shared/sphere_trace.h, sdf_refine_hit).
+    // Down to a cosine of incidence of 0.1 (more grazing rays keep the march's point, short
+    // of the surface: shared/sphere_trace.h, sdf_intersect_primitive).
     for (float y = 0.0f; y < 0.995f; y += 0.0007f) {
         glm::vec3 o(0, y, -5), d(0, 0, 1);
         float t, u, v;
