@@ -10,7 +10,8 @@
 //   uint sdf_object_normals(uint object);           // SDF_NORMALS_*
 //   float sdf_scene_distance(vec3 p);               // min over every object
 //   uint sdf_steps_taken;                            // a counter the march adds to
-// GLSL gets them from the generated scene file (engine/sdf), C++ from sdf::SdfContext.
+// GLSL gets them from the generated scene file (engine/sdf/codegen.cpp), C++ from
+// sdf::Marcher (engine/sdf/marcher.h).
 // Uses shared/sdf_hit.h and shared/scene_data.h. No include guard: each context includes it.
 
 // A hit is |d| < max(SDF_EPS_REL · t, SDF_EPS_ABS · (1 + |origin|∞)): relative to the
