@@ -51,7 +51,7 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
 }
 
 TEST_CASE(
-    "cli: the sdf-steps view writes the step counts, and needs SDF objects; ao refuses them") {
+    "cli: the sdf-steps view writes the step counts, and needs SDF objects, and ao refuses them") {
     fs::path dir = lantern::test::temp_dir("cli-sdf-steps");
     fs::path out = dir / "steps.exr";
     std::string scene = quoted(fs::path(lantern::test::source_path("scenes/sdf/cube-grid.json")));
