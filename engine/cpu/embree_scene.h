@@ -1,6 +1,7 @@
 // The reference's ray queries: the flattened scene in Embree (triangles as Embree
-// triangles, spheres as user geometry calling shared/intersect.h). Primitive ids are the
-// global ids of FlatScene, like the GPU's.
+// triangles, spheres as user geometry calling shared/intersect.h, SDF objects as user
+// geometry marched by shared/sphere_trace.h). Primitive ids are the global ids of
+// FlatScene, like the GPU's.
 #pragma once
 
 #include "scene/flat_scene.h"
@@ -10,6 +11,9 @@
 #include <vector>
 
 namespace lantern::cpu {
+
+// Steps the SDF marches of this thread have taken (the step-count view reads and resets it).
+uint32_t& sdf_steps_counter();
 
 class EmbreeScene {
   public:
@@ -21,6 +25,8 @@ class EmbreeScene {
     bool closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim, float& u,
                  float& v) const;
     bool occluded(glm::vec3 o, glm::vec3 d, float t_max) const;
+    // The same, with SDF objects letting the ray through (their soft shadow is marched).
+    bool occluded_surfaces(glm::vec3 o, glm::vec3 d, float t_max) const;
 
     // A batch on all cores (tbb). Same semantics as gpu::RayTracer::trace.
     std::vector<shader::GpuHit> trace(const std::vector<shader::GpuRay>& rays, bool any_hit) const;
@@ -39,6 +45,7 @@ class EmbreeScene {
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     void* sphere_user_ = nullptr; // the spheres' user-geometry data
+    void* sdf_user_ = nullptr;    // the SDF objects' user-geometry data
     double build_ms_ = 0.0;
 };
 

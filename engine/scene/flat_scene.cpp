@@ -132,6 +132,22 @@ FlatScene flatten_scene(const Scene& scene) {
     for (const Sphere& s : scene.spheres)
         flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
     flat.sphere_count = uint32_t(scene.spheres.size());
+    for (size_t k = 0; k < scene.sdf_objects.size(); ++k) {
+        const SdfObject& o = scene.sdf_objects[k];
+        // A hair of room: a surface that touches its (tight) box must not be lost to
+        // rounding where the march reaches the box's far face.
+        glm::vec3 extent = o.bounds_max - o.bounds_min;
+        glm::vec3 far = glm::max(glm::abs(o.bounds_min), glm::abs(o.bounds_max));
+        float reach = glm::max(far.x, glm::max(far.y, far.z));
+        glm::vec3 pad = 1e-4f * extent + glm::vec3(1e-5f * (1.0f + reach));
+        GpuPrimitive p;
+        p.p0 = glm::vec4(o.bounds_min - pad, uint_bits(shader::PRIM_SDF));
+        p.p1 = glm::vec4(o.bounds_max + pad, uint_bits(o.nodes[o.root].material));
+        p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f,
+                         uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+    }
+    flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
 
@@ -188,8 +204,12 @@ shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat)
     f.emitter_count = uint32_t(flat.emitters.size());
     f.point_light_count = uint32_t(flat.point_lights.size());
     f.primitive_count = uint32_t(flat.primitives.size());
-    f.integrator =
-        scene.integrator == "whitted" ? shader::INTEGRATOR_WHITTED : shader::INTEGRATOR_PATH;
+    f.integrator = scene.integrator == "whitted"     ? shader::INTEGRATOR_WHITTED
+                   : scene.integrator == "sdf-steps" ? shader::INTEGRATOR_SDF_STEPS
+                                                     : shader::INTEGRATOR_PATH;
+    f.sdf =
+        glm::vec4(scene.sdf_render.soft_shadow_k, scene.sdf_render.improved_penumbra ? 1.0f : 0.0f,
+                  scene.sdf_render.ao_distance, 0.0f);
     f.lights = glm::vec4(0.0f);
     f.lights.y = resolve_ao_settings(scene.ao, flat).max_distance; // the Whitted ambient's AO
     for (const shader::GpuEmitter& e : flat.emitters)

@@ -8,8 +8,10 @@ SHARED_BEGIN
 
 const uint PRIM_TRIANGLE = 0u;
 const uint PRIM_SPHERE = 1u;
+const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/sphere_trace.h
 
-// 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius.
+// 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
+// object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
 // p0.w = kind (PRIM_*), p1.w = material index, p2.w = global primitive id (the index in
 // the scene's flattened primitive list, the same for every backend), all as uint bits.
 struct GpuPrimitive {
@@ -100,8 +102,9 @@ STATIC_ASSERT_SIZE(GpuPointLight, 48);
 // Integrators a kernel may run (FrameParams.integrator).
 const uint INTEGRATOR_PATH = 0u;
 const uint INTEGRATOR_WHITTED = 1u;
+const uint INTEGRATOR_SDF_STEPS = 2u; // the notes' step-count view of the camera rays
 
-// 144 bytes: what a kernel needs to know about the frame.
+// 160 bytes: what a kernel needs to know about the frame.
 struct FrameParams {
     vec4 camera_position;  // w: distance to the viewing plane (half-height 1)
     vec4 camera_direction; // unit; w: thin-lens aperture radius
@@ -122,8 +125,11 @@ struct FrameParams {
     vec4 lights; // x: total emitter power (sum of area × luminance of emission, the
                  // normaliser of the emitter pick probability); y: reach of the Whitted
                  // ambient's occlusion rays (shared/ao.h; 0: unoccluded); zw: unused
+    vec4 sdf;    // Whitted with SDF objects: x: the notes' soft-shadow k (0: hard shadows),
+                 // y: 1 for the improved penumbra estimate, z: reach of the SDF ambient
+                 // occlusion (0: the ray-traced one); w: unused
 };
-STATIC_ASSERT_SIZE(FrameParams, 144);
+STATIC_ASSERT_SIZE(FrameParams, 160);
 
 // 16 bytes of push constants per dispatch of the path tracer: a tile of the image and a
 // range of sample indices.

@@ -2,6 +2,7 @@
 #include "bench_ao.h"
 #include "bench_photon.h"
 #include "bench_radiosity.h"
+#include "bench_sdf.h"
 #include "bench_traversal.h"
 
 #include "core/error.h"
@@ -80,6 +81,9 @@ const std::vector<BenchSection>& bench_sections() {
                       "closed-form accuracy", bench_radiosity},
         {"photon", "photon mapping: photons traced/s, map build Mphotons/s, gather queries/s, "
                    "GPU vs Embree", bench_photon},
+        {"sdf", "SDF demo scenes: ms per frame GPU vs Embree, mean sphere-tracing steps per "
+                "camera ray",
+         bench_sdf},
     };
     return table;
 }

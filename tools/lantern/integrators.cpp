@@ -34,8 +34,20 @@ RenderOutput render_whitted(const Scene& scene, Backend backend, vk::Context* ct
     return render_path(whitted, backend, ctx, options);
 }
 
+// The notes' step-count view runs in the path-tracing kernel too (INTEGRATOR_SDF_STEPS).
+RenderOutput render_sdf_steps(const Scene& scene, Backend backend, vk::Context* ctx,
+                              const RenderOptions& options) {
+    if (scene.sdf_objects.empty())
+        throw InputError(scene.source, "sdf", 0, 0,
+                         "the sdf-steps view needs SDF objects, and the scene has none");
+    Scene view = scene;
+    view.integrator = "sdf-steps";
+    return render_path(view, backend, ctx, options);
+}
+
 RenderOutput render_radiosity(const Scene& scene, Backend backend, vk::Context* ctx,
                               const RenderOptions& options) {
+    reject_sdf_objects(scene, "radiosity");
     RenderOutput out;
     if (backend == Backend::gpu) {
         gpu::Radiosity radiosity(*ctx, scene);
@@ -61,6 +73,14 @@ RenderOutput render_photon(const Scene& scene, Backend backend, vk::Context* ctx
 }
 
 } // namespace
+
+void reject_sdf_objects(const Scene& scene, const char* integrator) {
+    if (!scene.sdf_objects.empty())
+        throw InputError(scene.source, "sdf", 0, 0,
+                         std::string("the ") + integrator +
+                             " integrator does not render SDF objects (path, whitted and "
+                             "sdf-steps do)");
+}
 
 const std::vector<IntegratorEntry>& integrators() {
     static const std::vector<IntegratorEntry> table = {
@@ -89,6 +109,10 @@ const std::vector<IntegratorEntry>& integrators() {
          "by next-event estimation, specular paths ray traced; integrator.photons per pass "
          "(one pass per sample), photon_radius, photon_alpha, photon_final_gather",
          render_photon},
+        {"sdf-steps",
+         "the notes' step-count view of sphere tracing: each camera ray's SDF steps as a heat "
+         "ramp (black none, yellow 64 or more); the mean is the 'steps' layer",
+         render_sdf_steps},
     };
     return table;
 }
