@@ -3,9 +3,8 @@
 #include "core/error.h"
 #include "io/first_hit_aovs.h"
 #include "io/accumulation.h"
-#include "sdf/codegen.h"
 #include "shared/bindings.h"
-#include "vk/shader_compiler.h"
+#include "gpu/scene_kernel.h"
 #include "vk/timer.h"
 
 #include "shaders/pathtrace.spv.h"
@@ -22,23 +21,10 @@ static_assert(kTileSize % PATHTRACE_GROUP_X == 0 && kTileSize % PATHTRACE_GROUP_
 PathTracer::PathTracer(vk::Context& ctx, const Scene& scene)
     : ctx_(ctx), flat_(flatten_scene(scene)) {
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
-    if (flat_.sdf_objects.empty()) {
-        pipeline_ = std::make_unique<vk::ComputePipeline>(
-            ctx, lantern_spv_pathtrace, sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
-            sizeof(shader::PassParams), "pathtrace");
-        return;
-    }
-    // The scene's SDF functions go into the kernel at load time (cached by hash).
-    std::vector<uint32_t> spirv;
-    try {
-        spirv = vk::compile_kernel("kernels/pathtrace.comp",
-                                   {{sdf::kGeneratedInclude, sdf::scene_glsl(flat_.sdf_objects)}});
-    } catch (const std::runtime_error& e) {
-        throw DeviceError(std::string("the scene's SDF kernel does not compile: ") + e.what());
-    }
-    pipeline_ = std::make_unique<vk::ComputePipeline>(
-        ctx, spirv.data(), spirv.size() * sizeof(uint32_t), PATHTRACE_BINDING_COUNT,
-        sizeof(shader::PassParams), "pathtrace");
+    pipeline_ = make_scene_kernel(ctx, flat_,
+                                  {"kernels/pathtrace.comp", lantern_spv_pathtrace,
+                                   sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
+                                   sizeof(shader::PassParams), "pathtrace"});
 }
 
 PathTracer::~PathTracer() = default;

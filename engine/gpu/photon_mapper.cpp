@@ -1,6 +1,7 @@
 #include "gpu/photon_mapper.h"
 
 #include "core/error.h"
+#include "gpu/scene_kernel.h"
 #include "io/accumulation.h"
 #include "shared/bindings.h"
 #include "shared/photon_bindings.h"
@@ -100,8 +101,11 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
                     const char* name) {
         return std::make_unique<vk::ComputePipeline>(ctx, spv, bytes, bindings, push, name);
     };
-    trace_ = make(lantern_spv_photon_trace, sizeof(lantern_spv_photon_trace),
-                  PHOTON_TRACE_BINDING_COUNT, sizeof(shader::PhotonParams), "photon_trace");
+    // The two kernels that trace rays see the scene's SDF objects (gpu/scene_kernel.h).
+    trace_ = make_scene_kernel(ctx, flat_,
+                               {"kernels/photon_trace.comp", lantern_spv_photon_trace,
+                                sizeof(lantern_spv_photon_trace), PHOTON_TRACE_BINDING_COUNT,
+                                sizeof(shader::PhotonParams), "photon_trace"});
     count_ = make(lantern_spv_photon_count, sizeof(lantern_spv_photon_count),
                   PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_count");
     scan_ = make(lantern_spv_photon_scan, sizeof(lantern_spv_photon_scan),
@@ -110,8 +114,10 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
                      PHOTON_BUILD_BINDING_COUNT, sizeof(shader::ScanParams), "photon_scan_add");
     scatter_ = make(lantern_spv_photon_scatter, sizeof(lantern_spv_photon_scatter),
                     PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_scatter");
-    gather_ = make(lantern_spv_photon_gather, sizeof(lantern_spv_photon_gather),
-                   PHOTON_GATHER_BINDING_COUNT, sizeof(shader::GatherParams), "photon_gather");
+    gather_ = make_scene_kernel(ctx, flat_,
+                                {"kernels/photon_gather.comp", lantern_spv_photon_gather,
+                                 sizeof(lantern_spv_photon_gather), PHOTON_GATHER_BINDING_COUNT,
+                                 sizeof(shader::GatherParams), "photon_gather"});
 }
 
 PhotonMapper::~PhotonMapper() = default;

@@ -163,3 +163,19 @@ TEST_CASE("progressive photon mapping (GPU) converges to the path-traced caustic
     CHECK(e16 < 0.5 * e1);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+// The photon kernels are compiled with the scene's SDF functions (gpu/scene_kernel.h): an
+// SDF scene's photons land on the SDF surfaces on both backends, so the images agree, and a
+// build-time kernel (which sees no SDF object) would leave the objects out.
+TEST_CASE("photon mapping: an SDF scene renders alike on the GPU and Embree") {
+    Scene scene = load("scenes/sdf/csg.json", 20000, 24);
+    REQUIRE_FALSE(scene.sdf_objects.empty());
+    Image g = render_gpu_photon(scene, 2);
+    Image c = render_embree_photon(scene, 2);
+    ImageDiff d = compare_images(g, c);
+    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " " << d.mean_b);
+    CHECK(d.mean_b > 0.01);
+    CHECK(d.relative_mse < 1e-3);
+    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
