@@ -2,8 +2,8 @@
 
 #include "core/error.h"
 #include "io/first_hit_aovs.h"
-#include "io/accumulation.h"
 #include "shared/bindings.h"
+#include "gpu/accumulation_image.h"
 #include "gpu/scene_kernel.h"
 #include "vk/timer.h"
 
@@ -35,12 +35,8 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
     const shader::FrameParams& frame = buffers_->frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    // The kernel addresses the accumulation image by frame pixel, so it spans the whole
-    // frame even for a crop; only the crop's rows are read back.
-    vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
-    accum.fill_zero();
-    vk::Buffer aov(ctx_, VkDeviceSize(w) * h * 2 * sizeof(glm::vec4), "the AOV accumulation");
-    aov.fill_zero();
+    vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
+    vk::Buffer aov = make_accumulation(ctx_, w, h, 2, "the AOV accumulation");
     auto bindings = buffers_->bindings();
     bindings.push_back(&accum);
     bindings.push_back(&aov);
@@ -83,16 +79,11 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
         local.device_ms += timer.elapsed_ms();
     }, local);
 
-    Image image = make_image(window.width, window.height);
+    const std::vector<glm::vec4> sums = download_window_rows(accum, w, window);
+    Image image = window_mean(sums, w, window);
     if (window.pixel_count() > 0) {
-        std::vector<glm::vec4> sums(size_t(w) * window.height);
-        accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
-                       VkDeviceSize(window.y) * w * sizeof(glm::vec4));
-        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
         if (aovs) {
-            std::vector<glm::vec4> rows(2 * sums.size());
-            aov.download(rows.data(), rows.size() * sizeof(glm::vec4),
-                         VkDeviceSize(window.y) * w * 2 * sizeof(glm::vec4));
+            const std::vector<glm::vec4> rows = download_window_rows(aov, w, window, 2);
             std::vector<glm::vec4> crop_sums, crop_aovs;
             for (uint32_t y = 0; y < window.height; ++y)
                 for (uint32_t x = 0; x < window.width; ++x) {

@@ -1,8 +1,8 @@
 #include "gpu/photon_mapper.h"
 
 #include "core/error.h"
+#include "gpu/accumulation_image.h"
 #include "gpu/scene_kernel.h"
-#include "io/accumulation.h"
 #include "shared/bindings.h"
 #include "shared/photon_bindings.h"
 #include "vk/timer.h"
@@ -280,8 +280,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     const shader::FrameParams& frame = buffers_->frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
-    accum.fill_zero();
+    vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
     RenderStats local;
@@ -308,13 +307,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         },
         local);
     local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
-    Image image = make_image(window.width, window.height);
-    if (window.pixel_count() > 0) {
-        std::vector<glm::vec4> sums(size_t(w) * window.height);
-        accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
-                       VkDeviceSize(window.y) * w * sizeof(glm::vec4));
-        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
-    }
+    Image image = window_mean(accum, w, window);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     if (photon_stats) *photon_stats = ps;

@@ -1,6 +1,6 @@
 #include "gpu/radiosity.h"
 
-#include "io/accumulation.h"
+#include "gpu/accumulation_image.h"
 #include "shared/radiosity_bindings.h"
 #include "vk/timer.h"
 
@@ -46,8 +46,7 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     const shader::FrameParams& frame = buffers_->frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    vk::Buffer accum(ctx_, VkDeviceSize(w) * h * sizeof(glm::vec4), "the accumulation image");
-    accum.fill_zero();
+    vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
     auto bindings = buffers_->bindings();
     for (const vk::Buffer* b :
          {&unused, &unused, &unused, &nodes, &roots, &shading, &vertices, &accum})
@@ -80,13 +79,7 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
         },
         local);
 
-    Image image = make_image(window.width, window.height);
-    if (window.pixel_count() > 0) {
-        std::vector<glm::vec4> sums(size_t(w) * window.height);
-        accum.download(sums.data(), sums.size() * sizeof(glm::vec4),
-                       VkDeviceSize(window.y) * w * sizeof(glm::vec4));
-        image = image_from_sums(sums.data() + window.x, w, window.width, window.height);
-    }
+    Image image = window_mean(accum, w, window);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

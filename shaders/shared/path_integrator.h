@@ -120,11 +120,26 @@ INLINE uint pick_emitter(float u) {
     return lo;
 }
 
+// The first surface along a ray and its shading point; false on a miss.
+INLINE bool trace_shaded(vec3 origin, vec3 dir, OUT(SurfacePoint) s, OUT(ShadingPoint) sp) {
+    float t;
+    uint prim_index;
+    float u;
+    float v;
+    if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) return false;
+    GpuPrimitive prim = primitives[prim_index];
+    s = surface_point(prim, origin, dir, t, u, v);
+    sp = shading_point(prim, s);
+    return true;
+}
+
 INLINE bool is_black(vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
 
 // One light sample for a non-delta surface: an emitter point or an environment direction,
-// weighted by MIS against BSDF sampling; plus every punctual light (delta: no MIS).
-INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
+// weighted by MIS against BSDF sampling when `mis` (the path tracer, whose BSDF-sampled
+// rays also find the lights), else by 1 (the photon mapper's gather, where only this
+// sample finds them); plus every punctual light (delta: no MIS).
+INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce, bool mis) {
     vec3 result = vec3(0.0f);
     for (uint i = 0u; i < frame.point_light_count; ++i) {
         vec3 wi;
@@ -149,7 +164,7 @@ INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
         if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
         float light_pdf = p_env * pdf;
-        float w = power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi));
+        float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
         return result + f * environment_radiance(wi) * (w / light_pdf);
     }
     GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
@@ -168,8 +183,12 @@ INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
     if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
     float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
     if (!(light_pdf > 0.0f)) return result;
-    float w = power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi));
+    float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
     return result + f * le * (w / light_pdf);
+}
+
+INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
+    return direct_light_sample(sp, wo, key, bounce, true);
 }
 
 // Direction towards the first light, for the Gooch model's lighting term.

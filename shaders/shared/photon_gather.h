@@ -46,47 +46,7 @@ INLINE vec3 photon_estimate(uint map, PhotonLookup lk, ShadingPoint sp, vec3 wo)
 // Direct light at a non-delta point: every punctual light, and one sample of an emitter
 // or the environment map, each weighted 1 (the photon maps do not hold this light).
 INLINE vec3 photon_direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
-    vec3 result = vec3(0.0f);
-    for (uint i = 0u; i < frame.point_light_count; ++i) {
-        vec3 wi;
-        float dist;
-        vec3 li = punctual_incident(point_lights[i], sp.position, wi, dist);
-        if (is_black(li)) continue;
-        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
-        if (is_black(f)) continue;
-        float reach = dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX;
-        if (trace_occluded(spawn_origin(sp, wi), wi, reach))
-            continue;
-        result += f * li;
-    }
-    float p_env = environment_selection_probability();
-    if (frame.emitter_count == 0u && p_env == 0.0f) return result;
-    vec2 u = sample_2d(key, bounce, DIM_LIGHT_U);
-    if (sample_1d(key, bounce, DIM_LIGHT_KIND) < p_env) {
-        vec3 wi;
-        float pdf;
-        if (!sample_environment(u, wi, pdf)) return result;
-        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
-        if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
-        return result + f * environment_radiance(wi) / (p_env * pdf);
-    }
-    GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
-    SurfacePoint y = sample_primitive(emitter.prim, u);
-    vec3 to_light = y.position - sp.position;
-    float dist2 = dot(to_light, to_light);
-    if (!(dist2 > 0.0f)) return result;
-    float dist = sqrt(dist2);
-    vec3 wi = to_light / dist;
-    ShadingPoint light = shading_point(emitter.prim, y);
-    vec3 le = emitted_radiance(light.material, y.normal, -wi);
-    if (is_black(le)) return result;
-    vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
-    if (is_black(f)) return result;
-    vec3 o = spawn_origin(sp, wi);
-    if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
-    float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
-    if (!(light_pdf > 0.0f)) return result;
-    return result + f * le / light_pdf;
+    return direct_light_sample(sp, wo, key, bounce, false);
 }
 
 // Radiance leaving a non-delta point towards wo, without its emission: direct light,
@@ -115,14 +75,9 @@ INLINE vec3 photon_final_gather(ShadingPoint sp, vec3 wo, SampleKey key, uint ra
         vec3 origin = spawn_origin(sp, bs.wi);
         vec3 dir = bs.wi;
         for (uint hop = 0u; hop < 4u; ++hop) {
-            float t;
-            uint prim_index;
-            float u;
-            float v;
-            if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) break;
-            GpuPrimitive prim = primitives[prim_index];
-            SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-            ShadingPoint y = shading_point(prim, s);
+            SurfacePoint s;
+            ShadingPoint y;
+            if (!trace_shaded(origin, dir, s, y)) break;
             vec3 wy = -dir;
             if (!material_is_delta(y.material)) {
                 // the emission seen here is direct light at sp, which NEE took already
@@ -155,17 +110,12 @@ INLINE vec3 photon_branch_radiance(vec3 origin, vec3 dir, SampleKey key, uint di
     vec3 radiance = vec3(0.0f);
     vec3 weight = vec3(1.0f);
     for (uint hop = 0u; hop < hops; ++hop) {
-        float t;
-        uint prim_index;
-        float u;
-        float v;
-        if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
+        SurfacePoint s;
+        ShadingPoint sp;
+        if (!trace_shaded(origin, dir, s, sp)) {
             radiance += weight * environment_radiance(dir);
             break;
         }
-        GpuPrimitive prim = primitives[prim_index];
-        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-        ShadingPoint sp = shading_point(prim, s);
         vec3 wo = -dir;
         radiance += weight * emitted_radiance(sp.material, s.normal, wo);
         uint type = material_type(sp.material);
@@ -201,17 +151,12 @@ INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gat
     vec3 radiance = vec3(0.0f);
     vec3 throughput = vec3(1.0f);
     for (uint bounce = 0u; bounce < frame.max_depth; ++bounce) {
-        float t;
-        uint prim_index;
-        float u;
-        float v;
-        if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) {
+        SurfacePoint s;
+        ShadingPoint sp;
+        if (!trace_shaded(origin, dir, s, sp)) {
             radiance += throughput * environment_radiance(dir);
             break;
         }
-        GpuPrimitive prim = primitives[prim_index];
-        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-        ShadingPoint sp = shading_point(prim, s);
         vec3 wo = -dir;
         radiance += throughput * emitted_radiance(sp.material, s.normal, wo);
         uint type = material_type(sp.material);

@@ -142,7 +142,7 @@ TEST_CASE("sdf primitives: bounds never over-estimate the distance", "[sdf]") {
     CHECK(closest_match < 1e-3); // a bound, but a tight one somewhere (on the axes)
 }
 
-TEST_CASE("sdf bezier: iterative and adaptive distances approach the curve's", "[sdf]") {
+TEST_CASE("sdf bezier: iterative and adaptive distances approach the curve's true distance", "[sdf]") {
     const std::string points =
         R"("points": [[-1, 0, 0], [-0.3, 1.2, 0.2], [0.4, -1.0, -0.3], [1, 0.2, 0]], "radius": 0.1)";
     SdfObject iterative = sdf_object(R"({"type": "bezier", )" + points + R"(, "segments": 64})");
