@@ -93,3 +93,36 @@ TEST_CASE("cli: bad photon parameters exit 2, name the key and write nothing") {
         CHECK_FALSE(fs::exists(out));
     }
 }
+
+TEST_CASE("cli: --photons and --photon-radius override the scene's keys") {
+    fs::path dir = lantern::test::temp_dir("photon-cli-override");
+    fs::path by_scene = scene_with(dir, "scenes/caustic.json", "by-scene.json",
+                                   R"({"type": "photon", "photons": 3000, "photon_radius": 0.2})");
+    fs::path by_cli = scene_with(dir, "scenes/caustic.json", "by-cli.json",
+                                 R"({"type": "photon", "photons": 50000})");
+    const std::string common = " --backend embree --res 16x16 --spp 2 -q -o ";
+    fs::path a = dir / "by-scene.exr", b = dir / "by-cli.exr";
+    RunResult ra = run_lantern("render " + quoted(by_scene) + common + quoted(a));
+    RunResult rb = run_lantern("render " + quoted(by_cli) + " --photons 3000 --photon-radius 0.2" +
+                               common + quoted(b));
+    INFO(ra.output << rb.output);
+    REQUIRE(ra.exit_code == 0);
+    REQUIRE(rb.exit_code == 0);
+    // The same photons and radius: the same image (the random numbers are counter-based).
+    const lantern::Image ia = lantern::read_exr(a.string()).rgb;
+    CHECK(lantern::mean_rgb(ia).x > 0.05);
+    CHECK(ia.rgb == lantern::read_exr(b.string()).rgb.rgb);
+    // ... and without the override the scene's 50000 photons give another image.
+    RunResult rc = run_lantern("render " + quoted(by_cli) + " --photon-radius 0.2" + common +
+                               quoted(dir / "c.exr"));
+    REQUIRE(rc.exit_code == 0);
+    CHECK(ia.rgb != lantern::read_exr((dir / "c.exr").string()).rgb.rgb);
+    for (const char* bad : {" --photons 0", " --photon-radius -1"}) {
+        RunResult r = run_lantern("render " + quoted(by_cli) + bad + common + quoted(dir / "x.exr"));
+        INFO(bad << ": " << r.output);
+        CHECK(r.exit_code != 0);
+        CHECK(r.output.find(std::string(bad).substr(1, std::string(bad).find(' ', 1) - 1)) !=
+              std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "x.exr"));
+    }
+}

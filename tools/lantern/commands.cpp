@@ -64,6 +64,8 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.ao_bias >= 0.0f) scene.ao.bias = a.ao_bias;
     if (a.ao_samples > 0) scene.ao.samples = a.ao_samples;
     if (a.ao_blur >= 0) scene.ao.blur = uint32_t(a.ao_blur);
+    if (a.photons > 0) scene.photon.photons = a.photons;
+    if (a.photon_radius >= 0.0f) scene.photon.radius = a.photon_radius;
 }
 
 // --crop X,Y,W,H or --tile I/N (the I-th of N bands of whole rows, from the top).
@@ -387,6 +389,14 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("--ao-blur", a.ao_blur,
                   "SSAO depth-aware blur radius in pixels, 0 = off [default: the scene's, 2]")
         ->check(CLI::Range(0, 8));
+    r->add_option("--photons", a.photons,
+                  "Photon mapping: photons emitted per pass (one pass per sample) [default: the "
+                  "scene's integrator.photons, 100000]")
+        ->check(CLI::Range(1u, 1u << 26));
+    r->add_option("--photon-radius", a.photon_radius,
+                  "Photon mapping: gather radius of the first pass in scene units, shrinking "
+                  "with the passes; 0 = automatic [default: the scene's integrator.photon_radius]")
+        ->check(CLI::NonNegativeNumber);
     r->add_option("--exposure", a.exposure, "PNG exposure in stops [default: 0]");
     r->add_option("--tonemap", a.tonemap,
                   "PNG tone mapping before sRGB encoding: clamp or filmic (ACES fit) [default: clamp]")

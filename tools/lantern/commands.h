@@ -28,6 +28,8 @@ struct RenderArgs {
     float ao_bias = -1.0f;     // < 0 → the scene's integrator.ao_bias
     uint32_t ao_samples = 0;   // 0 → the scene's integrator.ao_samples
     int32_t ao_blur = -1;      // < 0 → the scene's integrator.ao_blur
+    uint32_t photons = 0;       // 0 → the scene's integrator.photons
+    float photon_radius = -1.0f; // < 0 → the scene's integrator.photon_radius
     float exposure = 0.0f;
     std::string tonemap = "clamp";
     std::string progress = "auto";
