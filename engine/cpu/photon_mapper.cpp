@@ -92,7 +92,7 @@ PhotonMapper::PhotonMapper(const Scene& scene)
     max_bounces_ = std::min(scene.max_depth, PHOTON_MAX_BOUNCES);
     bounds_ = scene_bounding_sphere(flat_);
     radius0_ = initial_photon_radius(settings_, flat_);
-    lights_ = photon_lights(flat_, bounds_);
+    lights_ = photon_lights(flat_, bounds_, frame_);
     embree_ = std::make_unique<EmbreeScene>(flat_);
 }
 

@@ -87,8 +87,8 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
     max_bounces_ = std::min(scene.max_depth, shader::PHOTON_MAX_BOUNCES);
     bounds_ = scene_bounding_sphere(flat_);
     radius0_ = initial_photon_radius(settings_, flat_);
-    lights_host_ = photon_lights(flat_, bounds_);
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
+    lights_host_ = photon_lights(flat_, bounds_, buffers_->frame());
     lights_ = vk::make_buffer(ctx, lights_host_, "the photon lights");
     counters_ = vk::Buffer(ctx, 16, "the photon counters");
     // Room for a few stored photons per emitted one; trace_pass grows a map that overflows.

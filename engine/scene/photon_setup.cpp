@@ -44,7 +44,26 @@ void check_photon_settings(const PhotonSettings& s, const std::string& file) {
                              std::to_string(s.final_gather));
 }
 
-std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::vec4 bounds) {
+glm::vec3 environment_integral(const FlatScene& flat, const shader::FrameParams& frame) {
+    const double pi = 3.14159265358979;
+    const uint32_t id = shader::floatBitsToUint(frame.environment.x);
+    if (id == shader::NO_TEXTURE || id >= flat.textures.size())
+        return glm::vec3(frame.background) * float(4.0 * pi);
+    const shader::GpuTexture& t = flat.textures[id];
+    const uint32_t first = glm::floatBitsToUint(t.info.y);
+    const uint32_t w = glm::floatBitsToUint(t.info.z);
+    const uint32_t h = glm::floatBitsToUint(t.info.w);
+    glm::dvec3 sum(0.0);
+    for (uint32_t y = 0; y < h; ++y) {
+        const double solid_angle = (2.0 * pi / w) * (pi / h) * std::sin((y + 0.5) / h * pi);
+        for (uint32_t x = 0; x < w; ++x)
+            sum += glm::dvec3(glm::vec3(flat.texels[first + size_t(y) * w + x])) * solid_angle;
+    }
+    return glm::vec3(sum * double(frame.environment.y));
+}
+
+std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::vec4 bounds,
+                                                  const shader::FrameParams& frame) {
     std::vector<shader::GpuPhotonLight> lights;
     std::vector<glm::vec3> power;
     const float pi = 3.14159265358979f;
@@ -63,6 +82,13 @@ std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::ve
         shader::GpuPhotonLight l{};
         l.info = glm::vec4(glm::uintBitsToFloat(shader::PHOTON_LIGHT_PUNCTUAL),
                            glm::uintBitsToFloat(uint32_t(i)), 0.0f, 0.0f);
+        lights.push_back(l);
+    }
+    power.push_back(environment_integral(flat, frame) * (pi * bounds.w * bounds.w));
+    {
+        shader::GpuPhotonLight l{};
+        l.info = glm::vec4(glm::uintBitsToFloat(shader::PHOTON_LIGHT_ENVIRONMENT), 0.0f, 0.0f,
+                           0.0f);
         lights.push_back(l);
     }
     double total = 0.0;

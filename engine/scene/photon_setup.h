@@ -35,9 +35,15 @@ void check_photon_settings(const PhotonSettings& settings, const std::string& fi
 // Every light with its emitted power (W, linear RGB) and the probability of choosing it,
 // proportional to its mean power: an area emitter area × π × Le (twice if two-sided), a
 // point light 4π I, a spot the intensity integrated over its cone and falloff, a
-// directional light irradiance × π R² (R: the scene's bounding radius). Environment light
-// is not emitted (documented in docs/photon-mapping.md). Empty when nothing emits.
-std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::vec4 bounds);
+// directional light irradiance × π R² (R: the scene's bounding radius), the environment
+// (frame.background or its map) π R² ∫ L dω. Empty when nothing emits.
+std::vector<shader::GpuPhotonLight> photon_lights(const FlatScene& flat, glm::vec4 bounds,
+                                                  const shader::FrameParams& frame);
+
+// ∫ L dω over the sphere of directions of the environment the frame describes: 4π × the
+// constant background, or the sum over the map's texels of radiance × intensity × the
+// texel's solid angle (the same piecewise-constant map that sample_environment samples).
+glm::vec3 environment_integral(const FlatScene& flat, const shader::FrameParams& frame);
 
 // Total power of photon_lights (for the power bookkeeping).
 glm::vec3 total_photon_power(const std::vector<shader::GpuPhotonLight>& lights);

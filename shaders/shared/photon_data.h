@@ -28,6 +28,8 @@ STATIC_ASSERT_SIZE(GpuPhoton, 48);
 
 const uint PHOTON_LIGHT_EMITTER = 0u;  // an emissive primitive (GpuEmitter index)
 const uint PHOTON_LIGHT_PUNCTUAL = 1u; // a point, spot or directional light (GpuPointLight)
+const uint PHOTON_LIGHT_ENVIRONMENT = 2u; // the environment (map or constant background),
+                                          // shining on the scene's bounding disc
 
 // 32 bytes. A light photons leave from, chosen in proportion to its power.
 struct GpuPhotonLight {

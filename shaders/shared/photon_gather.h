@@ -44,9 +44,19 @@ INLINE vec3 photon_estimate(uint map, PhotonLookup lk, ShadingPoint sp, vec3 wo)
 }
 
 // Direct light at a non-delta point: every punctual light, and one sample of an emitter
-// or the environment map, each weighted 1 (the photon maps do not hold this light).
+// or the environment map, each weighted 1 (the photon maps do not hold this light). Next-
+// event estimation does not sample a constant background (the path tracer finds it with
+// its BSDF-sampled rays), so here one BSDF-sampled ray that escapes brings it in; its
+// random numbers are the BSDF dimensions of this bounce, which the camera path does not use
+// at the non-delta point where it ends.
 INLINE vec3 photon_direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
-    return direct_light_sample(sp, wo, key, bounce, false);
+    vec3 result = direct_light_sample(sp, wo, key, bounce, false);
+    if (environment_has_map() || is_black(vec3(frame.background))) return result;
+    BsdfSample bs;
+    vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
+    if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) return result;
+    if (trace_occluded(spawn_origin(sp, bs.wi), bs.wi, FLOAT_MAX)) return result;
+    return result + bs.weight * vec3(frame.background);
 }
 
 // Radiance leaving a non-delta point towards wo, without its emission: direct light,

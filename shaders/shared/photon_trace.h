@@ -7,7 +7,9 @@
 //
 // Emission: area lights by their (untextured) power, the photon scaled by the emission
 // texture where it leaves; spots within their cone by cos^m; directional lights from a
-// disc of the scene's bounding radius.
+// disc of the scene's bounding radius; the environment from such a disc too, its direction
+// sampled like next-event estimation samples it (the map's importance tables, or uniformly
+// for a constant background) and the photon weighted by L / pdf.
 // Materials: diffuse pd = max(albedo); mirror ps = max(colour); smooth glass ps = F,
 // pt = (1 − F) max(tint) with F the Fresnel reflectance. A chosen event scales the power by
 // reflectance / probability, which is at most 1 per channel (the max), so a photon's power
@@ -93,6 +95,24 @@ INLINE PhotonState emit_photon(PhotonParams params, SampleKey key) {
         ph.origin = offset_origin(y.position, n);
         return ph;
     }
+    if (kind == PHOTON_LIGHT_ENVIRONMENT) {
+        vec3 w; // towards the environment
+        float pdf = 1.0f / (4.0f * PI);
+        if (environment_has_map()) {
+            if (!sample_environment(ud, w, pdf)) pdf = 0.0f;
+        } else {
+            w = sample_uniform_sphere(ud);
+        }
+        // power = π R² L / pdf over the pick and N: the light's power is π R² ∫ L dω
+        float disc = PI * params.bounds.w * params.bounds.w;
+        ph.power = pdf > 0.0f ? environment_radiance(w) * (disc / (pdf * light.power.w *
+                                                                  float(params.photons_per_pass)))
+                              : vec3(0.0f);
+        ph.dir = pdf > 0.0f ? -w : vec3(0.0f, -1.0f, 0.0f);
+        vec2 disk = sample_concentric_disk(up) * params.bounds.w;
+        ph.origin = vec3(params.bounds) + to_world(vec3(disk.x, disk.y, -2.0f * params.bounds.w), ph.dir);
+        return ph;
+    }
     GpuPointLight l = point_lights[index];
     uint type = floatBitsToUint(l.position.w);
     if (type == LIGHT_DIRECTIONAL) {
@@ -117,6 +137,7 @@ INLINE float max_component(vec3 c) { return max(c.x, max(c.y, c.z)); }
 INLINE void trace_photon(PhotonParams params, uint photon_index, uint seed) {
     SampleKey key = photon_key(photon_index, params.pass, seed);
     PhotonState ph = emit_photon(params, key);
+    if (is_black(ph.power)) return; // a textured emitter's dark texel, a failed sky sample
     bool diffuse_before = false; // a diffuse (or glossy) bounce came before: global map
     for (uint bounce = 0u; bounce < params.max_bounces; ++bounce) {
         float t;

@@ -179,3 +179,19 @@ TEST_CASE("photon mapping: an SDF scene renders alike on the GPU and Embree") {
     CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+// The sky as a photon light and the gather's direct sky term run the same on both backends
+// (tests/cpu/photon_environment_test.cpp holds the analytic and path-traced checks).
+TEST_CASE("photon mapping: a box lit by the sky renders alike on the GPU and Embree") {
+    Scene scene = load_scene_file(test::source_path("tests/data/scenes/open-box-sky.json"));
+    scene.photon.photons = 10000;
+    scene.film.width = scene.film.height = 16;
+    Image g = render_gpu_photon(scene, 3);
+    Image c = render_embree_photon(scene, 3);
+    ImageDiff d = compare_images(g, c);
+    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " " << d.mean_b);
+    CHECK(d.mean_b > 0.1);
+    CHECK(d.relative_mse < 1e-3);
+    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+    CHECK_NO_VALIDATION_MESSAGES();
+}

@@ -84,7 +84,7 @@ TEST_CASE("photon setup: lights emit their power and are picked in proportion to
              "cone_angle": 60, "exponent": 0})"),
         "lights.json", "");
     FlatScene flat = flatten_scene(scene);
-    auto lights = photon_lights(flat, scene_bounding_sphere(flat));
+    auto lights = photon_lights(flat, scene_bounding_sphere(flat), make_frame_params(scene, flat));
     // the quad (as its triangles), the point light, the spot
     glm::vec3 area(0.0f), point(0.0f), spot(0.0f);
     float p_sum = 0.0f;
@@ -112,6 +112,27 @@ TEST_CASE("photon setup: lights emit their power and are picked in proportion to
         CHECK(l.power.w ==
               Approx((l.power.x + l.power.y + l.power.z) / (total.x + total.y + total.z))
                   .epsilon(1e-4));
+}
+
+TEST_CASE("photon setup: a constant background emits pi R^2 4 pi L from the bounding disc") {
+    std::string json = scene_with(R"("photon")");
+    json.insert(1, R"("background": [0.5, 1, 2], )");
+    Scene scene = load_scene_json(json, "sky.json", "");
+    FlatScene flat = flatten_scene(scene);
+    const glm::vec4 bounds = scene_bounding_sphere(flat);
+    const shader::FrameParams frame = make_frame_params(scene, flat);
+    const glm::vec3 e = environment_integral(flat, frame);
+    CHECK(e.y == Approx(4.0f * kPi).epsilon(1e-6));
+    CHECK(e.z == Approx(8.0f * kPi).epsilon(1e-6));
+    auto lights = photon_lights(flat, bounds, frame);
+    REQUIRE(lights.size() == 3); // the quad's two triangles and the sky
+    const auto& sky = lights.back();
+    CHECK(shader::floatBitsToUint(sky.info.x) == shader::PHOTON_LIGHT_ENVIRONMENT);
+    CHECK(sky.power.x == Approx(kPi * bounds.w * bounds.w * 4.0f * kPi * 0.5f).epsilon(1e-5));
+    // without a background nothing but the quad emits
+    scene.background = glm::vec3(0.0f);
+    flat = flatten_scene(scene);
+    CHECK(photon_lights(flat, bounds, make_frame_params(scene, flat)).size() == 2);
 }
 
 TEST_CASE("photon setup: the radius shrinks as r²(i+1) = r²(i) (i + alpha) / (i + 1)") {
