@@ -73,3 +73,15 @@ TEST_CASE("photon mapping (Embree): an open box under a sky matches the path tra
     CHECK(std::abs(photon.x - path.x) < 0.03 * path.x);
     CHECK(std::abs(photon.z - path.z) < 0.03 * path.z);
 }
+
+TEST_CASE("photon mapping (Embree): the white furnace renders L = 1 within 1%") {
+    // scenes/furnace/white-furnace.json: albedo-1 objects that shadow each other under a sky
+    // of radiance 1; what one hides of the sky the others' photons bring back.
+    Scene scene = load_scene_file(test::source_path("scenes/furnace/white-furnace.json"));
+    scene.film.width = scene.film.height = 16;
+    scene.photon.photons = 20000;
+    const glm::dvec3 m = mean_rgb(render_photon(scene, 8));
+    INFO("mean " << m.x << " " << m.y << " " << m.z);
+    CHECK(std::abs(m.x - 1.0) < 0.01);
+    CHECK(std::abs(m.z - 1.0) < 0.01);
+}
