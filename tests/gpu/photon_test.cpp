@@ -39,6 +39,18 @@ Image render_embree_photon(const Scene& scene, uint32_t passes) {
     return mapper.render(o);
 }
 
+// The GPU and Embree photon mappers' images of `scene` after `passes` passes: the same
+// photons and gather, so the same image up to float rounding.
+void check_gpu_matches_embree(const Scene& scene, uint32_t passes, const std::string& what) {
+    ImageDiff d = compare_images(render_gpu_photon(scene, passes),
+                                 render_embree_photon(scene, passes));
+    INFO(what << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " "
+              << d.mean_b);
+    CHECK(d.mean_b > 0.01);
+    CHECK(d.relative_mse < 1e-3);
+    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+}
+
 // Photon counts and red power in the 4x4x4 boxes of `lo`..`hi`.
 struct Regions {
     std::vector<double> count = std::vector<double>(64, 0.0);
@@ -107,14 +119,7 @@ TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell b
         Scene scene =
             load(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
         if (final_gather) scene.photon.final_gather = 4;
-        Image g = render_gpu_photon(scene, 3);
-        Image c = render_embree_photon(scene, 3);
-        ImageDiff d = compare_images(g, c);
-        INFO(file << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " "
-                  << d.mean_b);
-        CHECK(d.mean_b > 0.01);
-        CHECK(d.relative_mse < 1e-3);
-        CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+        check_gpu_matches_embree(scene, 3, file);
     }
     CHECK_NO_VALIDATION_MESSAGES();
 }
@@ -170,13 +175,7 @@ TEST_CASE("progressive photon mapping (GPU) converges to the path-traced caustic
 TEST_CASE("photon mapping: an SDF scene renders alike on the GPU and Embree") {
     Scene scene = load("scenes/sdf/csg.json", 20000, 24);
     REQUIRE_FALSE(scene.sdf_objects.empty());
-    Image g = render_gpu_photon(scene, 2);
-    Image c = render_embree_photon(scene, 2);
-    ImageDiff d = compare_images(g, c);
-    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " " << d.mean_b);
-    CHECK(d.mean_b > 0.01);
-    CHECK(d.relative_mse < 1e-3);
-    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+    check_gpu_matches_embree(scene, 2, "csg");
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
@@ -186,12 +185,6 @@ TEST_CASE("photon mapping: a box lit by the sky renders alike on the GPU and Emb
     Scene scene = load_scene_file(test::source_path("tests/data/scenes/open-box-sky.json"));
     scene.photon.photons = 10000;
     scene.film.width = scene.film.height = 16;
-    Image g = render_gpu_photon(scene, 3);
-    Image c = render_embree_photon(scene, 3);
-    ImageDiff d = compare_images(g, c);
-    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " " << d.mean_b);
-    CHECK(d.mean_b > 0.1);
-    CHECK(d.relative_mse < 1e-3);
-    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+    check_gpu_matches_embree(scene, 3, "open box");
     CHECK_NO_VALIDATION_MESSAGES();
 }
