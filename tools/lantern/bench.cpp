@@ -126,7 +126,7 @@ void BenchReport::print_table() const {
 void BenchReport::write_json(const std::string& path, const vk::Context* ctx) const {
     nlohmann::json j;
     j["date"] = today();
-    j["commit"] = LANTERN_COMMIT;
+    j["commit"] = build_commit();
     if (ctx) {
         j["device"] = ctx->info().name;
         j["device_type"] = ctx->info().type;

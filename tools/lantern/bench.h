@@ -12,6 +12,12 @@
 #include <string>
 #include <vector>
 
+namespace lantern {
+// The commit the binary was built from, "-dirty" with uncommitted changes
+// (cmake/write_commit.cmake writes it at every build).
+const char* build_commit();
+} // namespace lantern
+
 namespace lantern::cli {
 
 struct BenchOptions {
