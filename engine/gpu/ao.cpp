@@ -1,5 +1,6 @@
 #include "gpu/ao.h"
 
+#include "gpu/scene_kernel.h"
 #include "scene/ao_settings.h"
 #include "vk/timer.h"
 
@@ -35,12 +36,16 @@ AmbientOcclusion::AmbientOcclusion(vk::Context& ctx, const Scene& scene)
     ao_accum_ = vk::Buffer(ctx, pixels * sizeof(glm::vec4), "the ray-traced AO accumulation");
     ssao_raw_ = vk::Buffer(ctx, pixels * sizeof(float), "the SSAO before its blur");
     ssao_ = vk::Buffer(ctx, pixels * sizeof(float), "the blurred SSAO");
-    gbuffer_pipeline_ =
-        make_pipeline(ctx, lantern_spv_gbuffer, sizeof(lantern_spv_gbuffer), "gbuffer");
+    // The two kernels that trace the scene see its SDF objects (gpu/scene_kernel.h).
+    gbuffer_pipeline_ = make_scene_kernel(
+        ctx, flat_, {"kernels/gbuffer.comp", lantern_spv_gbuffer, sizeof(lantern_spv_gbuffer),
+                     AO_BINDING_COUNT, sizeof(shader::AoPassParams), "gbuffer"});
     ssao_pipeline_ = make_pipeline(ctx, lantern_spv_ssao, sizeof(lantern_spv_ssao), "ssao");
     blur_pipeline_ =
         make_pipeline(ctx, lantern_spv_ssao_blur, sizeof(lantern_spv_ssao_blur), "ssao_blur");
-    rtao_pipeline_ = make_pipeline(ctx, lantern_spv_rtao, sizeof(lantern_spv_rtao), "rtao");
+    rtao_pipeline_ = make_scene_kernel(
+        ctx, flat_, {"kernels/rtao.comp", lantern_spv_rtao, sizeof(lantern_spv_rtao),
+                     AO_BINDING_COUNT, sizeof(shader::AoPassParams), "rtao"});
     auto bindings = buffers_->bindings();
     for (const vk::Buffer* b : {&gbuffer_, &ao_accum_, &ssao_raw_, &ssao_}) bindings.push_back(b);
     for (auto* p : {gbuffer_pipeline_.get(), ssao_pipeline_.get(), blur_pipeline_.get(),

@@ -51,7 +51,7 @@ TEST_CASE("cli: a malformed SDF node exits 2 naming its JSON path") {
 }
 
 TEST_CASE(
-    "cli: the sdf-steps view writes the step counts, and needs SDF objects, and ao refuses them") {
+    "cli: the sdf-steps view writes the step counts, and needs SDF objects, and radiosity refuses them") {
     fs::path dir = lantern::test::temp_dir("cli-sdf-steps");
     fs::path out = dir / "steps.exr";
     std::string scene = quoted(fs::path(lantern::test::source_path("scenes/sdf/cube-grid.json")));
@@ -72,10 +72,12 @@ TEST_CASE(
     INFO(none.output);
     CHECK(none.exit_code == 2);
     CHECK_THAT(none.output, Catch::Contains("needs SDF objects"));
-    // Integrators whose kernels do not march SDF objects refuse them rather than drop them.
-    RunResult ao = run_lantern("render " + scene + " --integrator ao --res 8x8 --spp 1 -q -o " +
-                               quoted(dir / "ao.exr"));
-    INFO(ao.output);
-    CHECK(ao.exit_code == 2);
-    CHECK_THAT(ao.output, Catch::Contains("does not render SDF objects"));
+    // Radiosity, whose patches are meshes, refuses SDF objects rather than drop them.
+    RunResult rad = run_lantern("render " + scene +
+                                " --integrator radiosity --res 8x8 --spp 1 -q -o " +
+                                quoted(dir / "rad.exr"));
+    INFO(rad.output);
+    CHECK(rad.exit_code == 2);
+    CHECK_THAT(rad.output, Catch::Contains("does not render SDF objects"));
+    CHECK_FALSE(fs::exists(dir / "rad.exr"));
 }

@@ -193,3 +193,32 @@ TEST_CASE("ao: the Whitted ambient term is AO-modulated, alike on both backends"
     CHECK(mean_grey(open) == Approx(1.0).margin(1e-4));
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("ao: an SDF scene's AO and SSAO agree on the GPU and in Embree") {
+    // The G-buffer and ray-traced AO kernels are compiled with the scene's SDF functions
+    // (gpu/scene_kernel.h); Embree marches the same objects as user geometry. A kernel
+    // that missed them would hit the floor where Embree hits the CSG object.
+    Scene scene = load_scene_file(test::source_path("scenes/sdf/csg.json"));
+    REQUIRE_FALSE(scene.sdf_objects.empty());
+    scene.film.width = scene.film.height = 32;
+    gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
+    cpu::AmbientOcclusion cpu_ao(scene);
+    AoFrame g = gpu_ao.rtao(with_spp(2));
+    AoFrame c = cpu_ao.rtao(with_spp(2));
+    REQUIRE(g.hit == c.hit);
+    auto gg = gpu_ao.gbuffer();
+    const auto& cg = cpu_ao.gbuffer();
+    size_t same = 0, sdf = 0;
+    const uint32_t sdf_id = shader::prim_global_id(flatten_scene(scene).primitives.back());
+    for (size_t i = 0; i < gg.size(); ++i) {
+        same += glm::floatBitsToUint(gg[i].normal.w) == glm::floatBitsToUint(cg[i].normal.w);
+        sdf += glm::floatBitsToUint(cg[i].normal.w) == sdf_id;
+    }
+    INFO("pixels on the SDF object: " << sdf << "; AO means " << ao_mean(g) << " / "
+                                      << ao_mean(c));
+    CHECK(sdf > 50);
+    CHECK(double(same) / double(gg.size()) > 0.99);
+    CHECK(ao_mean_abs_error(g, c) < 2e-3);
+    CHECK(ao_mean_abs_error(gpu_ao.ssao(), cpu_ao.ssao()) < 2e-3);
+    CHECK_NO_VALIDATION_MESSAGES();
+}

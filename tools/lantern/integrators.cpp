@@ -78,8 +78,8 @@ void reject_sdf_objects(const Scene& scene, const char* integrator) {
     if (!scene.sdf_objects.empty())
         throw InputError(scene.source, "sdf", 0, 0,
                          std::string("the ") + integrator +
-                             " integrator does not render SDF objects (path, whitted, photon and "
-                             "sdf-steps do)");
+                             " integrator does not render SDF objects (path, whitted, photon, ao, ssao "
+                             "and sdf-steps do)");
 }
 
 const std::vector<IntegratorEntry>& integrators() {

@@ -7,7 +7,6 @@ namespace lantern::cli {
 
 RenderOutput render_ao(const Scene& scene, Backend backend, vk::Context* ctx,
                        const RenderOptions& options) {
-    reject_sdf_objects(scene, "ao");
     RenderOutput out;
     AoFrame frame;
     if (backend == Backend::gpu) {
@@ -24,7 +23,6 @@ RenderOutput render_ao(const Scene& scene, Backend backend, vk::Context* ctx,
 // One pass: SSAO is a function of the G-buffer, so more samples per pixel would repeat it.
 RenderOutput render_ssao(const Scene& scene, Backend backend, vk::Context* ctx,
                          const RenderOptions& options) {
-    reject_sdf_objects(scene, "ssao");
     RenderOutput out;
     AoFrame frame;
     if (backend == Backend::gpu) {
