@@ -84,20 +84,23 @@ INLINE void triangle_uvs(GpuTriangleShading s, OUT(vec2) t0, OUT(vec2) t1, OUT(v
     }
 }
 
+// The centre of a sphere's or an SDF object's spherical texture coordinates: the sphere's
+// centre, the centre of the object's box (an SDF has no parametrisation of its own; a
+// sphere centred in its box gets exactly the analytic sphere's coordinates).
+INLINE vec3 spherical_centre(GpuPrimitive prim) {
+    return prim_kind(prim) == PRIM_SDF ? 0.5f * (vec3(prim.p0) + vec3(prim.p1)) : vec3(prim.p0);
+}
+
 // The shading normal and texture coordinates at a hit with barycentric weights (u, v) of
-// vertices 1 and 2 (for spheres u, v are unused). The shading normal is the interpolated
-// vertex normal where the mesh has them, turned to the side of geo_normal; else geo_normal.
-// Spheres get spherical coordinates about their centre; SDF objects none (uv = 0: their
-// textures are the procedural ones of the position).
+// vertices 1 and 2 (for spheres and SDF objects u, v are unused). The shading normal is the
+// interpolated vertex normal where the mesh has them, turned to the side of geo_normal;
+// else geo_normal. Spheres and SDF objects get spherical coordinates about
+// spherical_centre.
 INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position, vec3 geo_normal,
                                float u, float v, OUT(vec3) shading_normal, OUT(vec2) uv) {
     shading_normal = geo_normal;
-    if (prim_kind(prim) == PRIM_SDF) {
-        uv = vec2(0.0f);
-        return;
-    }
-    if (prim_kind(prim) == PRIM_SPHERE) {
-        vec3 d = position - vec3(prim.p0);
+    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+        vec3 d = position - spherical_centre(prim);
         float len = length(d);
         uv = sphere_uv(len > 0.0f ? d / len : geo_normal);
         return;
@@ -118,14 +121,14 @@ INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position,
 }
 
 // dP/du and dP/dv at a point p of a primitive; false where they are undefined (a triangle
-// whose texture coordinates have no area, a sphere's poles).
+// whose texture coordinates have no area, a sphere's poles). An SDF object's are those of
+// the sphere about its box centre through p (its spherical uv).
 INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(vec3) dpdu,
                                 OUT(vec3) dpdv) {
     dpdu = vec3(0.0f);
     dpdv = vec3(0.0f);
-    if (prim_kind(prim) == PRIM_SDF) return false;
-    if (prim_kind(prim) == PRIM_SPHERE) {
-        vec3 d = p - vec3(prim.p0);
+    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+        vec3 d = p - spherical_centre(prim);
         // u grows with the angle atan2(d.x, -d.z) about +Y; v grows from +Y downwards.
         dpdu = vec3(-d.z, 0.0f, d.x);
         dpdv = cross(d, dpdu);

@@ -198,3 +198,37 @@ TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sd
     CHECK(shapes.relative_mse <= 1e-2);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("sdf scenes: a uv texture maps onto an SDF sphere as onto an analytic one", "[sdf]") {
+    // SDF hits take spherical texture coordinates about their box's centre: a checker
+    // (a function of uv) on an SDF sphere centred in its box looks as on the analytic one.
+    auto scene_text = [](const std::string& shape) {
+        return R"({
+          "camera": { "position": [0, 0.4, -3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45 },
+          "film": { "width": 32, "height": 32, "spp": 2, "seed": 1 },
+          "integrator": { "type": "whitted", "max_depth": 2, "ambient": 0.3 },
+          "textures": { "check": { "type": "checker", "color_a": [0.9, 0.2, 0.1],
+                                   "color_b": [0.1, 0.3, 0.9], "scale": 8 } },
+          "materials": { "m": { "type": "diffuse", "albedo": [1, 1, 1], "base_color_texture": "check" } },
+          "lights": [ { "type": "point", "position": [-2, 3, -3], "intensity": 20 } ],
+          )" + shape + "}";
+    };
+    Scene analytic = load_scene_json(
+        scene_text(R"("shapes": [ { "type": "sphere", "center": [0.2, 0, 0.1], "radius": 0.9, "material": "m" } ])"),
+        "analytic.json", "");
+    Scene sdf = load_scene_json(
+        scene_text(R"("sdf": [ { "material": "m", "root": { "type": "sphere", "radius": 0.9,
+                         "transform": { "translate": [0.2, 0, 0.1] } } } ])"),
+        "sdf.json", "");
+    REQUIRE(sdf.sdf_objects.size() == 1);
+    Image reference = test::render_embree(analytic, 2);
+    Image gpu = test::render_gpu(sdf, 2);
+    Image cpu = test::render_embree(sdf, 2);
+    ImageDiff shapes = compare_images(cpu, reference);
+    ImageDiff backends = compare_images(gpu, cpu);
+    INFO("SDF vs analytic sphere relative MSE " << shapes.relative_mse << "; GPU vs Embree "
+                                                << backends.relative_mse);
+    CHECK(shapes.relative_mse <= 1e-3);
+    CHECK(backends.relative_mse <= 1e-3);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
