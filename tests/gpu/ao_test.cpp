@@ -107,9 +107,13 @@ TEST_CASE("ao: a floor at the foot of a wall gives A = 0.5") {
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
-TEST_CASE("ao: ray-traced AO on the GPU and in Embree agree (same random numbers)") {
-    Scene scene = builtin_cornell_box();
-    scene.film.width = scene.film.height = 64;
+namespace {
+
+// Ray-traced AO (2 samples), the G-buffer and SSAO of `scene` on the GPU and in Embree: the
+// same random numbers and shared code, so the same hits, AO within 2e-3, the same
+// primitive at nearly every pixel. Returns the GPU's AO and Embree's G-buffer.
+AoFrame check_ao_backends_agree(const Scene& scene,
+                                std::vector<shader::GpuGBufferTexel>* embree_gbuffer = nullptr) {
     gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
     cpu::AmbientOcclusion cpu_ao(scene);
     AoFrame g = gpu_ao.rtao(with_spp(2));
@@ -118,19 +122,27 @@ TEST_CASE("ao: ray-traced AO on the GPU and in Embree agree (same random numbers
     double mae = ao_mean_abs_error(g, c);
     INFO("mean |gpu - embree| " << mae << ", means " << ao_mean(g) << " / " << ao_mean(c));
     CHECK(mae < 2e-3);
-    // and it is a real image: the corners and the blocks' feet are darker than open walls
-    CHECK(ao_mean(g) > 0.5);
-    CHECK(ao_mean(g) < 0.98);
-    CHECK(*std::min_element(g.ao.begin(), g.ao.end()) < 0.5f);
-    // the G-buffers agree too: same primitive at nearly every pixel
     auto gg = gpu_ao.gbuffer();
     const auto& cg = cpu_ao.gbuffer();
     size_t same = 0;
     for (size_t i = 0; i < gg.size(); ++i)
         same += glm::floatBitsToUint(gg[i].normal.w) == glm::floatBitsToUint(cg[i].normal.w);
     CHECK(double(same) / double(gg.size()) > 0.99);
-    // SSAO is the same shared code on both backends
     CHECK(ao_mean_abs_error(gpu_ao.ssao(), cpu_ao.ssao()) < 2e-3);
+    if (embree_gbuffer) *embree_gbuffer = cg;
+    return g;
+}
+
+} // namespace
+
+TEST_CASE("ao: ray-traced AO on the GPU and in Embree agree (same random numbers)") {
+    Scene scene = builtin_cornell_box();
+    scene.film.width = scene.film.height = 64;
+    AoFrame g = check_ao_backends_agree(scene);
+    // and it is a real image: the corners and the blocks' feet are darker than open walls
+    CHECK(ao_mean(g) > 0.5);
+    CHECK(ao_mean(g) < 0.98);
+    CHECK(*std::min_element(g.ao.begin(), g.ao.end()) < 0.5f);
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
@@ -201,24 +213,12 @@ TEST_CASE("ao: an SDF scene's AO and SSAO agree on the GPU and in Embree") {
     Scene scene = load_scene_file(test::source_path("scenes/sdf/csg.json"));
     REQUIRE_FALSE(scene.sdf_objects.empty());
     scene.film.width = scene.film.height = 32;
-    gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
-    cpu::AmbientOcclusion cpu_ao(scene);
-    AoFrame g = gpu_ao.rtao(with_spp(2));
-    AoFrame c = cpu_ao.rtao(with_spp(2));
-    REQUIRE(g.hit == c.hit);
-    auto gg = gpu_ao.gbuffer();
-    const auto& cg = cpu_ao.gbuffer();
-    size_t same = 0, sdf = 0;
+    std::vector<shader::GpuGBufferTexel> cg;
+    check_ao_backends_agree(scene, &cg);
     const uint32_t sdf_id = shader::prim_global_id(flatten_scene(scene).primitives.back());
-    for (size_t i = 0; i < gg.size(); ++i) {
-        same += glm::floatBitsToUint(gg[i].normal.w) == glm::floatBitsToUint(cg[i].normal.w);
-        sdf += glm::floatBitsToUint(cg[i].normal.w) == sdf_id;
-    }
-    INFO("pixels on the SDF object: " << sdf << "; AO means " << ao_mean(g) << " / "
-                                      << ao_mean(c));
+    size_t sdf = 0;
+    for (const auto& t : cg) sdf += glm::floatBitsToUint(t.normal.w) == sdf_id;
+    INFO("pixels on the SDF object: " << sdf);
     CHECK(sdf > 50);
-    CHECK(double(same) / double(gg.size()) > 0.99);
-    CHECK(ao_mean_abs_error(g, c) < 2e-3);
-    CHECK(ao_mean_abs_error(gpu_ao.ssao(), cpu_ao.ssao()) < 2e-3);
     CHECK_NO_VALIDATION_MESSAGES();
 }

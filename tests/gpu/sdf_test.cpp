@@ -170,6 +170,25 @@ TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows the
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
+namespace {
+
+// `sdf` (analytic spheres replaced by SDF ones) renders alike on the GPU and in Embree, and
+// within `max_shape_mse` (relative MSE) of `analytic` in Embree.
+void check_like_analytic(const Scene& sdf, const Scene& analytic, uint32_t spp,
+                         double max_shape_mse) {
+    Image gpu = test::render_gpu(sdf, spp);
+    Image cpu = test::render_embree(sdf, spp);
+    ImageDiff backends = compare_images(gpu, cpu);
+    ImageDiff shapes = compare_images(cpu, test::render_embree(analytic, spp));
+    INFO("GPU vs Embree relative MSE " << backends.relative_mse << "; SDF vs analytic spheres "
+                                       << shapes.relative_mse);
+    CHECK(backends.relative_mse <= 1e-3);
+    CHECK(shapes.relative_mse <= max_shape_mse);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+} // namespace
+
 TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sdf]") {
     // The materials showcase with each analytic sphere replaced by the same SDF sphere.
     Scene analytic = load_scene_file(test::source_path("scenes/materials-showcase.json"));
@@ -187,16 +206,7 @@ TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sd
         scene.sdf_objects.push_back(o);
     }
     scene.spheres.clear();
-    Image gpu = test::render_gpu(scene, 4);
-    Image cpu = test::render_embree(scene, 4);
-    Image reference = test::render_embree(analytic, 4);
-    ImageDiff backends = compare_images(gpu, cpu);
-    ImageDiff shapes = compare_images(cpu, reference);
-    INFO("GPU vs Embree relative MSE " << backends.relative_mse << "; SDF vs analytic spheres "
-                                       << shapes.relative_mse);
-    CHECK(backends.relative_mse <= 1e-3);
-    CHECK(shapes.relative_mse <= 1e-2);
-    CHECK_NO_VALIDATION_MESSAGES();
+    check_like_analytic(scene, analytic, 4, 1e-2);
 }
 
 TEST_CASE("sdf scenes: a uv texture maps onto an SDF sphere as onto an analytic one", "[sdf]") {
@@ -221,14 +231,5 @@ TEST_CASE("sdf scenes: a uv texture maps onto an SDF sphere as onto an analytic 
                          "transform": { "translate": [0.2, 0, 0.1] } } } ])"),
         "sdf.json", "");
     REQUIRE(sdf.sdf_objects.size() == 1);
-    Image reference = test::render_embree(analytic, 2);
-    Image gpu = test::render_gpu(sdf, 2);
-    Image cpu = test::render_embree(sdf, 2);
-    ImageDiff shapes = compare_images(cpu, reference);
-    ImageDiff backends = compare_images(gpu, cpu);
-    INFO("SDF vs analytic sphere relative MSE " << shapes.relative_mse << "; GPU vs Embree "
-                                                << backends.relative_mse);
-    CHECK(shapes.relative_mse <= 1e-3);
-    CHECK(backends.relative_mse <= 1e-3);
-    CHECK_NO_VALIDATION_MESSAGES();
+    check_like_analytic(sdf, analytic, 2, 1e-3);
 }
