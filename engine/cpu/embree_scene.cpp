@@ -171,32 +171,33 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
         rtcAttachGeometryByID(scene_, geom, kTriangleGeometry);
         rtcReleaseGeometry(geom);
     }
+    // Spheres and SDF objects: user geometry whose callbacks run the shared intersection
+    // and march code.
+    auto attach_user = [&](void* user, unsigned count, RTCBoundsFunction bounds,
+                           RTCIntersectFunctionN intersect, RTCOccludedFunctionN occluded,
+                           unsigned id) {
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, count);
+        rtcSetGeometryUserData(geom, user);
+        rtcSetGeometryBoundsFunction(geom, bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, intersect);
+        rtcSetGeometryOccludedFunction(geom, occluded);
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(scene_, geom, id);
+        rtcReleaseGeometry(geom);
+    };
     if (flat.sphere_count > 0) {
         auto* user = new SphereGeometry{flat.primitives.data() + flat.triangle_count};
-        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(geom, flat.sphere_count);
-        rtcSetGeometryUserData(geom, user);
-        rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
-        rtcSetGeometryIntersectFunction(geom, sphere_intersect);
-        rtcSetGeometryOccludedFunction(geom, sphere_occluded);
-        rtcCommitGeometry(geom);
-        rtcAttachGeometryByID(scene_, geom, kSphereGeometry);
-        rtcReleaseGeometry(geom);
         sphere_user_ = user;
+        attach_user(user, flat.sphere_count, sphere_bounds, sphere_intersect, sphere_occluded,
+                    kSphereGeometry);
     }
     if (!flat.sdf_objects.empty()) {
         uint32_t first = flat.triangle_count + flat.sphere_count;
         auto* user = new SdfGeometry{flat.primitives.data() + first, &flat};
-        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(geom, unsigned(flat.sdf_objects.size()));
-        rtcSetGeometryUserData(geom, user);
-        rtcSetGeometryBoundsFunction(geom, sdf_bounds, nullptr);
-        rtcSetGeometryIntersectFunction(geom, sdf_intersect);
-        rtcSetGeometryOccludedFunction(geom, sdf_occluded);
-        rtcCommitGeometry(geom);
-        rtcAttachGeometryByID(scene_, geom, kSdfGeometry);
-        rtcReleaseGeometry(geom);
         sdf_user_ = user;
+        attach_user(user, unsigned(flat.sdf_objects.size()), sdf_bounds, sdf_intersect,
+                    sdf_occluded, kSdfGeometry);
     }
     rtcCommitScene(scene_);
     RTCError error = rtcGetDeviceError(device_);

@@ -111,6 +111,15 @@ INLINE vec3 photon_final_gather(ShadingPoint sp, vec3 wo, SampleKey key, uint ra
 // bounces and the final gather's (at most 256 rays of 5 hops each).
 INLINE uint photon_branch_dims(uint bounce) { return frame.max_depth * (bounce + 2u) + 1282u; }
 
+// What a hit on a camera-side path shows before the maps are read: its emission, and for a
+// Gooch surface its whole shading, which ends the path (then true).
+INLINE bool photon_hit_light(SurfacePoint s, ShadingPoint sp, vec3 wo, OUT(vec3) light) {
+    light = emitted_radiance(sp.material, s.normal, wo);
+    if (material_type(sp.material) != MATERIAL_GOOCH) return false;
+    light += gooch_shade(sp.material, sp.normal, wo, gooch_light_direction(sp.position, wo));
+    return true;
+}
+
 // A reflected branch of a glass split: followed through delta surfaces by BSDF sampling for
 // at most `hops` hits to its first non-delta point, where the maps and next-event
 // estimation give its radiance (the global map read there, no final gather); with every
@@ -127,13 +136,10 @@ INLINE vec3 photon_branch_radiance(vec3 origin, vec3 dir, SampleKey key, uint di
             break;
         }
         vec3 wo = -dir;
-        radiance += weight * emitted_radiance(sp.material, s.normal, wo);
-        uint type = material_type(sp.material);
-        if (type == MATERIAL_GOOCH) {
-            radiance += weight * gooch_shade(sp.material, sp.normal, wo,
-                                             gooch_light_direction(sp.position, wo));
-            break;
-        }
+        vec3 light;
+        bool ends = photon_hit_light(s, sp, wo, light);
+        radiance += weight * light;
+        if (ends) break;
         if (!material_is_delta(sp.material)) {
             radiance += weight * photon_surface_radiance(sp, wo, key, dims + hop, global_map,
                                                          caustic_map);
@@ -168,13 +174,10 @@ INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gat
             break;
         }
         vec3 wo = -dir;
-        radiance += throughput * emitted_radiance(sp.material, s.normal, wo);
-        uint type = material_type(sp.material);
-        if (type == MATERIAL_GOOCH) {
-            radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
-                                                 gooch_light_direction(sp.position, wo));
-            break;
-        }
+        vec3 light;
+        bool ends = photon_hit_light(s, sp, wo, light);
+        radiance += throughput * light;
+        if (ends) break;
         if (!material_is_delta(sp.material)) {
             vec3 l;
             if (final_gather > 0u)
@@ -186,7 +189,7 @@ INLINE vec3 photon_radiance(vec3 origin, vec3 dir, SampleKey key, uint final_gat
             radiance += throughput * l;
             break;
         }
-        if (type == MATERIAL_GLASS) {
+        if (material_type(sp.material) == MATERIAL_GLASS) {
             float c = dot(sp.normal, wo);
             float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
             vec3 n = c >= 0.0f ? sp.normal : -sp.normal;

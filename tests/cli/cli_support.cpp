@@ -1,4 +1,5 @@
 #include "cli_support.h"
+#include "support.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -49,6 +51,17 @@ std::vector<std::string> temporary_files(const fs::path& dir) {
         if (e.path().filename().string().find(".tmp") != std::string::npos)
             out.push_back(e.path().string());
     return out;
+}
+
+std::filesystem::path scene_with_integrator(const std::filesystem::path& dir,
+                                            const std::string& scene, const std::string& name,
+                                            const std::string& integrator) {
+    std::string text = read_file(source_path(scene));
+    text = std::regex_replace(text, std::regex(R"("integrator": \{[^}]*\})"),
+                              "\"integrator\": " + integrator);
+    std::filesystem::path p = dir / name;
+    write_file(p, text);
+    return p;
 }
 
 } // namespace lantern::test

@@ -23,6 +23,12 @@ std::string quoted(const std::filesystem::path& p);
 void write_file(const std::filesystem::path& p, const std::string& text);
 std::string read_file(const std::filesystem::path& p);
 
+// A copy of `scene` (a path under the source tree) in `dir` as `name`, its integrator
+// object replaced by `integrator` (JSON text).
+std::filesystem::path scene_with_integrator(const std::filesystem::path& dir,
+                                            const std::string& scene, const std::string& name,
+                                            const std::string& integrator);
+
 // Files in `dir` whose name contains ".tmp" (what an atomic write leaves if it fails).
 std::vector<std::string> temporary_files(const std::filesystem::path& dir);
 

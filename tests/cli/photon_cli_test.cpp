@@ -17,24 +17,11 @@ using lantern::test::quoted;
 using lantern::test::run_lantern;
 using lantern::test::RunResult;
 
-namespace {
-
-// `scene` (a file under scenes/) with its integrator object replaced.
-fs::path scene_with(const fs::path& dir, const std::string& scene, const std::string& name,
-                    const std::string& integrator) {
-    std::string text = lantern::test::read_file(lantern::test::source_path(scene));
-    text = std::regex_replace(text, std::regex(R"("integrator": \{[^}]*\})"),
-                              "\"integrator\": " + integrator);
-    fs::path p = dir / name;
-    lantern::test::write_file(p, text);
-    return p;
-}
-
-} // namespace
+using lantern::test::scene_with_integrator;
 
 TEST_CASE("cli: render --integrator photon renders the caustic scene on both backends") {
     fs::path dir = lantern::test::temp_dir("photon-cli");
-    fs::path scene = scene_with(dir, "scenes/caustic.json", "caustic.json",
+    fs::path scene = scene_with_integrator(dir, "scenes/caustic.json", "caustic.json",
                                 R"({"type": "path", "max_depth": 16, "photons": 20000})");
     glm::dvec3 means[2];
     int k = 0;
@@ -56,7 +43,7 @@ TEST_CASE("cli: render --integrator photon renders the caustic scene on both bac
 TEST_CASE("cli: the scene's integrator type photon renders the Cornell box") {
     fs::path dir = lantern::test::temp_dir("photon-cli-type");
     fs::path scene =
-        scene_with(dir, "scenes/cornell-box.json", "cornell.json",
+        scene_with_integrator(dir, "scenes/cornell-box.json", "cornell.json",
                    R"({"type": "photon", "photons": 10000, "photon_final_gather": 2})");
     fs::path out = dir / "out.exr";
     RunResult r =
@@ -82,7 +69,7 @@ TEST_CASE("cli: bad photon parameters exit 2, name the key and write nothing") {
     };
     int i = 0;
     for (const Bad& b : bad) {
-        fs::path scene = scene_with(dir, "scenes/caustic.json", "bad" + std::to_string(i) + ".json",
+        fs::path scene = scene_with_integrator(dir, "scenes/caustic.json", "bad" + std::to_string(i) + ".json",
                                     b.integrator);
         fs::path out = dir / ("bad" + std::to_string(i++) + ".exr");
         RunResult r = run_lantern("render " + quoted(scene) + " --backend embree --res 8x8 -q -o " +
@@ -96,9 +83,9 @@ TEST_CASE("cli: bad photon parameters exit 2, name the key and write nothing") {
 
 TEST_CASE("cli: --photons and --photon-radius override the scene's keys") {
     fs::path dir = lantern::test::temp_dir("photon-cli-override");
-    fs::path by_scene = scene_with(dir, "scenes/caustic.json", "by-scene.json",
+    fs::path by_scene = scene_with_integrator(dir, "scenes/caustic.json", "by-scene.json",
                                    R"({"type": "photon", "photons": 3000, "photon_radius": 0.2})");
-    fs::path by_cli = scene_with(dir, "scenes/caustic.json", "by-cli.json",
+    fs::path by_cli = scene_with_integrator(dir, "scenes/caustic.json", "by-cli.json",
                                  R"({"type": "photon", "photons": 50000})");
     const std::string common = " --backend embree --res 16x16 --spp 2 -q -o ";
     fs::path a = dir / "by-scene.exr", b = dir / "by-cli.exr";

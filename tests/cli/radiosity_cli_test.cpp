@@ -19,13 +19,8 @@ namespace {
 
 // scenes/radiosity/cornell-box.json with `integrator` replaced (coarse, to stay fast).
 fs::path cornell_with(const fs::path& dir, const std::string& name, const std::string& integrator) {
-    std::string text =
-        lantern::test::read_file(lantern::test::source_path("scenes/radiosity/cornell-box.json"));
-    text = std::regex_replace(text, std::regex(R"("integrator": \{[^}]*\})"),
-                              "\"integrator\": " + integrator);
-    fs::path p = dir / name;
-    lantern::test::write_file(p, text);
-    return p;
+    return lantern::test::scene_with_integrator(dir, "scenes/radiosity/cornell-box.json", name,
+                                                integrator);
 }
 
 } // namespace

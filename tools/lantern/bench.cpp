@@ -34,21 +34,13 @@ void bench_pathtrace(BenchEnv& env) {
 
     gpu::PathTracer gpu_tracer(env.ctx, scene);
     cpu::PathTracer cpu_tracer(scene);
-    double gpu_wall = median_of_runs(env.options, [&] {
-        RenderStats s;
-        gpu_tracer.render(ro, &s);
-        return s.seconds;
-    });
+    double gpu_wall = median_render_seconds(env.options, gpu_tracer, ro);
     double gpu_kernel = median_of_runs(env.options, [&] {
         RenderStats s;
         gpu_tracer.render(ro, &s);
         return s.device_ms * 1e-3;
     });
-    double cpu_wall = median_of_runs(env.options, [&] {
-        RenderStats s;
-        cpu_tracer.render(ro, &s);
-        return s.seconds;
-    });
+    double cpu_wall = median_render_seconds(env.options, cpu_tracer, ro);
     const std::string name = "cornell-box " + std::to_string(size) + "x" + std::to_string(size) + " " +
                              std::to_string(ro.spp) + " spp";
     env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall)", samples / gpu_wall * 1e-6, "Msamples/s"});

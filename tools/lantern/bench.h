@@ -6,6 +6,7 @@
 // against the reference first and must not report a GPU result that failed validation.
 #pragma once
 
+#include "core/render.h"
 #include "vk/context.h"
 
 #include <functional>
@@ -71,6 +72,18 @@ const std::vector<BenchSection>& bench_sections();
 // Runs `f` warmup + runs times and returns the median of the timed runs' results (f returns
 // the time it measured, in whatever unit the caller uses).
 double median_of_runs(const BenchOptions& options, const std::function<double()>& f);
+
+// The median wall-clock seconds of renderer.render(render_options, &stats) (a GPU or an
+// Embree path tracer).
+template <class Renderer>
+double median_render_seconds(const BenchOptions& options, Renderer& renderer,
+                             const RenderOptions& render_options) {
+    return median_of_runs(options, [&] {
+        RenderStats s;
+        renderer.render(render_options, &s);
+        return s.seconds;
+    });
+}
 
 int run_bench(const BenchOptions& options, const std::string& device, bool validate);
 

@@ -55,16 +55,8 @@ void bench_sdf(BenchEnv& env) {
                                        std::to_string(d.relative_mse) + ")");
             continue;
         }
-        double gpu_s = median_of_runs(env.options, [&] {
-            RenderStats s;
-            gpu_tracer.render(ro, &s);
-            return s.seconds;
-        });
-        double cpu_s = median_of_runs(env.options, [&] {
-            RenderStats s;
-            cpu_tracer.render(ro, &s);
-            return s.seconds;
-        });
+        double gpu_s = median_render_seconds(env.options, gpu_tracer, ro);
+        double cpu_s = median_render_seconds(env.options, cpu_tracer, ro);
         env.report.add({"sdf", label, "ms/frame", "gpu (wall)", gpu_s * 1e3, "ms"});
         env.report.add({"sdf", label, "ms/frame", "embree", cpu_s * 1e3, "ms"});
         env.report.add(
