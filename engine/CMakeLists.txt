@@ -26,7 +26,11 @@ target_include_directories(lantern_scene PRIVATE /usr/include/stb)
 target_link_libraries(lantern_scene PRIVATE stb)
 lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
 target_include_directories(lantern_io PRIVATE /usr/include/stb)
-lantern_module(bvh DEPS lantern_scene TBB::tbb)
+# The scene prepared for the backends: flat arrays in the shaders' struct layouts.
+lantern_module(render DEPS lantern_scene)
+# Film: accumulation of samples into images and layers (AOVs), the same on both backends.
+lantern_module(film DEPS lantern_io lantern_core)
+lantern_module(bvh DEPS lantern_render TBB::tbb)
 set(shader_sources_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp")
 file(GLOB_RECURSE shader_source_files CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/shaders/*.comp"
      "${CMAKE_SOURCE_DIR}/shaders/*.glsl" "${CMAKE_SOURCE_DIR}/shaders/*.h")
@@ -38,10 +42,12 @@ add_custom_command(
   VERBATIM)
 lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glslang::glslang
                glslang::SPIRV glslang::glslang-default-resource-limits)
-lantern_module(radiosity DEPS lantern_scene)
-lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_scene lantern_io lantern_shaders lantern_radiosity)
-lantern_module(cpu DEPS lantern_bvh lantern_scene lantern_io embree TBB::tbb lantern_radiosity)
+lantern_module(radiosity DEPS lantern_render)
+lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity)
+lantern_module(cpu DEPS lantern_bvh lantern_render lantern_film lantern_io embree TBB::tbb lantern_radiosity)
 # SDF trees: code generation for the GPU path tracer, the evaluator for the Embree reference.
 lantern_module(sdf DEPS lantern_scene)
 target_link_libraries(lantern_gpu PUBLIC lantern_sdf)
 target_link_libraries(lantern_cpu PUBLIC lantern_sdf)
+# Integrators as engine objects: one interface, one registry, one prepared scene per backend.
+lantern_module(integrator DEPS lantern_gpu lantern_cpu)

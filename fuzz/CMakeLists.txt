@@ -3,7 +3,7 @@
 # CMakeLists; only these executables link libFuzzer's main.
 function(lantern_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE lantern_scene)
+  target_link_libraries(${name} PRIVATE lantern_render)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()

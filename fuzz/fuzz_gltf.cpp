@@ -3,7 +3,7 @@
 // input is written to a file because the importer reads files (and resolves external
 // buffers beside them).
 #include "core/error.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "scene/loader.h"
 
 #include <unistd.h>

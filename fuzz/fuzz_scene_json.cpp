@@ -3,7 +3,7 @@
 // Accepted scenes are flattened too, since a value that passes validation but breaks the
 // arrays the renderers trace is a bug of the same kind.
 #include "core/error.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "scene/loader.h"
 
 #include <cstddef>

@@ -4,7 +4,7 @@
 // primitives form one contiguous range of prim_order.
 #pragma once
 
-#include "bvh/aabb.h"
+#include "core/aabb.h"
 
 #include <cstdint>
 #include <vector>

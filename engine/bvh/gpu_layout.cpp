@@ -36,27 +36,6 @@ GpuBvh make_gpu_bvh(BvhLayout layout, const Bvh& bvh, const std::vector<GpuPrimi
     throw std::logic_error("unknown BVH layout");
 }
 
-std::vector<Aabb> primitive_bounds(const std::vector<GpuPrimitive>& prims) {
-    std::vector<Aabb> out(prims.size());
-    for (size_t i = 0; i < prims.size(); ++i) {
-        const GpuPrimitive& p = prims[i];
-        if (shader::prim_kind(p) == shader::PRIM_SDF) { // p0, p1: its box
-            out[i].grow(glm::vec3(p.p0));
-            out[i].grow(glm::vec3(p.p1));
-        } else if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
-            glm::vec3 c(p.p0);
-            float r = p.p1.x;
-            out[i].grow(c - glm::vec3(r));
-            out[i].grow(c + glm::vec3(r));
-        } else {
-            out[i].grow(glm::vec3(p.p0));
-            out[i].grow(glm::vec3(p.p1));
-            out[i].grow(glm::vec3(p.p2));
-        }
-    }
-    return out;
-}
-
 namespace {
 
 float bits(uint32_t v) { return glm::uintBitsToFloat(v); }

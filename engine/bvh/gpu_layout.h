@@ -2,29 +2,29 @@
 // primitives reordered into each layout's leaf order.
 #pragma once
 
+#include "render/primitive_bounds.h"
+
 #include "bvh/bvh.h"
-#include "shared/bvh_node.h"
-#include "shared/scene_data.h"
+#include "shared/data/bvh_node.h"
+#include "shared/data/scene_data.h"
 
 #include <string>
 #include <vector>
 
 namespace lantern {
 
-// bvh2: binary nodes with both child boxes (shared/bvh_node.h GpuBvhNode).
+// bvh2: binary nodes with both child boxes (shared/data/bvh_node.h GpuBvhNode).
 // bvh8q: 8-wide nodes with quantised child boxes (GpuWideNode).
 enum class BvhLayout { bvh2 = BVH_LAYOUT_BVH2, bvh8q = BVH_LAYOUT_BVH8Q };
 
 // The layout SceneBuffers uploads unless told otherwise, which every scene kernel
-// traverses (shared/bvh_node.h BVH_DEFAULT_LAYOUT).
+// traverses (shared/data/bvh_node.h BVH_DEFAULT_LAYOUT).
 constexpr BvhLayout kDefaultBvhLayout = BvhLayout(BVH_DEFAULT_LAYOUT);
 
 const char* layout_name(BvhLayout layout);
 // "bvh2" or "bvh8q"; throws InputError naming `what` otherwise.
 BvhLayout parse_layout(const std::string& name, const std::string& what);
 const std::vector<BvhLayout>& all_layouts();
-
-std::vector<Aabb> primitive_bounds(const std::vector<shader::GpuPrimitive>& prims);
 
 struct GpuBvh {
     BvhLayout layout = BvhLayout::bvh2;

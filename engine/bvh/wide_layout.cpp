@@ -1,5 +1,5 @@
 // bvh8q: the canonical binary BVH collapsed into 8-wide nodes with quantised child boxes
-// (shared/bvh_node.h GpuWideNode).
+// (shared/data/bvh_node.h GpuWideNode).
 //
 // Collapse: by the dynamic programme of Ylitie et al. (section 3.1), which picks for every
 // canonical subtree the SAH-cheapest way to become at most i slots (i = 1..8) of its parent:

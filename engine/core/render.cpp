@@ -74,4 +74,14 @@ void run_passes(const RenderOptions& options, uint32_t frame_width, uint32_t fra
     }
 }
 
+std::vector<PixelRect> tiles_of(const PixelRect& window) {
+    std::vector<PixelRect> tiles;
+    const uint32_t x_end = window.x + window.width, y_end = window.y + window.height;
+    for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
+        for (uint32_t tx = window.x; tx < x_end; tx += kTileSize)
+            tiles.push_back(PixelRect{tx, ty, std::min(kTileSize, x_end - tx),
+                                      std::min(kTileSize, y_end - ty)});
+    return tiles;
+}
+
 } // namespace lantern

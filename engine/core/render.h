@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace lantern {
 
@@ -67,6 +68,10 @@ uint32_t samples_per_pass(uint32_t width, uint32_t height, uint32_t spp,
 // options.crop checked against the frame (InputError when it reaches outside), or the
 // whole frame when it is empty.
 PixelRect resolve_crop(const RenderOptions& options, uint32_t frame_width, uint32_t frame_height);
+
+// The tiles of `window` that one pass dispatches: rectangles of at most kTileSize² pixels,
+// row by row from the window's top-left corner.
+std::vector<PixelRect> tiles_of(const PixelRect& window);
 
 // The pass loop both backends run: calls `pass(sample_begin, sample_count, pass_index)`
 // until options.spp samples are done, `cancel` is set or the time limit would be passed;

@@ -2,14 +2,14 @@
 
 #include "cpu/scene_context.h"
 
-#include "scene/ao_settings.h"
-#include "shared/bsdf.h"
-#include "shared/camera.h"
-#include "shared/noise.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "render/ao_settings.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/camera.h"
+#include "shared/math/noise.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <tbb/parallel_for.h>
 
@@ -26,11 +26,11 @@ struct AmbientOcclusion::Context : SceneContext {
     const GpuGBufferTexel* gbuffer = nullptr;
     const float* ssao_raw = nullptr;
 
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
-#include "shared/gbuffer.h"
-#include "shared/ssao.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
+#include "shared/integrators/gbuffer.h"
+#include "shared/integrators/ssao.h"
 };
 
 namespace {
@@ -47,16 +47,15 @@ template <class F> void for_pixels(PixelRect window, const F& f) {
 
 } // namespace
 
-AmbientOcclusion::AmbientOcclusion(const Scene& scene) : flat_(flatten_scene(scene)) {
-    settings_ = resolve_ao_settings(scene.ao, flat_);
-    frame_ = make_frame_params(scene, flat_);
-    embree_ = std::make_unique<EmbreeScene>(flat_);
+AmbientOcclusion::AmbientOcclusion(const PreparedScene& scene)
+    : scene_(scene), settings_(resolve_ao_settings(scene.scene().ao, scene.flat())),
+      frame_(scene.frame()) {
 }
 
 AmbientOcclusion::~AmbientOcclusion() = default;
 
 AmbientOcclusion::Context AmbientOcclusion::make_context() const {
-    return Context{make_scene_context(frame_, flat_, *embree_), gbuffer_.data(), nullptr};
+    return Context{scene_.context(), gbuffer_.data(), nullptr};
 }
 
 const std::vector<GpuGBufferTexel>& AmbientOcclusion::gbuffer() {
@@ -77,12 +76,7 @@ AoFrame AmbientOcclusion::ssao(RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     gbuffer();
     const PixelRect all{0, 0, frame_.width, frame_.height};
-    AoPassParams p{};
-    p.samples = settings_.samples;
-    p.blur = settings_.blur;
-    p.radius = settings_.radius;
-    p.bias = settings_.bias * settings_.radius;
-    p.max_distance = settings_.max_distance;
+    const AoPassParams p = ao_pass_params(settings_);
     std::vector<float> raw(all.pixel_count()), blurred(all.pixel_count());
     Context ctx = make_context();
     for_pixels(all, [&](uint32_t x, uint32_t y) {

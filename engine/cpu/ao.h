@@ -1,13 +1,13 @@
 // The Embree twin of gpu::AmbientOcclusion: the same G-buffer, ray-traced AO and SSAO code
-// (shaders/shared/gbuffer.h, ao.h, ssao.h) compiled as C++, with Embree answering the ray
+// (shaders/shared/integrators/gbuffer.h, ao.h, ssao.h) compiled as C++, with Embree answering the ray
 // queries, on all cores. Same random numbers as the GPU, so the two differ only where the
 // traversals disagree about a ray.
 #pragma once
 
 #include "core/render.h"
-#include "cpu/embree_scene.h"
-#include "io/ao_frame.h"
-#include "shared/ao_data.h"
+#include "cpu/prepared_scene.h"
+#include "film/ao_frame.h"
+#include "shared/data/ao_data.h"
 
 #include <memory>
 
@@ -15,7 +15,7 @@ namespace lantern::cpu {
 
 class AmbientOcclusion {
   public:
-    explicit AmbientOcclusion(const Scene& scene);
+    explicit AmbientOcclusion(const PreparedScene& scene); // keeps a reference
     ~AmbientOcclusion();
 
     const AoSettings& settings() const { return settings_; }
@@ -31,10 +31,9 @@ class AmbientOcclusion {
     struct Context;
     Context make_context() const;
 
-    FlatScene flat_;
+    const PreparedScene& scene_;
     AoSettings settings_;
     shader::FrameParams frame_;
-    std::unique_ptr<EmbreeScene> embree_;
     std::vector<shader::GpuGBufferTexel> gbuffer_;
     std::vector<uint8_t> hit_;
 };

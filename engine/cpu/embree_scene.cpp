@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "sdf/marcher.h"
-#include "shared/intersect.h"
+#include "shared/math/intersect.h"
 
 #include <tbb/parallel_for.h>
 
@@ -73,7 +73,7 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
 }
 
 // SDF objects: user geometry whose box is the object's and whose test is the sphere
-// tracer of shared/sphere_trace.h over the CPU evaluator (sdf::Marcher).
+// tracer of shared/integrators/sphere_trace.h over the CPU evaluator (sdf::Marcher).
 struct SdfGeometry {
     const shader::GpuPrimitive* prims; // the FlatScene's PRIM_SDF primitives
     const FlatScene* flat;

@@ -1,10 +1,10 @@
 // The reference's ray queries: the flattened scene in Embree (triangles as Embree
-// triangles, spheres as user geometry calling shared/intersect.h, SDF objects as user
-// geometry marched by shared/sphere_trace.h). Primitive ids are the global ids of
+// triangles, spheres as user geometry calling shared/math/intersect.h, SDF objects as user
+// geometry marched by shared/integrators/sphere_trace.h). Primitive ids are the global ids of
 // FlatScene, like the GPU's.
 #pragma once
 
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 #include <embree3/rtcore.h>
 

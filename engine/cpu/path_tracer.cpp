@@ -1,16 +1,16 @@
 #include "cpu/path_tracer.h"
 
 #include "cpu/scene_context.h"
-#include "io/accumulation.h"
-#include "io/first_hit_aovs.h"
+#include "film/accumulation.h"
+#include "film/first_hit_aovs.h"
 #include "sdf/marcher.h"
-#include "shared/bsdf.h"
-#include "shared/camera.h"
-#include "shared/noise.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/camera.h"
+#include "shared/math/noise.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <tbb/parallel_for.h>
 
@@ -24,8 +24,8 @@ using namespace shader;
 namespace {
 
 // The C++ context of the shared integrator: what GLSL has as buffers and functions, this
-// struct has as members. See the header of shared/path_integrator.h. The SDF marcher gives
-// it the soft shadows and SDF ambient occlusion of shared/sphere_trace.h; the camera ray's
+// struct has as members. See the header of shared/integrators/path_integrator.h. The SDF marcher gives
+// it the soft shadows and SDF ambient occlusion of shared/integrators/sphere_trace.h; the camera ray's
 // steps are those Embree's SDF user geometry counts on this thread.
 struct IntegratorContext : SceneContext, sdf::Marcher {
     bool trace_occluded_surfaces(vec3 o, vec3 d, float t_max) const {
@@ -34,17 +34,17 @@ struct IntegratorContext : SceneContext, sdf::Marcher {
     void sdf_steps_reset() const { sdf_steps_counter() = 0; }
     uint sdf_steps_read() const { return sdf_steps_counter(); }
 #define SDF_CONTEXT 1
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
 #undef SDF_CONTEXT
 };
 
 } // namespace
 
-PathTracer::PathTracer(const Scene& scene) : flat_(flatten_scene(scene)) {
-    frame_ = make_frame_params(scene, flat_);
-    embree_ = std::make_unique<EmbreeScene>(flat_);
+PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
+    : scene_(scene), frame_(scene.frame()) {
+    frame_.integrator = mode;
 }
 
 PathTracer::~PathTracer() = default;
@@ -52,9 +52,10 @@ PathTracer::~PathTracer() = default;
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                          std::vector<ImageLayer>* aovs) {
     auto t0 = std::chrono::steady_clock::now();
+    const FlatScene& flat = scene_.flat();
     IntegratorContext ctx{
-        make_scene_context(frame_, flat_, *embree_),
-        sdf::Marcher{flat_.sdf_objects.data(), uint32_t(flat_.sdf_objects.size())}};
+        scene_.context(frame_),
+        sdf::Marcher{flat.sdf_objects.data(), uint32_t(flat.sdf_objects.size())}};
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
@@ -81,7 +82,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
         });
     }, local);
     Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
-    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums, !flat_.sdf_objects.empty());
+    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums, !flat.sdf_objects.empty());
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

@@ -1,15 +1,15 @@
 #include "cpu/photon_mapper.h"
 
 #include "cpu/scene_context.h"
-#include "io/accumulation.h"
-#include "shared/bsdf.h"
-#include "shared/camera.h"
-#include "shared/noise.h"
-#include "shared/photon_grid.h"
-#include "shared/pixel_sample.h"
-#include "shared/rng.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "film/accumulation.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/camera.h"
+#include "shared/math/noise.h"
+#include "shared/data/photon_grid.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/rng.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <tbb/parallel_for.h>
 
@@ -26,7 +26,7 @@ namespace {
 // maps come out in photon order whatever the threads do.
 constexpr uint32_t kPhotonBlock = 1024;
 
-// The C++ context of shared/photon_trace.h: the scene, the photon lights, and where one
+// The C++ context of shared/integrators/photon_trace.h: the scene, the photon lights, and where one
 // task's stored photons go.
 struct TraceContext : SceneContext {
     const GpuPhotonLight* photon_lights = nullptr;
@@ -34,13 +34,13 @@ struct TraceContext : SceneContext {
 
     void store_photon(uint map, GpuPhoton p) { out[map]->push_back(p); }
 
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
-#include "shared/photon_trace.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
+#include "shared/integrators/photon_trace.h"
 };
 
-// The C++ context of shared/photon_gather.h: the scene and the two grids.
+// The C++ context of shared/integrators/photon_gather.h: the scene and the two grids.
 struct GatherContext : SceneContext {
     const GpuPhoton* photons[2] = {nullptr, nullptr};
     const uint32_t* cells[2] = {nullptr, nullptr};
@@ -50,10 +50,10 @@ struct GatherContext : SceneContext {
     uint photon_cell_end(uint map, uint entry) const { return cells[map][entry + 1u]; }
     GpuPhoton photon_at(uint map, uint i) const { return photons[map][index[map][i]]; }
 
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
-#include "shared/photon_gather.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
+#include "shared/integrators/photon_gather.h"
 };
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -85,31 +85,24 @@ PhotonGrid build_photon_grid(const std::vector<GpuPhoton>& photons, float cell_s
     return g;
 }
 
-PhotonMapper::PhotonMapper(const Scene& scene)
-    : flat_(flatten_scene(scene)), settings_(scene.photon) {
-    check_photon_settings(settings_, scene.source);
-    frame_ = make_frame_params(scene, flat_);
-    max_bounces_ = std::min(scene.max_depth, PHOTON_MAX_BOUNCES);
-    bounds_ = scene_bounding_sphere(flat_);
-    radius0_ = initial_photon_radius(settings_, flat_);
-    lights_ = photon_lights(flat_, bounds_, frame_);
-    embree_ = std::make_unique<EmbreeScene>(flat_);
-}
+PhotonMapper::PhotonMapper(const PreparedScene& scene)
+    : scene_(scene), frame_(scene.frame()),
+      setup_(prepare_photons(scene.scene(), scene.flat(), scene.frame())) {}
 
 PhotonMapper::~PhotonMapper() = default;
 
 PhotonMaps PhotonMapper::trace(uint32_t pass) const {
     PhotonMaps maps;
-    if (lights_.empty()) return maps;
-    maps.emitted = total_photon_power(lights_);
-    TraceContext base{make_scene_context(frame_, flat_, *embree_)};
-    base.photon_lights = lights_.data();
+    if (setup_.lights.empty()) return maps;
+    maps.emitted = total_photon_power(setup_.lights);
+    TraceContext base{scene_.context()};
+    base.photon_lights = setup_.lights.data();
     PhotonParams params{};
     params.photons_per_pass = settings_.photons;
     params.pass = pass;
-    params.light_count = uint32_t(lights_.size());
-    params.max_bounces = max_bounces_;
-    params.bounds = bounds_;
+    params.light_count = uint32_t(setup_.lights.size());
+    params.max_bounces = setup_.max_bounces;
+    params.bounds = setup_.bounds;
     const uint32_t blocks = (settings_.photons + kPhotonBlock - 1) / kPhotonBlock;
     std::vector<std::vector<GpuPhoton>> global(blocks), caustic(blocks);
     tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t b) {
@@ -155,7 +148,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         plan, w, h,
         [&](uint32_t begin, uint32_t count, uint32_t) {
             for (uint32_t s = begin; s < begin + count; ++s) {
-                const float radius = progressive_radius(radius0_, settings_.alpha, s);
+                const float radius = progressive_radius(setup_.radius0, settings_.alpha, s);
                 auto tp = std::chrono::steady_clock::now();
                 const PhotonMaps maps = trace(s);
                 ps.trace_ms += ms_since(tp);
@@ -166,7 +159,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
                                             build_photon_grid(maps.caustic, 2.0f * radius)};
                 ps.build_ms += ms_since(tp);
                 tp = std::chrono::steady_clock::now();
-                GatherContext ctx{make_scene_context(frame_, flat_, *embree_)};
+                GatherContext ctx{scene_.context()};
                 const std::vector<GpuPhoton>* photons[2] = {&maps.global, &maps.caustic};
                 GatherContext::PhotonLookup lookup[2];
                 for (int m = 0; m < 2; ++m) {

@@ -1,12 +1,12 @@
 #include "cpu/radiosity.h"
 #include "cpu/scene_context.h"
 
-#include "shared/camera.h"
-#include "shared/radiosity_data.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/math/camera.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <tbb/parallel_for.h>
 
@@ -18,7 +18,7 @@ using namespace shader;
 
 namespace {
 
-// The C++ context of the shared display (see shared/radiosity_display.h).
+// The C++ context of the shared display (see shared/integrators/radiosity_display.h).
 struct DisplayContext : EmbreeQueries {
     FrameParams frame;
     const GpuPrimitive* primitives;
@@ -28,23 +28,21 @@ struct DisplayContext : EmbreeQueries {
     const GpuElementShading* element_shading;
     const vec4* vertex_radiance;
 
-#include "shared/patch_lookup.h"
-#include "shared/radiosity_display.h"
+#include "shared/integrators/patch_lookup.h"
+#include "shared/integrators/radiosity_display.h"
 };
 
 } // namespace
 
-Radiosity::Radiosity(const Scene& scene) : scene_(scene), flat_(flatten_scene(scene)) {
-    frame_ = make_frame_params(scene, flat_);
-    embree_ = std::make_unique<EmbreeScene>(flat_);
-    form_factors_ =
-        std::make_unique<RadiosityFormFactors>(*embree_, flat_, scene.radiosity, scene.film.seed);
+Radiosity::Radiosity(const PreparedScene& scene) : scene_(scene), frame_(scene.frame()) {
+    form_factors_ = std::make_unique<RadiosityFormFactors>(
+        scene.embree(), scene.flat(), scene.scene().radiosity, scene.scene().film.seed);
 }
 
 Radiosity::~Radiosity() = default;
 
 const radiosity::RadiositySolution& Radiosity::solve() {
-    if (!solution_) solution_ = radiosity::solve_radiosity(scene_, flat_, *form_factors_);
+    if (!solution_) solution_ = radiosity::solve_radiosity(scene_.scene(), scene_.flat(), *form_factors_);
     return *solution_;
 }
 
@@ -52,15 +50,15 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     const radiosity::RadiositySolution& sol = solve();
     std::vector<GpuPatchNode> nodes = radiosity::gpu_patch_nodes(sol.mesh);
-    const DisplayContext ctx{{embree_.get()},
+    const DisplayContext ctx{{&scene_.embree()},
                              frame_,
-                             flat_.primitives.data(),
-                             flat_.materials.data(),
+                             scene_.flat().primitives.data(),
+                             scene_.flat().materials.data(),
                              sol.mesh.root_node_of_prim.data(),
                              nodes.data(),
                              sol.shading.elements.data(),
                              sol.shading.vertex_radiance.data()};
-    const uint32_t mode = scene_.radiosity.final_gather ? DISPLAY_FINAL_GATHER : DISPLAY_GOURAUD;
+    const uint32_t mode = scene_.scene().radiosity.final_gather ? DISPLAY_FINAL_GATHER : DISPLAY_GOURAUD;
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
     std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));

@@ -1,9 +1,10 @@
 // The Embree reference twin of gpu::Radiosity: the same meshing and solvers
 // (engine/radiosity), form factors from cpu::RadiosityFormFactors, and the same display
-// (shaders/shared/radiosity_display.h) compiled as C++, on all cores.
+// (shaders/shared/integrators/radiosity_display.h) compiled as C++, on all cores.
 #pragma once
 
 #include "core/render.h"
+#include "cpu/prepared_scene.h"
 #include "cpu/radiosity_form_factors.h"
 #include "io/image.h"
 
@@ -14,7 +15,7 @@ namespace lantern::cpu {
 
 class Radiosity {
   public:
-    explicit Radiosity(const Scene& scene);
+    explicit Radiosity(const PreparedScene& scene); // keeps a reference
     ~Radiosity();
 
     // The solution, computed on the first call.
@@ -23,13 +24,11 @@ class Radiosity {
     Image render(const RenderOptions& options, RenderStats* stats = nullptr);
 
     RadiosityFormFactors& form_factors() { return *form_factors_; }
-    const FlatScene& flat() const { return flat_; }
+    const FlatScene& flat() const { return scene_.flat(); }
 
   private:
-    Scene scene_;
-    FlatScene flat_;
-    shader::FrameParams frame_;
-    std::unique_ptr<EmbreeScene> embree_;
+    const PreparedScene& scene_;
+    const shader::FrameParams& frame_;
     std::unique_ptr<RadiosityFormFactors> form_factors_;
     std::optional<radiosity::RadiositySolution> solution_;
 };

@@ -2,11 +2,11 @@
 #include "cpu/scene_context.h"
 
 #include "radiosity/hemicube.h"
-#include "shared/form_factor.h"
-#include "shared/radiosity_data.h"
-#include "shared/rng.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/math/form_factor.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/rng.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <tbb/parallel_for.h>
 
@@ -24,9 +24,9 @@ struct FormFactorContext : EmbreeQueries {
     const uint32_t* patch_roots;
     const GpuPatchNode* patch_nodes;
 
-#include "shared/form_factor_visibility.h"
-#include "shared/patch_lookup.h"
-#include "shared/hemicube.h"
+#include "shared/integrators/form_factor_visibility.h"
+#include "shared/integrators/patch_lookup.h"
+#include "shared/integrators/hemicube.h"
 };
 
 static_assert(uint32_t(radiosity::FormFactorBackend::Query::rows) == FF_ROWS &&

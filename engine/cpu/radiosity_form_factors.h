@@ -1,5 +1,5 @@
 // The Embree reference's radiosity form factors: the estimators of
-// shaders/shared/form_factor_visibility.h and shaders/shared/hemicube.h compiled as C++,
+// shaders/shared/integrators/form_factor_visibility.h and shaders/shared/integrators/hemicube.h compiled as C++,
 // with Embree casting the visibility rays, on all cores. Same sample points as the GPU
 // kernels, so the two agree up to floating-point differences between the traversals.
 #pragma once

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "cpu/embree_scene.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 namespace lantern::cpu {
 

@@ -1,6 +1,6 @@
 #include "gpu/accumulation_image.h"
 
-#include "io/accumulation.h"
+#include "film/accumulation.h"
 
 namespace lantern::gpu {
 

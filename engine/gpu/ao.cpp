@@ -1,7 +1,8 @@
 #include "gpu/ao.h"
 
+#include "gpu/passes.h"
 #include "gpu/scene_kernel.h"
-#include "scene/ao_settings.h"
+#include "render/ao_settings.h"
 #include "vk/timer.h"
 
 #include "shaders/gbuffer.spv.h"
@@ -27,26 +28,27 @@ std::unique_ptr<vk::ComputePipeline> make_pipeline(vk::Context& ctx, const uint3
 
 } // namespace
 
-AmbientOcclusion::AmbientOcclusion(vk::Context& ctx, const Scene& scene)
-    : ctx_(ctx), flat_(flatten_scene(scene)) {
-    settings_ = resolve_ao_settings(scene.ao, flat_);
-    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
-    const VkDeviceSize pixels = VkDeviceSize(scene.film.width) * scene.film.height;
+AmbientOcclusion::AmbientOcclusion(const PreparedScene& scene)
+    : scene_(scene), ctx_(scene.ctx()),
+      settings_(resolve_ao_settings(scene.scene().ao, scene.flat())) {
+    vk::Context& ctx = ctx_;
+    const VkDeviceSize pixels = VkDeviceSize(scene.frame().width) * scene.frame().height;
     gbuffer_ = vk::Buffer(ctx, pixels * sizeof(shader::GpuGBufferTexel), "the AO G-buffer");
     ao_accum_ = vk::Buffer(ctx, pixels * sizeof(glm::vec4), "the ray-traced AO accumulation");
     ssao_raw_ = vk::Buffer(ctx, pixels * sizeof(float), "the SSAO before its blur");
     ssao_ = vk::Buffer(ctx, pixels * sizeof(float), "the blurred SSAO");
     // The two kernels that trace the scene see its SDF objects (gpu/scene_kernel.h).
     gbuffer_pipeline_ = make_scene_kernel(
-        ctx, flat_, {"kernels/gbuffer.comp", lantern_spv_gbuffer, sizeof(lantern_spv_gbuffer),
-                     AO_BINDING_COUNT, sizeof(shader::AoPassParams), "gbuffer"});
+        ctx, scene.flat(), {"kernels/gbuffer.comp", lantern_spv_gbuffer,
+                            sizeof(lantern_spv_gbuffer), AO_BINDING_COUNT,
+                            sizeof(shader::AoPassParams), "gbuffer"});
     ssao_pipeline_ = make_pipeline(ctx, lantern_spv_ssao, sizeof(lantern_spv_ssao), "ssao");
     blur_pipeline_ =
         make_pipeline(ctx, lantern_spv_ssao_blur, sizeof(lantern_spv_ssao_blur), "ssao_blur");
     rtao_pipeline_ = make_scene_kernel(
-        ctx, flat_, {"kernels/rtao.comp", lantern_spv_rtao, sizeof(lantern_spv_rtao),
-                     AO_BINDING_COUNT, sizeof(shader::AoPassParams), "rtao"});
-    auto bindings = buffers_->bindings();
+        ctx, scene.flat(), {"kernels/rtao.comp", lantern_spv_rtao, sizeof(lantern_spv_rtao),
+                            AO_BINDING_COUNT, sizeof(shader::AoPassParams), "rtao"});
+    auto bindings = scene.buffers().bindings();
     for (const vk::Buffer* b : {&gbuffer_, &ao_accum_, &ssao_raw_, &ssao_}) bindings.push_back(b);
     for (auto* p : {gbuffer_pipeline_.get(), ssao_pipeline_.get(), blur_pipeline_.get(),
                     rtao_pipeline_.get()})
@@ -55,37 +57,14 @@ AmbientOcclusion::AmbientOcclusion(vk::Context& ctx, const Scene& scene)
 
 AmbientOcclusion::~AmbientOcclusion() = default;
 
-shader::AoPassParams AmbientOcclusion::params() const {
-    shader::AoPassParams p{};
-    p.samples = settings_.samples;
-    p.blur = settings_.blur;
-    p.radius = settings_.radius;
-    p.bias = settings_.bias * settings_.radius;
-    p.max_distance = settings_.max_distance;
-    return p;
-}
-
-void AmbientOcclusion::record_tiles(VkCommandBuffer cmd, const vk::ComputePipeline& pipeline,
-                                    PixelRect window, shader::AoPassParams base) const {
-    const uint32_t x_end = window.x + window.width, y_end = window.y + window.height;
-    for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
-        for (uint32_t tx = window.x; tx < x_end; tx += kTileSize) {
-            shader::AoPassParams p = base;
-            p.tile_x = tx;
-            p.tile_y = ty;
-            uint32_t tw = std::min(kTileSize, x_end - tx), th = std::min(kTileSize, y_end - ty);
-            pipeline.record_dispatch(cmd, (tw + AO_GROUP_X - 1) / AO_GROUP_X,
-                                     (th + AO_GROUP_Y - 1) / AO_GROUP_Y, 1, &p);
-        }
-}
-
 void AmbientOcclusion::ensure_gbuffer() {
     if (gbuffer_ready_) return;
-    const shader::FrameParams& f = buffers_->frame();
+    const shader::FrameParams& f = scene_.frame();
     vk::GpuTimer timer(ctx_);
     ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.record_begin(cmd);
-        record_tiles(cmd, *gbuffer_pipeline_, PixelRect{0, 0, f.width, f.height}, params());
+        record_tiles(cmd, *gbuffer_pipeline_, PixelRect{0, 0, f.width, f.height}, AO_GROUP_X,
+                     AO_GROUP_Y, ao_pass_params(settings_));
         timer.record_end(cmd);
     });
     gbuffer_ms_ = timer.elapsed_ms();
@@ -97,12 +76,12 @@ void AmbientOcclusion::ensure_gbuffer() {
 
 std::vector<shader::GpuGBufferTexel> AmbientOcclusion::gbuffer() {
     ensure_gbuffer();
-    const shader::FrameParams& f = buffers_->frame();
+    const shader::FrameParams& f = scene_.frame();
     return gbuffer_.download_vector<shader::GpuGBufferTexel>(size_t(f.width) * f.height);
 }
 
 AoFrame AmbientOcclusion::frame_from(const std::vector<float>& values) const {
-    const shader::FrameParams& f = buffers_->frame();
+    const shader::FrameParams& f = scene_.frame();
     AoFrame out;
     out.width = f.width;
     out.height = f.height;
@@ -114,13 +93,14 @@ AoFrame AmbientOcclusion::frame_from(const std::vector<float>& values) const {
 AoFrame AmbientOcclusion::ssao(RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     ensure_gbuffer();
-    const shader::FrameParams& f = buffers_->frame();
+    const shader::FrameParams& f = scene_.frame();
     const PixelRect all{0, 0, f.width, f.height};
     vk::GpuTimer timer(ctx_);
     ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.record_begin(cmd);
-        record_tiles(cmd, *ssao_pipeline_, all, params());
-        if (settings_.blur > 0) record_tiles(cmd, *blur_pipeline_, all, params());
+        const shader::AoPassParams p = ao_pass_params(settings_);
+        record_tiles(cmd, *ssao_pipeline_, all, AO_GROUP_X, AO_GROUP_Y, p);
+        if (settings_.blur > 0) record_tiles(cmd, *blur_pipeline_, all, AO_GROUP_X, AO_GROUP_Y, p);
         timer.record_end(cmd);
     });
     const vk::Buffer& result = settings_.blur > 0 ? ssao_ : ssao_raw_;
@@ -141,26 +121,21 @@ AoFrame AmbientOcclusion::ssao(RenderStats* stats) {
 AoFrame AmbientOcclusion::rtao(const RenderOptions& options, RenderStats* stats) {
     auto t0 = std::chrono::steady_clock::now();
     ensure_gbuffer();
-    const shader::FrameParams& f = buffers_->frame();
+    const shader::FrameParams& f = scene_.frame();
     const PixelRect window = resolve_crop(options, f.width, f.height);
     ao_accum_.fill_zero();
     // A sample is settings.samples rays: the pass plan bounds rays per dispatch.
     RenderOptions plan = options;
     plan.dispatch_budget = std::max<uint64_t>(1, options.dispatch_budget / settings_.samples);
-    vk::GpuTimer timer(ctx_);
     RenderStats local;
     local.window = window;
-    run_passes(plan, f.width, f.height, [&](uint32_t begin, uint32_t count, uint32_t) {
-        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-            timer.record_begin(cmd);
-            shader::AoPassParams p = params();
-            p.sample_begin = begin;
-            p.sample_count = count;
-            record_tiles(cmd, *rtao_pipeline_, window, p);
-            timer.record_end(cmd);
-        });
-        local.device_ms += timer.elapsed_ms();
-    }, local);
+    run_gpu_passes(ctx_, plan, f.width, f.height, window, [&](VkCommandBuffer cmd, uint32_t begin,
+                                                              uint32_t count) {
+        shader::AoPassParams p = ao_pass_params(settings_);
+        p.sample_begin = begin;
+        p.sample_count = count;
+        record_tiles(cmd, *rtao_pipeline_, window, AO_GROUP_X, AO_GROUP_Y, p);
+    }, local, "--spp or integrator.ao_samples lowers the work per dispatch");
     auto sums = ao_accum_.download_vector<glm::vec4>(size_t(f.width) * f.height);
     std::vector<float> values(sums.size(), 1.0f);
     for (size_t i = 0; i < sums.size(); ++i)

@@ -6,9 +6,10 @@
 #pragma once
 
 #include "core/render.h"
-#include "gpu/scene_buffers.h"
-#include "io/ao_frame.h"
-#include "shared/ao_data.h"
+#include "gpu/prepared_scene.h"
+#include "film/ao_frame.h"
+#include "shared/data/ao_data.h"
+#include "vk/buffer.h"
 #include "vk/pipeline.h"
 
 #include <memory>
@@ -17,7 +18,7 @@ namespace lantern::gpu {
 
 class AmbientOcclusion {
   public:
-    AmbientOcclusion(vk::Context& ctx, const Scene& scene);
+    explicit AmbientOcclusion(const PreparedScene& scene); // keeps a reference
     ~AmbientOcclusion();
 
     // The scene's AO settings with their automatic values resolved.
@@ -37,16 +38,11 @@ class AmbientOcclusion {
 
   private:
     void ensure_gbuffer();
-    shader::AoPassParams params() const;
-    // Records `pipeline` over the tiles of `window`, with `base` for the other fields.
-    void record_tiles(VkCommandBuffer cmd, const vk::ComputePipeline& pipeline, PixelRect window,
-                      shader::AoPassParams base) const;
     AoFrame frame_from(const std::vector<float>& values) const;
 
+    const PreparedScene& scene_;
     vk::Context& ctx_;
-    FlatScene flat_;
     AoSettings settings_;
-    std::unique_ptr<SceneBuffers> buffers_;
     vk::Buffer gbuffer_, ao_accum_, ssao_raw_, ssao_;
     std::unique_ptr<vk::ComputePipeline> gbuffer_pipeline_, ssao_pipeline_, blur_pipeline_,
         rtao_pipeline_;

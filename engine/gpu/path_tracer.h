@@ -1,9 +1,11 @@
 // Host driver of kernels/pathtrace.comp: progressive accumulation over sample passes, each
-// pass split into tiles so that no dispatch exceeds a bounded amount of work.
+// pass split into tiles so that no dispatch exceeds a bounded amount of work. The kernel runs
+// path tracing, the notes' Whitted ray tracer or the SDF step-count view, as `mode` says
+// (shader::INTEGRATOR_*). Its Embree twin is cpu::PathTracer.
 #pragma once
 
 #include "core/render.h"
-#include "gpu/scene_buffers.h"
+#include "gpu/prepared_scene.h"
 #include "io/image.h"
 #include "vk/pipeline.h"
 
@@ -13,19 +15,19 @@ namespace lantern::gpu {
 
 class PathTracer {
   public:
-    PathTracer(vk::Context& ctx, const Scene& scene);
+    // Keeps a reference to `scene`.
+    PathTracer(const PreparedScene& scene, uint32_t mode = shader::INTEGRATOR_PATH);
     ~PathTracer();
     // The image of options.crop (the whole frame by default). A DeviceError during a pass
     // (device lost, out of memory) names the pass and the sizes of its dispatches.
     // `aovs`, when given, receives the first-hit albedo, normal and depth layers.
     Image render(const RenderOptions& options, RenderStats* stats = nullptr,
                  std::vector<ImageLayer>* aovs = nullptr);
-    const SceneBuffers& scene_buffers() const { return *buffers_; }
 
   private:
-    vk::Context& ctx_;
-    FlatScene flat_;
-    std::unique_ptr<SceneBuffers> buffers_;
+    const PreparedScene& scene_;
+    shader::FrameParams frame_;
+    vk::Buffer frame_buffer_; // the scene's frame parameters with this mode
     std::unique_ptr<vk::ComputePipeline> pipeline_;
 };
 

@@ -2,9 +2,10 @@
 
 #include "core/error.h"
 #include "gpu/accumulation_image.h"
+#include "gpu/passes.h"
 #include "gpu/scene_kernel.h"
-#include "shared/bindings.h"
-#include "shared/photon_bindings.h"
+#include "shared/data/bindings.h"
+#include "shared/data/photon_bindings.h"
 #include "vk/timer.h"
 
 #include "shaders/photon_count.spv.h"
@@ -81,15 +82,11 @@ struct PhotonMapper::DeviceMap {
     }
 };
 
-PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
-    : ctx_(ctx), flat_(flatten_scene(scene)), settings_(scene.photon) {
-    check_photon_settings(settings_, scene.source);
-    max_bounces_ = std::min(scene.max_depth, shader::PHOTON_MAX_BOUNCES);
-    bounds_ = scene_bounding_sphere(flat_);
-    radius0_ = initial_photon_radius(settings_, flat_);
-    buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat_);
-    lights_host_ = photon_lights(flat_, bounds_, buffers_->frame());
-    lights_ = vk::make_buffer(ctx, lights_host_, "the photon lights");
+PhotonMapper::PhotonMapper(const PreparedScene& scene)
+    : scene_(scene), ctx_(scene.ctx()),
+      setup_(prepare_photons(scene.scene(), scene.flat(), scene.frame())) {
+    vk::Context& ctx = ctx_;
+    lights_ = vk::make_buffer(ctx, setup_.lights, "the photon lights");
     counters_ = vk::Buffer(ctx, 16, "the photon counters");
     // Room for a few stored photons per emitted one; trace_pass grows a map that overflows.
     const uint64_t most = max_map_photons(ctx);
@@ -102,7 +99,7 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
         return std::make_unique<vk::ComputePipeline>(ctx, spv, bytes, bindings, push, name);
     };
     // The two kernels that trace rays see the scene's SDF objects (gpu/scene_kernel.h).
-    trace_ = make_scene_kernel(ctx, flat_,
+    trace_ = make_scene_kernel(ctx, scene.flat(),
                                {"kernels/photon_trace.comp", lantern_spv_photon_trace,
                                 sizeof(lantern_spv_photon_trace), PHOTON_TRACE_BINDING_COUNT,
                                 sizeof(shader::PhotonParams), "photon_trace"});
@@ -114,7 +111,7 @@ PhotonMapper::PhotonMapper(vk::Context& ctx, const Scene& scene)
                      PHOTON_BUILD_BINDING_COUNT, sizeof(shader::ScanParams), "photon_scan_add");
     scatter_ = make(lantern_spv_photon_scatter, sizeof(lantern_spv_photon_scatter),
                     PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_scatter");
-    gather_ = make_scene_kernel(ctx, flat_,
+    gather_ = make_scene_kernel(ctx, scene.flat(),
                                 {"kernels/photon_gather.comp", lantern_spv_photon_gather,
                                  sizeof(lantern_spv_photon_gather), PHOTON_GATHER_BINDING_COUNT,
                                  sizeof(shader::GatherParams), "photon_gather"});
@@ -124,12 +121,12 @@ PhotonMapper::~PhotonMapper() = default;
 
 void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
     stored_[0] = stored_[1] = 0;
-    if (lights_host_.empty()) return; // nothing emits: empty maps
+    if (setup_.lights.empty()) return; // nothing emits: empty maps
     const uint64_t max_photons = max_map_photons(ctx_);
     const uint32_t per_submit = kPhotonBatch * kBatchesPerSubmit;
     vk::GpuTimer timer(ctx_);
     for (;;) {
-        auto bindings = buffers_->bindings();
+        auto bindings = scene_.buffers().bindings();
         bindings.push_back(&lights_);
         bindings.push_back(&maps_[0]->photons);
         bindings.push_back(&maps_[1]->photons);
@@ -152,9 +149,9 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
                     p.pass = pass;
                     p.global_capacity = maps_[0]->capacity;
                     p.caustic_capacity = maps_[1]->capacity;
-                    p.light_count = uint32_t(lights_host_.size());
-                    p.max_bounces = max_bounces_;
-                    p.bounds = bounds_;
+                    p.light_count = uint32_t(setup_.lights.size());
+                    p.max_bounces = setup_.max_bounces;
+                    p.bounds = setup_.bounds;
                     trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1,
                                             1, &p);
                 }
@@ -238,7 +235,7 @@ void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
 
 void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
                           PhotonStats& stats) {
-    auto bindings = buffers_->bindings();
+    auto bindings = scene_.buffers().bindings();
     bindings.push_back(&accum);
     for (int m = 0; m < 2; ++m) {
         bindings.push_back(&maps_[m]->photons);
@@ -247,27 +244,18 @@ void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius
     }
     gather_->bind(bindings);
     vk::GpuTimer timer(ctx_);
-    const uint32_t x_end = window.x + window.width, y_end = window.y + window.height;
+    shader::GatherParams g{};
+    g.sample_index = sample;
+    g.final_gather = settings_.final_gather;
+    g.radius = radius;
+    g.cell_size = 2.0f * radius;
+    g.global_table_size = maps_[0]->table_size;
+    g.caustic_table_size = maps_[1]->table_size;
+    g.global_count = stored_[0];
+    g.caustic_count = stored_[1];
     ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.record_begin(cmd);
-        for (uint32_t ty = window.y; ty < y_end; ty += kTileSize)
-            for (uint32_t tx = window.x; tx < x_end; tx += kTileSize) {
-                shader::GatherParams g{};
-                g.tile_x = tx;
-                g.tile_y = ty;
-                g.sample_index = sample;
-                g.final_gather = settings_.final_gather;
-                g.radius = radius;
-                g.cell_size = 2.0f * radius;
-                g.global_table_size = maps_[0]->table_size;
-                g.caustic_table_size = maps_[1]->table_size;
-                g.global_count = stored_[0];
-                g.caustic_count = stored_[1];
-                uint32_t tw = std::min(kTileSize, x_end - tx);
-                uint32_t th = std::min(kTileSize, y_end - ty);
-                gather_->record_dispatch(cmd, groups(tw, PATHTRACE_GROUP_X),
-                                         groups(th, PATHTRACE_GROUP_Y), 1, &g);
-            }
+        record_tiles(cmd, *gather_, window, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y, g);
         timer.record_end(cmd);
     });
     stats.gather_ms += timer.elapsed_ms();
@@ -277,7 +265,7 @@ void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius
 Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
                            PhotonStats* photon_stats) {
     auto t0 = std::chrono::steady_clock::now();
-    const shader::FrameParams& frame = buffers_->frame();
+    const shader::FrameParams& frame = scene_.frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
     vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
@@ -291,7 +279,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         [&](uint32_t begin, uint32_t count, uint32_t index) {
             try {
                 for (uint32_t s = begin; s < begin + count; ++s) {
-                    const float radius = progressive_radius(radius0_, settings_.alpha, s);
+                    const float radius = progressive_radius(setup_.radius0, settings_.alpha, s);
                     trace_pass(s, ps);
                     build_maps(radius, ps);
                     gather(window, s, radius, accum, ps);
@@ -320,7 +308,7 @@ PhotonMaps PhotonMapper::trace(uint32_t pass) {
     PhotonMaps maps;
     maps.global = maps_[0]->photons.download_vector<shader::GpuPhoton>(stored_[0]);
     maps.caustic = maps_[1]->photons.download_vector<shader::GpuPhoton>(stored_[1]);
-    maps.emitted = total_photon_power(lights_host_);
+    maps.emitted = total_photon_power(setup_.lights);
     return maps;
 }
 

@@ -6,9 +6,9 @@
 #pragma once
 
 #include "core/render.h"
-#include "gpu/scene_buffers.h"
+#include "gpu/prepared_scene.h"
 #include "io/image.h"
-#include "scene/photon_setup.h"
+#include "render/photon_setup.h"
 #include "vk/pipeline.h"
 
 #include <memory>
@@ -18,7 +18,7 @@ namespace lantern::gpu {
 class PhotonMapper {
   public:
     // InputError on bad photon settings (check_photon_settings).
-    PhotonMapper(vk::Context& ctx, const Scene& scene);
+    explicit PhotonMapper(const PreparedScene& scene); // keeps a reference
     ~PhotonMapper();
     // options.spp passes, each with a fresh photon map of scene.photon.photons photons and
     // one camera sample per pixel; photon pass i is sample index i.
@@ -28,7 +28,7 @@ class PhotonMapper {
     PhotonMaps trace(uint32_t pass);
     // Traces pass `pass` and builds both grids for `radius`; no camera pass (benchmarks).
     void trace_and_build(uint32_t pass, float radius, PhotonStats& stats);
-    float initial_radius() const { return radius0_; }
+    float initial_radius() const { return setup_.radius0; }
 
   private:
     struct DeviceMap;
@@ -38,14 +38,10 @@ class PhotonMapper {
     void gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
                 PhotonStats& stats);
 
+    const PreparedScene& scene_;
     vk::Context& ctx_;
-    FlatScene flat_;
-    PhotonSettings settings_;
-    uint32_t max_bounces_ = 8;
-    glm::vec4 bounds_{0.0f};
-    float radius0_ = 0.0f;
-    std::vector<shader::GpuPhotonLight> lights_host_;
-    std::unique_ptr<SceneBuffers> buffers_;
+    PhotonSetup setup_;
+    const PhotonSettings& settings_ = setup_.settings;
     vk::Buffer lights_, counters_;
     std::unique_ptr<DeviceMap> maps_[2];
     uint32_t stored_[2] = {0, 0};

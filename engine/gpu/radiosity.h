@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "gpu/prepared_scene.h"
 #include "gpu/radiosity_form_factors.h"
 #include "io/image.h"
 
@@ -15,7 +16,7 @@ namespace lantern::gpu {
 
 class Radiosity {
   public:
-    Radiosity(vk::Context& ctx, const Scene& scene);
+    explicit Radiosity(const PreparedScene& scene); // keeps a reference
     ~Radiosity();
 
     // The solution, computed on the first call.
@@ -25,13 +26,11 @@ class Radiosity {
     Image render(const RenderOptions& options, RenderStats* stats = nullptr);
 
     RadiosityFormFactors& form_factors() { return *form_factors_; }
-    const FlatScene& flat() const { return flat_; }
+    const FlatScene& flat() const { return scene_.flat(); }
 
   private:
+    const PreparedScene& scene_;
     vk::Context& ctx_;
-    Scene scene_;
-    FlatScene flat_;
-    std::unique_ptr<SceneBuffers> buffers_;
     std::unique_ptr<RadiosityFormFactors> form_factors_;
     std::unique_ptr<vk::ComputePipeline> display_;
     std::optional<radiosity::RadiositySolution> solution_;

@@ -1,8 +1,8 @@
 #include "gpu/radiosity_form_factors.h"
 
 #include "radiosity/hemicube.h"
-#include "shared/form_factor.h"
-#include "shared/radiosity_bindings.h"
+#include "shared/math/form_factor.h"
+#include "shared/data/radiosity_bindings.h"
 #include "vk/timer.h"
 
 #include "shaders/radiosity_form_factors.spv.h"

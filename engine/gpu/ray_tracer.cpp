@@ -1,6 +1,6 @@
 #include "gpu/ray_tracer.h"
 
-#include "shared/bindings.h"
+#include "shared/data/bindings.h"
 #include "vk/timer.h"
 
 #include "shaders/trace_rays.spv.h"

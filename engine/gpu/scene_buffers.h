@@ -1,10 +1,10 @@
 // The scene on the device: the BVH nodes of one layout (kDefaultBvhLayout unless asked),
 // primitives in that layout's leaf order, materials, emitters, point lights, the frame
-// parameters and the shading data, bound at the bindings of shared/bindings.h.
+// parameters and the shading data, bound at the bindings of shared/data/bindings.h.
 #pragma once
 
 #include "bvh/gpu_layout.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "vk/buffer.h"
 
 #include <vector>

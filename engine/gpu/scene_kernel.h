@@ -4,7 +4,7 @@
 // hash). Every kernel that includes common/bvh_traverse.glsl sees SDF objects this way.
 #pragma once
 
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "vk/pipeline.h"
 
 #include <cstddef>

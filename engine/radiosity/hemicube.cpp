@@ -1,7 +1,7 @@
 #include "radiosity/hemicube.h"
 
 #include "radiosity/mesh.h"
-#include "shared/form_factor.h"
+#include "shared/math/form_factor.h"
 
 namespace lantern::radiosity {
 

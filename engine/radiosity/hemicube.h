@@ -1,9 +1,9 @@
 // Turning hemicube item buffers into form-factor rows: each pixel adds its delta form factor
-// (shared/form_factor.h) to the element it sees. Both backends trace the item buffers (the
+// (shared/math/form_factor.h) to the element it sees. Both backends trace the item buffers (the
 // element behind every pixel) and share this sum.
 #pragma once
 
-#include "shared/radiosity_data.h"
+#include "shared/data/radiosity_data.h"
 
 #include <cstdint>
 #include <vector>

@@ -64,7 +64,7 @@ float longest_edge(const glm::vec3 v[3]) {
     return std::max({glm::length(v[1] - v[0]), glm::length(v[2] - v[1]), glm::length(v[0] - v[2])});
 }
 
-// Children in the order shared/patch_lookup.h descends: corner 0, corner 1, corner 2, centre.
+// Children in the order shared/integrators/patch_lookup.h descends: corner 0, corner 1, corner 2, centre.
 void split_node(PatchMesh& mesh, uint32_t index) {
     PatchNode parent = mesh.nodes[index];
     glm::vec3 m01 = midpoint(parent.v[0], parent.v[1]);

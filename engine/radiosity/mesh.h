@@ -7,14 +7,14 @@
 // and a normal within a crease angle form a smooth *surface*; within one, neighbouring leaves
 // differ by at most one level (balanced: a leaf is split while a neighbour is two levels
 // finer), so an edge has at most one T-vertex, at its midpoint, which the coarse side's
-// shading follows (shared/radiosity_display.h).
+// shading follows (shared/integrators/radiosity_display.h).
 //
 // Each side of a leaf that can see some other geometry is an *element*, an unknown of the
 // radiosity system (sides that face only empty space are dropped, e.g. a room's outside).
 #pragma once
 
-#include "scene/flat_scene.h"
-#include "shared/radiosity_data.h"
+#include "render/flat_scene.h"
+#include "shared/data/radiosity_data.h"
 
 #include <cstdint>
 #include <vector>

@@ -90,11 +90,13 @@ Film read_film(const JsonField& field) {
 }
 
 void read_integrator(const JsonField& field, Scene& scene) {
-    // The renderer owns the list of integrators, so the name is only checked for being one.
+    // The engine's integrator registry owns the list of names (engine/integrator), so here
+    // the name is only checked for being one, and its place kept for the registry's error.
     auto read_type = [&](const JsonField& f) {
         const std::string& type = f.as_string();
         if (type.empty()) f.fail("expected an integrator name but found an empty string");
         scene.integrator = type;
+        scene.integrator_place = SourcePlace{f.path(), f.line(), f.column()};
     };
     if (field.value().is_string()) {
         read_type(field);

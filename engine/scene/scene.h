@@ -36,7 +36,7 @@ struct Film {
     uint32_t seed = 0;
 };
 
-// Which reflectance model a material uses; shaders/shared/scene_data.h (MATERIAL_*) has
+// Which reflectance model a material uses; shaders/shared/data/scene_data.h (MATERIAL_*) has
 // the same numbers and says what each one computes.
 enum class MaterialType : uint32_t {
     diffuse = 0,     // Lambertian
@@ -166,7 +166,7 @@ struct RadiositySettings {
 
 // The ambient-occlusion views (integrators "ao" and "ssao") and the occlusion of the
 // Whitted ambient term (the integrator object's ao_* keys, docs/scene-format.md). Lengths
-// are in scene units; 0 means automatic (resolve_ao_settings in scene/ao_settings.h).
+// are in scene units; 0 means automatic (resolve_ao_settings in render/ao_settings.h).
 struct AoSettings {
     float radius = 0.0f;       // SSAO hemisphere radius; 0: a tenth of the bounds' diagonal
     float max_distance = 0.0f; // ray-traced AO: occluders farther away are ignored; 0: radius
@@ -185,11 +185,21 @@ struct PhotonSettings {
     uint32_t final_gather = 0;        // final-gather rays per camera sample; 0: none
 };
 
+// Where in the scene file a value was read (for errors found after loading).
+struct SourcePlace {
+    std::string json_path; // empty when the value did not come from the file
+    int line = 0;
+    int column = 0;
+};
+
 struct Scene {
     std::string source; // file it came from, for messages
     Camera camera;
     Film film;
+    // The integrator's name; engine/integrator's registry knows which names exist and checks
+    // it (naming integrator_place when the name came from the scene file).
     std::string integrator = "path";
+    SourcePlace integrator_place;
     uint32_t max_depth = 8;
     RadiositySettings radiosity;
     AoSettings ao;

@@ -62,7 +62,7 @@ struct SdfNode {
                            // object's
 };
 
-enum class SdfNormals : uint32_t { tetrahedron = 0, central = 1 }; // shared/sphere_trace.h
+enum class SdfNormals : uint32_t { tetrahedron = 0, central = 1 }; // shared/integrators/sphere_trace.h
 
 struct SdfObject {
     std::string name;

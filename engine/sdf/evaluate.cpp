@@ -1,9 +1,9 @@
 #include "sdf/evaluate.h"
 
-#include "shared/noise.h"
-#include "shared/sdf_bezier.h"
-#include "shared/sdf_operators.h"
-#include "shared/sdf_primitives.h"
+#include "shared/math/noise.h"
+#include "shared/math/sdf_bezier.h"
+#include "shared/math/sdf_operators.h"
+#include "shared/math/sdf_primitives.h"
 
 namespace lantern::sdf {
 

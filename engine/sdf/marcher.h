@@ -1,4 +1,4 @@
-// The C++ context of shared/sphere_trace.h: the functions that the generated GLSL defines
+// The C++ context of shared/integrators/sphere_trace.h: the functions that the generated GLSL defines
 // per scene, answered by the CPU evaluator (sdf::field) over the scene's SDF objects. The
 // Embree reference marches its SDF user geometry with it, so both backends run the same
 // march, normals and soft-shadow code.
@@ -6,10 +6,10 @@
 
 #include "scene/sdf_tree.h"
 #include "sdf/evaluate.h"
-#include "shared/constants.h"
-#include "shared/scene_data.h"
-#include "shared/sdf_bezier.h"
-#include "shared/sdf_hit.h"
+#include "shared/math/constants.h"
+#include "shared/data/scene_data.h"
+#include "shared/math/sdf_bezier.h"
+#include "shared/data/sdf_hit.h"
 
 namespace lantern::sdf {
 
@@ -38,7 +38,7 @@ struct Marcher {
         return d;
     }
 
-#include "shared/sphere_trace.h"
+#include "shared/integrators/sphere_trace.h"
 };
 
 } // namespace lantern::sdf

@@ -7,7 +7,7 @@
 namespace lantern::vk {
 
 struct EmbeddedShaderFile {
-    const char* path; // relative to shaders/, as #include names it: "shared/rng.h"
+    const char* path; // relative to shaders/, as #include names it: "shared/math/rng.h"
     const char* text;
 };
 

@@ -1,9 +1,9 @@
-// Ordered, stack-based traversal of the bvh2 layout (shared/bvh_node.h), in closest-hit
+// Ordered, stack-based traversal of the bvh2 layout (shared/data/bvh_node.h), in closest-hit
 // and any-hit modes. Expects buffers `nodes` and `primitives` to be declared. Provides the
 // two queries the integrators call: trace_closest and trace_occluded.
 
-#include "shared/bvh_node.h"
-#include "shared/intersect.h"
+#include "shared/data/bvh_node.h"
+#include "shared/math/intersect.h"
 
 // Returns whether anything was hit in (0, t_max); `prim_index` indexes `primitives`.
 bool bvh2_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t,

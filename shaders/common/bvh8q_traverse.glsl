@@ -1,4 +1,4 @@
-// Traversal of the bvh8q layout (shared/bvh_node.h GpuWideNode), in closest-hit and any-hit
+// Traversal of the bvh8q layout (shared/data/bvh_node.h GpuWideNode), in closest-hit and any-hit
 // modes, and the two queries the integrators call: trace_closest and trace_occluded.
 // Written in the shared dialect (INLINE, OUT, no swizzles) so that a C++ context can include
 // it too (the CPU tests of the layout). The context provides the loaders
@@ -20,14 +20,14 @@
 // by selects, since indexed local arrays become per-lane memory loops there, and only
 // deeper entries spill to a memory stack; nodes and primitives are read by texel fetches
 // (vector gathers) instead of storage-buffer loads (per-lane loops). The triangle test is
-// shared/intersect.h intersect_triangle with its per-ray half (axis permutation and shear)
+// shared/math/intersect.h intersect_triangle with its per-ray half (axis permutation and shear)
 // hoisted out of the loop and its permutation done by selects; it computes the same values.
 //
 // Slab test per child: t = q * (scale / d) + (origin - o) / d with the near and far planes
 // chosen per axis by the ray's direction signs once per node; the far distance is widened
-// by 2 ulp as in shared/intersect.h intersect_box.
-#include "shared/bvh_node.h"
-#include "shared/intersect.h"
+// by 2 ulp as in shared/math/intersect.h intersect_box.
+#include "shared/data/bvh_node.h"
+#include "shared/math/intersect.h"
 
 #ifndef __cplusplus
 INLINE uvec2 bvh8q_bases() {

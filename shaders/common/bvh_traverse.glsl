@@ -1,12 +1,12 @@
-// The traversal of the layout the kernel binds (BVH_LAYOUT, shared/bvh_node.h): provides
+// The traversal of the layout the kernel binds (BVH_LAYOUT, shared/data/bvh_node.h): provides
 // trace_closest and trace_occluded over the scene bindings of kernels/scene_bindings.glsl.
 // The scene's SDF functions (engine/sdf; the shipped file has none) come first: the
-// traversals march SDF objects with shared/sphere_trace.h.
-#include "shared/bvh_node.h"
+// traversals march SDF objects with shared/integrators/sphere_trace.h.
+#include "shared/data/bvh_node.h"
 #include "generated/sdf_scene.glsl"
 #if SDF_OBJECT_COUNT > 0
-#include "shared/sdf_hit.h"
-#include "shared/sphere_trace.h"
+#include "shared/data/sdf_hit.h"
+#include "shared/integrators/sphere_trace.h"
 #endif
 #if BVH_LAYOUT == BVH_LAYOUT_BVH8Q
 #include "common/bvh8q_traverse.glsl"
@@ -15,7 +15,7 @@
 #endif
 
 #if SDF_OBJECT_COUNT > 0
-// What the integrators' SDF features need besides the march (shared/path_integrator.h).
+// What the integrators' SDF features need besides the march (shared/integrators/path_integrator.h).
 #define SDF_CONTEXT 1
 // Shadow rays that only triangles and spheres stop (the SDF soft shadow handles the rest).
 bool trace_occluded_surfaces(vec3 origin, vec3 dir, float t_max) {

@@ -4,16 +4,16 @@
 // Inputs: the scene buffers (BVH, primitives, materials, emitters, punctual lights,
 // textures, triangle shading, environment tables, frame parameters). Parameters (push
 // constants): the tile origin and the sample range. One invocation per pixel; the
-// integrator (path tracing or Whitted, by frame.integrator) is shared/path_integrator.h.
+// integrator (path tracing or Whitted, by frame.integrator) is shared/integrators/path_integrator.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/bindings.h"
-#include "shared/camera.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/data/bindings.h"
+#include "shared/math/camera.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 layout(local_size_x = PATHTRACE_GROUP_X, local_size_y = PATHTRACE_GROUP_Y) in;
 
@@ -23,11 +23,11 @@ layout(std430, binding = BINDING_AOV) buffer AovBuffer { vec4 aov[]; };
 layout(push_constant) uniform PushConstants { PassParams pass; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/bsdf.h"
-#include "shared/noise.h"
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/noise.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
 
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;

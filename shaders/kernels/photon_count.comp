@@ -6,9 +6,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/photon_bindings.h"
-#include "shared/photon_data.h"
-#include "shared/photon_grid.h"
+#include "shared/data/photon_bindings.h"
+#include "shared/data/photon_data.h"
+#include "shared/data/photon_grid.h"
 
 layout(local_size_x = PHOTON_BUILD_GROUP_SIZE) in;
 

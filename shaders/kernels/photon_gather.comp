@@ -1,5 +1,5 @@
 // photon_gather: one pass of the photon-mapped image: one camera sample per pixel of a
-// tile, shaded by shared/photon_gather.h from the two maps built this pass, added to the
+// tile, shaded by shared/integrators/photon_gather.h from the two maps built this pass, added to the
 // accumulation buffer (rgb = radiance sum, w = samples).
 // Inputs: the scene buffers; for each map its photons, table offsets and cell-ordered
 // indices. Parameters (GatherParams): tile, sample index, radius, cell size, table sizes,
@@ -7,14 +7,14 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/photon_bindings.h"
-#include "shared/camera.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
-#include "shared/photon_data.h"
-#include "shared/photon_grid.h"
+#include "shared/data/photon_bindings.h"
+#include "shared/math/camera.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
+#include "shared/data/photon_data.h"
+#include "shared/data/photon_grid.h"
 
 layout(local_size_x = PATHTRACE_GROUP_X, local_size_y = PATHTRACE_GROUP_Y) in;
 
@@ -29,11 +29,11 @@ layout(std430, binding = BINDING_GATHER_CAUSTIC_INDEX) readonly buffer CausticIn
 layout(push_constant) uniform PushConstants { GatherParams gather; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/bsdf.h"
-#include "shared/noise.h"
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/noise.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
 
 uint photon_cell_begin(uint map, uint entry) {
     return map == PHOTON_MAP_GLOBAL ? global_cells[entry] : caustic_cells[entry];
@@ -51,7 +51,7 @@ GpuPhoton photon_at(uint map, uint i) {
     return p;
 }
 
-#include "shared/photon_gather.h"
+#include "shared/integrators/photon_gather.h"
 
 void main() {
     uint x = gl_GlobalInvocationID.x + gather.tile_x;

@@ -5,8 +5,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/photon_bindings.h"
-#include "shared/photon_data.h"
+#include "shared/data/photon_bindings.h"
+#include "shared/data/photon_data.h"
 
 layout(local_size_x = PHOTON_SCAN_BLOCK) in;
 

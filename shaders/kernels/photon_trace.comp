@@ -1,4 +1,4 @@
-// photon_trace: traces one batch of photons (shared/photon_trace.h) and appends the ones
+// photon_trace: traces one batch of photons (shared/integrators/photon_trace.h) and appends the ones
 // stored at diffuse hits to the global or the caustic map, in whatever order invocations
 // finish (each photon carries its id: photon index × PHOTON_MAX_BOUNCES + bounce).
 // Inputs: the scene buffers; the photon lights (power and pick CDF). Outputs: the two
@@ -8,13 +8,13 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/photon_bindings.h"
-#include "shared/camera.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
-#include "shared/photon_data.h"
+#include "shared/data/photon_bindings.h"
+#include "shared/math/camera.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
+#include "shared/data/photon_data.h"
 
 layout(local_size_x = PHOTON_TRACE_GROUP_SIZE) in;
 
@@ -26,11 +26,11 @@ layout(std430, binding = BINDING_PHOTON_COUNTERS) buffer CounterBuffer { uint ph
 layout(push_constant) uniform PushConstants { PhotonParams params; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/bsdf.h"
-#include "shared/noise.h"
-#include "shared/texture_eval.h"
-#include "shared/environment.h"
-#include "shared/path_integrator.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/noise.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
 
 void store_photon(uint map, GpuPhoton p) {
     uint i = atomicAdd(photon_counters[map], 1u);
@@ -41,7 +41,7 @@ void store_photon(uint map, GpuPhoton p) {
     }
 }
 
-#include "shared/photon_trace.h"
+#include "shared/integrators/photon_trace.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

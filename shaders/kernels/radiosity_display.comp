@@ -3,17 +3,17 @@
 // to the accumulation buffer (rgb = sum of radiance, w = number of samples).
 // Inputs: the scene buffers, the patch trees, each element's shading vertices and the
 // vertex radiances. Parameters (push constants): the tile origin, the sample range, the
-// mode. One invocation per pixel; the display is shaders/shared/radiosity_display.h.
+// mode. One invocation per pixel; the display is shaders/shared/integrators/radiosity_display.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/radiosity_bindings.h"
-#include "shared/camera.h"
-#include "shared/radiosity_data.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/data/radiosity_bindings.h"
+#include "shared/math/camera.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 layout(local_size_x = RAD_DISPLAY_GROUP_X, local_size_y = RAD_DISPLAY_GROUP_Y) in;
 
@@ -26,8 +26,8 @@ layout(std430, binding = BINDING_RAD_ACCUM) buffer AccumBuffer { vec4 accum[]; }
 layout(push_constant) uniform PushConstants { RadiosityDisplayParams pass; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/patch_lookup.h"
-#include "shared/radiosity_display.h"
+#include "shared/integrators/patch_lookup.h"
+#include "shared/integrators/radiosity_display.h"
 
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;

@@ -4,16 +4,16 @@
 // Inputs: the scene buffers (the BVH for the visibility rays), the elements, the row ids.
 // Parameters (push constants): the block of rows and columns, samples per pair, the
 // estimator (contour or Monte Carlo), the seed, the mode. One invocation per pair; the
-// estimators are shaders/shared/form_factor_visibility.h.
+// estimators are shaders/shared/integrators/form_factor_visibility.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/radiosity_bindings.h"
-#include "shared/form_factor.h"
-#include "shared/radiosity_data.h"
-#include "shared/rng.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/data/radiosity_bindings.h"
+#include "shared/math/form_factor.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/rng.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 layout(local_size_x = RAD_GROUP_SIZE) in;
 
@@ -24,7 +24,7 @@ layout(std430, binding = BINDING_RAD_FORM_FACTORS) writeonly buffer OutBuffer { 
 layout(push_constant) uniform PushConstants { FormFactorParams params; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/form_factor_visibility.h"
+#include "shared/integrators/form_factor_visibility.h"
 
 void main() {
     uint c = gl_GlobalInvocationID.x;

@@ -4,14 +4,14 @@
 // factors per element (engine/radiosity/hemicube.h).
 // Inputs: the scene buffers, the elements, the row ids, the patch trees (to name the
 // element a ray hits). Parameters (push constants): the block of rows, the resolution.
-// One invocation per (row, pixel); the pixel query is shaders/shared/hemicube.h.
+// One invocation per (row, pixel); the pixel query is shaders/shared/integrators/hemicube.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/radiosity_bindings.h"
-#include "shared/form_factor.h"
-#include "shared/radiosity_data.h"
-#include "shared/surface.h"
+#include "shared/data/radiosity_bindings.h"
+#include "shared/math/form_factor.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/surface.h"
 
 layout(local_size_x = RAD_GROUP_SIZE) in;
 
@@ -24,8 +24,8 @@ layout(std430, binding = BINDING_RAD_PATCH_ROOTS) readonly buffer PatchRootBuffe
 layout(push_constant) uniform PushConstants { HemicubeParams params; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/patch_lookup.h"
-#include "shared/hemicube.h"
+#include "shared/integrators/patch_lookup.h"
+#include "shared/integrators/hemicube.h"
 
 void main() {
     uint p = gl_GlobalInvocationID.x;

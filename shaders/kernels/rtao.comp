@@ -1,4 +1,4 @@
-// rtao: ray-traced ambient occlusion, the notes' A_p by Monte Carlo (shared/ao.h), from the
+// rtao: ray-traced ambient occlusion, the notes' A_p by Monte Carlo (shared/integrators/ao.h), from the
 // G-buffer's points: adds, for `sample_count` samples of `samples` cosine-weighted rays
 // each, (rays that escaped within max_distance, rays cast) to the pixel's accumulator.
 // Inputs: the scene buffers, the G-buffer. Parameters (push constants, AoPassParams): the
@@ -6,12 +6,12 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "shared/bindings.h"
-#include "shared/ao_data.h"
-#include "shared/camera.h"
-#include "shared/rng.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/data/bindings.h"
+#include "shared/data/ao_data.h"
+#include "shared/math/camera.h"
+#include "shared/math/rng.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 layout(local_size_x = AO_GROUP_X, local_size_y = AO_GROUP_Y) in;
 
@@ -21,7 +21,7 @@ layout(std430, binding = BINDING_AO_ACCUM) buffer AoAccum { vec4 ao_accum[]; };
 layout(push_constant) uniform PushConstants { AoPassParams pass; };
 
 #include "common/bvh_traverse.glsl"
-#include "shared/ao.h"
+#include "shared/integrators/ao.h"
 
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;

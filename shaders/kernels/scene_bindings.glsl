@@ -1,6 +1,6 @@
-// The scene buffers every ray-tracing kernel binds (numbers in shared/bindings.h).
-#include "shared/scene_data.h"
-#include "shared/bvh_node.h"
+// The scene buffers every ray-tracing kernel binds (numbers in shared/data/bindings.h).
+#include "shared/data/scene_data.h"
+#include "shared/data/bvh_node.h"
 #if BVH_LAYOUT == BVH_LAYOUT_BVH8Q
 // Header, nodes and traversal copies of the primitives as RGBA32UI texels
 // (common/bvh8q_traverse.glsl); a texel buffer, which CPU drivers read by vector gathers.

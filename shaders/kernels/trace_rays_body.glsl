@@ -1,9 +1,9 @@
 // trace_rays: closest-hit or any-hit queries for a batch of rays (tests, benchmark), over
-// the BVH layout the including kernel selects (BVH_LAYOUT, shared/bvh_node.h).
+// the BVH layout the including kernel selects (BVH_LAYOUT, shared/data/bvh_node.h).
 // Inputs: the scene buffers and `rays`. Output: `hits` (global primitive id, t, u, v; prim
 // = INVALID_ID on a miss; any-hit: prim = the id of some occluder). Parameters: the batch
 // range and the mode.
-#include "shared/bindings.h"
+#include "shared/data/bindings.h"
 
 layout(local_size_x = TRACE_GROUP_SIZE) in;
 

@@ -5,7 +5,7 @@
 
 #include "bvh/bvh.h"
 #include "bvh/gpu_layout.h"
-#include "cpu/embree_bvh.h"
+#include "experiments/embree_bvh.h"
 #include "scene/loader.h"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
 #include "bvh/bvh.h"
 #include "bvh/gpu_layout.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 #include <catch2/catch.hpp>
 

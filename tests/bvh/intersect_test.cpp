@@ -1,5 +1,5 @@
-#include "shared/intersect.h"
-#include "shared/sampling.h"
+#include "shared/math/intersect.h"
+#include "shared/math/sampling.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // Random primitive soups and rays for the BVH tests (CPU and GPU layouts alike).
 #pragma once
 
-#include "scene/flat_scene.h"
-#include "shared/intersect.h"
+#include "render/flat_scene.h"
+#include "shared/math/intersect.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +53,7 @@ inline std::vector<shader::GpuRay> random_rays(size_t count, uint32_t seed, floa
 
 namespace lantern::test {
 
-// The reference answer by testing every primitive (shared/intersect.h): the closest hit's
+// The reference answer by testing every primitive (shared/math/intersect.h): the closest hit's
 // global id and t, or for any-hit rays prim 0 when anything is hit.
 inline shader::GpuHit brute_force_hit(const FlatScene& flat, const shader::GpuRay& ray,
                                       bool any_hit) {

@@ -4,8 +4,8 @@
 
 #include "bvh/bvh.h"
 #include "bvh/gpu_layout.h"
-#include "shared/bvh_node.h"
-#include "shared/intersect.h"
+#include "shared/data/bvh_node.h"
+#include "shared/math/intersect.h"
 
 #include <catch2/catch.hpp>
 
@@ -179,7 +179,7 @@ TEST_CASE("bvh8q traversal (as C++) finds what testing every primitive finds") {
         CHECK(same == rays.size());
         CHECK(occluded_same == rays.size());
         CHECK(hits > rays.size() / 5);
-        CHECK(max_rel_t == 0.0); // the same arithmetic as shared/intersect.h
+        CHECK(max_rel_t == 0.0); // the same arithmetic as shared/math/intersect.h
     }
 }
 

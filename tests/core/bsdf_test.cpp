@@ -1,7 +1,7 @@
 // Every BSDF's sampling against its pdf (chi-square, p = 0.01), sample weights against
 // f·cos/pdf, energy conservation, and exact Fresnel values (../shared/reference/analytic.md).
-#include "shared/bsdf.h"
-#include "shared/rng.h"
+#include "shared/math/bsdf.h"
+#include "shared/math/rng.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include "scene/flat_scene.h"
-#include "shared/camera.h"
+#include "render/flat_scene.h"
+#include "shared/math/camera.h"
 
 #include <catch2/catch.hpp>
 

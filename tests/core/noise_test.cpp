@@ -1,7 +1,7 @@
-// The notes' procedural textures (shaders/shared/noise.h) on the CPU: Perlin noise is zero
+// The notes' procedural textures (shaders/shared/math/noise.h) on the CPU: Perlin noise is zero
 // on the lattice, bounded, continuous and smooth; the brick, wood and checker patterns
 // give the values the notes' definitions give.
-#include "shared/noise.h"
+#include "shared/math/noise.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-#include "shared/rng.h"
-#include "shared/sampling.h"
-#include "shared/sobol.h"
+#include "shared/math/rng.h"
+#include "shared/math/sampling.h"
+#include "shared/math/sobol.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The environment as a photon light (engine/scene/photon_setup.h, shared/photon_trace.h):
+// The environment as a photon light (engine/render/photon_setup.h, shared/integrators/photon_trace.h):
 // a convex white sphere under a uniform sky, constant or as a map, has L = 1 (the gather's
 // direct sky term alone: nothing it reflects comes back), and an open box under a sky,
 // whose inside is lit mostly by light bounced off its walls (the global map's photons that
@@ -20,7 +20,8 @@ using namespace lantern;
 namespace {
 
 Image render_photon(const Scene& scene, uint32_t passes) {
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     RenderOptions o;
     o.spp = passes;
     return mapper.render(o);
@@ -64,7 +65,8 @@ TEST_CASE("photon mapping (Embree): an open box under a sky matches the path tra
     // photons the floor rendered at 0.046 where the path tracer gives 0.256.
     Scene scene = load_scene_file(test::source_path("tests/data/scenes/open-box-sky.json"));
     const glm::dvec3 photon = mean_rgb(render_photon(scene, 16));
-    cpu::PathTracer tracer(scene);
+    cpu::PreparedScene tracer_scene(scene);
+    cpu::PathTracer tracer(tracer_scene);
     RenderOptions o;
     o.spp = 512;
     const glm::dvec3 path = mean_rgb(tracer.render(o));

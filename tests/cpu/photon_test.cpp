@@ -4,11 +4,11 @@
 #include "support.h"
 
 #include "cpu/path_tracer.h"
-#include "cpu/photon_kdtree.h"
+#include "experiments/photon_kdtree.h"
 #include "cpu/photon_mapper.h"
 #include "io/compare.h"
 #include "scene/loader.h"
-#include "shared/photon_grid.h"
+#include "shared/data/photon_grid.h"
 
 #include <catch2/catch.hpp>
 
@@ -33,7 +33,8 @@ uint32_t bounce_of(const shader::GpuPhoton& p) {
 }
 
 Image render_photon(const Scene& scene, uint32_t passes) {
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     RenderOptions o;
     o.spp = passes;
     return mapper.render(o);
@@ -45,7 +46,8 @@ TEST_CASE("photon map power: no photon gains power, no bounce stores more than w
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json"}) {
         INFO(file);
         Scene scene = load(file, 20000, 16);
-        cpu::PhotonMapper mapper(scene);
+        cpu::PreparedScene mapper_scene(scene);
+        cpu::PhotonMapper mapper(mapper_scene);
         PhotonMaps maps = mapper.trace(0);
         // every emitter has one colour, so each photon leaves with emitted / N exactly
         const glm::vec3 per_photon = maps.emitted / float(scene.photon.photons);
@@ -77,7 +79,8 @@ TEST_CASE("photon map power: in a closed grey room each bounce keeps albedo time
     // wall; Russian roulette keeps half at each bounce, at full power
     const uint32_t n = 40000;
     Scene scene = load("scenes/furnace/point-light-sphere.json", n, 8);
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     PhotonMaps maps = mapper.trace(0);
     CHECK(maps.caustic.empty());
     const float per_photon = maps.emitted.x / float(n);
@@ -110,7 +113,8 @@ TEST_CASE("photon mapping (Embree): closed spheres of known radiance, L = 1 with
 
 TEST_CASE("photon grid and kd-tree: radius queries find exactly the photons brute force finds") {
     Scene scene = load("scenes/cornell-box.json", 20000, 16);
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     PhotonMaps maps = mapper.trace(0);
     const auto& photons = maps.global;
     REQUIRE(photons.size() > 1000);
@@ -149,7 +153,8 @@ TEST_CASE("progressive photon mapping (Embree) converges to the path-traced caus
     // 32x32 pixels; error = relative MSE to a 4096-spp path-traced image, averaged over three
     // seeds (docs/photon-mapping.md has the 64x64 table)
     Scene scene = load("scenes/caustic.json", 100000, 32);
-    cpu::PathTracer path(scene);
+    cpu::PreparedScene path_scene(scene);
+    cpu::PathTracer path(path_scene);
     RenderOptions o;
     o.spp = 4096;
     const Image reference = path.render(o);
@@ -172,7 +177,8 @@ TEST_CASE("photon mapping (Embree): a crop and runs at sample offsets equal the 
     // pass i is sample i (its photons and its radius), so a render splits into crops and
     // sample ranges like the path tracer's
     Scene scene = load("scenes/caustic.json", 5000, 16);
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     RenderOptions all;
     all.spp = 4;
     const Image whole = mapper.render(all);

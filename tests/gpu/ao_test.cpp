@@ -8,10 +8,10 @@
 
 #include "cpu/ao.h"
 #include "gpu/ao.h"
-#include "scene/ao_settings.h"
+#include "render/ao_settings.h"
 #include "scene/loader.h"
-#include "shared/ao_data.h"
-#include "shared/camera.h"
+#include "shared/data/ao_data.h"
+#include "shared/math/camera.h"
 
 #include <catch2/catch.hpp>
 
@@ -80,8 +80,10 @@ TEST_CASE("ao: the integrator object's AO keys and their automatic values") {
 
 TEST_CASE("ao: an open plane is unoccluded (A = 1), by ray tracing and by SSAO") {
     Scene scene = ao_scene("open-plane.json");
-    gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
-    cpu::AmbientOcclusion cpu_ao(scene);
+    gpu::PreparedScene gpu_ao_scene(test::gpu_context(), scene);
+    gpu::AmbientOcclusion gpu_ao(gpu_ao_scene);
+    cpu::PreparedScene cpu_ao_scene(scene);
+    cpu::AmbientOcclusion cpu_ao(cpu_ao_scene);
     for (const AoFrame& f : {gpu_ao.rtao(with_spp(2)), cpu_ao.rtao(with_spp(2)), gpu_ao.ssao()}) {
         REQUIRE(hit_count(f) > f.ao.size() / 2);
         CHECK(*std::min_element(f.ao.begin(), f.ao.end()) == 1.0f);
@@ -93,8 +95,10 @@ TEST_CASE("ao: a floor at the foot of a wall gives A = 0.5") {
     // Every direction towards the (large) wall meets it, so the wall hides exactly the half of
     // the cosine-weighted hemisphere that faces it, at any distance from the corner.
     Scene scene = ao_scene("corner.json");
-    gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
-    cpu::AmbientOcclusion cpu_ao(scene);
+    gpu::PreparedScene gpu_ao_scene(test::gpu_context(), scene);
+    gpu::AmbientOcclusion gpu_ao(gpu_ao_scene);
+    cpu::PreparedScene cpu_ao_scene(scene);
+    cpu::AmbientOcclusion cpu_ao(cpu_ao_scene);
     const uint32_t spp = 4; // 64 rays per pixel, 64² pixels: the mean's standard error is 0.001
     for (const AoFrame& f : {gpu_ao.rtao(with_spp(spp)), cpu_ao.rtao(with_spp(spp))}) {
         REQUIRE(hit_count(f) == f.ao.size());
@@ -114,8 +118,10 @@ namespace {
 // primitive at nearly every pixel. Returns the GPU's AO and Embree's G-buffer.
 AoFrame check_ao_backends_agree(const Scene& scene,
                                 std::vector<shader::GpuGBufferTexel>* embree_gbuffer = nullptr) {
-    gpu::AmbientOcclusion gpu_ao(test::gpu_context(), scene);
-    cpu::AmbientOcclusion cpu_ao(scene);
+    gpu::PreparedScene gpu_ao_scene(test::gpu_context(), scene);
+    gpu::AmbientOcclusion gpu_ao(gpu_ao_scene);
+    cpu::PreparedScene cpu_ao_scene(scene);
+    cpu::AmbientOcclusion cpu_ao(cpu_ao_scene);
     AoFrame g = gpu_ao.rtao(with_spp(2));
     AoFrame c = cpu_ao.rtao(with_spp(2));
     REQUIRE(g.hit == c.hit);
@@ -151,7 +157,8 @@ namespace {
 // SSAO against converged ray-traced AO (256 rays per pixel) within the same radius.
 double ssao_error(Scene scene, double& ssao_mean, double& rtao_mean) {
     scene.film.width = scene.film.height = 64;
-    gpu::AmbientOcclusion ao(test::gpu_context(), scene);
+    gpu::PreparedScene ao_scene(test::gpu_context(), scene);
+    gpu::AmbientOcclusion ao(ao_scene);
     AoFrame ssao = ao.ssao();
     AoFrame rtao = ao.rtao(with_spp(16));
     ssao_mean = ao_mean(ssao);
@@ -192,15 +199,15 @@ TEST_CASE("ao: the Whitted ambient term is AO-modulated, alike on both backends"
     Scene corner = ao_scene("corner.json");
     corner.integrator = "whitted";
     corner.film.width = corner.film.height = 32;
-    double gpu_corner = mean_grey(test::render_gpu(corner, 8));
-    double cpu_corner = mean_grey(test::render_embree(corner, 8));
+    double gpu_corner = mean_grey(test::render_image(Backend::gpu, corner, 8));
+    double cpu_corner = mean_grey(test::render_image(Backend::embree, corner, 8));
     INFO("corner: gpu " << gpu_corner << ", embree " << cpu_corner);
     CHECK(gpu_corner == Approx(0.5).margin(0.02));
     CHECK(gpu_corner == Approx(cpu_corner).margin(2e-3));
     Scene plane = ao_scene("open-plane.json");
     plane.integrator = "whitted";
     plane.film.width = plane.film.height = 32;
-    Image open = test::render_gpu(plane, 4);
+    Image open = test::render_image(Backend::gpu, plane, 4);
     // the sky is 1 too, so every pixel is 1
     CHECK(mean_grey(open) == Approx(1.0).margin(1e-4));
     CHECK_NO_VALIDATION_MESSAGES();

@@ -36,13 +36,15 @@ TEST_CASE("a crop renders exactly the pixels of the full frame, on both backends
     o.spp = 3;
     RenderOptions c = o;
     c.crop = PixelRect{9, 4, 17, 13};
-    gpu::PathTracer gpu_tracer(test::gpu_context(), scene);
+    gpu::PreparedScene gpu_tracer_scene(test::gpu_context(), scene);
+    gpu::PathTracer gpu_tracer(gpu_tracer_scene);
     RenderStats stats;
     Image gpu_crop = gpu_tracer.render(c, &stats);
     CHECK(stats.window == c.crop);
     CHECK(gpu_crop.width == 17);
     CHECK(gpu_crop.rgb == crop_of(gpu_tracer.render(o), c.crop).rgb);
-    cpu::PathTracer cpu_tracer(scene);
+    cpu::PreparedScene cpu_tracer_scene(scene);
+    cpu::PathTracer cpu_tracer(cpu_tracer_scene);
     CHECK(cpu_tracer.render(c).rgb == crop_of(cpu_tracer.render(o), c.crop).rgb);
     c.crop = PixelRect{30, 0, 11, 1};
     CHECK_THROWS_AS(gpu_tracer.render(c), InputError);
@@ -68,7 +70,9 @@ TEST_CASE("the pass plan is tuned per device and keeps every dispatch within its
 
 TEST_CASE("an injected device loss during a pass is a DeviceError naming the pass and sizes") {
     vk::Context& ctx = test::gpu_context();
-    gpu::PathTracer tracer(ctx, small_box(24, 16));
+    const Scene scene = small_box(24, 16);
+    gpu::PreparedScene tracer_scene(ctx, scene);
+    gpu::PathTracer tracer(tracer_scene);
     RenderOptions o;
     o.spp = 12;
     o.samples_per_pass = 2;

@@ -1,4 +1,6 @@
-// Scenes of known radiance (../shared/reference/analytic.md), on both backends.
+// Scenes of known radiance (../shared/reference/analytic.md), written once and run on each
+// backend. Only the pixels that see the objects are measured (a mask from the first-hit depth
+// layer): the sky around them is the answer already, and would dilute an error on them.
 #include "gpu_support.h"
 #include "render_support.h"
 #include "support.h"
@@ -10,46 +12,59 @@ using namespace lantern;
 
 namespace {
 
-void check_mean(const Image& image, double expected, double tolerance, const char* backend) {
-    glm::dvec3 m = mean_rgb(image);
-    INFO(backend << ": mean " << m.x << " " << m.y << " " << m.z << ", expected " << expected);
-    CHECK(std::abs(m.x - expected) <= tolerance * expected);
-    CHECK(std::abs(m.y - expected) <= tolerance * expected);
-    CHECK(std::abs(m.z - expected) <= tolerance * expected);
+// The mean over the pixels that see a surface is within `tolerance` (relative) of
+// `expected`. Returns the mean.
+double check_surface_mean(const RenderOutput& out, double expected, double tolerance) {
+    const std::vector<uint8_t> mask = test::surface_mask(out);
+    size_t seen = 0;
+    for (uint8_t m : mask) seen += m;
+    const double mean = test::masked_mean(out.beauty, mask);
+    INFO("mean over the " << seen << " pixels that see the objects: " << mean << ", expected "
+                          << expected << " within " << tolerance * 100 << "%");
+    CHECK(seen > 0);
+    CHECK(std::abs(mean - expected) <= tolerance * expected);
+    return mean;
+}
+
+Backend backend_under_test() {
+    const Backend b = GENERATE(Backend::gpu, Backend::embree);
+    UNSCOPED_INFO("backend: " << backend_name(b));
+    return b;
 }
 
 } // namespace
 
 TEST_CASE("furnace: inside an emitting sphere of albedo 0.5 and Le 0.5, L = 1 (within 1%)") {
+    const Backend backend = backend_under_test();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/emitting-sphere.json"));
-    check_mean(test::render_gpu(scene, 64), 1.0, 0.01, "gpu");
-    check_mean(test::render_embree(scene, 64), 1.0, 0.01, "embree");
-    CHECK_NO_VALIDATION_MESSAGES();
+    check_surface_mean(test::render(backend, scene, 64), 1.0, 0.01);
+    if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
 
 TEST_CASE("furnace: a point light of intensity pi in a sphere of albedo 0.5, L = 1 (within 1%)") {
+    const Backend backend = backend_under_test();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/point-light-sphere.json"));
-    check_mean(test::render_gpu(scene, 64), 1.0, 0.01, "gpu");
-    check_mean(test::render_embree(scene, 64), 1.0, 0.01, "embree");
+    check_surface_mean(test::render(backend, scene, 64), 1.0, 0.01);
     // direct light alone: a / r² = 0.5
     scene.max_depth = 1;
-    check_mean(test::render_gpu(scene, 16), 0.5, 0.02, "gpu, direct only");
-    CHECK_NO_VALIDATION_MESSAGES();
+    check_surface_mean(test::render(backend, scene, 16), 0.5, 0.01);
+    if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
 
 TEST_CASE("white furnace: albedo-1 objects under a uniform sky of 1 are invisible") {
+    const Backend backend = backend_under_test();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/white-furnace.json"));
-    Image gpu = test::render_gpu(scene, 64);
-    check_mean(gpu, 1.0, 0.01, "gpu");
+    const RenderOutput out = test::render(backend, scene, 64);
+    check_surface_mean(out, 1.0, 0.01);
     // paths that leave before Russian roulette starts return exactly the background
     size_t exact = 0;
-    for (float v : gpu.rgb) exact += std::abs(v - 1.0f) < 1e-4f;
-    CHECK(exact > gpu.rgb.size() / 2);
-    check_mean(test::render_embree(scene, 64), 1.0, 0.01, "embree");
+    for (float v : out.beauty.rgb) exact += std::abs(v - 1.0f) < 1e-4f;
+    CHECK(exact > out.beauty.rgb.size() / 2);
     // albedo 0.5: darker, never brighter
     for (auto& m : scene.materials) m.albedo = glm::vec3(0.5f);
-    Image darker = test::render_gpu(scene, 16);
-    CHECK(mean_rgb(darker).x < 0.95);
-    CHECK(mean_rgb(darker).x > 0.3);
-    CHECK_NO_VALIDATION_MESSAGES();
+    const RenderOutput darker = test::render(backend, scene, 16);
+    const double m = test::masked_mean(darker.beauty, test::surface_mask(darker));
+    CHECK(m < 0.95);
+    CHECK(m > 0.3);
+    if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }

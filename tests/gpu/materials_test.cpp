@@ -55,8 +55,8 @@ Scene mixed_scene() { return load_scene_json(kMixedScene, "mixed-scene", "."); }
 
 TEST_CASE("glass, glossy, textured and spot-lit objects: GPU agrees with Embree") {
     Scene scene = mixed_scene();
-    Image gpu = test::render_gpu(scene, 16);
-    Image cpu = test::render_embree(scene, 16);
+    Image gpu = test::render_image(Backend::gpu, scene, 16);
+    Image cpu = test::render_image(Backend::embree, scene, 16);
     ImageDiff d = compare_images(gpu, cpu);
     INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
     CHECK(d.relative_mse <= 1e-3);
@@ -67,8 +67,8 @@ TEST_CASE("glass, glossy, textured and spot-lit objects: GPU agrees with Embree"
 TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambient, GPU = Embree") {
     Scene scene = mixed_scene();
     scene.integrator = "whitted";
-    Image gpu = test::render_gpu(scene, 4);
-    Image cpu = test::render_embree(scene, 4);
+    Image gpu = test::render_image(Backend::gpu, scene, 4);
+    Image cpu = test::render_image(Backend::embree, scene, 4);
     ImageDiff d = compare_images(gpu, cpu);
     INFO("relative MSE " << d.relative_mse);
     CHECK(d.relative_mse <= 1e-3);
@@ -76,8 +76,8 @@ TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambi
     // without its ambient term, no interreflection: darker than the path tracer's full
     // transport; the ambient term adds albedo × ambient where the surface is diffuse
     scene.ambient = 0.0f;
-    double no_ambient = mean_rgb(test::render_gpu(scene, 4)).y;
-    CHECK(no_ambient < mean_rgb(test::render_gpu(mixed_scene(), 4)).y);
+    double no_ambient = mean_rgb(test::render_image(Backend::gpu, scene, 4)).y;
+    CHECK(no_ambient < mean_rgb(test::render_image(Backend::gpu, mixed_scene(), 4)).y);
     CHECK(no_ambient < mean_rgb(gpu).y);
     CHECK_NO_VALIDATION_MESSAGES();
 }
@@ -85,7 +85,8 @@ TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambi
 TEST_CASE("AOVs: albedo, normal and depth of the first hit") {
     Scene scene = builtin_cornell_box();
     scene.film.width = scene.film.height = 16;
-    gpu::PathTracer tracer(test::gpu_context(), scene);
+    gpu::PreparedScene tracer_scene(test::gpu_context(), scene);
+    gpu::PathTracer tracer(tracer_scene);
     RenderOptions o;
     o.spp = 2;
     std::vector<ImageLayer> layers;
@@ -131,8 +132,8 @@ TEST_CASE("white furnace under an environment map: importance sampling + MIS kee
     std::string dir = test::temp_dir("env-furnace");
     Scene scene = environment_scene(
         write_environment(dir, 16, 8, [](float, float) { return glm::vec3(1.0f); }), 1.0f);
-    glm::dvec3 g = mean_rgb(test::render_gpu(scene, 64));
-    glm::dvec3 c = mean_rgb(test::render_embree(scene, 64));
+    glm::dvec3 g = mean_rgb(test::render_image(Backend::gpu, scene, 64));
+    glm::dvec3 c = mean_rgb(test::render_image(Backend::embree, scene, 64));
     CHECK(g.x == Approx(1.0).epsilon(0.01));
     CHECK(c.x == Approx(1.0).epsilon(0.01));
     CHECK_NO_VALIDATION_MESSAGES();
@@ -145,8 +146,8 @@ TEST_CASE("a sky with a sun: GPU agrees with Embree, and NEE finds the sun") {
         return sun ? glm::vec3(200.0f, 180.0f, 150.0f) : glm::vec3(0.2f, 0.3f, 0.5f) * (1.0f - v);
     }), 0.7f);
     scene.film.width = scene.film.height = 24;
-    Image gpu = test::render_gpu(scene, 16);
-    Image cpu = test::render_embree(scene, 16);
+    Image gpu = test::render_image(Backend::gpu, scene, 16);
+    Image cpu = test::render_image(Backend::embree, scene, 16);
     ImageDiff d = compare_images(gpu, cpu);
     INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
     CHECK(d.relative_mse <= 1e-3);

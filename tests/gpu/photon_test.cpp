@@ -3,6 +3,7 @@
 // outgrows its first allocation, closed rooms of known radiance and progressive
 // convergence on the caustic scene.
 #include "gpu_support.h"
+#include "render_support.h"
 #include "support.h"
 
 #include "cpu/path_tracer.h"
@@ -25,25 +26,22 @@ Scene load(const std::string& relative, uint32_t photons, uint32_t size) {
     return s;
 }
 
-Image render_gpu_photon(const Scene& scene, uint32_t passes) {
-    gpu::PhotonMapper mapper(test::gpu_context(), scene);
-    RenderOptions o;
-    o.spp = passes;
-    return mapper.render(o);
+// `scene` photon-mapped on `backend` with `passes` passes, through the registry.
+Image render_photon(Backend backend, const Scene& scene, uint32_t passes) {
+    Scene photon = scene;
+    photon.integrator = "photon";
+    return test::render_image(backend, photon, passes);
 }
 
-Image render_embree_photon(const Scene& scene, uint32_t passes) {
-    cpu::PhotonMapper mapper(scene);
-    RenderOptions o;
-    o.spp = passes;
-    return mapper.render(o);
+Image render_gpu_photon(const Scene& scene, uint32_t passes) {
+    return render_photon(Backend::gpu, scene, passes);
 }
 
 // The GPU and Embree photon mappers' images of `scene` after `passes` passes: the same
 // photons and gather, so the same image up to float rounding.
 void check_gpu_matches_embree(const Scene& scene, uint32_t passes, const std::string& what) {
-    ImageDiff d = compare_images(render_gpu_photon(scene, passes),
-                                 render_embree_photon(scene, passes));
+    ImageDiff d = compare_images(render_photon(Backend::gpu, scene, passes),
+                                 render_photon(Backend::embree, scene, passes));
     INFO(what << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " "
               << d.mean_b);
     CHECK(d.mean_b > 0.01);
@@ -74,8 +72,10 @@ Regions regions(const std::vector<shader::GpuPhoton>& photons, glm::vec3 lo, glm
 TEST_CASE("photon maps: GPU and Embree agree in counts and power region by region") {
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json"}) {
         Scene scene = load(file, 40000, 16);
-        PhotonMaps g = gpu::PhotonMapper(test::gpu_context(), scene).trace(3);
-        PhotonMaps c = cpu::PhotonMapper(scene).trace(3);
+        gpu::PreparedScene gs(test::gpu_context(), scene);
+        cpu::PreparedScene cs(scene);
+        PhotonMaps g = gpu::PhotonMapper(gs).trace(3);
+        PhotonMaps c = cpu::PhotonMapper(cs).trace(3);
         CHECK(g.emitted.x == Approx(c.emitted.x));
         for (int m = 0; m < 2; ++m) {
             const auto& a = m == 0 ? g.global : g.caustic;
@@ -142,8 +142,10 @@ TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and re
     Scene scene = load("scenes/furnace/point-light-sphere.json", 20000, 16);
     for (auto& m : scene.materials)
         m.albedo = glm::vec3(0.9f);
-    PhotonMaps g = gpu::PhotonMapper(test::gpu_context(), scene).trace(0);
-    PhotonMaps c = cpu::PhotonMapper(scene).trace(0);
+    gpu::PreparedScene gs(test::gpu_context(), scene);
+    cpu::PreparedScene cs(scene);
+    PhotonMaps g = gpu::PhotonMapper(gs).trace(0);
+    PhotonMaps c = cpu::PhotonMapper(cs).trace(0);
     INFO(g.global.size() << " GPU, " << c.global.size() << " Embree photons");
     CHECK(g.global.size() > 5 * 20000);
     const double na = double(g.global.size()), nb = double(c.global.size());
@@ -157,7 +159,8 @@ TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and re
 TEST_CASE("progressive photon mapping (GPU) converges to the path-traced caustic") {
     Scene scene = load("scenes/caustic.json", 100000, 32);
     scene.film.seed = 1;
-    cpu::PathTracer path(scene);
+    cpu::PreparedScene path_scene(scene);
+    cpu::PathTracer path(path_scene);
     RenderOptions o;
     o.spp = 4096;
     const Image reference = path.render(o);

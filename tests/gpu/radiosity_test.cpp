@@ -118,8 +118,10 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
         scene.radiosity.solver = solver;
         scene.radiosity.shoot_batch = 32; // fewer, larger steps: each one is a submission
         scene.radiosity.tolerance = 0.01f;
-        gpu::Radiosity g(test::gpu_context(), scene);
-        cpu::Radiosity c(scene);
+        gpu::PreparedScene g_scene(test::gpu_context(), scene);
+        gpu::Radiosity g(g_scene);
+        cpu::PreparedScene c_scene(scene);
+        cpu::Radiosity c(c_scene);
         Image gi = g.render(o);
         Image ci = c.render(o);
         glm::dvec3 mg = mean_rgb(gi), mc = mean_rgb(ci);
@@ -138,8 +140,8 @@ TEST_CASE("radiosity: the GPU renders the Cornell box's solution as Embree does"
     // The final gather draws the same gather rays on both backends.
     scene.radiosity.final_gather = true;
     scene.radiosity.solver = RadiositySolver::gauss_seidel;
-    glm::dvec3 mg = mean_rgb(gpu::Radiosity(test::gpu_context(), scene).render(o));
-    glm::dvec3 mc = mean_rgb(cpu::Radiosity(scene).render(o));
+    glm::dvec3 mg = mean_rgb(render_scene(scene, Backend::gpu, &test::gpu_context(), o).beauty);
+    glm::dvec3 mc = mean_rgb(render_scene(scene, Backend::embree, nullptr, o).beauty);
     INFO("final gather: gpu " << mg.x << ", embree " << mc.x);
     for (int k = 0; k < 3; ++k)
         CHECK(std::abs(mg[k] - mc[k]) <= 0.005 * mc[k]);

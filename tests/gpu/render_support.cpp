@@ -2,29 +2,72 @@
 
 #include "gpu_support.h"
 
-#include "cpu/path_tracer.h"
-#include "gpu/path_tracer.h"
+#include <catch2/catch.hpp>
+
+#include "cpu/embree_scene.h"
 #include "gpu/ray_tracer.h"
-#include "scene/flat_scene.h"
+#include "io/compare.h"
+#include "render/flat_scene.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace lantern::test {
 
-Image render_gpu(const Scene& scene, uint32_t spp, uint32_t sample_offset) {
-    gpu::PathTracer tracer(gpu_context(), scene);
+RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {
     RenderOptions o;
     o.spp = spp;
     o.sample_offset = sample_offset;
-    return tracer.render(o);
+    return render_scene(scene, backend, backend == Backend::gpu ? &gpu_context() : nullptr, o);
 }
 
-Image render_embree(const Scene& scene, uint32_t spp, uint32_t sample_offset) {
-    cpu::PathTracer tracer(scene);
-    RenderOptions o;
-    o.spp = spp;
-    o.sample_offset = sample_offset;
-    return tracer.render(o);
+Image render_image(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {
+    return render(backend, scene, spp, sample_offset).beauty;
+}
+
+Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_mse,
+                         double max_mean_rel) {
+    Agreement a;
+    const ImageDiff d = compare_images(gpu, embree);
+    a.relative_mse = d.relative_mse;
+    std::ostringstream why;
+    why << "GPU vs Embree: relative MSE " << d.relative_mse << " (limit " << max_rel_mse << ")";
+    a.ok = d.relative_mse <= max_rel_mse;
+    const glm::dvec3 mg = mean_rgb(gpu), me = mean_rgb(embree);
+    for (int c = 0; c < 3; ++c) {
+        const bool close = std::abs(mg[c] - me[c]) <= max_mean_rel * std::abs(me[c]) + 1e-12;
+        why << "; channel " << c << " mean GPU " << mg[c] << " vs Embree " << me[c]
+            << (close ? "" : " (over the limit)");
+        a.ok = a.ok && close;
+    }
+    why << " (mean limit " << max_mean_rel << " relative)";
+    a.why = why.str();
+    return a;
+}
+
+std::vector<uint8_t> surface_mask(const RenderOutput& out) {
+    for (const ImageLayer& l : out.layers)
+        if (l.channels.size() == 1 && l.channels[0] == "Z") {
+            std::vector<uint8_t> mask(l.data.size());
+            for (size_t i = 0; i < l.data.size(); ++i)
+                mask[i] = std::isfinite(l.data[i]) && l.data[i] > 0.0f;
+            return mask;
+        }
+    FAIL("the render has no Z layer to mask with");
+    return {};
+}
+
+double masked_mean(const Image& image, const std::vector<uint8_t>& mask) {
+    double sum = 0.0;
+    size_t n = 0;
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            if (!mask[size_t(y) * image.width + x]) continue;
+            const glm::vec3 c = image.at(x, y);
+            sum += (double(c.x) + c.y + c.z) / 3.0;
+            ++n;
+        }
+    return n ? sum / double(n) : 0.0;
 }
 
 HitAgreement compare_primary_hits(const Scene& scene) {

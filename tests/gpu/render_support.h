@@ -1,17 +1,41 @@
-// Rendering helpers for the GPU-vs-Embree tests.
+// Rendering helpers for the tests that run once per backend and the GPU-vs-Embree tests:
+// every render goes through the engine's registry (integrator/integrator.h), with the
+// scene's own integrator.
 #pragma once
 
 #include "core/render.h"
+#include "integrator/integrator.h"
 #include "io/image.h"
 #include "scene/scene.h"
-#include "shared/scene_data.h"
+#include "shared/data/scene_data.h"
 
+#include <string>
 #include <vector>
 
 namespace lantern::test {
 
-Image render_gpu(const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);
-Image render_embree(const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);
+// `scene` rendered by its integrator (scene.integrator) on `backend`: spp samples from
+// sample_offset, the whole frame.
+RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);
+Image render_image(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);
+
+// The GPU's image against Embree's: a relative MSE of at most max_rel_mse (the backends
+// agree to about 1e-11 where no ray is decided differently) and each channel's mean within
+// max_mean_rel of Embree's (relative), so that a uniform bias on one backend fails however
+// noisy the image. `why` says what failed (or the figures, when nothing did).
+struct Agreement {
+    bool ok = false;
+    double relative_mse = 0.0;
+    std::string why;
+};
+Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_mse = 1e-6,
+                         double max_mean_rel = 1e-4);
+
+// The pixels whose camera ray met a surface: 1 where the first-hit depth layer ("Z") of a
+// path-traced render is finite and positive.
+std::vector<uint8_t> surface_mask(const RenderOutput& out);
+// Mean of the luminance-free average (r + g + b) / 3 over the pixels of `mask`.
+double masked_mean(const Image& image, const std::vector<uint8_t>& mask);
 
 struct HitAgreement {
     size_t rays = 0;
@@ -25,3 +49,10 @@ struct HitAgreement {
 HitAgreement compare_primary_hits(const Scene& scene);
 
 } // namespace lantern::test
+
+#define CHECK_BACKENDS_AGREE(...)                                                          \
+    do {                                                                                   \
+        const lantern::test::Agreement agreement_ = lantern::test::backends_agree(__VA_ARGS__); \
+        INFO(agreement_.why);                                                              \
+        CHECK(agreement_.ok);                                                              \
+    } while (0)

@@ -122,8 +122,8 @@ TEST_CASE("sdf scenes: the GPU renders the demo scenes as Embree does", "[sdf]")
         scene.film.width = scene.film.height = 32;
         for (const char* integrator : {"whitted", "path"}) {
             scene.integrator = integrator;
-            Image gpu = test::render_gpu(scene, 2);
-            Image cpu = test::render_embree(scene, 2);
+            Image gpu = test::render_image(Backend::gpu, scene, 2);
+            Image cpu = test::render_image(Backend::embree, scene, 2);
             ImageDiff d = compare_images(gpu, cpu);
             INFO(name << " (" << integrator << "): relative MSE " << d.relative_mse << ", means "
                       << d.mean_a << " / " << d.mean_b);
@@ -144,9 +144,9 @@ TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows the
             if (l.channels.size() == 1 && l.channels[0] == "steps") return l.data;
         return std::vector<float>();
     };
-    std::vector<ImageLayer> gpu_layers, cpu_layers;
-    gpu::PathTracer(test::gpu_context(), scene).render(o, nullptr, &gpu_layers);
-    cpu::PathTracer(scene).render(o, nullptr, &cpu_layers);
+    const std::vector<ImageLayer> gpu_layers =
+        render_scene(scene, Backend::gpu, &test::gpu_context(), o).layers;
+    const std::vector<ImageLayer> cpu_layers = render_scene(scene, Backend::embree, nullptr, o).layers;
     std::vector<float> g = steps_of(gpu_layers), c = steps_of(cpu_layers);
     REQUIRE(g.size() == 32u * 32u);
     REQUIRE(c.size() == g.size());
@@ -162,7 +162,7 @@ TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows the
     CHECK(gs == Approx(cs).epsilon(0.02));
     // The view: the ramp of those counts, the same on both backends.
     scene.integrator = "sdf-steps";
-    Image gpu_view = test::render_gpu(scene, 1), cpu_view = test::render_embree(scene, 1);
+    Image gpu_view = test::render_image(Backend::gpu, scene, 1), cpu_view = test::render_image(Backend::embree, scene, 1);
     ImageDiff d = compare_images(gpu_view, cpu_view);
     INFO("view relative MSE " << d.relative_mse);
     CHECK(d.relative_mse <= 1e-2);
@@ -176,10 +176,10 @@ namespace {
 // within `max_shape_mse` (relative MSE) of `analytic` in Embree.
 void check_like_analytic(const Scene& sdf, const Scene& analytic, uint32_t spp,
                          double max_shape_mse) {
-    Image gpu = test::render_gpu(sdf, spp);
-    Image cpu = test::render_embree(sdf, spp);
+    Image gpu = test::render_image(Backend::gpu, sdf, spp);
+    Image cpu = test::render_image(Backend::embree, sdf, spp);
     ImageDiff backends = compare_images(gpu, cpu);
-    ImageDiff shapes = compare_images(cpu, test::render_embree(analytic, spp));
+    ImageDiff shapes = compare_images(cpu, test::render_image(Backend::embree, analytic, spp));
     INFO("GPU vs Embree relative MSE " << backends.relative_mse << "; SDF vs analytic spheres "
                                        << shapes.relative_mse);
     CHECK(backends.relative_mse <= 1e-3);

@@ -1,4 +1,4 @@
-// Every GPU BVH layout against testing every primitive on the CPU (shared/intersect.h) and
+// Every GPU BVH layout against testing every primitive on the CPU (shared/math/intersect.h) and
 // against Embree on 10^5 random rays, in closest-hit and any-hit modes.
 #include "gpu_support.h"
 #include "support.h"

@@ -19,12 +19,14 @@ TEST_CASE(
     scene.radiosity.adaptive = false;
     RenderOptions o;
     o.spp = 4;
-    cpu::Radiosity radiosity(scene);
+    cpu::PreparedScene radiosity_scene(scene);
+    cpu::Radiosity radiosity(radiosity_scene);
     Image r = radiosity.render(o);
     const auto& stats = radiosity.solve().stats;
     CHECK(stats.converged);
     o.spp = 64;
-    Image p = cpu::PathTracer(scene).render(o);
+    PreparedScene path_scene(scene, Backend::embree);
+    Image p = make_integrator("path", path_scene)->render(o).beauty;
     glm::dvec3 mr = mean_rgb(r), mp = mean_rgb(p);
     INFO("radiosity " << mr.x << " " << mr.y << " " << mr.z << " (" << stats.elements
                       << " patches), path tracer " << mp.x << " " << mp.y << " " << mp.z);
@@ -34,7 +36,8 @@ TEST_CASE(
     // The solution as the diffuse cache of a final gather: one bounce of path tracing into
     // it, so the same transport (with the cache's error one bounce further away).
     scene.radiosity.final_gather = true;
-    cpu::Radiosity gathered(scene);
+    cpu::PreparedScene gathered_scene(scene);
+    cpu::Radiosity gathered(gathered_scene);
     o.spp = 512;
     glm::dvec3 mg = mean_rgb(gathered.render(o));
     INFO("final gather " << mg.x << " " << mg.y << " " << mg.z);

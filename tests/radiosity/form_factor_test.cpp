@@ -4,7 +4,7 @@
 
 #include "cpu/embree_scene.h"
 #include "cpu/radiosity_form_factors.h"
-#include "shared/form_factor.h"
+#include "shared/math/form_factor.h"
 
 #include <catch2/catch.hpp>
 

@@ -5,12 +5,12 @@
 #include "core/error.h"
 #include "radiosity/mesh.h"
 #include "scene/loader.h"
-#include "shared/camera.h"
-#include "shared/radiosity_data.h"
-#include "shared/rng.h"
-#include "shared/pixel_sample.h"
-#include "shared/sobol.h"
-#include "shared/surface.h"
+#include "shared/math/camera.h"
+#include "shared/data/radiosity_data.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
 
 #include <catch2/catch.hpp>
 
@@ -39,8 +39,8 @@ struct ShadingContext {
 
     bool trace_closest(vec3, vec3, float, float&, uint&, float&, float&) const { return false; }
 
-#include "shared/patch_lookup.h"
-#include "shared/radiosity_display.h"
+#include "shared/integrators/patch_lookup.h"
+#include "shared/integrators/radiosity_display.h"
 };
 
 } // namespace shading_test

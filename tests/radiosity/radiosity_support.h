@@ -4,7 +4,7 @@
 
 #include "radiosity/analytic.h"
 #include "radiosity/radiosity.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 #include <glm/gtc/constants.hpp>
 

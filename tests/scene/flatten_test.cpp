@@ -1,7 +1,7 @@
 // Flattening the Scene IR into the GPU's arrays: every material field, textures and their
 // texels, per-triangle shading attributes, punctual lights and the frame parameters.
 #include "image_fixtures.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "scene_test_util.h"
 
 #include "io/exr.h"

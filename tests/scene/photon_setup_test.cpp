@@ -1,7 +1,7 @@
-// What both photon mappers derive from a scene (engine/scene/photon_setup.h): settings
+// What both photon mappers derive from a scene (engine/render/photon_setup.h): settings
 // checks, light powers and their pick probabilities, the progressive radius, and the
 // integrator keys' errors in scene files.
-#include "scene/photon_setup.h"
+#include "render/photon_setup.h"
 
 #include "core/error.h"
 #include "scene/loader.h"

@@ -1,11 +1,11 @@
-// shaders/shared/texture_eval.h in a C++ context of its own, on flattened scenes: bilinear
+// shaders/shared/integrators/texture_eval.h in a C++ context of its own, on flattened scenes: bilinear
 // image lookups with repeat, procedural textures, interpolated normals and uvs, normal
 // mapping and materials with their textures applied.
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "scene_test_util.h"
-#include "shared/noise.h"
-#include "shared/sampling.h"
-#include "shared/surface.h"
+#include "shared/math/noise.h"
+#include "shared/math/sampling.h"
+#include "shared/math/surface.h"
 
 #include <cmath>
 
@@ -20,7 +20,7 @@ struct TextureContext {
     const glm::vec4* texels;
     const GpuTriangleShading* shading;
 
-#include "shared/texture_eval.h"
+#include "shared/integrators/texture_eval.h"
 };
 
 TextureContext context(const FlatScene& flat) {

@@ -1,7 +1,7 @@
 // SDF objects in the Embree reference: user geometry beside triangles, the nearest hit
 // wins either way round, shadow rays stop at SDFs unless asked to pass them.
 #include "cpu/embree_scene.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 #include "scene/loader.h"
 
 #include <catch2/catch.hpp>

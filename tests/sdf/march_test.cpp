@@ -1,9 +1,9 @@
-// The sphere tracer of shared/sphere_trace.h in its C++ context (sdf::Marcher): hits and
+// The sphere tracer of shared/integrators/sphere_trace.h in its C++ context (sdf::Marcher): hits and
 // misses against the closed form, marching out of a surface and inside a solid, normals,
 // the notes' soft shadows and SDF ambient occlusion.
 #include "sdf/marcher.h"
-#include "scene/flat_scene.h"
-#include "shared/surface.h"
+#include "render/flat_scene.h"
+#include "shared/math/surface.h"
 #include "sdf_test_util.h"
 
 using namespace lantern;
@@ -100,7 +100,7 @@ TEST_CASE("sdf march: tetrahedron and central-difference normals are the gradien
 
 TEST_CASE("sdf march: rays leaving a hit point do not hit the surface again", "[sdf]") {
     // Hit points lie within the relative epsilon of the surface, on either side; a ray
-    // spawned from one (offset as the integrators do, shared/surface.h) must reach the
+    // spawned from one (offset as the integrators do, shared/math/surface.h) must reach the
     // far side of the solid (inwards) or escape (outwards). The sphere's box is tight: its
     // far pole touches the box's face (flatten_scene pads it a hair).
     Scene scene = test::sdf_scene(
@@ -111,7 +111,7 @@ TEST_CASE("sdf march: rays leaving a hit point do not hit the surface again", "[
     shader::GpuPrimitive prim = flat.primitives.back();
     size_t hits = 0, self_hits = 0, escapes_missed = 0;
     // Down to a cosine of incidence of 0.1 (more grazing rays keep the march's point, short
-    // of the surface: shared/sphere_trace.h, sdf_intersect_primitive).
+    // of the surface: shared/integrators/sphere_trace.h, sdf_intersect_primitive).
     for (float y = 0.0f; y < 0.995f; y += 0.0007f) {
         glm::vec3 o(0, y, -5), d(0, 0, 1);
         float t, u, v;

@@ -1,5 +1,5 @@
 // Each SDF primitive against its closed form, written here independently of
-// shaders/shared/sdf_primitives.h, at 10⁴ random points (≤ 1e-5 absolute), and the bound
+// shaders/shared/math/sdf_primitives.h, at 10⁴ random points (≤ 1e-5 absolute), and the bound
 // primitives (ellipsoid, non-uniformly scaled nodes) against the true distance: never more.
 #include "sdf/evaluate.h"
 #include "sdf_test_util.h"

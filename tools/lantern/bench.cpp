@@ -6,14 +6,14 @@
 #include "bench_traversal.h"
 
 #include "core/error.h"
-#include "cpu/path_tracer.h"
-#include "gpu/path_tracer.h"
+#include "io/compare.h"
 #include "scene/loader.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -23,7 +23,8 @@ namespace lantern::cli {
 
 namespace {
 
-// Path-traced samples per second on the Cornell box, GPU vs the Embree backend.
+// Path-traced samples per second on the Cornell box, GPU vs the Embree backend, after
+// checking that the two render the same image.
 void bench_pathtrace(BenchEnv& env) {
     Scene scene = builtin_cornell_box();
     uint32_t size = env.options.quick ? 32 : 256;
@@ -31,23 +32,22 @@ void bench_pathtrace(BenchEnv& env) {
     RenderOptions ro;
     ro.spp = env.options.quick ? 2 : 16;
     const double samples = double(size) * size * ro.spp;
-
-    gpu::PathTracer gpu_tracer(env.ctx, scene);
-    cpu::PathTracer cpu_tracer(scene);
-    double gpu_wall = median_render_seconds(env.options, gpu_tracer, ro);
-    double gpu_kernel = median_of_runs(env.options, [&] {
-        RenderStats s;
-        gpu_tracer.render(ro, &s);
-        return s.device_ms * 1e-3;
-    });
-    double cpu_wall = median_render_seconds(env.options, cpu_tracer, ro);
     const std::string name = "cornell-box " + std::to_string(size) + "x" + std::to_string(size) + " " +
                              std::to_string(ro.spp) + " spp";
-    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall)", samples / gpu_wall * 1e-6, "Msamples/s"});
+
+    IntegratorPair pair(env.ctx, scene, "path");
+    // The backends agree to float rounding (relative MSE about 1e-11 on this scene).
+    if (!images_agree(env, "pathtrace", name, pair.gpu->render(ro).beauty,
+                      pair.embree->render(ro).beauty, 1e-6))
+        return;
+    double gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
+    double gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
+    double cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
+    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)", samples / gpu_wall * 1e-6, "Msamples/s"});
     if (gpu_kernel > 0.0)
-        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel)", samples / gpu_kernel * 1e-6, "Msamples/s"});
-    env.report.add({"pathtrace", name, "Msamples/s", "embree", samples / cpu_wall * 1e-6, "Msamples/s"});
-    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu (wall) / embree", cpu_wall / gpu_wall, "×"});
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)", samples / gpu_kernel * 1e-6, "Msamples/s"});
+    env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)", samples / cpu_wall * 1e-6, "Msamples/s"});
+    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall", cpu_wall / gpu_wall, "×"});
 }
 
 std::string today() {
@@ -78,6 +78,45 @@ const std::vector<BenchSection>& bench_sections() {
          bench_sdf},
     };
     return table;
+}
+
+double median_render_seconds(const BenchOptions& options, Integrator& integrator,
+                             const RenderOptions& render_options) {
+    return median_of_runs(options, [&] { return integrator.render(render_options).stats.seconds; });
+}
+
+double median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
+                             const RenderOptions& render_options) {
+    return median_of_runs(options, [&] {
+        return integrator.render(render_options).stats.device_ms * 1e-3;
+    });
+}
+
+IntegratorPair::IntegratorPair(vk::Context& ctx, const Scene& scene, const std::string& integrator)
+    : gpu_scene(scene, Backend::gpu, &ctx), embree_scene(scene, Backend::embree),
+      gpu(make_integrator(integrator, gpu_scene)), embree(make_integrator(integrator, embree_scene)) {}
+
+bool images_agree(BenchEnv& env, const std::string& section, const std::string& label,
+                  const Image& gpu, const Image& embree, double max_rel_mse,
+                  double max_mean_difference) {
+    const ImageDiff d = compare_images(gpu, embree);
+    if (!(d.relative_mse <= max_rel_mse)) {
+        env.report.fail(section, label + ": the GPU image differs from Embree's (relative MSE " +
+                                     std::to_string(d.relative_mse) + ", limit " +
+                                     std::to_string(max_rel_mse) + ")");
+        return false;
+    }
+    const glm::dvec3 mg = mean_rgb(gpu), me = mean_rgb(embree);
+    for (int c = 0; c < 3; ++c) {
+        const double rel = std::abs(mg[c] - me[c]) / std::max(std::abs(me[c]), 1e-12);
+        if (!(rel <= max_mean_difference) && std::abs(mg[c] - me[c]) > 1e-9) {
+            env.report.fail(section, label + ": channel " + std::to_string(c) +
+                                         " mean differs: GPU " + std::to_string(mg[c]) +
+                                         ", Embree " + std::to_string(me[c]));
+            return false;
+        }
+    }
+    return true;
 }
 
 double median_of_runs(const BenchOptions& options, const std::function<double()>& f) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "integrator/integrator.h"
 #include "vk/context.h"
 
 #include <functional>
@@ -73,17 +74,26 @@ const std::vector<BenchSection>& bench_sections();
 // the time it measured, in whatever unit the caller uses).
 double median_of_runs(const BenchOptions& options, const std::function<double()>& f);
 
-// The median wall-clock seconds of renderer.render(render_options, &stats) (a GPU or an
-// Embree path tracer).
-template <class Renderer>
-double median_render_seconds(const BenchOptions& options, Renderer& renderer,
-                             const RenderOptions& render_options) {
-    return median_of_runs(options, [&] {
-        RenderStats s;
-        renderer.render(render_options, &s);
-        return s.seconds;
-    });
-}
+// The median wall-clock seconds of integrator.render(render_options), transfers included.
+double median_render_seconds(const BenchOptions& options, Integrator& integrator,
+                             const RenderOptions& render_options);
+// The same for the GPU's kernel time alone (the sum of the passes' GPU timestamps).
+double median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
+                             const RenderOptions& render_options);
+
+// One integrator over one scene on both backends, each backend's scene prepared once.
+struct IntegratorPair {
+    IntegratorPair(vk::Context& ctx, const Scene& scene, const std::string& integrator);
+    PreparedScene gpu_scene, embree_scene;
+    std::unique_ptr<Integrator> gpu, embree;
+};
+
+// The validation every section runs before it times: the GPU's image against Embree's, by
+// relative MSE and by the mean of each channel (relative difference). Records a failure and
+// returns false when either is over its limit.
+bool images_agree(BenchEnv& env, const std::string& section, const std::string& label,
+                  const Image& gpu, const Image& embree, double max_rel_mse,
+                  double max_mean_difference = 1e-3);
 
 int run_bench(const BenchOptions& options, const std::string& device, bool validate);
 

@@ -3,7 +3,9 @@
 #include "bench_scenes.h"
 
 #include "cpu/ao.h"
+#include "cpu/prepared_scene.h"
 #include "gpu/ao.h"
+#include "gpu/prepared_scene.h"
 #include "scene/loader.h"
 
 #include <cstdio>
@@ -30,12 +32,21 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
         small.film.height = quick ? 27 : 90;
         RenderOptions ro;
         ro.spp = 2;
-        gpu::AmbientOcclusion gpu_ao(env.ctx, small);
-        cpu::AmbientOcclusion cpu_ao(small);
+        gpu::PreparedScene gpu_scene(env.ctx, small);
+        cpu::PreparedScene cpu_scene(small);
+        gpu::AmbientOcclusion gpu_ao(gpu_scene);
+        cpu::AmbientOcclusion cpu_ao(cpu_scene);
         double mae = ao_mean_abs_error(gpu_ao.rtao(ro), cpu_ao.rtao(ro));
         if (!(mae <= kMaxGpuEmbreeMae)) {
             env.report.fail("ao", name + ": GPU ray-traced AO differs from Embree's by a mean " +
                                       std::to_string(mae) + " (limit " +
+                                      std::to_string(kMaxGpuEmbreeMae) + ")");
+            return;
+        }
+        double ssao_mae = ao_mean_abs_error(gpu_ao.ssao(), cpu_ao.ssao());
+        if (!(ssao_mae <= kMaxGpuEmbreeMae)) {
+            env.report.fail("ao", name + ": GPU SSAO differs from Embree's by a mean " +
+                                      std::to_string(ssao_mae) + " (limit " +
                                       std::to_string(kMaxGpuEmbreeMae) + ")");
             return;
         }
@@ -53,7 +64,16 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     const std::string label = name + " " + std::to_string(scene.film.width) + "x" +
                               std::to_string(scene.film.height) + " " + std::to_string(samples) +
                               " samples";
-    gpu::AmbientOcclusion ao(env.ctx, scene);
+    gpu::PreparedScene gpu_scene(env.ctx, scene);
+    cpu::PreparedScene cpu_scene(scene);
+    gpu::AmbientOcclusion ao(gpu_scene);
+    cpu::AmbientOcclusion cpu_ao(cpu_scene);
+    cpu_ao.gbuffer(); // built once, outside the timing, as the GPU's is for its SSAO
+    double cpu_ssao_ms = median_of_runs(env.options, [&] {
+        RenderStats s;
+        cpu_ao.ssao(&s);
+        return s.seconds * 1e3;
+    });
     double gbuffer_ms = median_of_runs(env.options, [&] {
         ao.invalidate_gbuffer();
         ao.gbuffer();
@@ -73,9 +93,12 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
         rtao = ao.rtao(ro, &s);
         return s.device_ms;
     });
-    env.report.add({"ao", label, "ms/frame", "gbuffer", gbuffer_ms, "ms"});
-    env.report.add({"ao", label, "ms/frame", "ssao (kernel + blur)", ssao_ms, "ms"});
-    env.report.add({"ao", label, "ms/frame", "rtao (same rays/px)", rtao_ms, "ms"});
+    env.report.add({"ao", label, "ms/frame", "gpu gbuffer (kernel timestamps)", gbuffer_ms, "ms"});
+    env.report.add({"ao", label, "ms/frame", "gpu ssao, kernel + blur (kernel timestamps)", ssao_ms, "ms"});
+    env.report.add({"ao", label, "ms/frame", "embree ssao, kernel + blur (wall clock, all threads)", cpu_ssao_ms, "ms"});
+    if (ssao_ms > 0.0)
+        env.report.add({"ao", label, "ratio gpu/embree", "ssao time", cpu_ssao_ms / ssao_ms, "×"});
+    env.report.add({"ao", label, "ms/frame", "gpu rtao, same rays/px (kernel timestamps)", rtao_ms, "ms"});
     if (rtao_ms > 0.0)
         env.report.add({"ao", label, "ratio ssao/rtao", "time", ssao_ms / rtao_ms, "×"});
     env.report.add({"ao", label, "mean |ssao - rtao|", "vs rtao same rays/px",

@@ -1,12 +1,12 @@
 #include "bench_photon.h"
 
-#include "cpu/photon_kdtree.h"
+#include "experiments/photon_kdtree.h"
 #include "cpu/photon_mapper.h"
 #include "gpu/photon_mapper.h"
 #include "io/compare.h"
 #include "scene/loader.h"
 
-#include "shared/photon_grid.h"
+#include "shared/data/photon_grid.h"
 
 #include <algorithm>
 #include <chrono>
@@ -75,8 +75,10 @@ template <class Mapper> Rates measure(const BenchOptions& o, Mapper& mapper) {
 bool validate(BenchEnv& env, const std::string& name, Scene scene) {
     scene.photon.photons = 20000;
     scene.film.width = scene.film.height = 24;
-    gpu::PhotonMapper g(env.ctx, scene);
-    cpu::PhotonMapper c(scene);
+    gpu::PreparedScene g_scene(env.ctx, scene);
+    gpu::PhotonMapper g(g_scene);
+    cpu::PreparedScene c_scene(scene);
+    cpu::PhotonMapper c(c_scene);
     PhotonMaps gm = g.trace(0), cm = c.trace(0);
     for (int m = 0; m < 2; ++m) {
         double a = double(m ? gm.caustic.size() : gm.global.size());
@@ -107,8 +109,10 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     const std::string label = name + " " + std::to_string(scene.photon.photons) + " photons, " +
                               std::to_string(scene.film.width) + "x" +
                               std::to_string(scene.film.height);
-    gpu::PhotonMapper g(env.ctx, scene);
-    cpu::PhotonMapper c(scene);
+    gpu::PreparedScene g_scene(env.ctx, scene);
+    gpu::PhotonMapper g(g_scene);
+    cpu::PreparedScene c_scene(scene);
+    cpu::PhotonMapper c(c_scene);
     const Rates rg = measure(env.options, g), rc = measure(env.options, c);
     auto add = [&](const char* metric, double gpu_value, double cpu_value, const char* unit) {
         env.report.add({"photon", label, metric, "gpu", gpu_value, unit});
@@ -132,7 +136,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
     const bool quick = env.options.quick;
     scene.photon.photons = quick ? (1u << 14) : (1u << 19);
-    cpu::PhotonMapper mapper(scene);
+    cpu::PreparedScene mapper_scene(scene);
+    cpu::PhotonMapper mapper(mapper_scene);
     const PhotonMaps maps = mapper.trace(0);
     const std::vector<shader::GpuPhoton>& photons = maps.global;
     if (photons.empty()) return;

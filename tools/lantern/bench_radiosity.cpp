@@ -7,7 +7,7 @@
 #include "radiosity/analytic.h"
 #include "radiosity/hemicube.h"
 #include "scene/loader.h"
-#include "shared/form_factor.h"
+#include "shared/math/form_factor.h"
 
 #include <chrono>
 #include <numeric>
@@ -157,10 +157,12 @@ void bench_adaptive(BenchEnv& env, const Scene& scene, const std::string& label)
         auto t0 = Clock::now();
         radiosity::RadiosityStats st;
         if (on_gpu) {
-            gpu::Radiosity r(env.ctx, scene);
+            gpu::PreparedScene r_scene(env.ctx, scene);
+            gpu::Radiosity r(r_scene);
             st = r.solve().stats;
         } else {
-            cpu::Radiosity r(scene);
+            cpu::PreparedScene r_scene(scene);
+            cpu::Radiosity r(r_scene);
             st = r.solve().stats;
         }
         double t = seconds_since(t0);
@@ -206,10 +208,12 @@ void bench_against_path_tracer(BenchEnv& env, Scene scene) {
     scene.max_depth = 64;
     RenderOptions o;
     o.spp = 4;
-    gpu::Radiosity r(env.ctx, scene);
+    gpu::PreparedScene r_scene(env.ctx, scene);
+    gpu::Radiosity r(r_scene);
     glm::dvec3 mr = mean_rgb(r.render(o));
     o.spp = 256;
-    glm::dvec3 mp = mean_rgb(cpu::PathTracer(scene).render(o));
+    PreparedScene path_scene(scene, Backend::embree);
+    glm::dvec3 mp = mean_rgb(make_integrator("path", path_scene)->render(o).beauty);
     const std::string name =
         "cornell-box 64x64, " + std::to_string(r.solve().stats.elements) + " patches";
     const char* channel[] = {"R", "G", "B"};

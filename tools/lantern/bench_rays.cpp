@@ -1,9 +1,9 @@
 #include "bench_rays.h"
 
-#include "bvh/aabb.h"
+#include "core/aabb.h"
 
-#include "shared/sampling.h"
-#include "shared/surface.h"
+#include "shared/math/sampling.h"
+#include "shared/math/surface.h"
 
 #include <random>
 

@@ -5,12 +5,12 @@
 //            emitter, else a far "sun" above the scene), any-hit, ending short of the light;
 //   diffuse: from every primary hit, a cosine-distributed bounce about the normal on the
 //            side the camera sees (incoherent).
-// Secondary rays start at offset origins (shared/surface.h offset_origin). Hit points come
+// Secondary rays start at offset origins (shared/math/surface.h offset_origin). Hit points come
 // from Embree's primary hits, so that every contender traces the same secondary rays.
 #pragma once
 
 #include "cpu/embree_scene.h"
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 #include <string>
 #include <vector>

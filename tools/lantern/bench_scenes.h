@@ -6,7 +6,7 @@
 
 #include "bench.h"
 
-#include "scene/flat_scene.h"
+#include "render/flat_scene.h"
 
 #include <memory>
 #include <string>

@@ -1,7 +1,5 @@
 #include "bench_sdf.h"
 
-#include "cpu/path_tracer.h"
-#include "gpu/path_tracer.h"
 #include "io/compare.h"
 #include "scene/loader.h"
 
@@ -44,21 +42,15 @@ void bench_sdf(BenchEnv& env) {
         const std::string label = std::string(name) + " " + std::to_string(size) + "x" +
                                   std::to_string(size) + " " + std::to_string(ro.spp) + " spp " +
                                   scene.integrator;
-        gpu::PathTracer gpu_tracer(env.ctx, scene); // compiles the scene's kernel (cached)
-        cpu::PathTracer cpu_tracer(scene);
-        std::vector<ImageLayer> gpu_layers, cpu_layers;
-        Image gpu_image = gpu_tracer.render(ro, nullptr, &gpu_layers);
-        Image cpu_image = cpu_tracer.render(ro, nullptr, &cpu_layers);
-        ImageDiff d = compare_images(gpu_image, cpu_image);
-        if (!(d.relative_mse <= 1e-3)) {
-            env.report.fail("sdf", label + ": GPU image differs from Embree's (relative MSE " +
-                                       std::to_string(d.relative_mse) + ")");
-            continue;
-        }
-        double gpu_s = median_render_seconds(env.options, gpu_tracer, ro);
-        double cpu_s = median_render_seconds(env.options, cpu_tracer, ro);
-        env.report.add({"sdf", label, "ms/frame", "gpu (wall)", gpu_s * 1e3, "ms"});
-        env.report.add({"sdf", label, "ms/frame", "embree", cpu_s * 1e3, "ms"});
+        IntegratorPair pair(env.ctx, scene, scene.integrator); // compiles the scene's kernel
+        const RenderOutput gpu_out = pair.gpu->render(ro), cpu_out = pair.embree->render(ro);
+        const std::vector<ImageLayer>& gpu_layers = gpu_out.layers;
+        const std::vector<ImageLayer>& cpu_layers = cpu_out.layers;
+        if (!images_agree(env, "sdf", label, gpu_out.beauty, cpu_out.beauty, 1e-3, 1e-2)) continue;
+        double gpu_s = median_render_seconds(env.options, *pair.gpu, ro);
+        double cpu_s = median_render_seconds(env.options, *pair.embree, ro);
+        env.report.add({"sdf", label, "ms/frame", "gpu (wall clock)", gpu_s * 1e3, "ms"});
+        env.report.add({"sdf", label, "ms/frame", "embree (wall clock, all threads)", cpu_s * 1e3, "ms"});
         env.report.add(
             {"sdf", label, "steps/camera ray", "gpu", mean_steps(gpu_layers, false), "steps"});
         env.report.add(

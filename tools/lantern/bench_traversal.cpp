@@ -4,7 +4,7 @@
 #include "bench_scenes.h"
 
 #include "bvh/gpu_layout.h"
-#include "cpu/embree_bvh.h"
+#include "experiments/embree_bvh.h"
 #include "cpu/embree_scene.h"
 #include "gpu/ray_tracer.h"
 

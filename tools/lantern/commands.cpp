@@ -3,10 +3,10 @@
 #include "progress.h"
 
 #include "bench.h"
-#include "integrators.h"
 
 #include "core/error.h"
 #include "gpu/path_tracer.h"
+#include "integrator/integrator.h"
 #include "io/render_files.h"
 #include "scene/loader.h"
 #include "vk/context.h"
@@ -58,7 +58,10 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.spp > 0) scene.film.spp = a.spp;
     if (a.seed >= 0) scene.film.seed = uint32_t(a.seed);
     if (a.max_depth > 0) scene.max_depth = a.max_depth;
-    if (!a.integrator.empty()) scene.integrator = a.integrator;
+    if (!a.integrator.empty()) {
+        scene.integrator = a.integrator;
+        scene.integrator_place = SourcePlace{}; // an error names the option, not the file
+    }
     if (a.ao_radius >= 0.0f) scene.ao.radius = a.ao_radius;
     if (a.ao_distance >= 0.0f) scene.ao.max_distance = a.ao_distance;
     if (a.ao_bias >= 0.0f) scene.ao.bias = a.ao_bias;
@@ -140,31 +143,6 @@ ToneMap parse_tonemap(const std::string& s) {
     throw InputError("--tonemap '" + s + "': expected clamp or filmic");
 }
 
-// An integrator that renders whole frames only (a screen-space one, say) ignores the crop;
-// its output is cut to the region here, so that every integrator honours --crop/--tile.
-void crop_to_region(RenderOutput& out, uint32_t w, uint32_t h, const PixelRect& r) {
-    if (out.beauty.width == r.width && out.beauty.height == r.height) return;
-    if (out.beauty.width != w || out.beauty.height != h)
-        throw std::logic_error("the integrator returned a " + std::to_string(out.beauty.width) +
-                               "x" + std::to_string(out.beauty.height) + " image for a " +
-                               std::to_string(w) + "x" + std::to_string(h) + " frame");
-    Image cropped = make_image(r.width, r.height);
-    for (uint32_t y = 0; y < r.height; ++y)
-        for (uint32_t x = 0; x < r.width; ++x) cropped.set(x, y, out.beauty.at(r.x + x, r.y + y));
-    out.beauty = std::move(cropped);
-    for (ImageLayer& layer : out.layers) {
-        const size_t n = layer.channels.size();
-        if (layer.data.size() != n * size_t(w) * h) continue; // write_exr reports the mismatch
-        std::vector<float> data(n * r.pixel_count());
-        for (uint32_t y = 0; y < r.height; ++y)
-            for (uint32_t x = 0; x < r.width; ++x)
-                for (size_t c = 0; c < n; ++c)
-                    data[(size_t(y) * r.width + x) * n + c] =
-                        layer.data[((size_t(r.y) + y) * w + r.x + x) * n + c];
-        layer.data = std::move(data);
-    }
-}
-
 const char* stop_reason(const RenderStats& s) {
     if (s.cancelled) return "interrupted";
     if (s.timed_out) return "time limit";
@@ -174,8 +152,8 @@ const char* stop_reason(const RenderStats& s) {
 int run_render(const RenderArgs& a) {
     // Every option is checked before the scene is loaded or a device is touched, so that a
     // typo costs nothing.
-    if (a.backend != "gpu" && a.backend != "embree")
-        throw InputError("--backend '" + a.backend + "': expected gpu or embree");
+    const Backend backend = parse_backend(a.backend);
+    if (!a.integrator.empty()) check_integrator_name(a.integrator, "", {}, "--integrator");
     if (!std::isfinite(a.exposure)) throw InputError("--exposure must be a finite number");
     const bool timed = !a.time_limit.empty();
     double time_limit = 0.0;
@@ -196,7 +174,7 @@ int run_render(const RenderArgs& a) {
 
     Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
     apply_overrides(a, scene);
-    const IntegratorEntry& integrator = find_integrator(scene.integrator);
+    check_scene_integrator(scene);
     const uint32_t w = scene.film.width, h = scene.film.height;
     if (w == 0 || h == 0 || scene.film.spp == 0)
         throw InputError("the film needs a resolution and a sample count of at least 1");
@@ -215,7 +193,6 @@ int run_render(const RenderArgs& a) {
 
     std::string device_name = "Embree CPU reference";
     std::unique_ptr<vk::Context> ctx;
-    Backend backend = a.backend == "gpu" ? Backend::gpu : Backend::embree;
     if (backend == Backend::gpu) {
         vk::ContextOptions co;
         co.device = a.device;
@@ -227,9 +204,9 @@ int run_render(const RenderArgs& a) {
     ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, time_limit);
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
     install_sigint_handler();
-    RenderOutput result = integrator.render(scene, backend, ctx.get(), options);
+    PreparedScene prepared(scene, backend, ctx.get());
+    RenderOutput result = make_integrator(scene.integrator, prepared)->render(options);
     bar.finish();
-    crop_to_region(result, w, h, options.crop);
     const RenderStats& stats = result.stats;
     if (stats.samples_per_pixel == 0) {
         std::fprintf(stderr, "lantern: interrupted before the first pass finished; nothing written\n");
@@ -368,7 +345,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("--backend", a.backend, "gpu (Vulkan compute) or embree (CPU reference)")
         ->check(CLI::IsMember({"gpu", "embree"}));
     std::string integrator_help = "Integrator [default: the scene's]:";
-    for (const auto& e : integrators())
+    for (const IntegratorInfo& e : integrators())
         integrator_help += std::string("\n  ") + e.name + ": " + e.description;
     r->add_option("--integrator", a.integrator, integrator_help);
     r->add_option("--ao-radius", a.ao_radius,

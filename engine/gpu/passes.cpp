@@ -1,0 +1,37 @@
+#include "gpu/passes.h"
+
+#include "core/error.h"
+#include "vk/timer.h"
+
+namespace lantern::gpu {
+
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, const PixelRect& window,
+                    const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,
+                    RenderStats& stats, const std::string& what_lowers_it) {
+    const size_t dispatches = tiles_of(window).size();
+    vk::GpuTimer timer(ctx);
+    run_passes(options, frame_width, frame_height,
+               [&](uint32_t begin, uint32_t count, uint32_t index) {
+        try {
+            ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+                timer.record_begin(cmd);
+                record(cmd, begin, count);
+                timer.record_end(cmd);
+            });
+        } catch (const DeviceError& e) {
+            // Say what was running: the sizes are what a user can change to get past it.
+            throw DeviceError(std::string(e.what()) + "; during pass " + std::to_string(index + 1) +
+                              " (samples " + std::to_string(begin) + " to " +
+                              std::to_string(begin + count - 1) + " of " +
+                              std::to_string(window.width) + "x" + std::to_string(window.height) +
+                              " pixels, " + std::to_string(dispatches) + " dispatches of up to " +
+                              std::to_string(kTileSize) + "x" + std::to_string(kTileSize) +
+                              " pixels x " + std::to_string(count) + " samples; " +
+                              what_lowers_it + ")");
+        }
+        stats.device_ms += timer.elapsed_ms();
+    }, stats);
+}
+
+} // namespace lantern::gpu

@@ -1,0 +1,42 @@
+// The tile and pass loop of every GPU integrator, on engine/core/render's plan: a pass is
+// one submission that dispatches a kernel over the tiles of the window (at most kTileSize²
+// pixels each), timed by GPU timestamps; a failed pass is reported with what it was doing.
+#pragma once
+
+#include "core/render.h"
+#include "vk/pipeline.h"
+
+#include <functional>
+#include <string>
+
+namespace lantern::gpu {
+
+inline uint32_t group_count(uint32_t n, uint32_t group_size) {
+    return (n + group_size - 1) / group_size;
+}
+
+// Records `pipeline` over the tiles of `window` with work groups of group_x × group_y
+// pixels; `params` are the push constants, whose first two fields (tile_x, tile_y) are set
+// per tile.
+template <class Params>
+void record_tiles(VkCommandBuffer cmd, const vk::ComputePipeline& pipeline, const PixelRect& window,
+                  uint32_t group_x, uint32_t group_y, Params params) {
+    for (const PixelRect& tile : tiles_of(window)) {
+        params.tile_x = tile.x;
+        params.tile_y = tile.y;
+        pipeline.record_dispatch(cmd, group_count(tile.width, group_x),
+                                 group_count(tile.height, group_y), 1, &params);
+    }
+}
+
+// run_passes for the GPU: each pass is one submission of what `record(cmd, sample_begin,
+// sample_count)` records, timed (stats.device_ms sums the passes). A DeviceError in a pass
+// is rethrown naming the pass, its samples, the window and `what_lowers_it`.
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, const PixelRect& window,
+                    const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,
+                    RenderStats& stats,
+                    const std::string& what_lowers_it = "--samples-per-pass lowers the work per "
+                                                        "dispatch");
+
+} // namespace lantern::gpu

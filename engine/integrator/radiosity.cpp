@@ -1,0 +1,23 @@
+// The notes' radiosity (engine/radiosity) over the form factors and display of each backend.
+#include "core/error.h"
+#include "cpu/radiosity.h"
+#include "gpu/radiosity.h"
+#include "integrator/twin.h"
+
+namespace lantern::integrator_twins {
+
+std::unique_ptr<Integrator> make_radiosity(const PreparedScene& scene) {
+    // Patches are cut from meshes: an SDF object would be left out of the solution.
+    if (!scene.scene().sdf_objects.empty())
+        throw InputError(scene.scene().source, "sdf", 0, 0,
+                         "the radiosity integrator does not render SDF objects (path, whitted, "
+                         "photon, ao, ssao and sdf-steps do)");
+    auto render = [](auto& radiosity, const RenderOptions& options) {
+        RenderOutput out;
+        out.beauty = radiosity.render(options, &out.stats);
+        return out;
+    };
+    return make_twin<gpu::Radiosity, cpu::Radiosity>(scene, render);
+}
+
+} // namespace lantern::integrator_twins

@@ -1,0 +1,234 @@
+#include "render/flat_scene.h"
+
+#include "render/ao_settings.h"
+#include "render/environment_cdf.h"
+#include "shared/math/camera.h"
+#include "shared/math/surface.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace lantern {
+
+using shader::GpuPrimitive;
+
+namespace {
+
+float uint_bits(uint32_t value) { return glm::uintBitsToFloat(value); }
+
+// no_texture and shader::NO_TEXTURE are the same bits; a real index must exist.
+uint32_t texture_id(uint32_t index, const Scene& scene) {
+    return index < scene.textures.size() ? index : shader::NO_TEXTURE;
+}
+
+shader::GpuMaterial make_material(const Material& m, const Scene& scene) {
+    shader::GpuMaterial g;
+    g.base_color = glm::vec4(m.albedo, uint_bits(uint32_t(m.type)));
+    g.emission = glm::vec4(m.emission, m.two_sided ? 1.0f : 0.0f);
+    g.params = glm::vec4(m.roughness, m.metallic, m.ior, m.transmission);
+    g.params2 = glm::vec4(m.anisotropy, m.phong_exponent, m.phong_ks, m.normal_scale);
+    g.specular_color = glm::vec4(m.specular_color, 0.0f);
+    g.gooch_cool = glm::vec4(m.gooch_cool, m.gooch_alpha);
+    g.gooch_warm = glm::vec4(m.gooch_warm, m.gooch_beta);
+    g.textures = glm::vec4(uint_bits(texture_id(m.base_color_texture, scene)),
+                           uint_bits(texture_id(m.metal_rough_texture, scene)),
+                           uint_bits(texture_id(m.normal_texture, scene)),
+                           uint_bits(texture_id(m.emission_texture, scene)));
+    return g;
+}
+
+// Appends the texture's descriptor, and its texels when it is an image.
+void add_texture(const Texture& t, FlatScene& flat) {
+    shader::GpuTexture g;
+    uint32_t first = uint32_t(flat.texels.size());
+    bool image = t.kind == TextureKind::image;
+    g.info = glm::vec4(uint_bits(uint32_t(t.kind)), uint_bits(first),
+                       uint_bits(image ? t.width : 0u), uint_bits(image ? t.height : 0u));
+    float param = image ? (t.srgb_decoded ? 1.0f : 0.0f) : t.param;
+    g.color_a = glm::vec4(t.color_a, t.scale);
+    g.color_b = glm::vec4(t.color_b, param);
+    if (image) flat.texels.insert(flat.texels.end(), t.texels.begin(), t.texels.end());
+    flat.textures.push_back(g);
+}
+
+// What a triangle carries beyond its positions: vertex normals and texture coordinates,
+// when its mesh has them (one per position).
+shader::GpuTriangleShading make_shading(const TriangleMesh& mesh, size_t triangle) {
+    shader::GpuTriangleShading s{};
+    uint32_t i0 = mesh.indices[3 * triangle];
+    uint32_t i1 = mesh.indices[3 * triangle + 1];
+    uint32_t i2 = mesh.indices[3 * triangle + 2];
+    uint32_t flags = 0;
+    glm::vec3 n0(0.0f), n1(0.0f), n2(0.0f);
+    if (mesh.normals.size() == mesh.positions.size()) {
+        n0 = mesh.normals[i0];
+        n1 = mesh.normals[i1];
+        n2 = mesh.normals[i2];
+        flags |= 1u;
+    }
+    glm::vec2 t0(0.0f), t1(1.0f, 0.0f), t2(0.0f, 1.0f);
+    if (mesh.uvs.size() == mesh.positions.size()) {
+        t0 = mesh.uvs[i0];
+        t1 = mesh.uvs[i1];
+        t2 = mesh.uvs[i2];
+        flags |= 2u;
+    }
+    s.n0_u0 = glm::vec4(n0, t0.x);
+    s.n1_v0 = glm::vec4(n1, t0.y);
+    s.n2_u1 = glm::vec4(n2, t1.x);
+    s.uv = glm::vec4(t1.y, t2.x, t2.y, uint_bits(flags));
+    return s;
+}
+
+shader::GpuPointLight make_light(const PointLight& l) {
+    shader::GpuPointLight g;
+    uint32_t type = l.type == LightType::spot          ? shader::LIGHT_SPOT
+                    : l.type == LightType::directional ? shader::LIGHT_DIRECTIONAL
+                                                       : shader::LIGHT_POINT;
+    g.position = glm::vec4(l.position, uint_bits(type));
+    g.intensity = glm::vec4(l.intensity, l.type == LightType::spot ? l.spot_exponent : 0.0f);
+    glm::vec3 d = glm::length(l.direction) > 0.0f ? glm::normalize(l.direction)
+                                                  : glm::vec3(0.0f, -1.0f, 0.0f);
+    g.direction = glm::vec4(d, l.type == LightType::spot ? l.cone_cos : -1.0f);
+    return g;
+}
+
+GpuPrimitive make_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, uint32_t material,
+                           uint32_t id) {
+    GpuPrimitive p;
+    p.p0 = glm::vec4(a, uint_bits(shader::PRIM_TRIANGLE));
+    p.p1 = glm::vec4(b, uint_bits(material));
+    p.p2 = glm::vec4(c, uint_bits(id));
+    return p;
+}
+
+GpuPrimitive make_sphere(const Sphere& s, uint32_t id) {
+    GpuPrimitive p;
+    p.p0 = glm::vec4(s.center, uint_bits(shader::PRIM_SPHERE));
+    p.p1 = glm::vec4(s.radius, 0.0f, 0.0f, uint_bits(s.material));
+    p.p2 = glm::vec4(0.0f, 0.0f, 0.0f, uint_bits(id));
+    return p;
+}
+
+} // namespace
+
+FlatScene flatten_scene(const Scene& scene) {
+    FlatScene flat;
+    for (const Material& m : scene.materials)
+        flat.materials.push_back(make_material(m, scene));
+    for (const Texture& t : scene.textures)
+        add_texture(t, flat);
+    for (const TriangleMesh& mesh : scene.meshes) {
+        for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+            uint32_t material =
+                mesh.triangle_materials.empty() ? mesh.material : mesh.triangle_materials[t];
+            flat.primitives.push_back(make_triangle(
+                mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                mesh.positions[mesh.indices[3 * t + 2]], material,
+                uint32_t(flat.primitives.size())));
+            flat.shading.push_back(make_shading(mesh, t));
+        }
+    }
+    flat.triangle_count = uint32_t(flat.primitives.size());
+    for (const Sphere& s : scene.spheres)
+        flat.primitives.push_back(make_sphere(s, uint32_t(flat.primitives.size())));
+    flat.sphere_count = uint32_t(scene.spheres.size());
+    for (size_t k = 0; k < scene.sdf_objects.size(); ++k) {
+        const SdfObject& o = scene.sdf_objects[k];
+        // A hair of room: a surface that touches its (tight) box must not be lost to
+        // rounding where the march reaches the box's far face.
+        glm::vec3 extent = o.bounds_max - o.bounds_min;
+        glm::vec3 far = glm::max(glm::abs(o.bounds_min), glm::abs(o.bounds_max));
+        float reach = glm::max(far.x, glm::max(far.y, far.z));
+        glm::vec3 pad = 1e-4f * extent + glm::vec3(1e-5f * (1.0f + reach));
+        GpuPrimitive p;
+        p.p0 = glm::vec4(o.bounds_min - pad, uint_bits(shader::PRIM_SDF));
+        p.p1 = glm::vec4(o.bounds_max + pad, uint_bits(o.nodes[o.root].material));
+        p.p2 = glm::vec4(uint_bits(uint32_t(k)), 0.0f, 0.0f,
+                         uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+    }
+    flat.sdf_objects = scene.sdf_objects;
+    // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
+    flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
+
+    // Emitters are picked in proportion to their power (area × luminance of emission).
+    double total = 0.0;
+    std::vector<double> power;
+    for (const GpuPrimitive& p : flat.primitives) {
+        glm::vec3 le = glm::vec3(flat.materials[shader::prim_material(p)].emission);
+        float weight = shader::luminance(le) * shader::primitive_area(p);
+        if (!(weight > 0.0f)) continue;
+        shader::GpuEmitter e;
+        e.prim = p;
+        e.info = glm::vec4(shader::primitive_area(p), 0.0f, 0.0f, 0.0f);
+        flat.emitters.push_back(e);
+        power.push_back(weight);
+        total += weight;
+    }
+    double cumulative = 0.0;
+    for (size_t i = 0; i < flat.emitters.size(); ++i) {
+        cumulative += power[i];
+        flat.emitters[i].info.y = float(power[i] / total);
+        flat.emitters[i].info.z = float(cumulative / total);
+    }
+    if (!flat.emitters.empty()) flat.emitters.back().info.z = 1.0f; // no gap from rounding
+
+    for (const PointLight& l : scene.point_lights)
+        flat.point_lights.push_back(make_light(l));
+    uint32_t env = texture_id(scene.environment.texture, scene);
+    if (env != shader::NO_TEXTURE && scene.textures[env].kind == TextureKind::image &&
+        !scene.textures[env].texels.empty())
+        build_environment_cdf(flat, env);
+    return flat;
+}
+
+shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat) {
+    const Camera& c = scene.camera;
+    glm::vec3 forward = glm::normalize(c.direction);
+    glm::vec3 side = glm::normalize(glm::cross(forward, c.up));
+    glm::vec3 up = glm::cross(side, forward);
+    shader::FrameParams f{};
+    f.camera_position = glm::vec4(c.position, c.plane_distance);
+    f.camera_direction = glm::vec4(forward, c.aperture_radius);
+    f.camera_up = glm::vec4(up, c.focus_distance);
+    f.camera_side = glm::vec4(side, 0.0f);
+    f.background = glm::vec4(scene.background, scene.ambient);
+    // The map is there when flatten_scene built its sampling tables.
+    uint32_t env = flat.env_cdf_width > 0 ? scene.environment.texture : shader::NO_TEXTURE;
+    f.environment = glm::vec4(uint_bits(env), scene.environment.intensity,
+                              uint_bits(flat.env_cdf_width), uint_bits(flat.env_cdf_height));
+    f.width = scene.film.width;
+    f.height = scene.film.height;
+    f.seed = scene.film.seed;
+    f.max_depth = scene.max_depth;
+    f.emitter_count = uint32_t(flat.emitters.size());
+    f.point_light_count = uint32_t(flat.point_lights.size());
+    f.primitive_count = uint32_t(flat.primitives.size());
+    // The path-tracing kernel's mode is the integrator's to set (engine/integrator).
+    f.integrator = shader::INTEGRATOR_PATH;
+    f.sdf =
+        glm::vec4(scene.sdf_render.soft_shadow_k, scene.sdf_render.improved_penumbra ? 1.0f : 0.0f,
+                  scene.sdf_render.ao_distance, 0.0f);
+    f.lights = glm::vec4(0.0f);
+    f.lights.y = resolve_ao_settings(scene.ao, flat).max_distance; // the Whitted ambient's AO
+    for (const shader::GpuEmitter& e : flat.emitters)
+        f.lights.x += e.info.x * shader::luminance(glm::vec3(flat.materials[shader::prim_material(e.prim)].emission));
+    return f;
+}
+
+std::vector<shader::GpuRay> camera_rays(const shader::FrameParams& frame) {
+    std::vector<shader::GpuRay> rays;
+    rays.reserve(size_t(frame.width) * frame.height);
+    for (uint32_t y = 0; y < frame.height; ++y)
+        for (uint32_t x = 0; x < frame.width; ++x) {
+            glm::vec3 o, d;
+            shader::camera_ray(frame, glm::vec2(x + 0.5f, y + 0.5f), glm::vec2(0.5f), o, d);
+            shader::GpuRay r;
+            r.origin_tmin = glm::vec4(o, 0.0f);
+            r.direction_tmax = glm::vec4(d, shader::FLOAT_MAX);
+            rays.push_back(r);
+        }
+    return rays;
+}
+
+} // namespace lantern

@@ -1,0 +1,175 @@
+// Every struct the GPU reads, built from 16-byte words (std430 and C++ agree on them),
+// with its byte size here and a static_assert in C++.
+#ifndef LANTERN_SHARED_SCENE_DATA_H
+#define LANTERN_SHARED_SCENE_DATA_H
+#include "shared/math/prelude.h"
+
+SHARED_BEGIN
+
+const uint PRIM_TRIANGLE = 0u;
+const uint PRIM_SPHERE = 1u;
+const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/integrators/sphere_trace.h
+
+// 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
+// object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
+// p0.w = kind (PRIM_*), p1.w = material index, p2.w = global primitive id (the index in
+// the scene's flattened primitive list, the same for every backend), all as uint bits.
+struct GpuPrimitive {
+    vec4 p0;
+    vec4 p1;
+    vec4 p2;
+};
+STATIC_ASSERT_SIZE(GpuPrimitive, 48);
+
+// Material types (GpuMaterial.base_color.w). Every one is evaluated and sampled by
+// shared/math/bsdf.h on both backends.
+const uint MATERIAL_DIFFUSE = 0u;     // Lambertian
+const uint MATERIAL_PHONG = 1u;       // energy-normalised Phong: kd/pi + ks (n+2)/(2 pi) cos^n
+const uint MATERIAL_METAL_ROUGH = 2u; // glTF metallic-roughness: GGX specular over diffuse;
+                                      // anisotropic when anisotropy != 0
+const uint MATERIAL_MIRROR = 3u;      // perfect specular reflection
+const uint MATERIAL_GLASS = 4u;       // dielectric: smooth (roughness 0) or rough GGX
+const uint MATERIAL_GOOCH = 5u;       // the notes' warm/cool non-photorealistic shading
+
+const uint NO_TEXTURE = 0xffffffffu;
+
+// 128 bytes.
+struct GpuMaterial {
+    vec4 base_color;     // rgb: albedo / base colour / glass tint; w: type (MATERIAL_*) bits
+    vec4 emission;       // rgb: emitted radiance; w: 1 if it emits from both sides, else 0
+    vec4 params;         // x: roughness (perceptual, alpha = r^2), y: metallic, z: ior,
+                         // w: transmission (0..1, glTF KHR_materials_transmission)
+    vec4 params2;        // x: anisotropy (-1..1), y: Phong exponent n, z: Phong ks weight,
+                         // w: normal-map scale
+    vec4 specular_color; // rgb: Phong specular colour; w: unused
+    vec4 gooch_cool;     // rgb: cool colour; w: alpha (DiffuseCool)
+    vec4 gooch_warm;     // rgb: warm colour; w: beta (DiffuseWarm)
+    vec4 textures;       // uint bits: x base colour, y metallic-roughness (glTF: G rough,
+                         // B metal), z normal map, w emission; NO_TEXTURE when absent
+};
+STATIC_ASSERT_SIZE(GpuMaterial, 128);
+
+// Texture kinds (GpuTexture.info.x).
+const uint TEXTURE_IMAGE = 0u;   // texels[offset ..] width × height, bilinear, repeat
+const uint TEXTURE_BRICK = 1u;   // the notes' brick pattern on (u, v)
+const uint TEXTURE_PERLIN = 2u;  // Perlin gradient noise of the world position, octaves
+const uint TEXTURE_WOOD = 3u;    // the notes' wood rings (x² + z² + noise) mod 1
+const uint TEXTURE_CHECKER = 4u; // checkerboard on (u, v)
+
+// 48 bytes.
+struct GpuTexture {
+    vec4 info;    // uint bits: x kind, y first texel, z width, w height
+    vec4 color_a; // rgb: first colour (brick, early wood, noise low); w: scale (frequency)
+    vec4 color_b; // rgb: second colour (mortar, late wood, noise high); w: parameter
+                  // (brick: mortar width; perlin/wood: octaves; image: 1 if sRGB-decoded)
+};
+STATIC_ASSERT_SIZE(GpuTexture, 48);
+
+// 64 bytes, one per primitive, indexed by global id: what triangles carry beyond their
+// positions. flags bit 0: has vertex normals; bit 1: has texture coordinates.
+struct GpuTriangleShading {
+    vec4 n0_u0; // xyz: vertex 0 normal; w: u of vertex 0
+    vec4 n1_v0; // xyz: vertex 1 normal; w: v of vertex 0
+    vec4 n2_u1; // xyz: vertex 2 normal; w: u of vertex 1
+    vec4 uv;    // x: v1, y: u2, z: v2, w: flags (uint bits)
+};
+STATIC_ASSERT_SIZE(GpuTriangleShading, 64);
+
+// 64 bytes. An emissive primitive for next-event estimation, with a copy of its geometry
+// (backends order their primitive arrays differently). info.x = area, info.y = probability
+// of picking it, info.z = cumulative probability up to and including it.
+struct GpuEmitter {
+    GpuPrimitive prim;
+    vec4 info;
+};
+STATIC_ASSERT_SIZE(GpuEmitter, 64);
+
+// Punctual light types (GpuPointLight.position.w).
+const uint LIGHT_POINT = 0u;
+const uint LIGHT_SPOT = 1u;
+const uint LIGHT_DIRECTIONAL = 2u;
+
+// 48 bytes. A punctual light: point, spot or directional.
+struct GpuPointLight {
+    vec4 position;  // xyz: position (unused for directional); w: type (LIGHT_*) bits
+    vec4 intensity; // rgb: W/sr (point, spot) or irradiance W/m² (directional);
+                    // w: spot exponent m of the notes' (L·S)^m falloff (0: none)
+    vec4 direction; // xyz: unit spot axis, or the direction a directional light travels;
+                    // w: cosine of a hard cone's half-angle (-1: no hard cone)
+};
+STATIC_ASSERT_SIZE(GpuPointLight, 48);
+
+// Integrators a kernel may run (FrameParams.integrator).
+const uint INTEGRATOR_PATH = 0u;
+const uint INTEGRATOR_WHITTED = 1u;
+const uint INTEGRATOR_SDF_STEPS = 2u; // the notes' step-count view of the camera rays
+
+// 160 bytes: what a kernel needs to know about the frame.
+struct FrameParams {
+    vec4 camera_position;  // w: distance to the viewing plane (half-height 1)
+    vec4 camera_direction; // unit; w: thin-lens aperture radius
+    vec4 camera_up;        // unit, orthogonal to direction; w: focus distance
+    vec4 camera_side;      // unit, normalize(cross(direction, up)) as in the notes
+    vec4 background;       // rgb: radiance of escaping rays (constant environment);
+                           // w: Whitted ambient term strength
+    vec4 environment;      // x: environment texture id bits (NO_TEXTURE: constant),
+                           // y: intensity scale, z: env-map CDF width bits, w: height bits
+    uint width;
+    uint height;
+    uint seed;
+    uint max_depth;
+    uint emitter_count;
+    uint point_light_count;
+    uint primitive_count;
+    uint integrator;
+    vec4 lights; // x: total emitter power (sum of area × luminance of emission, the
+                 // normaliser of the emitter pick probability); y: reach of the Whitted
+                 // ambient's occlusion rays (shared/integrators/ao.h; 0: unoccluded); zw: unused
+    vec4 sdf;    // Whitted with SDF objects: x: the notes' soft-shadow k (0: hard shadows),
+                 // y: 1 for the improved penumbra estimate, z: reach of the SDF ambient
+                 // occlusion (0: the ray-traced one); w: unused
+};
+STATIC_ASSERT_SIZE(FrameParams, 160);
+
+// 16 bytes of push constants per dispatch of the path tracer: a tile of the image and a
+// range of sample indices.
+struct PassParams {
+    uint tile_x;
+    uint tile_y;
+    uint sample_begin;
+    uint sample_count;
+};
+STATIC_ASSERT_SIZE(PassParams, 16);
+
+// 32 bytes. A ray of a batch (ray-query kernels, tests, benchmark). Directions are unit.
+struct GpuRay {
+    vec4 origin_tmin;
+    vec4 direction_tmax;
+};
+STATIC_ASSERT_SIZE(GpuRay, 32);
+
+// 16 bytes. prim = global primitive id or INVALID_ID for a miss; (u, v) = barycentric
+// weights of vertices 1 and 2 (Embree's convention).
+struct GpuHit {
+    float t;
+    uint prim;
+    float u;
+    float v;
+};
+STATIC_ASSERT_SIZE(GpuHit, 16);
+
+// 16 bytes of push constants for a batch of rays.
+struct RayBatchParams {
+    uint ray_begin;
+    uint ray_count;
+    uint any_hit; // 1: stop at the first hit (shadow rays)
+    uint pad0;
+};
+STATIC_ASSERT_SIZE(RayBatchParams, 16);
+
+INLINE uint prim_kind(GpuPrimitive p) { return floatBitsToUint(p.p0.w); }
+INLINE uint prim_material(GpuPrimitive p) { return floatBitsToUint(p.p1.w); }
+INLINE uint prim_global_id(GpuPrimitive p) { return floatBitsToUint(p.p2.w); }
+
+SHARED_END
+#endif

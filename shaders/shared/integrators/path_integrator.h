@@ -1,0 +1,457 @@
+// The integrators, written once: path tracing with next-event estimation and BSDF sampling
+// combined by multiple importance sampling (power heuristic), Russian roulette and a
+// maximum depth; and the notes' Whitted ray tracer (hard shadows from lights, mirror
+// reflection and refraction, an ambient term). Both also record the first hit's albedo,
+// shading normal and depth (AOVs).
+//
+// Included INSIDE a kernel context, which must provide before the include:
+//   FrameParams frame; arrays primitives[], materials[], emitters[], point_lights[],
+//   textures[], texels[], shading[], env_cdf[];
+//   bool trace_closest(vec3 o, vec3 d, float t_max, OUT(float) t, OUT(uint) prim_index,
+//                      OUT(float) u, OUT(float) v);
+//   bool trace_occluded(vec3 o, vec3 d, float t_max);
+//   and, before this file, shared/integrators/texture_eval.h and shared/integrators/environment.h (also
+//   context-included).
+// In GLSL the context is the kernel file; in C++ it is a struct (engine/cpu), so these
+// become member functions reading member arrays. No include guard: each context includes it.
+// A context with SDF objects defines SDF_CONTEXT and provides shared/integrators/sphere_trace.h's
+// functions, trace_occluded_surfaces (a shadow ray that SDF objects let through),
+// sdf_steps_reset and sdf_steps_read (the steps the marches took since the reset): then the
+// Whitted integrator has the notes' soft shadows and SDF ambient occlusion, the camera
+// ray's step count is an AOV, and INTEGRATOR_SDF_STEPS is the step-count view.
+
+#include "shared/integrators/ao.h" // the Whitted ambient's occlusion (context-included too)
+
+// ---- surfaces ----
+
+struct ShadingPoint {
+    vec3 position;
+    vec3 geo_normal; // unit, the primitive's front side
+    vec3 normal;     // shading normal (interpolated, normal-mapped), on the front side
+    GpuMaterial material; // textures applied
+};
+
+INLINE ShadingPoint shading_point(GpuPrimitive prim, SurfacePoint s) {
+    uint id = prim_global_id(prim);
+    vec3 ns;
+    vec2 uv;
+    surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uv);
+    // An SDF hit names its node's material in v (shared/data/sdf_hit.h).
+    uint material = prim_kind(prim) == PRIM_SDF ? uint(s.bary.y) : prim_material(prim);
+    GpuMaterial raw = materials[material];
+    ns = apply_normal_map(raw, ns, prim, id, uv, s.position);
+    if (dot(ns, s.normal) < 0.0f) ns = -ns;
+    ShadingPoint sp;
+    sp.position = s.position;
+    sp.geo_normal = s.normal;
+    sp.normal = ns;
+    sp.material = resolve_material(raw, uv, s.position);
+    return sp;
+}
+
+// Origin for a ray leaving p towards w: offset to the geometric side w goes to.
+INLINE vec3 spawn_origin(ShadingPoint sp, vec3 w) {
+    return offset_origin(sp.position, dot(sp.geo_normal, w) >= 0.0f ? sp.geo_normal : -sp.geo_normal);
+}
+
+// ---- lights ----
+
+// Radiance (or irradiance for a directional light) arriving at p from punctual light l;
+// wi is the unit direction towards it, dist its distance (FLOAT_MAX for directional).
+INLINE vec3 punctual_incident(GpuPointLight l, vec3 p, OUT(vec3) wi, OUT(float) dist) {
+    uint type = floatBitsToUint(l.position.w);
+    if (type == LIGHT_DIRECTIONAL) {
+        wi = -vec3(l.direction);
+        dist = FLOAT_MAX;
+        return vec3(l.intensity);
+    }
+    vec3 to_light = vec3(l.position) - p;
+    float d2 = dot(to_light, to_light);
+    dist = sqrt(d2);
+    wi = to_light / dist;
+    vec3 li = vec3(l.intensity) / d2;
+    if (type == LIGHT_SPOT) {
+        float c = dot(-wi, vec3(l.direction)); // the notes' L·S
+        if (l.direction.w > -1.0f && c < l.direction.w) return vec3(0.0f);
+        if (l.intensity.w > 0.0f) li *= pow(max(c, 0.0f), l.intensity.w);
+    }
+    return li;
+}
+
+// Visibility of a punctual light at distance dist along wi from o: a hard shadow, or, for
+// the Whitted integrator with soft shadows on, the notes' soft shadow of the SDF objects
+// (shared/integrators/sphere_trace.h) times the hard shadow of everything else.
+INLINE float punctual_visibility(vec3 o, vec3 wi, float dist) {
+#ifdef SDF_CONTEXT
+    if (frame.integrator == INTEGRATOR_WHITTED && frame.sdf.x > 0.0f) {
+        if (trace_occluded_surfaces(o, wi, dist)) return 0.0f;
+        return sdf_soft_shadow(o, wi, dist, frame.sdf.x, frame.sdf.y > 0.5f);
+    }
+#endif
+    return trace_occluded(o, wi, dist) ? 0.0f : 1.0f;
+}
+
+// Probability that next-event estimation picks the environment map (else the emitters).
+INLINE float environment_selection_probability() {
+    if (!environment_has_map()) return 0.0f;
+    return frame.emitter_count > 0u ? 0.5f : 1.0f;
+}
+
+// Solid-angle density with which next-event estimation would have chosen the point of
+// emitter `prim` seen from a point at distance dist with cosine cos_y at the light.
+INLINE float emitter_solid_angle_pdf(GpuPrimitive prim, float dist, float cos_y) {
+    if (frame.lights.x <= 0.0f || cos_y <= 0.0f) return 0.0f;
+    float area = primitive_area(prim);
+    if (!(area > 0.0f)) return 0.0f; // not an emitter (SDF objects)
+    float pick = area * luminance(vec3(materials[prim_material(prim)].emission)) / frame.lights.x;
+    return (1.0f - environment_selection_probability()) * pick * dist * dist / (cos_y * area);
+}
+
+INLINE uint pick_emitter(float u) {
+    uint lo = 0u;
+    uint hi = frame.emitter_count - 1u;
+    while (lo < hi) {
+        uint mid = (lo + hi) / 2u;
+        if (u < emitters[mid].info.z)
+            hi = mid;
+        else
+            lo = mid + 1u;
+    }
+    return lo;
+}
+
+// The first surface along a ray and its shading point; false on a miss.
+INLINE bool trace_shaded(vec3 origin, vec3 dir, OUT(SurfacePoint) s, OUT(ShadingPoint) sp) {
+    float t;
+    uint prim_index;
+    float u;
+    float v;
+    if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) return false;
+    GpuPrimitive prim = primitives[prim_index];
+    s = surface_point(prim, origin, dir, t, u, v);
+    sp = shading_point(prim, s);
+    return true;
+}
+
+INLINE bool is_black(vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
+
+// One light sample for a non-delta surface: an emitter point or an environment direction,
+// weighted by MIS against BSDF sampling when `mis` (the path tracer, whose BSDF-sampled
+// rays also find the lights), else by 1 (the photon mapper's gather, where only this
+// sample finds them); plus every punctual light (delta: no MIS).
+INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce, bool mis) {
+    vec3 result = vec3(0.0f);
+    for (uint i = 0u; i < frame.point_light_count; ++i) {
+        vec3 wi;
+        float dist;
+        vec3 li = punctual_incident(point_lights[i], sp.position, wi, dist);
+        if (is_black(li)) continue;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f)) continue;
+        vec3 o = spawn_origin(sp, wi);
+        float visible =
+            punctual_visibility(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX);
+        if (!(visible > 0.0f)) continue;
+        result += f * li * visible;
+    }
+    float p_env = environment_selection_probability();
+    if (frame.emitter_count == 0u && p_env == 0.0f) return result;
+    vec2 u = sample_2d(key, bounce, DIM_LIGHT_U);
+    if (sample_1d(key, bounce, DIM_LIGHT_KIND) < p_env) {
+        vec3 wi;
+        float pdf;
+        if (!sample_environment(u, wi, pdf)) return result;
+        vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+        if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
+        float light_pdf = p_env * pdf;
+        float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
+        return result + f * environment_radiance(wi) * (w / light_pdf);
+    }
+    GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
+    SurfacePoint y = sample_primitive(emitter.prim, u);
+    vec3 to_light = y.position - sp.position;
+    float dist2 = dot(to_light, to_light);
+    if (!(dist2 > 0.0f)) return result;
+    float dist = sqrt(dist2);
+    vec3 wi = to_light / dist;
+    ShadingPoint light = shading_point(emitter.prim, y);
+    vec3 le = emitted_radiance(light.material, y.normal, -wi);
+    if (is_black(le)) return result;
+    vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
+    if (is_black(f)) return result;
+    vec3 o = spawn_origin(sp, wi);
+    if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
+    float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
+    if (!(light_pdf > 0.0f)) return result;
+    float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
+    return result + f * le * (w / light_pdf);
+}
+
+INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
+    return direct_light_sample(sp, wo, key, bounce, true);
+}
+
+// Direction towards the first light, for the Gooch model's lighting term.
+INLINE vec3 gooch_light_direction(vec3 p, vec3 fallback) {
+    if (frame.point_light_count > 0u) {
+        vec3 wi;
+        float dist;
+        punctual_incident(point_lights[0], p, wi, dist);
+        return wi;
+    }
+    if (frame.emitter_count > 0u) {
+        vec3 c = (vec3(emitters[0].prim.p0) + vec3(emitters[0].prim.p1) + vec3(emitters[0].prim.p2)) / 3.0f;
+        if (prim_kind(emitters[0].prim) == PRIM_SPHERE) c = vec3(emitters[0].prim.p0);
+        return normalize(c - p);
+    }
+    return fallback;
+}
+
+// ---- AOVs of the first hit ----
+
+struct FirstHit {
+    vec3 albedo;
+    vec3 normal;
+    float depth; // distance along the camera ray; 0 on a miss
+    float steps; // sphere-tracing steps of the camera ray (SDF_CONTEXT; else 0)
+};
+
+INLINE void clear_aov(OUT(FirstHit) a) {
+    a.albedo = vec3(0.0f);
+    a.normal = vec3(0.0f);
+    a.depth = 0.0f;
+    a.steps = 0.0f;
+}
+
+// A ray's closest hit; for the camera ray (`camera`), its sphere-tracing steps go into
+// the AOV. One call site of the traversal per integrator loop: a second copy of it, inlined,
+// slows the triangle-only kernel on lavapipe.
+INLINE bool trace_counted(bool camera, vec3 origin, vec3 dir, OUT(float) t, OUT(uint) prim_index,
+                          OUT(float) u, OUT(float) v, INOUT(FirstHit) aov) {
+#ifdef SDF_CONTEXT
+    if (camera) sdf_steps_reset();
+#endif
+    bool hit = trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+#ifdef SDF_CONTEXT
+    if (camera) aov.steps = float(sdf_steps_read());
+#endif
+    return hit;
+}
+
+// The ambient term's occlusion: the notes' SDF march along the normal when the scene asks
+// for it (it sees the SDF objects only), else the ray-traced estimate of shared/integrators/ao.h.
+INLINE float ambient_visibility(ShadingPoint sp, vec3 wo, SampleKey key, uint depth) {
+#ifdef SDF_CONTEXT
+    if (frame.sdf.z > 0.0f) {
+        vec3 n = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+        return sdf_ambient_occlusion(offset_origin(sp.position, n), n, frame.sdf.z);
+    }
+#endif
+    return ambient_occlusion_at(sp.position, sp.geo_normal, sp.normal, wo, key, depth);
+}
+
+// ---- path tracing ----
+
+INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    vec3 radiance = vec3(0.0f);
+    vec3 throughput = vec3(1.0f);
+    float prev_pdf = 0.0f;
+    bool prev_delta = true;
+    for (uint bounce = 0u; bounce < frame.max_depth; ++bounce) {
+        float t;
+        uint prim_index;
+        float u;
+        float v;
+        if (!trace_counted(bounce == 0u, origin, dir, t, prim_index, u, v, aov)) {
+            float w = 1.0f;
+            if (!prev_delta && environment_has_map())
+                w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
+            radiance += throughput * environment_radiance(dir) * w;
+            break;
+        }
+        GpuPrimitive prim = primitives[prim_index];
+        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -dir;
+        if (bounce == 0u) {
+            aov.albedo = material_albedo(sp.material);
+            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+            aov.depth = t;
+        }
+        vec3 le = emitted_radiance(sp.material, s.normal, wo);
+        if (!is_black(le)) {
+            float w = 1.0f;
+            if (!prev_delta)
+                w = power_heuristic(prev_pdf, emitter_solid_angle_pdf(prim, t, abs(dot(s.normal, dir))));
+            radiance += throughput * le * w;
+        }
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
+                                                 gooch_light_direction(sp.position, wo));
+            break;
+        }
+        if (!material_is_delta(sp.material))
+            radiance += throughput * direct_light(sp, wo, key, bounce);
+
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
+        throughput *= bs.weight;
+        prev_pdf = bs.pdf;
+        prev_delta = (bs.flags & BSDF_DELTA) != 0u;
+        origin = spawn_origin(sp, bs.wi);
+        dir = bs.wi;
+        if (bounce >= 3u) {
+            float q = min(max(throughput.x, max(throughput.y, throughput.z)), 0.95f);
+            if (sample_1d(key, bounce, DIM_ROULETTE) >= q) break;
+            throughput /= q;
+        }
+    }
+    return radiance;
+}
+
+// ---- Whitted ray tracing ----
+
+const uint WHITTED_STACK = 16u;
+
+struct WhittedRay {
+    vec3 origin;
+    vec3 dir;
+    vec3 weight;
+    uint depth;
+};
+
+INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    WhittedRay stack[WHITTED_STACK];
+    uint sp_count = 1u;
+    stack[0].origin = origin;
+    stack[0].dir = dir;
+    stack[0].weight = vec3(1.0f);
+    stack[0].depth = 0u;
+    vec3 radiance = vec3(0.0f);
+    bool first = true;
+    while (sp_count > 0u) {
+        sp_count -= 1u;
+        WhittedRay r = stack[sp_count];
+        float t;
+        uint prim_index;
+        float u;
+        float v;
+        if (!trace_counted(first, r.origin, r.dir, t, prim_index, u, v, aov)) {
+            radiance += r.weight * environment_radiance(r.dir);
+            first = false;
+            continue;
+        }
+        GpuPrimitive prim = primitives[prim_index];
+        SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
+        ShadingPoint sp = shading_point(prim, s);
+        vec3 wo = -r.dir;
+        if (first) {
+            aov.albedo = material_albedo(sp.material);
+            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+            aov.depth = t;
+            first = false;
+        }
+        radiance += r.weight * emitted_radiance(sp.material, s.normal, wo);
+        uint type = material_type(sp.material);
+        if (type == MATERIAL_GOOCH) {
+            radiance += r.weight * gooch_shade(sp.material, sp.normal, wo,
+                                               gooch_light_direction(sp.position, wo));
+            continue;
+        }
+        bool more = r.depth + 1u < frame.max_depth;
+        if (type == MATERIAL_MIRROR || (type == MATERIAL_GLASS && sp.material.params.x < SMOOTH_ROUGHNESS)) {
+            if (!more) continue;
+            vec3 n = sp.normal;
+            float c = dot(n, wo);
+            float fr = 1.0f;
+            vec3 tint = vec3(sp.material.base_color);
+            if (type == MATERIAL_GLASS) {
+                float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
+                vec3 side = c > 0.0f ? n : -n;
+                fr = fresnel_dielectric(abs(c), eta);
+                vec3 wt;
+                if (fr < 1.0f && refract_direction(wo, side, eta, wt) && sp_count < WHITTED_STACK) {
+                    stack[sp_count].origin = spawn_origin(sp, wt);
+                    stack[sp_count].dir = wt;
+                    stack[sp_count].weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
+                    stack[sp_count].depth = r.depth + 1u;
+                    sp_count += 1u;
+                }
+                tint = vec3(1.0f);
+            }
+            vec3 wr = reflect_direction(wo, c >= 0.0f ? n : -n);
+            if (sp_count < WHITTED_STACK) {
+                stack[sp_count].origin = spawn_origin(sp, wr);
+                stack[sp_count].dir = wr;
+                stack[sp_count].weight = r.weight * tint * fr;
+                stack[sp_count].depth = r.depth + 1u;
+                sp_count += 1u;
+            }
+            continue;
+        }
+        // local shading: every light with hard shadows (one sample of each area light),
+        // and the ambient term
+        radiance += r.weight * direct_light(sp, wo, key, r.depth);
+        radiance += r.weight * material_albedo(sp.material) * frame.background.w *
+                    ambient_visibility(sp, wo, key, r.depth);
+    }
+    return radiance;
+}
+
+// ---- the notes' step-count view (a scene with SDF objects only) ----
+
+#ifdef SDF_CONTEXT
+
+// A heat ramp of a camera ray's sphere-tracing steps: black (none) through blue and red to
+// yellow at SDF_STEPS_VIEW_MAX or more.
+const float SDF_STEPS_VIEW_MAX = 64.0f;
+
+INLINE vec3 steps_color(float steps) {
+    float x = clamp(steps / SDF_STEPS_VIEW_MAX, 0.0f, 1.0f);
+    return vec3(clamp(3.0f * x - 1.0f, 0.0f, 1.0f), clamp(3.0f * x - 2.0f, 0.0f, 1.0f),
+                clamp(3.0f * x, 0.0f, 1.0f) * clamp(2.0f - 3.0f * x, 0.0f, 1.0f));
+}
+
+INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    float t;
+    uint prim_index;
+    float u;
+    float v;
+    if (trace_counted(true, origin, dir, t, prim_index, u, v, aov)) aov.depth = t;
+    return steps_color(aov.steps);
+}
+#endif
+
+// The sums over samples [sample_begin, sample_begin + sample_count) of pixel (x, y): of
+// radiance, and of the AOVs (albedo and camera-ray steps; normal and depth). A non-finite
+// sample counts as black.
+INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
+                          OUT(vec3) radiance_sum, OUT(vec4) albedo_steps_sum,
+                          OUT(vec4) normal_depth_sum) {
+    radiance_sum = vec3(0.0f);
+    albedo_steps_sum = vec4(0.0f);
+    normal_depth_sum = vec4(0.0f);
+    for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
+        vec3 origin;
+        vec3 dir;
+        SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
+        FirstHit aov;
+        vec3 c;
+        if (frame.integrator == INTEGRATOR_WHITTED)
+            c = whitted_radiance(origin, dir, key, aov);
+#ifdef SDF_CONTEXT
+        else if (frame.integrator == INTEGRATOR_SDF_STEPS)
+            c = steps_view(origin, dir, aov);
+#endif
+        else
+            c = path_radiance(origin, dir, key, aov);
+        radiance_sum += finite_or_black(c);
+        albedo_steps_sum += vec4(aov.albedo, aov.steps);
+        normal_depth_sum += vec4(aov.normal, aov.depth);
+    }
+}
