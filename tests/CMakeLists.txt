@@ -11,6 +11,11 @@ target_compile_definitions(lantern_test_main PUBLIC
   LANTERN_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   LANTERN_CLI_PATH="$<TARGET_FILE:lantern>")
 
+# The Vulkan context every GPU test shares and the helpers that render through the engine's
+# integrator registry (gpu_support.h, render_support.h).
+add_library(lantern_test_render STATIC gpu_support.cpp render_support.cpp)
+target_link_libraries(lantern_test_render PUBLIC lantern_test_main lantern_integrator lantern_io)
+
 function(lantern_test module)
   file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   if(NOT srcs)
@@ -19,7 +24,7 @@ function(lantern_test module)
   add_executable(test_${module} ${srcs})
   target_link_libraries(test_${module} PRIVATE lantern_test_main ${ARGN})
   catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
-    PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1")
+    PROPERTIES ENVIRONMENT "LANTERN_VALIDATION=1" SKIP_REGULAR_EXPRESSION "LANTERN-SKIPPED:")
 endfunction()
 
 lantern_test(core lantern_core lantern_render)
@@ -27,11 +32,13 @@ lantern_test(scene lantern_render)
 target_include_directories(test_scene PRIVATE /usr/include/stb) # stb_image_write for fixtures
 lantern_test(io lantern_io)
 lantern_test(bvh lantern_bvh lantern_cpu lantern_experiments)
-lantern_test(gpu lantern_integrator lantern_io)
-lantern_test(cpu lantern_integrator lantern_experiments lantern_io)
-lantern_test(radiosity lantern_radiosity lantern_integrator lantern_io)
+lantern_test(gpu lantern_test_render)
+# Every integrator through make_integrator, written once and run on both backends.
+lantern_test(integrator lantern_test_render)
+lantern_test(cpu lantern_test_render lantern_experiments)
+lantern_test(radiosity lantern_radiosity lantern_test_render)
 lantern_test(cli lantern_scene lantern_io)
-lantern_test(sdf lantern_sdf lantern_integrator)
+lantern_test(sdf lantern_sdf lantern_test_render)
 if(TARGET test_cli)
   add_dependencies(test_cli lantern)
 endif()

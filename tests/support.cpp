@@ -2,6 +2,9 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <vector>
 #include <filesystem>
 #include <unistd.h>
 
@@ -23,6 +26,27 @@ std::string shared_data_path(const std::string& relative) {
     return p.string();
 }
 
+namespace {
+
+// Every folder temp_dir made, removed with everything in it when the test process ends
+// (LANTERN_KEEP_TEST_FILES=1 keeps them, to look at after a failure).
+struct TempDirs {
+    std::mutex mutex;
+    std::vector<fs::path> made;
+    ~TempDirs() {
+        if (const char* keep = std::getenv("LANTERN_KEEP_TEST_FILES"); keep && *keep == '1') return;
+        std::error_code ec;
+        for (const fs::path& p : made) fs::remove_all(p, ec);
+    }
+};
+
+TempDirs& temp_dirs() {
+    static TempDirs dirs;
+    return dirs;
+}
+
+} // namespace
+
 std::string temp_dir(const std::string& tag) {
     static std::atomic<int> counter{0};
     fs::path p = fs::temp_directory_path() /
@@ -30,6 +54,9 @@ std::string temp_dir(const std::string& tag) {
                   std::to_string(counter++));
     fs::remove_all(p);
     fs::create_directories(p);
+    TempDirs& dirs = temp_dirs();
+    std::lock_guard<std::mutex> lock(dirs.mutex);
+    dirs.made.push_back(p);
     return p.string();
 }
 

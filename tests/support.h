@@ -1,6 +1,7 @@
 // Helpers shared by the test executables.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 namespace lantern::test {
@@ -12,16 +13,23 @@ std::string source_path(const std::string& relative);
 // tests that need it call SKIP_WITHOUT(path).
 std::string shared_data_path(const std::string& relative);
 
-// A fresh, empty directory under the system temp dir.
+// A fresh, empty directory under the system temp dir, removed with its contents when the
+// test process exits (unless LANTERN_KEEP_TEST_FILES=1).
 std::string temp_dir(const std::string& tag);
 
 } // namespace lantern::test
 
-// Catch2 v2 has no SKIP: report and return early, so the test passes as "skipped".
+// Catch2 v2 has no SKIP: print the word ctest looks for (tests/CMakeLists.txt sets
+// SKIP_REGULAR_EXPRESSION to it, so ctest reports the test as skipped, not passed) and
+// return early.
+#define LANTERN_SKIP(reason)                                                               \
+    do {                                                                                   \
+        std::printf("LANTERN-SKIPPED: %s\n", std::string(reason).c_str());                 \
+        std::fflush(stdout);                                                               \
+        return;                                                                            \
+    } while (0)
+
 #define SKIP_WITHOUT(path)                                                                 \
     do {                                                                                   \
-        if ((path).empty()) {                                                              \
-            WARN("skipped: ../shared/data is absent");                                      \
-            return;                                                                        \
-        }                                                                                  \
+        if ((path).empty()) LANTERN_SKIP("../shared/data is absent");                      \
     } while (0)

@@ -66,7 +66,7 @@ Decoded decode(const GpuWideNode& n, uint32_t s) {
 }
 
 Aabb box_of(const GpuPrimitive& p) {
-    return primitive_bounds({p})[0];
+    return primitive_bounds(p);
 }
 
 // The exact bounds of every primitive below wide node `i`.

@@ -63,10 +63,9 @@ TEST_CASE("cli: a frame beyond the storage-buffer range fails with a message, no
     const uint64_t limit = std::stoull(m[1]);
     // The accumulation image holds 16 bytes per pixel of the frame.
     const uint64_t rows = limit / (16 * 16384) + 1;
-    if (rows > 16384) {
-        WARN("skipped: this device's storage-buffer range (" << limit << " bytes) holds any frame");
-        return;
-    }
+    if (rows > 16384)
+        LANTERN_SKIP("this device's storage-buffer range (" + std::to_string(limit) +
+                     " bytes) holds any frame");
     fs::path dir = test::temp_dir("cli-too-big");
     fs::path out = dir / "out.exr";
     test::write_file(out, "previous render");

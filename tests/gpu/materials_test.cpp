@@ -57,10 +57,8 @@ TEST_CASE("glass, glossy, textured and spot-lit objects: GPU agrees with Embree"
     Scene scene = mixed_scene();
     Image gpu = test::render_image(Backend::gpu, scene, 16);
     Image cpu = test::render_image(Backend::embree, scene, 16);
-    ImageDiff d = compare_images(gpu, cpu);
-    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
-    CHECK(d.relative_mse <= 1e-3);
-    CHECK(d.mean_b > 0.05);
+    CHECK_BACKENDS_AGREE(gpu, cpu);
+    CHECK(mean_rgb(cpu).y > 0.05);
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
@@ -69,10 +67,8 @@ TEST_CASE("the Whitted integrator: shadowed lights, reflection, refraction, ambi
     scene.integrator = "whitted";
     Image gpu = test::render_image(Backend::gpu, scene, 4);
     Image cpu = test::render_image(Backend::embree, scene, 4);
-    ImageDiff d = compare_images(gpu, cpu);
-    INFO("relative MSE " << d.relative_mse);
-    CHECK(d.relative_mse <= 1e-3);
-    CHECK(d.mean_b > 0.05);
+    CHECK_BACKENDS_AGREE(gpu, cpu);
+    CHECK(mean_rgb(cpu).y > 0.05);
     // without its ambient term, no interreflection: darker than the path tracer's full
     // transport; the ambient term adds albedo × ambient where the surface is diffuse
     scene.ambient = 0.0f;
@@ -148,9 +144,9 @@ TEST_CASE("a sky with a sun: GPU agrees with Embree, and NEE finds the sun") {
     scene.film.width = scene.film.height = 24;
     Image gpu = test::render_image(Backend::gpu, scene, 16);
     Image cpu = test::render_image(Backend::embree, scene, 16);
-    ImageDiff d = compare_images(gpu, cpu);
-    INFO("relative MSE " << d.relative_mse << ", means " << d.mean_a << " / " << d.mean_b);
-    CHECK(d.relative_mse <= 1e-3);
+    // A sun 1000 times the sky: the few rays the two traversals decide differently near the
+    // sphere's silhouette carry it, so this scene agrees to 5.5e-6 (means to 3.2e-4).
+    CHECK_BACKENDS_AGREE(gpu, cpu, 1e-5, 5e-4);
     // the sphere's sunlit side is far brighter than the sky alone could make it
     float brightest = 0.0f;
     for (float v : gpu.rgb) brightest = std::max(brightest, v);

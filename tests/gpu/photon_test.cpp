@@ -1,12 +1,11 @@
 // The GPU photon mapper (engine/gpu/photon_mapper.h) against its Embree twin: the same
-// photons, maps that agree statistically region by region, images that agree, a map that
-// outgrows its first allocation, closed rooms of known radiance and progressive
-// convergence on the caustic scene.
+// photons, maps that agree statistically region by region, images that agree, and a map that
+// outgrows its first allocation. What both backends must get right alone (known radiances,
+// convergence, crops) is tested once for each in tests/integrator/photon_test.cpp.
 #include "gpu_support.h"
 #include "render_support.h"
 #include "support.h"
 
-#include "cpu/path_tracer.h"
 #include "cpu/photon_mapper.h"
 #include "gpu/photon_mapper.h"
 #include "io/compare.h"
@@ -39,14 +38,16 @@ Image render_gpu_photon(const Scene& scene, uint32_t passes) {
 
 // The GPU and Embree photon mappers' images of `scene` after `passes` passes: the same
 // photons and gather, so the same image up to float rounding.
-void check_gpu_matches_embree(const Scene& scene, uint32_t passes, const std::string& what) {
-    ImageDiff d = compare_images(render_photon(Backend::gpu, scene, passes),
-                                 render_photon(Backend::embree, scene, passes));
-    INFO(what << ": relative MSE " << d.relative_mse << ", means " << d.mean_a << " "
-              << d.mean_b);
-    CHECK(d.mean_b > 0.01);
-    CHECK(d.relative_mse < 1e-3);
-    CHECK(std::abs(d.mean_a - d.mean_b) < 0.01 * d.mean_b);
+// Scenes with SDF objects agree less closely (`sdf` lifts the limits): a photon's march
+// stops within the relative epsilon of the surface, differently on the two backends.
+void check_gpu_matches_embree(const Scene& scene, uint32_t passes, const std::string& what,
+                              bool sdf = false) {
+    const Image gpu = render_photon(Backend::gpu, scene, passes);
+    const Image cpu = render_photon(Backend::embree, scene, passes);
+    INFO(what);
+    // Measured: about 1e-11 on triangle scenes; 3.7e-5 (means 5.1e-4) on csg.json.
+    CHECK_BACKENDS_AGREE(gpu, cpu, sdf ? 1e-4 : 1e-6, sdf ? 1e-3 : 1e-4);
+    CHECK(mean_rgb(cpu).y > 0.01);
 }
 
 // Photon counts and red power in the 4x4x4 boxes of `lo`..`hi`.
@@ -124,18 +125,6 @@ TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell b
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
-TEST_CASE("photon mapping (GPU): closed spheres of known radiance, L = 1 within 2%") {
-    for (const char* file :
-         {"scenes/furnace/point-light-sphere.json", "scenes/furnace/emitting-sphere.json"}) {
-        Scene scene = load(file, 50000, 16);
-        glm::dvec3 m = mean_rgb(render_gpu_photon(scene, 8));
-        INFO(file << ": mean " << m.x << " " << m.y << " " << m.z);
-        CHECK(std::abs(m.x - 1.0) < 0.02);
-        CHECK(std::abs(m.z - 1.0) < 0.02);
-    }
-    CHECK_NO_VALIDATION_MESSAGES();
-}
-
 TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and retraced") {
     // albedo 0.9: about 9 stored photons per emitted one, beyond the first allocation;
     // L = (0.9 / r²) / (1 - 0.9) = 9 for intensity π
@@ -156,34 +145,18 @@ TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and re
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
-TEST_CASE("progressive photon mapping (GPU) converges to the path-traced caustic") {
-    Scene scene = load("scenes/caustic.json", 100000, 32);
-    scene.film.seed = 1;
-    cpu::PreparedScene path_scene(scene);
-    cpu::PathTracer path(path_scene);
-    RenderOptions o;
-    o.spp = 4096;
-    const Image reference = path.render(o);
-    const double e1 = compare_images(render_gpu_photon(scene, 1), reference).relative_mse;
-    const double e16 = compare_images(render_gpu_photon(scene, 16), reference).relative_mse;
-    WARN("GPU, caustic.json 32x32, 100k photons per pass: relative MSE " << e1 << " (1 pass), "
-                                                                         << e16 << " (16 passes)");
-    CHECK(e16 < 0.5 * e1);
-    CHECK_NO_VALIDATION_MESSAGES();
-}
-
 // The photon kernels are compiled with the scene's SDF functions (gpu/scene_kernel.h): an
 // SDF scene's photons land on the SDF surfaces on both backends, so the images agree, and a
 // build-time kernel (which sees no SDF object) would leave the objects out.
 TEST_CASE("photon mapping: an SDF scene renders alike on the GPU and Embree") {
     Scene scene = load("scenes/sdf/csg.json", 20000, 24);
     REQUIRE_FALSE(scene.sdf_objects.empty());
-    check_gpu_matches_embree(scene, 2, "csg");
+    check_gpu_matches_embree(scene, 2, "csg", true);
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
 // The sky as a photon light and the gather's direct sky term run the same on both backends
-// (tests/cpu/photon_environment_test.cpp holds the analytic and path-traced checks).
+// (tests/integrator/photon_test.cpp holds the analytic and path-traced checks).
 TEST_CASE("photon mapping: a box lit by the sky renders alike on the GPU and Embree") {
     Scene scene = load_scene_file(test::source_path("tests/data/scenes/open-box-sky.json"));
     scene.photon.photons = 10000;

@@ -1,5 +1,6 @@
 // Radiosity on the GPU against the Embree reference: the same form factors (contour
 // estimator and hemicube), the closed forms, and the same rendered solution.
+#include "integrator/integrator.h"
 #include "gpu_support.h"
 
 #include "radiosity/radiosity_support.h"

@@ -124,11 +124,9 @@ TEST_CASE("sdf scenes: the GPU renders the demo scenes as Embree does", "[sdf]")
             scene.integrator = integrator;
             Image gpu = test::render_image(Backend::gpu, scene, 2);
             Image cpu = test::render_image(Backend::embree, scene, 2);
-            ImageDiff d = compare_images(gpu, cpu);
-            INFO(name << " (" << integrator << "): relative MSE " << d.relative_mse << ", means "
-                      << d.mean_a << " / " << d.mean_b);
-            CHECK(d.relative_mse <= 1e-3);
-            CHECK(d.mean_b > 0.02);
+            INFO(name << " (" << integrator << ")");
+            CHECK_BACKENDS_AGREE(gpu, cpu);
+            CHECK(mean_rgb(cpu).y > 0.02);
         }
     }
     CHECK_NO_VALIDATION_MESSAGES();
@@ -163,10 +161,8 @@ TEST_CASE("sdf scenes: camera-ray step counts agree, and the step view shows the
     // The view: the ramp of those counts, the same on both backends.
     scene.integrator = "sdf-steps";
     Image gpu_view = test::render_image(Backend::gpu, scene, 1), cpu_view = test::render_image(Backend::embree, scene, 1);
-    ImageDiff d = compare_images(gpu_view, cpu_view);
-    INFO("view relative MSE " << d.relative_mse);
-    CHECK(d.relative_mse <= 1e-2);
-    CHECK(d.mean_b > 0.0);
+    CHECK_BACKENDS_AGREE(gpu_view, cpu_view);
+    CHECK(mean_rgb(cpu_view).x > 0.0);
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
@@ -178,11 +174,11 @@ void check_like_analytic(const Scene& sdf, const Scene& analytic, uint32_t spp,
                          double max_shape_mse) {
     Image gpu = test::render_image(Backend::gpu, sdf, spp);
     Image cpu = test::render_image(Backend::embree, sdf, spp);
-    ImageDiff backends = compare_images(gpu, cpu);
+    // Glass and mirror SDF spheres: refracted rays leave a surface the marches placed within
+    // their epsilon, differently per backend (measured 1.3e-5, means 2e-4).
+    CHECK_BACKENDS_AGREE(gpu, cpu, 3e-5, 5e-4);
     ImageDiff shapes = compare_images(cpu, test::render_image(Backend::embree, analytic, spp));
-    INFO("GPU vs Embree relative MSE " << backends.relative_mse << "; SDF vs analytic spheres "
-                                       << shapes.relative_mse);
-    CHECK(backends.relative_mse <= 1e-3);
+    INFO("SDF vs analytic spheres: relative MSE " << shapes.relative_mse);
     CHECK(shapes.relative_mse <= max_shape_mse);
     CHECK_NO_VALIDATION_MESSAGES();
 }

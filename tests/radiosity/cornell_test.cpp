@@ -1,5 +1,6 @@
 // The radiosity Cornell box against the path tracer (diffuse transport, all bounces), on
 // the Embree reference: the images' means agree.
+#include "integrator/integrator.h"
 #include "cpu/path_tracer.h"
 #include "cpu/radiosity.h"
 #include "io/compare.h"

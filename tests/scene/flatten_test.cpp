@@ -192,7 +192,12 @@ TEST_CASE("flatten: frame parameters for the integrator and the environment", "[
     Scene s = load_scene_file(dir + "/scene.json");
     FlatScene flat = flatten_scene(s);
     f = make_frame_params(s, flat);
-    CHECK(f.integrator == shader::INTEGRATOR_WHITTED);
+    // The kernel's mode is the integrator object's to set (engine/integrator), not the scene's.
+    CHECK(f.integrator == shader::INTEGRATOR_PATH);
+    CHECK(s.integrator == "whitted");
+    CHECK(s.integrator_place.json_path == "integrator.type");
+    CHECK(s.integrator_place.line == 1);
+    CHECK(s.integrator_place.column > 1);
     CHECK(f.background.w == 0.3f);
     CHECK(bits(f.environment.x) == 1); // after the brick texture
     CHECK(f.environment.y == 2.0f);

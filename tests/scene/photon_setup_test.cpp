@@ -2,6 +2,8 @@
 // checks, light powers and their pick probabilities, the progressive radius, and the
 // integrator keys' errors in scene files.
 #include "render/photon_setup.h"
+#include "render/ao_settings.h"
+#include "render/primitive_bounds.h"
 
 #include "core/error.h"
 #include "scene/loader.h"
@@ -159,4 +161,25 @@ TEST_CASE("photon setup: automatic radius and table size") {
     CHECK(photon_table_size(1) == 1024);
     CHECK(photon_table_size(5000) == 8192);
     CHECK(photon_table_size(1u << 30) == (1u << 22));
+}
+
+TEST_CASE("photon setup: an SDF object far from the origin is bounded by its box alone") {
+    // The photon bounds, the BVH and the automatic AO radius all take a primitive's extent
+    // from render/primitive_bounds.h; an SDF object's box is p0..p1 (its p2 is no corner, and
+    // once added a point near the origin to the photon bounds).
+    Scene scene = load_scene_json(R"({"materials": {"m": {"type": "diffuse"}},
+        "sdf": [{"material": "m", "root": {"type": "sphere", "radius": 2,
+                 "transform": {"translate": [100, 200, 300]}}}]})",
+                                  "far.json", ".");
+    FlatScene flat = flatten_scene(scene);
+    REQUIRE(flat.primitives.size() == 1);
+    const glm::vec4 sphere = scene_bounding_sphere(flat);
+    INFO("bounding sphere " << sphere.x << " " << sphere.y << " " << sphere.z << " r " << sphere.w);
+    CHECK(glm::length(glm::vec3(sphere) - glm::vec3(100, 200, 300)) < 0.1f);
+    // the box of a sphere of radius 2 (a little padded): half its diagonal is about 2√3
+    CHECK(sphere.w == Approx(2.0f * std::sqrt(3.0f)).epsilon(0.05));
+    const Aabb box = primitive_bounds(flat.primitives[0]);
+    CHECK(box.min.x == Approx(98.0f).epsilon(0.01));
+    CHECK(box.max.z == Approx(302.0f).epsilon(0.01));
+    CHECK(resolve_ao_settings(scene.ao, flat).radius == Approx(0.1f * glm::length(box.extent())));
 }

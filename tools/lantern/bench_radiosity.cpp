@@ -1,3 +1,4 @@
+#include "integrator/integrator.h"
 #include "bench_radiosity.h"
 
 #include "cpu/path_tracer.h"

@@ -14,11 +14,21 @@
 
 namespace lantern::test {
 
+Backend each_backend() {
+    const Backend b = GENERATE(Backend::gpu, Backend::embree);
+    UNSCOPED_INFO("backend: " << backend_name(b));
+    return b;
+}
+
+vk::Context* context_for(Backend backend) {
+    return backend == Backend::gpu ? &gpu_context() : nullptr;
+}
+
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {
     RenderOptions o;
     o.spp = spp;
     o.sample_offset = sample_offset;
-    return render_scene(scene, backend, backend == Backend::gpu ? &gpu_context() : nullptr, o);
+    return render_scene(scene, backend, context_for(backend), o);
 }
 
 Image render_image(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {
@@ -55,6 +65,13 @@ std::vector<uint8_t> surface_mask(const RenderOutput& out) {
         }
     FAIL("the render has no Z layer to mask with");
     return {};
+}
+
+std::vector<uint8_t> surface_mask(const Scene& scene) {
+    PreparedScene prepared(scene, Backend::embree);
+    RenderOptions o;
+    o.spp = 1;
+    return surface_mask(make_integrator("path", prepared)->render(o));
 }
 
 double masked_mean(const Image& image, const std::vector<uint8_t>& mask) {

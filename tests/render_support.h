@@ -14,6 +14,12 @@
 
 namespace lantern::test {
 
+// Both backends, one after the other: a test that calls this runs its body once per backend
+// (a Catch2 generator), with the backend's name in every failure message.
+Backend each_backend();
+// The Vulkan context for `backend` (the tests' shared one), or null for Embree.
+vk::Context* context_for(Backend backend);
+
 // `scene` rendered by its integrator (scene.integrator) on `backend`: spp samples from
 // sample_offset, the whole frame.
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);
@@ -34,6 +40,9 @@ Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_m
 // The pixels whose camera ray met a surface: 1 where the first-hit depth layer ("Z") of a
 // path-traced render is finite and positive.
 std::vector<uint8_t> surface_mask(const RenderOutput& out);
+// The same mask for any integrator: the Z layer of a one-sample path-traced render of
+// `scene` (the same camera rays) by Embree.
+std::vector<uint8_t> surface_mask(const Scene& scene);
 // Mean of the luminance-free average (r + g + b) / 3 over the pixels of `mask`.
 double masked_mean(const Image& image, const std::vector<uint8_t>& mask);
 

@@ -26,23 +26,17 @@ double check_surface_mean(const RenderOutput& out, double expected, double toler
     return mean;
 }
 
-Backend backend_under_test() {
-    const Backend b = GENERATE(Backend::gpu, Backend::embree);
-    UNSCOPED_INFO("backend: " << backend_name(b));
-    return b;
-}
-
 } // namespace
 
 TEST_CASE("furnace: inside an emitting sphere of albedo 0.5 and Le 0.5, L = 1 (within 1%)") {
-    const Backend backend = backend_under_test();
+    const Backend backend = test::each_backend();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/emitting-sphere.json"));
     check_surface_mean(test::render(backend, scene, 64), 1.0, 0.01);
     if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
 
 TEST_CASE("furnace: a point light of intensity pi in a sphere of albedo 0.5, L = 1 (within 1%)") {
-    const Backend backend = backend_under_test();
+    const Backend backend = test::each_backend();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/point-light-sphere.json"));
     check_surface_mean(test::render(backend, scene, 64), 1.0, 0.01);
     // direct light alone: a / r² = 0.5
@@ -52,7 +46,7 @@ TEST_CASE("furnace: a point light of intensity pi in a sphere of albedo 0.5, L =
 }
 
 TEST_CASE("white furnace: albedo-1 objects under a uniform sky of 1 are invisible") {
-    const Backend backend = backend_under_test();
+    const Backend backend = test::each_backend();
     Scene scene = load_scene_file(test::source_path("scenes/furnace/white-furnace.json"));
     const RenderOutput out = test::render(backend, scene, 64);
     check_surface_mean(out, 1.0, 0.01);
