@@ -13,6 +13,7 @@
 #include "shaders/photon_scan.spv.h"
 #include "shaders/photon_scan_add.spv.h"
 #include "shaders/photon_scatter.spv.h"
+#include "shaders/photon_sort.spv.h"
 #include "shaders/photon_trace.spv.h"
 
 #include <algorithm>
@@ -111,6 +112,8 @@ PhotonMapper::PhotonMapper(const PreparedScene& scene)
                      PHOTON_BUILD_BINDING_COUNT, sizeof(shader::ScanParams), "photon_scan_add");
     scatter_ = make(lantern_spv_photon_scatter, sizeof(lantern_spv_photon_scatter),
                     PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_scatter");
+    sort_ = make(lantern_spv_photon_sort, sizeof(lantern_spv_photon_sort),
+                 PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_sort");
     gather_ = make_scene_kernel(ctx, scene.flat(),
                                 {"kernels/photon_gather.comp", lantern_spv_photon_gather,
                                  sizeof(lantern_spv_photon_gather), PHOTON_GATHER_BINDING_COUNT,
@@ -210,6 +213,12 @@ void PhotonMapper::build_map(DeviceMap& map, uint32_t count, float cell_size, Vk
         shader::GridParams g{first, std::min(chunk, count - first), map.table_size, cell_size};
         scatter_->record_dispatch(cmd, groups(g.count, PHOTON_BUILD_GROUP_SIZE), 1, 1, &g);
     }
+    // Each entry's photons in id order: the same sums on every run (photon_sort.comp).
+    for (uint32_t first = 0; first < map.table_size; first += chunk) {
+        shader::GridParams g{first, std::min(chunk, map.table_size - first), map.table_size,
+                             cell_size};
+        sort_->record_dispatch(cmd, groups(g.count, PHOTON_BUILD_GROUP_SIZE), 1, 1, &g);
+    }
 }
 
 void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
@@ -224,6 +233,7 @@ void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
         scan_->bind(b);
         scan_add_->bind(b);
         scatter_->bind(b);
+        sort_->bind(b);
         ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
             timer.record_begin(cmd);
             build_map(map, stored_[m], 2.0f * radius, cmd);

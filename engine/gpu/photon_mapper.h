@@ -1,6 +1,7 @@
 // Host driver of the photon-mapping kernels: per image pass, photon_trace (batches of
 // bounded size) fills the global and caustic maps, photon_count / photon_scan /
-// photon_scan_add / photon_scatter build each map's hashed grid, and photon_gather adds one
+// photon_scan_add / photon_scatter / photon_sort build each map's hashed grid (entries in
+// photon-id order, so renders are byte-identical run to run), and photon_gather adds one
 // camera sample per pixel (tiles) with that pass's shrinking radius (progressive photon
 // mapping, docs/photon-mapping.md).
 #pragma once
@@ -45,7 +46,7 @@ class PhotonMapper {
     vk::Buffer lights_, counters_;
     std::unique_ptr<DeviceMap> maps_[2];
     uint32_t stored_[2] = {0, 0};
-    std::unique_ptr<vk::ComputePipeline> trace_, count_, scan_, scan_add_, scatter_, gather_;
+    std::unique_ptr<vk::ComputePipeline> trace_, count_, scan_, scan_add_, scatter_, sort_, gather_;
 };
 
 } // namespace lantern::gpu

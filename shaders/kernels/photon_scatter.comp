@@ -1,6 +1,6 @@
 // photon_scatter: places every photon's index in its entry's range (offset from the prefix
-// sum + a per-entry atomic cursor). The order inside an entry is the atomics' order: sums
-// over an entry then vary from run to run by float rounding only.
+// sum + a per-entry atomic cursor). The order inside an entry is the atomics' order, which
+// photon_sort then replaces by photon-id order.
 // Inputs: the photons' entries, the offsets. Outputs: the index array, the cursors (zeroed
 // before). Parameters (GridParams): the photon range. One invocation per photon.
 #version 460

@@ -9,9 +9,12 @@
 #include "cpu/photon_mapper.h"
 #include "gpu/photon_mapper.h"
 #include "io/compare.h"
+#include "io/exr.h"
 #include "scene/loader.h"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 using namespace lantern;
@@ -162,5 +165,23 @@ TEST_CASE("photon mapping: a box lit by the sky renders alike on the GPU and Emb
     scene.photon.photons = 10000;
     scene.film.width = scene.film.height = 16;
     check_gpu_matches_embree(scene, 3, "open box");
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+// The README promises byte-identical files for every integrator: the GPU's photon order,
+// left by atomics, is put back into photon-id order before the gather (photon_sort.comp).
+TEST_CASE("photon mapping (GPU): the same scene and seed give byte-identical EXR files") {
+    Scene scene = load("scenes/cornell-box.json", 30000, 32);
+    const std::string dir = test::temp_dir("photon-repeat");
+    std::string bytes[2];
+    for (int run = 0; run < 2; ++run) {
+        const Image image = render_photon(Backend::gpu, scene, 4);
+        const std::string path = dir + "/run" + std::to_string(run) + ".exr";
+        write_exr(path, image, {}, ImageMetadata{});
+        std::ifstream f(path, std::ios::binary);
+        bytes[run].assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    }
+    REQUIRE(bytes[0].size() > 1000);
+    CHECK(bytes[0] == bytes[1]);
     CHECK_NO_VALIDATION_MESSAGES();
 }
