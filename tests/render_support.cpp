@@ -8,6 +8,8 @@
 #include "gpu/ray_tracer.h"
 #include "io/compare.h"
 #include "render/flat_scene.h"
+#include "scene/loader.h"
+#include "support.h"
 
 #include <cmath>
 #include <sstream>
@@ -22,6 +24,15 @@ Backend each_backend() {
 
 vk::Context* context_for(Backend backend) {
     return backend == Backend::gpu ? &gpu_context() : nullptr;
+}
+
+Scene load_photon_scene(const std::string& relative, uint32_t photons, uint32_t size) {
+    Scene s = load_scene_file(source_path(relative));
+    s.photon.photons = photons;
+    s.film.width = s.film.height = size;
+    s.integrator = "photon";
+    s.integrator_place = SourcePlace{};
+    return s;
 }
 
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {

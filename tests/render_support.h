@@ -20,6 +20,10 @@ Backend each_backend();
 // The Vulkan context for `backend` (the tests' shared one), or null for Embree.
 vk::Context* context_for(Backend backend);
 
+// A scene file of the source tree at size×size pixels with `photons` photons per pass,
+// rendered by the photon mapper.
+Scene load_photon_scene(const std::string& relative, uint32_t photons, uint32_t size);
+
 // `scene` rendered by its integrator (scene.integrator) on `backend`: spp samples from
 // sample_offset, the whole frame.
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);

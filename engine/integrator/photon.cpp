@@ -6,12 +6,7 @@
 namespace lantern::integrator_twins {
 
 std::unique_ptr<Integrator> make_photon(const PreparedScene& scene) {
-    auto render = [](auto& mapper, const RenderOptions& options) {
-        RenderOutput out;
-        out.beauty = mapper.render(options, &out.stats);
-        return out;
-    };
-    return make_twin<gpu::PhotonMapper, cpu::PhotonMapper>(scene, render);
+    return make_twin<gpu::PhotonMapper, cpu::PhotonMapper>(scene, render_beauty);
 }
 
 } // namespace lantern::integrator_twins

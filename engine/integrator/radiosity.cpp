@@ -12,12 +12,7 @@ std::unique_ptr<Integrator> make_radiosity(const PreparedScene& scene) {
         throw InputError(scene.scene().source, "sdf", 0, 0,
                          "the radiosity integrator does not render SDF objects (path, whitted, "
                          "photon, ao, ssao and sdf-steps do)");
-    auto render = [](auto& radiosity, const RenderOptions& options) {
-        RenderOutput out;
-        out.beauty = radiosity.render(options, &out.stats);
-        return out;
-    };
-    return make_twin<gpu::Radiosity, cpu::Radiosity>(scene, render);
+    return make_twin<gpu::Radiosity, cpu::Radiosity>(scene, render_beauty);
 }
 
 } // namespace lantern::integrator_twins

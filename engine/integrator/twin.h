@@ -32,6 +32,13 @@ std::unique_ptr<Integrator> make_twin(const PreparedScene& scene, RenderFn rende
     return std::make_unique<TwinIntegrator<CpuTwin, RenderFn>>(render, scene.cpu(), args...);
 }
 
+// The render of twins whose render(options, &stats) returns the beauty alone.
+inline constexpr auto render_beauty = [](auto& twin, const RenderOptions& options) {
+    RenderOutput out;
+    out.beauty = twin.render(options, &out.stats);
+    return out;
+};
+
 // The factories of registry.cpp's table, one file each.
 std::unique_ptr<Integrator> make_path(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_whitted(const PreparedScene& scene);

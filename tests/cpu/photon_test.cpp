@@ -2,6 +2,7 @@
 // alternative the bench measures it against (tools/experiments/photon_kdtree.h): radius
 // queries against brute force. The photon mapper itself is tested on both backends in
 // tests/integrator/photon_test.cpp.
+#include "render_support.h"
 #include "support.h"
 
 #include "experiments/photon_kdtree.h"
@@ -19,19 +20,8 @@
 
 using namespace lantern;
 
-namespace {
-
-Scene load(const std::string& relative, uint32_t photons, uint32_t size) {
-    Scene s = load_scene_file(test::source_path(relative));
-    s.photon.photons = photons;
-    s.film.width = s.film.height = size;
-    return s;
-}
-
-} // namespace
-
 TEST_CASE("photon grid and kd-tree: radius queries find exactly the photons brute force finds") {
-    Scene scene = load("scenes/cornell-box.json", 20000, 16);
+    Scene scene = test::load_photon_scene("scenes/cornell-box.json", 20000, 16);
     cpu::PreparedScene mapper_scene(scene);
     cpu::PhotonMapper mapper(mapper_scene);
     PhotonMaps maps = mapper.trace(0);

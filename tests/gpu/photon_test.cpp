@@ -21,12 +21,6 @@ using namespace lantern;
 
 namespace {
 
-Scene load(const std::string& relative, uint32_t photons, uint32_t size) {
-    Scene s = load_scene_file(test::source_path(relative));
-    s.photon.photons = photons;
-    s.film.width = s.film.height = size;
-    return s;
-}
 
 // `scene` photon-mapped on `backend` with `passes` passes, through the registry.
 Image render_photon(Backend backend, const Scene& scene, uint32_t passes) {
@@ -75,7 +69,7 @@ Regions regions(const std::vector<shader::GpuPhoton>& photons, glm::vec3 lo, glm
 
 TEST_CASE("photon maps: GPU and Embree agree in counts and power region by region") {
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json"}) {
-        Scene scene = load(file, 40000, 16);
+        Scene scene = test::load_photon_scene(file, 40000, 16);
         gpu::PreparedScene gs(test::gpu_context(), scene);
         cpu::PreparedScene cs(scene);
         PhotonMaps g = gpu::PhotonMapper(gs).trace(3);
@@ -121,7 +115,7 @@ TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell b
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json", "final gather"}) {
         const bool final_gather = std::string(file) == "final gather";
         Scene scene =
-            load(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
+            test::load_photon_scene(final_gather ? "scenes/cornell-box.json" : file, 30000, final_gather ? 12 : 24);
         if (final_gather) scene.photon.final_gather = 4;
         check_gpu_matches_embree(scene, 3, file);
     }
@@ -131,7 +125,7 @@ TEST_CASE("photon mapping: GPU and Embree images agree (caustic scene, Cornell b
 TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and retraced") {
     // albedo 0.9: about 9 stored photons per emitted one, beyond the first allocation;
     // L = (0.9 / r²) / (1 - 0.9) = 9 for intensity π
-    Scene scene = load("scenes/furnace/point-light-sphere.json", 20000, 16);
+    Scene scene = test::load_photon_scene("scenes/furnace/point-light-sphere.json", 20000, 16);
     for (auto& m : scene.materials)
         m.albedo = glm::vec3(0.9f);
     gpu::PreparedScene gs(test::gpu_context(), scene);
@@ -152,7 +146,7 @@ TEST_CASE("photon mapping (GPU): a map that outgrows its buffers is grown and re
 // SDF scene's photons land on the SDF surfaces on both backends, so the images agree, and a
 // build-time kernel (which sees no SDF object) would leave the objects out.
 TEST_CASE("photon mapping: an SDF scene renders alike on the GPU and Embree") {
-    Scene scene = load("scenes/sdf/csg.json", 20000, 24);
+    Scene scene = test::load_photon_scene("scenes/sdf/csg.json", 20000, 24);
     REQUIRE_FALSE(scene.sdf_objects.empty());
     check_gpu_matches_embree(scene, 2, "csg", true);
     CHECK_NO_VALIDATION_MESSAGES();
@@ -171,7 +165,7 @@ TEST_CASE("photon mapping: a box lit by the sky renders alike on the GPU and Emb
 // The README promises byte-identical files for every integrator: the GPU's photon order,
 // left by atomics, is put back into photon-id order before the gather (photon_sort.comp).
 TEST_CASE("photon mapping (GPU): the same scene and seed give byte-identical EXR files") {
-    Scene scene = load("scenes/cornell-box.json", 30000, 32);
+    Scene scene = test::load_photon_scene("scenes/cornell-box.json", 30000, 32);
     const std::string dir = test::temp_dir("photon-repeat");
     std::string bytes[2];
     for (int run = 0; run < 2; ++run) {

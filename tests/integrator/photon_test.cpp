@@ -24,14 +24,6 @@ using namespace lantern;
 
 namespace {
 
-Scene load(const std::string& relative, uint32_t photons, uint32_t size) {
-    Scene s = load_scene_file(test::source_path(relative));
-    s.photon.photons = photons;
-    s.film.width = s.film.height = size;
-    s.integrator = "photon";
-    s.integrator_place = SourcePlace{};
-    return s;
-}
 
 // The photons of pass `pass` as the backend's photon mapper stores them.
 PhotonMaps trace_pass(Backend backend, const Scene& scene, uint32_t pass) {
@@ -84,7 +76,7 @@ TEST_CASE("photon map power: no photon gains power, no bounce stores more than w
     const Backend backend = test::each_backend();
     for (const char* file : {"scenes/caustic.json", "scenes/cornell-box.json"}) {
         INFO(file);
-        Scene scene = load(file, 20000, 16);
+        Scene scene = test::load_photon_scene(file, 20000, 16);
         PhotonMaps maps = trace_pass(backend, scene, 0);
         // every emitter has one colour, so each photon leaves with emitted / N exactly
         const glm::vec3 per_photon = maps.emitted / float(scene.photon.photons);
@@ -117,7 +109,7 @@ TEST_CASE("photon map power: in a closed grey room each bounce keeps albedo time
     // a point light of 4π² W inside a closed sphere of albedo 0.5: every photon hits the
     // wall; Russian roulette keeps half at each bounce, at full power
     const uint32_t n = 40000;
-    Scene scene = load("scenes/furnace/point-light-sphere.json", n, 8);
+    Scene scene = test::load_photon_scene("scenes/furnace/point-light-sphere.json", n, 8);
     PhotonMaps maps = trace_pass(backend, scene, 0);
     CHECK(maps.caustic.empty());
     const float per_photon = maps.emitted.x / float(n);
@@ -142,7 +134,7 @@ TEST_CASE("photon mapping: closed spheres of known radiance, L = 1 within 2%") {
     // 0.5, and a sphere of albedo 0.5 emitting 0.5: L = 1 with all bounces
     for (const char* file :
          {"scenes/furnace/point-light-sphere.json", "scenes/furnace/emitting-sphere.json"})
-        check_surface_radiance(backend, load(file, 50000, 16), 8, 1.0, 0.02, file);
+        check_surface_radiance(backend, test::load_photon_scene(file, 50000, 16), 8, 1.0, 0.02, file);
     if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
 
@@ -170,7 +162,7 @@ TEST_CASE("photon mapping: the white furnace renders L = 1 on the objects within
     const Backend backend = test::each_backend();
     // scenes/furnace/white-furnace.json: albedo-1 objects that shadow each other under a sky
     // of radiance 1; what one hides of the sky the others' photons bring back.
-    check_surface_radiance(backend, load("scenes/furnace/white-furnace.json", 20000, 16), 8, 1.0,
+    check_surface_radiance(backend, test::load_photon_scene("scenes/furnace/white-furnace.json", 20000, 16), 8, 1.0,
                            0.01, "white furnace");
     if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
@@ -196,7 +188,7 @@ TEST_CASE("progressive photon mapping converges to the path-traced caustic") {
     const Backend backend = test::each_backend();
     // 32x32 pixels; error = relative MSE to a 4096-spp path-traced image, averaged over three
     // seeds (docs/photon-mapping.md has the 64x64 table)
-    Scene scene = load("scenes/caustic.json", 100000, 32);
+    Scene scene = test::load_photon_scene("scenes/caustic.json", 100000, 32);
     Scene path_scene = scene;
     path_scene.integrator = "path";
     const Image reference = test::render_image(Backend::embree, path_scene, 4096);
@@ -222,7 +214,7 @@ TEST_CASE("photon mapping: a crop and runs at sample offsets equal the whole ren
     const Backend backend = test::each_backend();
     // pass i is sample i (its photons and its radius), so a render splits into crops and
     // sample ranges like the path tracer's
-    Scene scene = load("scenes/caustic.json", 5000, 16);
+    Scene scene = test::load_photon_scene("scenes/caustic.json", 5000, 16);
     PreparedScene prepared(scene, backend, test::context_for(backend));
     auto mapper = make_integrator("photon", prepared);
     RenderOptions all;
