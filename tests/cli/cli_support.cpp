@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -43,6 +44,20 @@ void write_file(const fs::path& p, const std::string& text) {
 std::string read_file(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+std::vector<ListedDevice> parse_device_list(const std::string& output) {
+    std::vector<ListedDevice> out;
+    std::istringstream lines(output);
+    std::string line;
+    const std::regex device_line(
+        R"(^([* ]) (\d+): (.+) \((cpu|discrete|integrated|virtual|other)[^()]*, Vulkan .*\)( \[no compute queue\])?$)");
+    while (std::getline(lines, line)) {
+        std::smatch m;
+        if (std::regex_match(line, m, device_line))
+            out.push_back(ListedDevice{m[2], m[3], !m[5].matched, m[1] == "*"});
+    }
+    return out;
 }
 
 std::vector<std::string> temporary_files(const fs::path& dir) {

@@ -29,6 +29,17 @@ std::filesystem::path scene_with_integrator(const std::filesystem::path& dir,
                                             const std::string& scene, const std::string& name,
                                             const std::string& integrator);
 
+// One device line of `lantern devices`: "<* or space> <index>: <name> (<type>, Vulkan ...)".
+struct ListedDevice {
+    std::string index;
+    std::string name;
+    bool has_compute = true;
+    bool is_default = false; // marked with '*'
+};
+
+// The device lines of `lantern devices`' output, in order (other lines are skipped).
+std::vector<ListedDevice> parse_device_list(const std::string& output);
+
 // Files in `dir` whose name contains ".tmp" (what an atomic write leaves if it fails).
 std::vector<std::string> temporary_files(const std::filesystem::path& dir);
 

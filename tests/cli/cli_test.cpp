@@ -7,9 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <regex>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
+using lantern::test::ListedDevice;
+using lantern::test::parse_device_list;
 using lantern::test::read_file;
 using lantern::test::run_lantern;
 using lantern::test::RunResult;
@@ -65,11 +69,63 @@ TEST_CASE("cli: --help describes every render option") {
         CHECK_THAT(r.output, Catch::Contains(opt));
 }
 
-TEST_CASE("cli: devices lists the Vulkan devices") {
+TEST_CASE("cli: devices lists the Vulkan devices, marks one default and the chosen one's limits") {
     RunResult r = run_lantern("devices");
     INFO(r.output);
-    CHECK(r.exit_code == 0);
-    CHECK_THAT(r.output, Catch::Contains("*"));
+    REQUIRE(r.exit_code == 0);
+    std::vector<ListedDevice> devices = parse_device_list(r.output);
+    REQUIRE_FALSE(devices.empty());
+    size_t marked = 0;
+    for (size_t i = 0; i < devices.size(); ++i) {
+        CHECK(devices[i].index == std::to_string(i)); // listed in order, from 0
+        if (devices[i].is_default) {
+            ++marked;
+            CHECK(devices[i].has_compute); // the default is one Lantern can use
+        }
+    }
+    CHECK(marked == 1);
+    // Exactly one line starts with '*' apart from the legend.
+    size_t star_lines = 0;
+    std::istringstream lines(r.output);
+    for (std::string line; std::getline(lines, line);) star_lines += !line.empty() && line[0] == '*';
+    CHECK(star_lines == 2);
+    CHECK_THAT(r.output, Catch::Contains("* = chosen by default"));
+    // The limits line: at least what the Vulkan specification requires of every device
+    // (maxStorageBufferRange >= 2^27, maxComputeWorkGroupCount >= 65535 on each axis).
+    std::smatch m;
+    REQUIRE(std::regex_search(r.output, m,
+                              std::regex(R"(chosen device: storage buffers up to (\d+) bytes, (\d+) x (\d+) x (\d+) work groups per dispatch, (\d+) path samples per dispatch\n)")));
+    CHECK(std::stoull(m[1]) >= (1ull << 27));
+    for (int axis = 2; axis <= 4; ++axis) CHECK(std::stoull(m[axis]) >= 65535ull);
+    CHECK(std::stoull(m[5]) > 0ull);
+}
+
+TEST_CASE("cli: LANTERN_DEVICE moves the default mark, and an unknown device exits 2") {
+    RunResult plain = run_lantern("devices");
+    REQUIRE(plain.exit_code == 0);
+    std::vector<ListedDevice> devices = parse_device_list(plain.output);
+    REQUIRE_FALSE(devices.empty());
+    for (const ListedDevice& d : devices) {
+        if (!d.has_compute) continue;
+        for (const std::string& choice : {d.index, d.name}) {
+            RunResult r = run_lantern("devices", "LANTERN_DEVICE=\"" + choice + "\"");
+            INFO("LANTERN_DEVICE=" << choice << ":\n" << r.output);
+            REQUIRE(r.exit_code == 0);
+            std::vector<ListedDevice> listed = parse_device_list(r.output);
+            REQUIRE(listed.size() == devices.size());
+            size_t marked = 0;
+            for (const ListedDevice& l : listed) marked += l.is_default;
+            CHECK(marked == 1);
+            // A name may match an earlier device too; an index names exactly one.
+            if (choice == d.index) CHECK(listed[std::stoul(d.index)].is_default);
+        }
+    }
+    const std::string missing = std::to_string(devices.size() + 90);
+    RunResult bad = run_lantern("devices", "LANTERN_DEVICE=" + missing);
+    INFO(bad.output);
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.output, Catch::Contains("no Vulkan device matches '" + missing + "'"));
+    CHECK(parse_device_list(bad.output).empty()); // nothing listed under a wrong choice
 }
 
 TEST_CASE("cli: bad input exits 2, names the place, and writes nothing") {

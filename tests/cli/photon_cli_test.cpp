@@ -78,6 +78,8 @@ TEST_CASE("cli: bad photon parameters exit 2, name the key and write nothing") {
         CHECK(r.exit_code == 2);
         CHECK(r.output.find(b.expected) != std::string::npos);
         CHECK_FALSE(fs::exists(out));
+        CHECK_FALSE(fs::exists(fs::path(out).replace_extension(".png")));
+        CHECK(lantern::test::temporary_files(dir).empty());
     }
 }
 
@@ -107,9 +109,11 @@ TEST_CASE("cli: --photons and --photon-radius override the scene's keys") {
     for (const char* bad : {" --photons 0", " --photon-radius -1"}) {
         RunResult r = run_lantern("render " + quoted(by_cli) + bad + common + quoted(dir / "x.exr"));
         INFO(bad << ": " << r.output);
-        CHECK(r.exit_code != 0);
+        CHECK(r.exit_code == 2); // bad input
         CHECK(r.output.find(std::string(bad).substr(1, std::string(bad).find(' ', 1) - 1)) !=
               std::string::npos);
         CHECK_FALSE(fs::exists(dir / "x.exr"));
+        CHECK_FALSE(fs::exists(dir / "x.png"));
+        CHECK(lantern::test::temporary_files(dir).empty());
     }
 }
