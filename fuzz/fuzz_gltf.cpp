@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include "scratch_dir.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,12 +19,8 @@
 namespace {
 
 const std::string& input_path() {
-    static const std::string path = [] {
-        auto dir = std::filesystem::temp_directory_path() /
-                   ("lantern-fuzz-gltf-" + std::to_string(getpid()));
-        std::filesystem::create_directories(dir);
-        return (dir / "input.gltf").string();
-    }();
+    static const lantern::fuzz::ScratchDir dir("gltf");
+    static const std::string path = (dir.path() / "input.gltf").string();
     return path;
 }
 

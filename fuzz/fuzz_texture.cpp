@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include "scratch_dir.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,13 +19,8 @@
 namespace {
 
 std::string input_path(const char* ext) {
-    static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() /
-                 ("lantern-fuzz-texture-" + std::to_string(getpid()));
-        std::filesystem::create_directories(d);
-        return d;
-    }();
-    return (dir / (std::string("input") + ext)).string();
+    static const lantern::fuzz::ScratchDir dir("texture");
+    return (dir.path() / (std::string("input") + ext)).string();
 }
 
 } // namespace
