@@ -42,21 +42,18 @@ std::vector<uint32_t> first_ids(uint32_t count) {
 }
 
 struct Backends {
-    FlatScene flat;
+    gpu::PreparedScene gpu_scene;
+    cpu::PreparedScene cpu_scene;
     radiosity::PatchMesh mesh;
-    std::unique_ptr<gpu::SceneBuffers> buffers;
     std::unique_ptr<gpu::RadiosityFormFactors> gpu;
-    std::unique_ptr<cpu::EmbreeScene> embree;
     std::unique_ptr<cpu::RadiosityFormFactors> cpu;
 
-    Backends(vk::Context& ctx, const Scene& scene) : flat(flatten_scene(scene)) {
-        mesh = radiosity::build_patch_mesh(scene, flat, scene.radiosity);
-        buffers = std::make_unique<gpu::SceneBuffers>(ctx, scene, flat);
-        gpu = std::make_unique<gpu::RadiosityFormFactors>(ctx, *buffers, scene.radiosity,
-                                                          scene.film.seed);
-        embree = std::make_unique<cpu::EmbreeScene>(flat);
-        cpu = std::make_unique<cpu::RadiosityFormFactors>(*embree, flat, scene.radiosity,
-                                                          scene.film.seed);
+    Backends(vk::Context& ctx, const Scene& scene) : gpu_scene(ctx, scene), cpu_scene(scene) {
+        mesh = radiosity::build_patch_mesh(scene, cpu_scene.flat(), scene.radiosity);
+        gpu = std::make_unique<gpu::RadiosityFormFactors>(ctx, gpu_scene.buffers(),
+                                                          scene.radiosity, scene.film.seed);
+        cpu = std::make_unique<cpu::RadiosityFormFactors>(cpu_scene.embree(), cpu_scene.flat(),
+                                                          scene.radiosity, scene.film.seed);
         gpu->set_mesh(mesh);
         cpu->set_mesh(mesh);
     }
