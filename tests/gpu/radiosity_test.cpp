@@ -1,5 +1,6 @@
 // Radiosity on the GPU against the Embree reference: the same form factors (contour
-// estimator and hemicube), the closed forms, and the same rendered solution.
+// estimator and hemicube) and the same rendered solution (the closed forms are checked on
+// each backend in tests/radiosity/form_factor_test.cpp).
 #include "integrator/integrator.h"
 #include "gpu_support.h"
 
@@ -90,23 +91,6 @@ TEST_CASE("radiosity: GPU form factors with visibility agree with Embree's (Corn
     Agreement ah = compare(h.gpu, h.cpu);
     INFO("hemicube: relative L1 " << ah.relative_l1 << ", worst " << ah.worst);
     CHECK(ah.relative_l1 < 2e-3);
-    CHECK_NO_VALIDATION_MESSAGES();
-}
-
-TEST_CASE("radiosity: GPU form factors match the closed forms within 1 %") {
-    Scene squares = test::empty_scene();
-    uint32_t m = test::add_material(squares, glm::vec3(0.5f));
-    test::add_quad_facing(squares, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, m);
-    test::add_quad_facing(squares, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0, 0, -1}, m);
-    test::add_quad_facing(squares, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, {1, 0, 0}, m);
-    squares.radiosity.patch_size = 0.36f;
-    BothMatrices b = both_matrices(squares);
-    // Opposed parallel squares 1 apart, and perpendicular ones sharing an edge.
-    double parallel = test::mesh_form_factor(b.scene, b.mesh, b.gpu, 0, 1);
-    double perpendicular = test::mesh_form_factor(b.scene, b.mesh, b.gpu, 0, 2);
-    INFO("parallel " << parallel << ", perpendicular " << perpendicular);
-    CHECK(parallel == Approx(0.199825).epsilon(0.01));
-    CHECK(perpendicular == Approx(0.200044).epsilon(0.01));
     CHECK_NO_VALIDATION_MESSAGES();
 }
 

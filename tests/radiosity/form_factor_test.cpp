@@ -1,9 +1,14 @@
-// Form factors against the closed forms of ../shared/reference/analytic.md (Embree
-// visibility), reciprocity, and row sums in closed rooms.
+// Form factors against the closed forms of ../shared/reference/analytic.md (on each
+// backend), reciprocity, and row sums in closed rooms.
 #include "radiosity_support.h"
 
-#include "cpu/embree_scene.h"
+#include "gpu_support.h"
+#include "render_support.h"
+
+#include "cpu/prepared_scene.h"
 #include "cpu/radiosity_form_factors.h"
+#include "gpu/prepared_scene.h"
+#include "gpu/radiosity_form_factors.h"
 #include "shared/math/form_factor.h"
 
 #include <catch2/catch.hpp>
@@ -17,16 +22,26 @@ struct Measured {
     double area0 = 0.0, area1 = 0.0;
 };
 
-Measured measure(Scene scene, FormFactorMethod method, float patch_size, uint32_t samples) {
+// The mesh's form factors between its first two surfaces, from `backend`'s form-factor
+// queries (Embree visibility, or the GPU's kernels over our BVH).
+Measured measure(Backend backend, Scene scene, FormFactorMethod method, float patch_size,
+                 uint32_t samples) {
     scene.radiosity.form_factors = method;
     scene.radiosity.patch_size = patch_size;
     scene.radiosity.samples = samples;
-    FlatScene flat = flatten_scene(scene);
+    PreparedScene prepared(scene, backend, test::context_for(backend));
+    const FlatScene& flat = backend == Backend::gpu ? prepared.gpu().flat() : prepared.cpu().flat();
     radiosity::PatchMesh mesh = radiosity::build_patch_mesh(scene, flat, scene.radiosity);
-    cpu::EmbreeScene embree(flat);
-    cpu::RadiosityFormFactors ff(embree, flat, scene.radiosity, 7);
-    ff.set_mesh(mesh);
-    std::vector<float> f = test::all_rows(ff, uint32_t(mesh.elements.size()));
+    std::unique_ptr<radiosity::FormFactorBackend> ff;
+    if (backend == Backend::gpu)
+        ff = std::make_unique<gpu::RadiosityFormFactors>(*test::context_for(backend),
+                                                         prepared.gpu().buffers(),
+                                                         scene.radiosity, 7);
+    else
+        ff = std::make_unique<cpu::RadiosityFormFactors>(prepared.cpu().embree(), flat,
+                                                         scene.radiosity, 7);
+    ff->set_mesh(mesh);
+    std::vector<float> f = test::all_rows(*ff, uint32_t(mesh.elements.size()));
     Measured m;
     m.f01 = test::mesh_form_factor(scene, mesh, f, 0, 1);
     m.f10 = test::mesh_form_factor(scene, mesh, f, 1, 0);
@@ -34,6 +49,10 @@ Measured measure(Scene scene, FormFactorMethod method, float patch_size, uint32_
     for (size_t i = 0; i < on.size(); ++i)
         (on[i] == 0 ? m.area0 : m.area1) += mesh.elements[i].area;
     return m;
+}
+
+Measured measure(Scene scene, FormFactorMethod method, float patch_size, uint32_t samples) {
+    return measure(Backend::embree, std::move(scene), method, patch_size, samples);
 }
 
 } // namespace
@@ -68,9 +87,10 @@ TEST_CASE("form factors: Lambert's point-to-polygon formula matches the kernel's
     CHECK(sum == Approx(1.0).epsilon(2e-3));
 }
 
-TEST_CASE("form factors: closed forms within 1 % (contour quadrature, Embree visibility)") {
+TEST_CASE("form factors: closed forms within 1 % (contour quadrature, each backend's visibility)") {
+    const Backend backend = test::each_backend();
     for (const radiosity::AnalyticCase& p : radiosity::analytic_cases()) {
-        Measured m = measure(p.scene, FormFactorMethod::contour, p.patch_size, 16);
+        Measured m = measure(backend, p.scene, FormFactorMethod::contour, p.patch_size, 16);
         INFO(p.name << ": F = " << m.f01 << " (expected " << p.expected << ")");
         CHECK(std::abs(m.f01 - p.expected) <= 0.01 * p.expected);
         // Reciprocity A_i F_ij = A_j F_ji for the surfaces.
