@@ -5,6 +5,8 @@
 #include "shared/math/sampling.h"
 #include "shared/math/surface.h"
 
+#include "render/primitive_bounds.h"
+
 #include <random>
 
 namespace lantern::cli {
@@ -12,17 +14,7 @@ namespace lantern::cli {
 namespace {
 
 glm::vec3 scene_centre(const FlatScene& flat, float& radius) {
-    Aabb box;
-    for (const shader::GpuPrimitive& p : flat.primitives) {
-        if (shader::prim_kind(p) == shader::PRIM_SPHERE) {
-            box.grow(glm::vec3(p.p0) - glm::vec3(p.p1.x));
-            box.grow(glm::vec3(p.p0) + glm::vec3(p.p1.x));
-        } else {
-            box.grow(glm::vec3(p.p0));
-            box.grow(glm::vec3(p.p1));
-            box.grow(glm::vec3(p.p2));
-        }
-    }
+    const Aabb box = scene_bounds(flat.primitives);
     if (box.empty()) {
         radius = 1.0f;
         return glm::vec3(0.0f);
