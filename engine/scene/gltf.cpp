@@ -27,11 +27,44 @@ namespace {
 // Keeps each image's encoded bytes (bits = 0 marks them as such): only the images that
 // materials use are decoded, later, each once per use (sRGB colour or linear data), and a
 // broken image nobody uses cannot fail an otherwise usable model.
+//
+// An image in a bufferView is handed over as &buffer.data[byteOffset] and byteLength with
+// neither checked against the buffer (tinygltf 2.7), so its bytes are not read here: they are
+// copied by copy_buffer_view_images once the view has been checked. Bytes from a file or a
+// data URI are tinygltf's own decoded copy, whose size is right.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                         const unsigned char* bytes, int size, void*) {
-    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+    if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
     image->bits = 0;
     return true;
+}
+
+// The encoded bytes of every image stored in a bufferView, after checking that the view lies
+// inside its buffer (InputError naming the image and the view otherwise).
+void copy_buffer_view_images(tinygltf::Model& model, const std::string& path) {
+    for (size_t i = 0; i < model.images.size(); ++i) {
+        tinygltf::Image& image = model.images[i];
+        if (image.bufferView < 0) continue;
+        const std::string where = "images[" + std::to_string(i) + "].bufferView";
+        if (size_t(image.bufferView) >= model.bufferViews.size())
+            throw InputError(path, where, 0, 0,
+                             "bufferView " + std::to_string(image.bufferView) +
+                                 " does not exist (there are " +
+                                 std::to_string(model.bufferViews.size()) + ")");
+        const tinygltf::BufferView& view = model.bufferViews[size_t(image.bufferView)];
+        const std::string view_name = "bufferView " + std::to_string(image.bufferView);
+        if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
+            throw InputError(path, where, 0, 0, view_name + " names no buffer");
+        const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
+        if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+            throw InputError(path, where, 0, 0,
+                             view_name + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                                 std::to_string(view.byteLength) + ") reaches past the end of buffer " +
+                                 std::to_string(view.buffer) + " (" + std::to_string(data.size()) +
+                                 " bytes)");
+        image.image.assign(data.begin() + std::ptrdiff_t(view.byteOffset),
+                           data.begin() + std::ptrdiff_t(view.byteOffset + view.byteLength));
+    }
 }
 
 std::string trim(std::string s) {
@@ -86,6 +119,7 @@ tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
                          "cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
     }
     if (!trim(warnings).empty()) warn(trim(warnings));
+    copy_buffer_view_images(model, path);
     return model;
 }
 

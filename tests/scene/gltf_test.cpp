@@ -4,6 +4,7 @@
 #include "scene_test_util.h"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 using namespace lantern;
@@ -160,6 +161,75 @@ TEST_CASE("gltf: the Stanford bunny", "[gltf][shared]") {
     check_near(s.materials[0].albedo, glm::vec3(0.8f));
     CHECK(s.background == glm::vec3(1.0f));
     check_framed(s, {-0.0946899f, 0.0329874f, -0.0618736f}, {0.0610091f, 0.187321f, 0.0587997f});
+}
+
+namespace {
+
+// A binary glTF: the 12-byte header, a JSON chunk and a BIN chunk, each padded to 4 bytes.
+std::string make_glb(std::string json, std::string bin) {
+    while (json.size() % 4) json += ' ';
+    while (bin.size() % 4) bin += '\0';
+    std::string out;
+    auto u32 = [&](uint32_t v) {
+        for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
+    };
+    out += "glTF";
+    u32(2);
+    u32(uint32_t(12 + 8 + json.size() + 8 + bin.size()));
+    u32(uint32_t(json.size()));
+    out += "JSON" + json;
+    u32(uint32_t(bin.size()));
+    out += std::string("BIN\0", 4) + bin;
+    return out;
+}
+
+// One triangle (three float positions at the start of the BIN chunk) and, when given, an
+// image stored in bufferView 1.
+std::string triangle_glb(const std::string& position_view, const std::string& image_view,
+                         size_t bin_bytes) {
+    std::string json = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                     "min": [0, 0, 0], "max": [1, 1, 0]}],
+      "buffers": [{"byteLength": )" + std::to_string(bin_bytes) + R"(}],
+      "bufferViews": [)" + position_view + (image_view.empty() ? "" : ", " + image_view) + "]" +
+                       (image_view.empty() ? "" : R"(, "images": [{"bufferView": 1, "mimeType": "image/png"}])") +
+                       "}";
+    std::string bin(bin_bytes, '\0');
+    const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::memcpy(bin.data(), corners, std::min(sizeof corners, bin.size()));
+    return make_glb(json, bin);
+}
+
+} // namespace
+
+TEST_CASE("gltf: a .glb whose image or accessor reaches past its data is refused, naming it",
+          "[gltf][errors]") {
+    const std::string dir = lantern::test::temp_dir("scene-glb-bounds");
+    const std::string positions = R"({"buffer": 0, "byteOffset": 0, "byteLength": 36})";
+    // The well-formed twin loads: the tests below differ from it by one number each.
+    write_file(dir + "/good.glb", triangle_glb(positions, R"({"buffer": 0, "byteOffset": 36, "byteLength": 12})", 48));
+    CHECK(load_scene_file(dir + "/good.glb").triangle_count() == 1);
+
+    // An image view past the BIN chunk: tinygltf hands over &data[offset] and the view's
+    // length unchecked; copying them read past the buffer (AddressSanitizer: READ of 69).
+    for (const char* view : {R"({"buffer": 0, "byteOffset": 36, "byteLength": 69})",
+                             R"({"buffer": 0, "byteOffset": 4000, "byteLength": 4})",
+                             R"({"buffer": 0, "byteOffset": 40, "byteLength": 4294967295})"}) {
+        INFO(view);
+        write_file(dir + "/image.glb", triangle_glb(positions, view, 48));
+        InputError e = expect_input_error([&] { load_scene_file(dir + "/image.glb"); });
+        CHECK(e.file == dir + "/image.glb");
+        CHECK(e.json_path == "images[0].bufferView");
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("reaches past the end of buffer 0 (48 bytes)"));
+    }
+    // An accessor past its view: three VEC3 floats need 36 bytes, the view has 24.
+    write_file(dir + "/accessor.glb",
+               triangle_glb(R"({"buffer": 0, "byteOffset": 0, "byteLength": 24})", "", 48));
+    InputError e = expect_input_error([&] { load_scene_file(dir + "/accessor.glb"); });
+    CHECK(e.json_path == "meshes[0].primitives[0].attributes.POSITION");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("does not fit in bufferView 0 of 24 bytes"));
 }
 
 TEST_CASE("gltf: broken files give InputErrors naming the file", "[gltf][errors]") {
