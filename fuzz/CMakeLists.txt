@@ -3,7 +3,7 @@
 # CMakeLists; only these executables link libFuzzer's main.
 function(lantern_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE lantern_render)
+  target_link_libraries(${name} PRIVATE lantern_render ${ARGN})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
@@ -11,3 +11,4 @@ endfunction()
 lantern_fuzzer(fuzz_scene_json)
 lantern_fuzzer(fuzz_gltf)
 lantern_fuzzer(fuzz_texture)
+lantern_fuzzer(fuzz_exr lantern_io)

@@ -1,7 +1,8 @@
 // Fuzzes glTF import (tinygltf plus our accessor and node checks) through the same entry
 // point `lantern render model.glb` uses. Any input must give a Scene or an InputError. The
 // input is written to a file because the importer reads files (and resolves external
-// buffers beside them).
+// buffers beside them). With LANTERN_FUZZ_VERBOSE set, each input's InputError (or "ok") is
+// printed, to check what a seed reaches.
 #include "core/error.h"
 #include "render/flat_scene.h"
 #include "scene/loader.h"
@@ -13,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -35,7 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         lantern::Scene scene = lantern::load_gltf_scene(path);
         lantern::flatten_scene(scene);
-    } catch (const lantern::InputError&) {
+        if (std::getenv("LANTERN_FUZZ_VERBOSE")) std::fprintf(stderr, "fuzz_gltf: ok\n");
+    } catch (const lantern::InputError& e) {
+        if (std::getenv("LANTERN_FUZZ_VERBOSE")) std::fprintf(stderr, "fuzz_gltf: %s\n", e.what());
     }
     return 0;
 }
