@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# A short libFuzzer run of the scene parser, glTF import and image-texture decoding, part
-# of CI (the README's test command runs it before ctest). Builds the fuzz targets with clang,
-# AddressSanitizer and coverage instrumentation in their own build directory, then fuzzes
-# each for a few seconds from a seed corpus: the scenes under scenes/, the test scenes and
-# models under tests/data/scenes/, the images under fuzz/seeds/texture/, and
-# fuzz/regressions/<target>/ (inputs that once crashed a target, kept so they never do again).
+# A short libFuzzer run of the scene parser, glTF import, image-texture decoding and the EXR
+# inputs of merge/assemble/diff, part of CI (the README's test command runs it before ctest).
+# Builds the fuzz targets with clang, AddressSanitizer and coverage instrumentation in their
+# own build directory, then fuzzes each for a few seconds from a seed corpus: the scenes
+# under scenes/, the test scenes and models under tests/data/scenes/, the images under
+# fuzz/seeds/texture/, the generated corpus under fuzz/corpus/<target>/ (fuzz/make_seeds.py),
+# and fuzz/regressions/<target>/ (inputs that once crashed a target, kept so they never do
+# again); tools/fuzz-seeds.sh gathers them.
 # Usage: tools/fuzz-smoke.sh [BUILD_DIR [SECONDS_PER_TARGET]]   (defaults: build-fuzz, 20)
 # Exits non-zero when a target crashes, leaks, hangs or runs out of memory; the input that
 # did it is kept under BUILD_DIR/fuzz-artifacts/.
@@ -22,7 +24,7 @@ command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generato
 CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-smoke-configure.log" 2>&1 ||
   { cat "$build/fuzz-smoke-configure.log" >&2; exit 1; }
-targets=(scene_json gltf texture)
+targets=(scene_json gltf texture exr)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-smoke-build.log" 2>&1 ||
   { tail -50 "$build/fuzz-smoke-build.log" >&2; exit 1; }
 
@@ -31,12 +33,8 @@ trap 'rm -rf "$work"' EXIT
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
 for target in "${targets[@]}"; do
-  mkdir -p "$work/$target"
-  [ -d "fuzz/regressions/$target" ] && find "fuzz/regressions/$target" -type f -exec cp {} "$work/$target/" \;
+  tools/fuzz-seeds.sh "$target" "$work/$target"
 done
-find scenes tests/data/scenes -name '*.json' -type f -exec cp {} "$work/scene_json/" \;
-find tests/data/scenes \( -name '*.gltf' -o -name '*.glb' \) -type f -exec cp {} "$work/gltf/" \;
-find fuzz/seeds/texture -type f -exec cp {} "$work/texture/" \;
 
 status=0
 passed=0
@@ -45,7 +43,7 @@ for target in "${targets[@]}"; do
   log="$work/$target.log"
   seeds=$(find "$work/$target" -type f | wc -l)
   dict=()
-  [ "$target" != texture ] && dict=(-dict=fuzz/scene.dict)
+  case $target in scene_json | gltf) dict=(-dict=fuzz/scene.dict) ;; esac
   # -rss_limit_mb catches inputs that make us allocate without bound; -timeout hangs.
   if "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       "${dict[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# A longer libFuzzer hunt than CI's tools/fuzz-smoke.sh, run by hand (not in CI): builds the
+# fuzz targets like fuzz-smoke, fuzzes each for SECONDS from a copy of its seeds
+# (tools/fuzz-seeds.sh), prints per target the executions, the final coverage (libFuzzer's
+# "cov:") and the crashes, and appends a row per target to the "Long runs" table of
+# fuzz/README.md. The committed corpus is left alone unless --merge is given: then the
+# inputs the run found that add coverage are minimised into fuzz/corpus/<target>/ with
+# libFuzzer's -merge=1 (commit them if they are worth keeping). A run stops at its first
+# crash, so "crashes" is 0 or 1; the input is kept under BUILD_DIR/fuzz-artifacts/.
+# Usage: tools/fuzz-long.sh [--merge] [--build DIR] SECONDS [TARGET...]
+#   TARGET: scene_json, gltf, texture, exr (default: all four); DIR defaults to build-fuzz.
+# Exits non-zero when a target crashes, leaks, hangs or runs out of memory.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+merge=0
+build=build-fuzz
+while [ $# -gt 0 ]; do
+  case $1 in
+    --merge) merge=1; shift ;;
+    --build) build=$2; shift 2 ;;
+    -h | --help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) break ;;
+  esac
+done
+if [ $# -lt 1 ] || ! [[ $1 =~ ^[0-9]+$ ]] || [ "$1" -eq 0 ]; then
+  echo "usage: tools/fuzz-long.sh [--merge] [--build DIR] SECONDS [TARGET...]" >&2
+  exit 2
+fi
+seconds=$1
+shift
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(scene_json gltf texture exr)
+for target in "${targets[@]}"; do
+  case $target in
+    scene_json | gltf | texture | exr) ;;
+    *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, texture, exr)" >&2; exit 2 ;;
+  esac
+done
+if ! command -v clang++ >/dev/null 2>&1; then
+  echo "fuzz-long: clang++ is missing (tools/setup.sh installs clang and libfuzzer-14-dev)" >&2
+  exit 1
+fi
+mkdir -p "$build"
+generator=()
+command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
+CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-long-configure.log" 2>&1 ||
+  { cat "$build/fuzz-long-configure.log" >&2; exit 1; }
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-long-build.log" 2>&1 ||
+  { tail -50 "$build/fuzz-long-build.log" >&2; exit 1; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+artifacts="$build/fuzz-artifacts"
+mkdir -p "$artifacts"
+readme=fuzz/README.md
+today=$(date -u +%Y-%m-%d)
+status=0
+rows=()
+for target in "${targets[@]}"; do
+  corpus="$work/$target"
+  tools/fuzz-seeds.sh "$target" "$corpus"
+  seeds=$(find "$corpus" -type f | wc -l)
+  log="$work/$target.log"
+  dict=()
+  case $target in scene_json | gltf) dict=(-dict=fuzz/scene.dict) ;; esac
+  before=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
+  echo "fuzz-long: fuzz_$target for ${seconds}s from $seeds seeds"
+  result=0
+  "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "${dict[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/long-$target-" \
+    "$corpus" >"$log" 2>&1 || result=$?
+  after=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
+  crashes=$((after - before))
+  [ $result -ne 0 ] && [ $crashes -eq 0 ] && crashes=1 # failed without leaving an input
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
+  runs=${runs:-?}
+  cov=${cov:-?}
+  echo "fuzz-long: fuzz_$target: $runs executions, coverage $cov edges, $crashes crash(es)"
+  if [ $result -ne 0 ]; then
+    status=1
+    echo "fuzz-long: fuzz_$target FAILED; its input is under $artifacts/" >&2
+    tail -60 "$log" >&2
+  elif [ $merge -eq 1 ]; then
+    mkdir -p "fuzz/corpus/$target"
+    n0=$(find "fuzz/corpus/$target" -type f | wc -l)
+    "$build/fuzz/fuzz_$target" -merge=1 -timeout=10 -rss_limit_mb=2048 \
+      "fuzz/corpus/$target" "$corpus" >"$work/$target-merge.log" 2>&1 ||
+      { tail -30 "$work/$target-merge.log" >&2; status=1; }
+    n1=$(find "fuzz/corpus/$target" -type f | wc -l)
+    echo "fuzz-long: fuzz_$target: merged $((n1 - n0)) new input(s) into fuzz/corpus/$target/"
+  fi
+  rows+=("| $today | $target | $seconds | $runs | $cov | $crashes |")
+done
+
+# The rows go after the last table row of the "Long runs" section (or start its table).
+if [ -f "$readme" ] && grep -q '^## Long runs' "$readme"; then
+  printf '%s\n' "${rows[@]}" >"$work/rows"
+  awk -v rows="$work/rows" '
+    function flush() { while ((getline line < rows) > 0) print line; done = 1 }
+    /^## / { if (in_section && !done) { if (!table) print "| date | target | seconds | executions | coverage | crashes |\n| --- | --- | ---: | ---: | ---: | ---: |"; flush() } in_section = ($0 ~ /^## Long runs/) }
+    in_section && /^\|/ { table = 1 }
+    in_section && table && !/^\|/ && !done { flush() }
+    { print }
+    END { if (in_section && !done) { if (!table) print "| date | target | seconds | executions | coverage | crashes |\n| --- | --- | ---: | ---: | ---: | ---: |"; flush() } }
+  ' "$readme" >"$work/readme" && cp "$work/readme" "$readme"
+  echo "fuzz-long: appended ${#rows[@]} row(s) to $readme"
+else
+  echo "fuzz-long: $readme has no '## Long runs' section; rows not recorded" >&2
+fi
+exit $status
