@@ -32,6 +32,17 @@ if(LANTERN_FUZZ)
   add_link_options(-fsanitize=address)
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the readers and the bad-input tests
+# (tools/sanitize-check.sh, part of CI): any report ends the process with an error. The
+# vptr check is off: it needs the typeinfo of every polymorphic class, and Debian's glslang
+# is built without RTTI.
+option(LANTERN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(LANTERN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(shaders)
