@@ -4,6 +4,7 @@
 // lattice with the lattice gradient as its gradient there, bounded, continuous, coherent at
 // short range and decorrelated beyond a cell; uniform, decorrelated unit gradients; and the
 // brick, wood and checker patterns at hand-computed points.
+#include "statistics.h"
 #include "shared/math/noise.h"
 
 #include <catch2/catch.hpp>
@@ -14,45 +15,16 @@
 
 using namespace lantern::shader;
 
+using lantern::test::chi_square_critical;
+using lantern::test::chi_square_uniform;
+using lantern::test::correlation;
+using lantern::test::decorrelation_bound;
+
 namespace {
 
 vec3 random_point(std::mt19937& rng, float extent) {
     std::uniform_real_distribution<float> d(-extent, extent);
     return vec3(d(rng), d(rng), d(rng));
-}
-
-double correlation(const std::vector<double>& x, const std::vector<double>& y) {
-    const double n = double(x.size());
-    double mx = 0.0, my = 0.0;
-    for (size_t i = 0; i < x.size(); ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= n;
-    my /= n;
-    double sxy = 0.0, sxx = 0.0, syy = 0.0;
-    for (size_t i = 0; i < x.size(); ++i) {
-        sxy += (x[i] - mx) * (y[i] - my);
-        sxx += (x[i] - mx) * (x[i] - mx);
-        syy += (y[i] - my) * (y[i] - my);
-    }
-    return sxy / std::sqrt(sxx * syy);
-}
-
-// |r| < 4.42/√n: an independent pair fails it with probability 1e-5 (r·√n ≈ N(0, 1)).
-double decorrelation_bound(size_t n) { return 4.42 / std::sqrt(double(n)); }
-
-double chi_square_uniform(const std::vector<int>& counts, double expected) {
-    double x2 = 0.0;
-    for (int c : counts) x2 += (c - expected) * (c - expected) / expected;
-    return x2;
-}
-
-// Wilson–Hilferty upper quantile of chi-square with k degrees of freedom at normal quantile z.
-double chi_square_critical(double k, double z) {
-    double a = 2.0 / (9.0 * k);
-    double c = 1.0 - a + z * std::sqrt(a);
-    return k * c * c * c;
 }
 
 double ease(double t) { return 3.0 * t * t - 2.0 * t * t * t; }

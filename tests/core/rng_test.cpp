@@ -3,6 +3,7 @@
 // independently: MurmurHash3's published test vectors, the Sobol generator matrix from
 // Lucas' theorem, hand-derived points of the concentric map, and statistics with a stated
 // significance (chi-square for uniformity, Pearson's r for decorrelation).
+#include "statistics.h"
 #include "shared/math/rng.h"
 #include "shared/math/sampling.h"
 #include "shared/math/sobol.h"
@@ -19,6 +20,11 @@
 
 using namespace lantern::shader;
 
+using lantern::test::chi_square_critical;
+using lantern::test::chi_square_uniform;
+using lantern::test::correlation;
+using lantern::test::decorrelation_bound;
+
 namespace {
 
 SampleKey key_of(uint pixel, uint sample, uint seed) {
@@ -29,44 +35,6 @@ SampleKey key_of(uint pixel, uint sample, uint seed) {
     k.pad = 0;
     return k;
 }
-
-// Pearson's chi-square statistic of counts against a uniform expectation.
-double chi_square_uniform(const std::vector<int>& counts, double expected) {
-    double x2 = 0.0;
-    for (int c : counts) x2 += (c - expected) * (c - expected) / expected;
-    return x2;
-}
-
-// Upper quantile of the chi-square distribution with k degrees of freedom at the standard
-// normal quantile z (Wilson–Hilferty; within 0.5% of the exact value for k >= 10).
-double chi_square_critical(double k, double z) {
-    double a = 2.0 / (9.0 * k);
-    double c = 1.0 - a + z * std::sqrt(a);
-    return k * c * c * c;
-}
-
-// Pearson's correlation coefficient of x and y.
-double correlation(const std::vector<double>& x, const std::vector<double>& y) {
-    const double n = double(x.size());
-    double mx = 0.0, my = 0.0;
-    for (size_t i = 0; i < x.size(); ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= n;
-    my /= n;
-    double sxy = 0.0, sxx = 0.0, syy = 0.0;
-    for (size_t i = 0; i < x.size(); ++i) {
-        sxy += (x[i] - mx) * (y[i] - my);
-        sxx += (x[i] - mx) * (x[i] - mx);
-        syy += (y[i] - my) * (y[i] - my);
-    }
-    return sxy / std::sqrt(sxx * syy);
-}
-
-// Under independence r·√n is close to a standard normal: |r| < 4.42/√n fails an
-// independent stream with probability 1e-5.
-double decorrelation_bound(size_t n) { return 4.42 / std::sqrt(double(n)); }
 
 // MurmurHash3_x86_32 (Appleby, SMHasher), written here from the published algorithm, with
 // the 32-bit finaliser as a parameter so that the shader's mix_bits can be put in its place.
