@@ -65,6 +65,13 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
             f.placement.frame_height != first.file.placement.frame_height)
             fail(in, "is " + size_text(f) + " but " + first.path + " is " + size_text(first.file) +
                          "; only renders of the same pixels merge");
+        const uint32_t fw = f.placement.frame_width ? f.placement.frame_width : f.rgb.width;
+        const uint32_t fh = f.placement.frame_height ? f.placement.frame_height : f.rgb.height;
+        if (f.placement.x < 0 || f.placement.y < 0 ||
+            int64_t(f.placement.x) + f.rgb.width > int64_t(fw) ||
+            int64_t(f.placement.y) + f.rgb.height > int64_t(fh) || fw > uint32_t(INT32_MAX) ||
+            fh > uint32_t(INT32_MAX))
+            fail(in, "its pixels (" + size_text(f) + ") reach outside its frame");
         if (!same_layout(f, first.file))
             fail(in, "has the channels " + layer_text(f.layers) + " but " + first.path + " has " +
                          layer_text(first.file.layers));

@@ -80,6 +80,13 @@ TEST_CASE("merge rejects renders that are not of the same pixels or lack a sampl
     NamedExr moved = render_like("e", 2, 2, 1, 8, 8);
     moved.file.placement = FramePlacement{4, 4, 2, 2};
     CHECK_THROWS_AS(merge_renders({render_like("a", 2, 2, 1, 8, 0), moved}, w), InputError);
+    // Two files alike whose pixels reach outside their frame (fuzz_exr found this: the merge
+    // was written, and write_exr threw std::invalid_argument, exit 1): refused as input.
+    for (FramePlacement outside : {FramePlacement{3, 3, 2, 0}, FramePlacement{4, 4, -1, 0}}) {
+        NamedExr a = render_like("a", 2, 2, 1, 8, 0), b = render_like("b", 2, 2, 1, 8, 8);
+        a.file.placement = b.file.placement = outside;
+        CHECK_THROWS_WITH(merge_renders({a, b}, w), Catch::Contains("reach outside its frame"));
+    }
 }
 
 namespace {
