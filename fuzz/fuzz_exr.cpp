@@ -70,9 +70,16 @@ void assemble_alone(const lantern::ExrFile& file, bool allow_gaps) {
     }
 }
 
+// The FLIP-like error costs about a thousand operations per pixel (its filters), which the
+// fuzzer's instrumentation makes slow: images beyond 2^16 pixels (the corpus holds 16x16
+// ones) get the other metrics only, so that a large but valid data window is not reported as
+// a hang.
+constexpr uint64_t kMaxFlipPixels = uint64_t(1) << 16;
+
 void diff_with_itself(const lantern::ExrFile& file) {
     lantern::compare_images(file.rgb, file.rgb);
-    lantern::flip_error(file.rgb, file.rgb);
+    if (uint64_t(file.rgb.width) * file.rgb.height <= kMaxFlipPixels)
+        lantern::flip_error(file.rgb, file.rgb);
 }
 
 } // namespace

@@ -24,7 +24,9 @@ command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generato
 CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-smoke-configure.log" 2>&1 ||
   { cat "$build/fuzz-smoke-configure.log" >&2; exit 1; }
-targets=(scene_json gltf texture exr)
+# fuzz_exr is new (about 10^5 executions so far, which found one bug, now fixed): it runs in
+# tools/fuzz-long.sh until a long run has shown it clean, then joins CI's smoke run here.
+targets=(scene_json gltf texture)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-smoke-build.log" 2>&1 ||
   { tail -50 "$build/fuzz-smoke-build.log" >&2; exit 1; }
 
