@@ -86,10 +86,7 @@ void diff_with_itself(const lantern::ExrFile& file) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string& path = input_path();
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) return 0;
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
+    if (!lantern::fuzz::write_input(path, data, size)) return 0;
     lantern::ExrFile file;
     try {
         file = lantern::read_exr(path);

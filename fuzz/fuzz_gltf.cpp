@@ -30,10 +30,7 @@ const std::string& input_path() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string& path = input_path();
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) return 0;
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
+    if (!lantern::fuzz::write_input(path, data, size)) return 0;
     try {
         lantern::Scene scene = lantern::load_gltf_scene(path);
         lantern::flatten_scene(scene);

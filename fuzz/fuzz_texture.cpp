@@ -32,10 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     else if (size >= 2 && data[0] == 0xff && data[1] == 0xd8)
         ext = ".jpg";
     const std::string path = input_path(ext);
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) return 0;
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
+    if (!lantern::fuzz::write_input(path, data, size)) return 0;
     try {
         lantern::load_image_texture(path, std::strcmp(ext, ".exr") != 0);
     } catch (const lantern::InputError&) {

@@ -36,18 +36,7 @@ for target in "${targets[@]}"; do
     *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, texture, exr)" >&2; exit 2 ;;
   esac
 done
-if ! command -v clang++ >/dev/null 2>&1; then
-  echo "fuzz-long: clang++ is missing (tools/setup.sh installs clang and libfuzzer-14-dev)" >&2
-  exit 1
-fi
-mkdir -p "$build"
-generator=()
-command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
-CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-long-configure.log" 2>&1 ||
-  { cat "$build/fuzz-long-configure.log" >&2; exit 1; }
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-long-build.log" 2>&1 ||
-  { tail -50 "$build/fuzz-long-build.log" >&2; exit 1; }
+tools/fuzz-build.sh "$build" fuzz-long "${targets[@]}"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -14,21 +14,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-20}
-if ! command -v clang++ >/dev/null 2>&1; then
-  echo "fuzz-smoke: clang++ is missing (tools/setup.sh installs clang and libfuzzer-14-dev)" >&2
-  exit 1
-fi
-mkdir -p "$build"
-generator=()
-command -v ninja >/dev/null 2>&1 && [ ! -f "$build/CMakeCache.txt" ] && generator=(-G Ninja)
-CC=clang CXX=clang++ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLANTERN_FUZZ=ON -DLANTERN_BUILD_TESTS=OFF >"$build/fuzz-smoke-configure.log" 2>&1 ||
-  { cat "$build/fuzz-smoke-configure.log" >&2; exit 1; }
 # fuzz_exr is new (about 10^5 executions so far, which found one bug, now fixed): it runs in
 # tools/fuzz-long.sh until a long run has shown it clean, then joins CI's smoke run here.
 targets=(scene_json gltf texture)
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-smoke-build.log" 2>&1 ||
-  { tail -50 "$build/fuzz-smoke-build.log" >&2; exit 1; }
+tools/fuzz-build.sh "$build" fuzz-smoke "${targets[@]}"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
