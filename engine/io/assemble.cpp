@@ -1,6 +1,7 @@
 #include "io/assemble.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 #include <algorithm>
 
@@ -29,6 +30,15 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
         first.file.placement.frame_width ? first.file.placement.frame_width : first.file.rgb.width;
     const uint32_t fh = first.file.placement.frame_height ? first.file.placement.frame_height
                                                           : first.file.rgb.height;
+    // The frame's pixels (RGB and every layer's channels) and who covers each of them, before
+    // they are allocated: a part may declare a frame far larger than itself.
+    size_t channels = 3;
+    for (const ImageLayer& l : first.file.layers)
+        channels += l.channels.size();
+    check_memory_budget(uint64_t(fw) * fh * (channels * sizeof(float) + sizeof(int)),
+                        "assembling its " + std::to_string(fw) + "x" + std::to_string(fh) +
+                            " frame",
+                        first.path);
     ExrFile out;
     out.meta = first.file.meta;
     out.rgb = make_image(fw, fh);

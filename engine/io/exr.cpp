@@ -1,6 +1,7 @@
 #include "io/exr.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "io/atomic_file.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -329,6 +330,13 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
     out.placement.frame_height = uint32_t(frame_h);
     out.placement.x = int32_t(offset_x);
     out.placement.y = int32_t(offset_y);
+    size_t channels = 3;
+    for (const auto& group : groups)
+        channels += group.second.channels.size();
+    check_memory_budget(uint64_t(width) * uint64_t(height) * channels * float_size,
+                        "reading its " + std::to_string(width) + "x" + std::to_string(height) +
+                            " data window of " + std::to_string(channels) + " channels",
+                        path);
     out.rgb = make_image(uint32_t(width), uint32_t(height));
     Imf::FrameBuffer frame;
     const size_t rgb_row = 3 * float_size * size_t(width);

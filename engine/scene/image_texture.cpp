@@ -1,6 +1,7 @@
 #include "scene/image_texture.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "io/exr.h"
 #include "scene/file.h"
 
@@ -30,6 +31,26 @@ void check_size(long long width, long long height, const std::string& file,
                              ", larger than textures may be (" + std::to_string(max_texture_size) +
                              " pixels per side, " + std::to_string(max_texture_pixels) +
                              " pixels in all)");
+    // The decoder's 8- or 16-bit RGBA and the float texels made from it.
+    check_memory_budget(uint64_t(width) * uint64_t(height) * (8 + sizeof(glm::vec4)),
+                        "decoding the " + std::to_string(width) + "×" + std::to_string(height) +
+                            " image",
+                        file, where);
+}
+
+// A PNG's size from its IHDR chunk, which stb_image reports only as "unknown image type"
+// when the size is beyond what it decodes; false when the bytes do not start like a PNG.
+bool png_header_size(const unsigned char* bytes, size_t size, long long& width, long long& height) {
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size < 24 || std::memcmp(bytes, signature, 8) != 0 || std::memcmp(bytes + 12, "IHDR", 4) != 0)
+        return false;
+    auto be32 = [&](size_t at) {
+        return (uint32_t(bytes[at]) << 24) | (uint32_t(bytes[at + 1]) << 16) |
+               (uint32_t(bytes[at + 2]) << 8) | uint32_t(bytes[at + 3]);
+    };
+    width = be32(16);
+    height = be32(20);
+    return true;
 }
 
 // 8- or 16-bit RGBA as stb_image decodes it (through tinygltf) to linear floats.
@@ -125,6 +146,8 @@ Texture decode_image_texture(const unsigned char* bytes, size_t size, bool srgb,
         throw InputError(file, where, 0, 0, "image data is too large (over 2 GiB)");
     // Check the size from the header before decoding, so a hostile header cannot make the
     // decoder allocate gigabytes.
+    long long png_w = 0, png_h = 0;
+    if (png_header_size(bytes, size, png_w, png_h)) check_size(png_w, png_h, file, where);
     int w = 0, h = 0, comp = 0;
     if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp))
         throw InputError(file, where, 0, 0,

@@ -1,6 +1,7 @@
 #include "scene/json.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 #include <cctype>
 #include <charconv>
@@ -89,7 +90,10 @@ std::string hex4(uint32_t v) {
 
 class Parser {
   public:
-    Parser(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+    Parser(const std::string& text, const std::string& source)
+        : text_(text), source_(source), budget_(memory_budget()) {
+        charge(text.size());
+    }
 
     JsonValue parse_document() {
         // A BOM is not JSON, but editors on some platforms add one; it carries no meaning.
@@ -108,6 +112,28 @@ class Parser {
     size_t pos_ = 0;
     int line_ = 1;
     int column_ = 1;
+    // The document's bytes in memory: its text, its strings and the capacity of its arrays
+    // and member lists, charged as they grow, so that a huge document is refused before it
+    // outgrows the memory budget (core/memory_budget.h).
+    const uint64_t budget_;
+    uint64_t used_ = 0;
+
+    void charge(uint64_t bytes) {
+        used_ += bytes;
+        if (used_ > budget_)
+            fail("the document needs more than the memory budget of " + format_bytes(budget_) +
+                 " to read (" + memory_budget_source() + ")");
+    }
+    // Makes room for one more element, charging the growth before it is allocated.
+    template <class T> void reserve_one_more(std::vector<T>& v) {
+        if (v.size() < v.capacity()) return;
+        const size_t next = v.capacity() ? 2 * v.capacity() : 1;
+        charge((next - v.capacity()) * sizeof(T));
+        v.reserve(next);
+    }
+    void charge_string(const std::string& s) {
+        if (s.capacity() > 15) charge(s.capacity() + 1); // beyond the small-string buffer
+    }
 
     bool at_end() const { return pos_ >= text_.size(); }
     char peek() const { return at_end() ? '\0' : text_[pos_]; }
@@ -170,6 +196,7 @@ class Parser {
         } else if (c == '"') {
             value.type = JsonType::string;
             value.string = parse_string();
+            charge_string(value.string);
         } else if (c == '-' || is_digit(c)) {
             value.type = JsonType::number;
             value.number = parse_number();
@@ -226,6 +253,8 @@ class Parser {
             member.line = line_;
             member.column = column_;
             member.key = parse_string();
+            charge_string(member.key);
+            charge(member.key.size() + 48); // its entry in `seen` while the object is read
             auto [it, inserted] = seen.emplace(member.key, value.members.size());
             if (!inserted) {
                 const JsonMember& first = value.members[it->second];
@@ -239,6 +268,7 @@ class Parser {
             advance();
             skip_whitespace();
             member.value = parse_value(depth);
+            reserve_one_more(value.members);
             value.members.push_back(std::move(member));
             skip_whitespace();
             if (peek() == ',' && !at_end()) {
@@ -266,7 +296,9 @@ class Parser {
         for (;;) {
             char c = peek();
             if (c == ']' && !at_end()) fail("expected a value but found ']' (trailing comma?)");
-            value.items.push_back(parse_value(depth));
+            JsonValue item = parse_value(depth);
+            reserve_one_more(value.items);
+            value.items.push_back(std::move(item));
             skip_whitespace();
             if (peek() == ',' && !at_end()) {
                 advance();

@@ -33,6 +33,13 @@ class SdfReader {
         JsonField type = f.get("type");
         const std::string& t = type.as_string();
         uint32_t index = uint32_t(object_.nodes.size());
+        size_t in_scene = object_.nodes.size();
+        for (const SdfObject& o : scene_.sdf_objects)
+            in_scene += o.nodes.size();
+        if (in_scene >= max_sdf_nodes)
+            f.fail("more than " + std::to_string(max_sdf_nodes) +
+                   " SDF nodes in the scene: each node is compiled into the scene's kernel "
+                   "at every place it evaluates the field (docs/sdf.md, \"Limits\")");
         object_.nodes.emplace_back();
         SdfNode n;
         n.material = inherited_material;

@@ -64,6 +64,14 @@ struct SdfNode {
 
 enum class SdfNormals : uint32_t { tetrahedron = 0, central = 1 }; // shared/integrators/sphere_trace.h
 
+// The most SDF nodes a scene may hold, over all its objects. Each object's tree is compiled
+// into the scene's kernel as straight-line code, and the driver inlines it at every place the
+// kernel evaluates a field (the march, the normal, shadows, AO): on lavapipe a node costs
+// about 40 MB and 0.6 s of pipeline compilation (measured: 30 nodes 1.8 GB and 19 s, 100
+// nodes 4.5 GB and 70 s, 1000 nodes past 24 GB), so a larger tree is refused when it is read
+// rather than left to exhaust the machine's memory while the kernel compiles.
+constexpr uint32_t max_sdf_nodes = 64;
+
 struct SdfObject {
     std::string name;
     std::vector<SdfNode> nodes;

@@ -9,25 +9,44 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <cerrno>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace lantern::test {
 
 RunResult run_lantern(const std::string& args, const std::string& env) {
-    std::string cmd =
-        env + (env.empty() ? "" : " ") + "\"" + LANTERN_CLI_PATH + "\" " + args + " 2>&1";
+    // "exec" so that the shell becomes lantern and wait4 reports lantern's own peak memory.
+    const std::string cmd = env + (env.empty() ? "" : " ") + "exec \"" + LANTERN_CLI_PATH +
+                            "\" " + args + " 2>&1";
     RunResult r;
     auto t0 = std::chrono::steady_clock::now();
-    FILE* pipe = popen(cmd.c_str(), "r");
-    REQUIRE(pipe != nullptr);
+    int fds[2];
+    REQUIRE(pipe(fds) == 0);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        dup2(fds[1], STDOUT_FILENO);
+        close(fds[0]);
+        close(fds[1]);
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    close(fds[1]);
     std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.output.append(buf.data(), n);
-    int status = pclose(pipe);
+    ssize_t n;
+    while ((n = read(fds[0], buf.data(), buf.size())) > 0 || (n < 0 && errno == EINTR))
+        if (n > 0) r.output.append(buf.data(), size_t(n));
+    close(fds[0]);
+    int status = 0;
+    rusage usage{};
+    while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+    }
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.max_rss_kib = usage.ru_maxrss;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -11,6 +11,7 @@ struct RunResult {
     int exit_code = -1;
     std::string output; // stdout and stderr together
     double seconds = 0.0;
+    long max_rss_kib = 0; // the run's peak resident memory (the shell exec's lantern)
 };
 
 // Runs `lantern <args>` through the shell (so `args` may quote paths); `env` is put in
