@@ -14,7 +14,7 @@
 #include "io/flip.h"
 #include "io/merge.h"
 
-#include "scratch_dir.h"
+#include "fuzz_support.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -58,9 +58,8 @@ void merge_with_itself(const lantern::ExrFile& file) {
     }
 }
 
-void assemble_alone(const lantern::ExrFile& file, bool allow_gaps) {
+void assemble_alone(const std::vector<lantern::NamedExr>& parts, bool allow_gaps) {
     std::vector<std::string> warnings;
-    const std::vector<lantern::NamedExr> parts = {{"part.exr", file}};
     try {
         const lantern::ExrFile frame = lantern::assemble_parts(parts, allow_gaps, warnings);
         lantern::write_exr(output_path(), frame.rgb, frame.layers, frame.meta);
@@ -95,9 +94,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         report("read", e.what());
         return 0;
     }
-    merge_with_itself(file);
-    assemble_alone(file, false);
-    assemble_alone(file, true);
     diff_with_itself(file);
+    merge_with_itself(file);
+    const std::vector<lantern::NamedExr> alone = {{"part.exr", std::move(file)}};
+    assemble_alone(alone, false);
+    assemble_alone(alone, true);
     return 0;
 }

@@ -6,6 +6,8 @@
 #include "render/flat_scene.h"
 #include "scene/loader.h"
 
+#include "fuzz_support.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "scratch_dir.h"
+#include "fuzz_support.h"
 
 #include <cstddef>
 #include <cstdint>

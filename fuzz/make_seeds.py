@@ -583,6 +583,70 @@ def as_gltf_embedded(doc, b):
     return as_gltf(doc)
 
 
+# --------------------------------------------------------------------------------------
+# SDF scenes for fuzz_sdf: every node kind, with transforms, materials, smooth operators,
+# both Bezier methods, bounds and both normal estimates, a few nodes per scene so that the
+# mutations stay far below the node limit.
+
+def sdf_scene(objects):
+    doc = {"camera": {"position": [0, 1, -4], "look_at": [0, 0, 0]},
+           "film": {"width": 8, "height": 8, "spp": 1},
+           "integrator": {"type": "whitted"},
+           "materials": {"a": {"type": "diffuse", "albedo": [0.7, 0.6, 0.5]},
+                         "b": {"type": "mirror"}, "c": {"type": "glass"}},
+           "sdf": objects}
+    return json.dumps(doc, indent=1).encode()
+
+
+def sdf_seeds():
+    leaf = {
+        "sphere": {"radius": 0.5},
+        "box": {"half_size": [0.4, 0.3, 0.2]},
+        "rounded_box": {"half_size": [0.4, 0.3, 0.2], "radius": 0.05},
+        "cylinder": {"radius": 0.2},
+        "capped_cylinder": {"radius": 0.2, "half_height": 0.6},
+        "torus": {"major_radius": 0.6, "minor_radius": 0.15},
+        "capsule": {"a": [-0.5, 0, 0], "b": [0.5, 0, 0], "radius": 0.1},
+        "cone": {"radius": 0.4, "height": 0.8},
+        "plane": {"normal": [0, 1, 0], "offset": 0.5},
+        "ellipsoid": {"radii": [0.5, 0.3, 0.4]},
+        "octahedron": {"size": 0.5},
+    }
+    unbounded = {"cylinder", "plane"}
+    seeds = {}
+    for kind, params in leaf.items():
+        obj = {"material": "a", "root": dict({"type": kind}, **params)}
+        if kind in unbounded:
+            obj["bounds"] = {"min": [-1, -1, -1], "max": [1, 1, 1]}
+        seeds["sdf-leaf-%s.json" % kind.replace("_", "-")] = sdf_scene([obj])
+    sphere = {"type": "sphere", "radius": 0.3}
+    boxed = {"type": "box", "half_size": [0.3, 0.3, 0.3],
+             "transform": {"translate": [0.2, 0, 0], "rotate": [0, 30, 0]}}
+    for op in ("union", "intersection", "difference"):
+        seeds["sdf-%s.json" % op] = sdf_scene(
+            [{"material": "a", "root": {"type": op, "children": [sphere, dict(boxed, material="b")]}}])
+        seeds["sdf-smooth-%s.json" % op] = sdf_scene(
+            [{"material": "a", "normals": "central",
+              "root": {"type": "smooth_" + op, "radius": 0.1, "children": [sphere, boxed]}}])
+    unary = {
+        "twist": {"rate": 1.5}, "bend": {"rate": 0.5}, "round": {"radius": 0.05},
+        "onion": {"thickness": 0.02}, "displace": {"amplitude": 0.05, "frequency": 4},
+        "repeat": {"period": [1, 0, 1]}, "repeat_limited": {"period": [0.8, 0, 0], "copies": [2, 0, 0]},
+    }
+    for op, params in unary.items():
+        obj = {"material": "a", "root": dict({"type": op, "child": boxed}, **params)}
+        if op == "repeat":
+            obj["bounds"] = {"min": [-2, -1, -2], "max": [2, 1, 2]}
+        seeds["sdf-%s.json" % op.replace("_", "-")] = sdf_scene([obj])
+    curve = [[-1, 0, 0], [-0.3, 1, 0], [0.3, -1, 0], [1, 0, 0]]
+    seeds["sdf-bezier.json"] = sdf_scene([
+        {"material": "a", "root": {"type": "bezier", "points": curve, "radius": 0.1, "segments": 12}},
+        {"material": "b", "lipschitz": 1.5, "root": {"type": "bezier", "points": curve, "radius": 0.05,
+                                                    "method": "adaptive", "max_depth": 5, "flatness": 0.01,
+                                                    "transform": {"scale": [1, 2, 1]}}}])
+    return seeds
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "corpus")
     exrs = exr_seeds()
@@ -593,7 +657,7 @@ def main():
         print("make_seeds: cjpeg not found; JPEG seeds left as they are", file=sys.stderr)
     else:
         texture.update(jpegs)
-    corpora = {"gltf": gltf_seeds(), "texture": texture, "exr": exrs}
+    corpora = {"gltf": gltf_seeds(), "texture": texture, "exr": exrs, "sdf": sdf_seeds()}
     for target, seeds in corpora.items():
         for name, data in sorted(seeds.items()):
             write(os.path.join(out, target, name), data)

@@ -7,36 +7,49 @@
 # inputs the run found that add coverage are minimised into fuzz/corpus/<target>/ with
 # libFuzzer's -merge=1 (commit them if they are worth keeping). A run stops at its first
 # crash, so "crashes" is 0 or 1; the input is kept under BUILD_DIR/fuzz-artifacts/.
-# Usage: tools/fuzz-long.sh [--merge] [--build DIR] SECONDS [TARGET...]
-#   TARGET: scene_json, gltf, texture, exr (default: all four); DIR defaults to build-fuzz.
+# With --runs N a target stops after N executions (or SECONDS, whichever comes first), and
+# the table records the seconds it took. --no-build fuzzes with the binaries already in
+# BUILD_DIR/fuzz/ (a copy, say, so that builds in the meantime do not replace them).
+# Inputs are written under $TMPDIR, /dev/shm when TMPDIR is unset and /dev/shm exists.
+# Usage: tools/fuzz-long.sh [--merge] [--build DIR] [--runs N] [--no-build] SECONDS [TARGET...]
+#   TARGET: scene_json, gltf, texture, exr, sdf (default: all five); DIR defaults to build-fuzz.
 # Exits non-zero when a target crashes, leaks, hangs or runs out of memory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 merge=0
 build=build-fuzz
+runs_limit=()
+do_build=1
 while [ $# -gt 0 ]; do
   case $1 in
     --merge) merge=1; shift ;;
     --build) build=$2; shift 2 ;;
-    -h | --help) sed -n '2,12p' "$0"; exit 0 ;;
+    --runs)
+      [[ ${2:-} =~ ^[0-9]+$ ]] || { echo "fuzz-long: --runs needs a number" >&2; exit 2; }
+      runs_limit=(-runs="$2"); shift 2 ;;
+    --no-build) do_build=0; shift ;;
+    -h | --help) sed -n '2,17p' "$0"; exit 0 ;;
     *) break ;;
   esac
 done
 if [ $# -lt 1 ] || ! [[ $1 =~ ^[0-9]+$ ]] || [ "$1" -eq 0 ]; then
-  echo "usage: tools/fuzz-long.sh [--merge] [--build DIR] SECONDS [TARGET...]" >&2
+  echo "usage: tools/fuzz-long.sh [--merge] [--build DIR] [--runs N] [--no-build] SECONDS [TARGET...]" >&2
   exit 2
 fi
 seconds=$1
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scene_json gltf texture exr)
+[ ${#targets[@]} -eq 0 ] && targets=(scene_json gltf texture exr sdf)
 for target in "${targets[@]}"; do
   case $target in
-    scene_json | gltf | texture | exr) ;;
-    *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, texture, exr)" >&2; exit 2 ;;
+    scene_json | gltf | texture | exr | sdf) ;;
+    *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, texture, exr, sdf)" >&2; exit 2 ;;
   esac
 done
-tools/fuzz-build.sh "$build" fuzz-long "${targets[@]}"
+if [ $do_build -eq 1 ]; then
+  tools/fuzz-build.sh "$build" fuzz-long "${targets[@]}"
+fi
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -52,13 +65,15 @@ for target in "${targets[@]}"; do
   seeds=$(find "$corpus" -type f | wc -l)
   log="$work/$target.log"
   dict=()
-  case $target in scene_json | gltf) dict=(-dict=fuzz/scene.dict) ;; esac
+  case $target in scene_json | gltf | sdf) dict=(-dict=fuzz/scene.dict) ;; esac
   before=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
   echo "fuzz-long: fuzz_$target for ${seconds}s from $seeds seeds"
   result=0
-  "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  started=$(date +%s)
+  "$build/fuzz/fuzz_$target" -max_total_time="$seconds" "${runs_limit[@]}" -timeout=10 -rss_limit_mb=2048 \
     "${dict[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/long-$target-" \
     "$corpus" >"$log" 2>&1 || result=$?
+  took=$(($(date +%s) - started))
   after=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
   crashes=$((after - before))
   [ $result -ne 0 ] && [ $crashes -eq 0 ] && crashes=1 # failed without leaving an input
@@ -66,7 +81,7 @@ for target in "${targets[@]}"; do
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
   runs=${runs:-?}
   cov=${cov:-?}
-  echo "fuzz-long: fuzz_$target: $runs executions, coverage $cov edges, $crashes crash(es)"
+  echo "fuzz-long: fuzz_$target: $runs executions in ${took}s, coverage $cov edges, $crashes crash(es)"
   if [ $result -ne 0 ]; then
     status=1
     echo "fuzz-long: fuzz_$target FAILED; its input is under $artifacts/" >&2
@@ -80,7 +95,7 @@ for target in "${targets[@]}"; do
     n1=$(find "fuzz/corpus/$target" -type f | wc -l)
     echo "fuzz-long: fuzz_$target: merged $((n1 - n0)) new input(s) into fuzz/corpus/$target/"
   fi
-  rows+=("| $today | $target | $seconds | $runs | $cov | $crashes |")
+  rows+=("| $today | $target | $took | $runs | $cov | $crashes |")
 done
 
 # The rows go after the last table row of the "Long runs" section (or start its table).

@@ -162,6 +162,12 @@ class HeaderScan {
         if (bytes > std::max(double(int64_t(256) << 20), 1024.0 * double(size_)))
             fail("a data window of " + std::to_string(window_pixels_) + " pixels in a file of " +
                  std::to_string(size_) + " bytes");
+        // OpenEXR's own line and compressor buffers scale with it too, so the budget is
+        // checked here, before an InputFile is opened, as well as where read_exr allocates.
+        check_memory_budget(uint64_t(bytes),
+                            "reading its data window of " + std::to_string(window_pixels_) +
+                                " pixels",
+                            path_);
         // Tile offset tables hold 8 bytes per tile of every level.
         if (tile_w_ > 0 && tile_h_ > 0 &&
             window_pixels_ / (tile_w_ * tile_h_) * levels_ > (int64_t(1) << 22))

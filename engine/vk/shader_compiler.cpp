@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <deque>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -186,8 +187,21 @@ void write_cached(const std::string& dir, const std::string& file,
 }
 
 std::mutex compiler_mutex;
+// The in-process cache keeps the most recent kernels only: a render compiles a handful, and
+// a process that compiles without end (a fuzzer, a long bench over many scenes) must not
+// keep every one.
+constexpr size_t kMemoryCacheEntries = 64;
 std::map<std::string, std::vector<uint32_t>> memory_cache;
+std::deque<std::string> memory_cache_order; // oldest first
 ShaderCompilerStats stats;
+
+void remember(const std::string& key, const std::vector<uint32_t>& words) {
+    if (memory_cache.emplace(key, words).second) memory_cache_order.push_back(key);
+    while (memory_cache_order.size() > kMemoryCacheEntries) {
+        memory_cache.erase(memory_cache_order.front());
+        memory_cache_order.pop_front();
+    }
+}
 
 } // namespace
 
@@ -224,7 +238,7 @@ std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
         ++stats.compiled;
         if (!file.empty()) write_cached(dir, file, words);
     }
-    memory_cache[key] = words;
+    remember(key, words);
     return words;
 }
 

@@ -6,7 +6,7 @@
 // a kernel compiled here without replacements is the kernel embedded as SPIR-V.
 //
 // Results are cached by a hash of the embedded tree, the kernel path and the replaced files:
-// in memory for the process and on disk in $LANTERN_SHADER_CACHE, else
+// in memory for the process (the 64 most recent) and on disk in $LANTERN_SHADER_CACHE, else
 // $XDG_CACHE_HOME/lantern/spirv, else $HOME/.cache/lantern/spirv ("off" disables the disk
 // cache; a cache directory that cannot be written is skipped silently).
 #pragma once

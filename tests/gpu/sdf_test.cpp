@@ -1,5 +1,5 @@
 // SDF objects on the GPU: the generated GLSL of whole trees against the CPU evaluator at
-// random points (a test kernel compiled at load time with the scene's functions), and the
+// random points (kernels/sdf_eval.comp compiled at load time with the scene's functions), and the
 // demo scenes rendered by the GPU against Embree.
 #include "gpu_support.h"
 #include "render_support.h"
@@ -23,22 +23,6 @@ using namespace lantern;
 
 namespace {
 
-const char* eval_kernel = R"(#version 460
-#extension GL_GOOGLE_include_directive : require
-#include "generated/sdf_scene.glsl"
-layout(local_size_x = 64) in;
-// In: xyz the point. Out: x the field, y the material bits, z the safe step.
-layout(std430, binding = 0) buffer Points { vec4 points[]; };
-layout(push_constant) uniform Push { uint count; uint object; } push;
-void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= push.count) return;
-    uint m;
-    vec3 p = points[i].xyz;
-    float d = sdf_object_field(push.object, p, m);
-    points[i] = vec4(d, uintBitsToFloat(m), sdf_object_distance(push.object, p), 0.0);
-}
-)";
 
 // Every node kind, with transforms (a non-uniform scale among them) and materials.
 const char* every_node = R"({
@@ -77,8 +61,7 @@ TEST_CASE("sdf trees: the generated GLSL computes the CPU evaluator's field", "[
     Scene scene = load_scene_json(every_node, "every-node.json", "");
     REQUIRE(scene.sdf_objects.size() == 2);
     std::vector<uint32_t> spirv = vk::compile_kernel(
-        "test/sdf_eval.comp", {{"test/sdf_eval.comp", eval_kernel},
-                               {sdf::kGeneratedInclude, sdf::scene_glsl(scene.sdf_objects)}});
+        "kernels/sdf_eval.comp", {{sdf::kGeneratedInclude, sdf::scene_glsl(scene.sdf_objects)}});
     vk::ComputePipeline pipeline(ctx, spirv.data(), spirv.size() * sizeof(uint32_t), 1,
                                  2 * sizeof(uint32_t), "sdf_eval");
     const uint32_t count = 10000;

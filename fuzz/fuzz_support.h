@@ -1,6 +1,9 @@
-// A folder under the system temp dir for one fuzzer process's input files (the readers take
-// paths), removed with what is in it when the process exits, and the write of an input.
+// What every fuzz target shares: the memory budget it runs under, a folder under the system
+// temp dir for one fuzzer process's input files (the readers take paths), removed with what
+// is in it when the process exits, and the write of an input.
 #pragma once
+
+#include "core/memory_budget.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +14,14 @@
 #include <unistd.h>
 
 namespace lantern::fuzz {
+
+// The readers refuse what would need more than this (core/memory_budget.h), far inside the
+// 2 GiB libFuzzer's -rss_limit_mb allows: a header that claims a large image costs one failed
+// check rather than megabytes of page faults per execution (at 64 MiB, fuzz_texture ran at
+// 380 executions a second and fuzz_exr at 1100, most of it clearing and copying pages).
+// Every seed is a few KB and decodes to a few tens of KB.
+constexpr uint64_t kFuzzMemoryBudget = uint64_t(1) << 20;
+
 
 class ScratchDir {
   public:
@@ -40,3 +51,10 @@ inline bool write_input(const std::string& path, const uint8_t* data, size_t siz
 }
 
 } // namespace lantern::fuzz
+
+// libFuzzer calls this once before the first input; each target includes this header from
+// its one source file.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    lantern::set_memory_budget(lantern::fuzz::kFuzzMemoryBudget);
+    return 0;
+}
