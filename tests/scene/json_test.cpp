@@ -1,3 +1,4 @@
+#include "core/memory_budget.h"
 #include "scene/json.h"
 
 #include "scene_test_util.h"
@@ -154,4 +155,31 @@ TEST_CASE("json: hostile nesting is an error, not a stack overflow", "[json][err
     // Reasonable depth is fine.
     std::string ok = std::string(100, '[') + std::string(100, ']');
     CHECK(parse(ok).is_array());
+}
+
+TEST_CASE("json: a document that would outgrow the memory budget is refused where it does",
+          "[json]") {
+    // 20000 numbers: 20000 values of sizeof(JsonValue) in the array, doubled as it grows.
+    std::string text = "[";
+    for (int i = 0; i < 20000; ++i)
+        text += i ? ",1" : "1";
+    text += "]";
+    set_memory_budget(uint64_t(1) << 20); // 1 MiB: far less than the array needs
+    try {
+        parse_json(text, "big.json");
+        FAIL("no refusal");
+    } catch (const InputError& e) {
+        INFO(e.what());
+        CHECK(e.file == "big.json");
+        CHECK(e.line == 1);
+        // It stops near where 1 MiB runs out (about 1 MiB / sizeof(JsonValue) values, less
+        // the doubling), not at the end.
+        CHECK(e.column > 1000);
+        CHECK(e.column < 2 * int(((1u << 20) / sizeof(JsonValue))) + 2);
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("memory budget of 1.0 MiB"));
+    }
+    // The same document within a budget that holds it.
+    set_memory_budget(uint64_t(16) << 20);
+    CHECK(parse_json(text, "big.json").items.size() == 20000);
+    set_memory_budget(0);
 }

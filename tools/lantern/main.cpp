@@ -9,6 +9,12 @@ int main(int argc, char** argv) {
                  "Embree CPU reference.\nExit codes: 0 success, 1 device or internal error, "
                  "2 bad input (scene, model, image, option), 3 `diff` over its threshold, "
                  "130 interrupted (the image so far is written)."};
+    app.footer("Environment: LANTERN_DEVICE picks the Vulkan device, LANTERN_VALIDATION=1 turns on "
+               "the validation layer, LANTERN_SHADER_CACHE=DIR|off places or disables the "
+               "compiled-kernel cache, LANTERN_MEMORY_BUDGET=SIZE (512M, 4G; default a quarter "
+               "of this machine's memory) is the most an input may make Lantern allocate: "
+               "larger scene documents, images, EXR data windows and assembled frames are "
+               "refused (exit 2).");
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Print the help of every subcommand");
     lantern::cli::CliArgs args;
