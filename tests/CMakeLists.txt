@@ -3,8 +3,9 @@ include(Catch)
 
 # One test executable per engine module (tests/<module>/*.cpp), sharing a Catch2 main and
 # the helpers in support.h.
-add_library(lantern_test_main STATIC main.cpp support.cpp)
+add_library(lantern_test_main STATIC main.cpp support.cpp image_fixtures.cpp)
 target_link_libraries(lantern_test_main PUBLIC Catch2::Catch2 lantern_core)
+target_include_directories(lantern_test_main PRIVATE /usr/include/stb) # stb_image_write
 target_include_directories(lantern_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(lantern_test_main PUBLIC
   LANTERN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -48,7 +49,6 @@ endfunction()
 
 lantern_test(core lantern_core lantern_render)
 lantern_test(scene lantern_render)
-target_include_directories(test_scene PRIVATE /usr/include/stb) # stb_image_write for fixtures
 lantern_test(io lantern_io)
 lantern_test(bvh lantern_bvh lantern_cpu lantern_experiments)
 lantern_test(gpu lantern_test_render)

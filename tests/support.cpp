@@ -6,6 +6,8 @@
 #include <mutex>
 #include <vector>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -58,6 +60,16 @@ std::string temp_dir(const std::string& tag) {
     std::lock_guard<std::mutex> lock(dirs.mutex);
     dirs.made.push_back(p);
     return p.string();
+}
+
+void write_file(const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 } // namespace lantern::test

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace lantern::test {
@@ -16,6 +17,10 @@ std::string shared_data_path(const std::string& relative);
 // A fresh, empty directory under the system temp dir, removed with its contents when the
 // test process exits (unless LANTERN_KEEP_TEST_FILES=1).
 std::string temp_dir(const std::string& tag);
+
+// A file's bytes replaced by `bytes`, and a file's bytes ("" when it cannot be read).
+void write_file(const std::filesystem::path& path, const std::string& bytes);
+std::string read_file(const std::filesystem::path& path);
 
 } // namespace lantern::test
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# A short libFuzzer run of the scene parser, glTF import, image-texture decoding and the EXR
-# inputs of merge/assemble/diff, part of CI (the README's test command runs it before ctest).
+# A short libFuzzer run of the scene parser, glTF import, image-texture decoding, the EXR
+# inputs of merge/assemble/diff and SDF code generation through glslang, part of CI (the
+# README's test command runs it before ctest).
 # Builds the fuzz targets with clang, AddressSanitizer and coverage instrumentation in their
 # own build directory, then fuzzes each for a few seconds from a seed corpus: the scenes
 # under scenes/, the test scenes and models under tests/data/scenes/, the images under
@@ -14,9 +15,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-20}
-# fuzz_exr is new (about 10^5 executions so far, which found one bug, now fixed): it runs in
-# tools/fuzz-long.sh until a long run has shown it clean, then joins CI's smoke run here.
-targets=(scene_json gltf texture)
+# Each of them has run 10^7 executions without a crash (fuzz/README.md, "Long runs").
+targets=(scene_json gltf texture exr sdf)
 tools/fuzz-build.sh "$build" fuzz-smoke "${targets[@]}"
 
 work=$(mktemp -d)
@@ -27,6 +27,7 @@ for target in "${targets[@]}"; do
   tools/fuzz-seeds.sh "$target" "$work/$target"
 done
 
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 status=0
 passed=0
 failed=0
@@ -34,7 +35,7 @@ for target in "${targets[@]}"; do
   log="$work/$target.log"
   seeds=$(find "$work/$target" -type f | wc -l)
   dict=()
-  case $target in scene_json | gltf) dict=(-dict=fuzz/scene.dict) ;; esac
+  case $target in scene_json | gltf | sdf) dict=(-dict=fuzz/scene.dict) ;; esac
   # -rss_limit_mb catches inputs that make us allocate without bound; -timeout hangs.
   if "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       "${dict[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \

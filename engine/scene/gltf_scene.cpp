@@ -38,6 +38,8 @@ Scene load_gltf_scene(const std::string& path) {
     GltfContent content = import_gltf(path);
     Scene scene;
     scene.source = path;
+    // The materials index the model's textures: both move, or every texture is lost.
+    scene.textures = std::move(content.textures);
     scene.materials = std::move(content.materials);
     scene.meshes = std::move(content.meshes);
     scene.point_lights = std::move(content.point_lights);

@@ -55,16 +55,6 @@ std::string quoted(const fs::path& p) {
     return "\"" + p.string() + "\"";
 }
 
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
-
-std::string read_file(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
 std::vector<ListedDevice> parse_device_list(const std::string& output) {
     std::vector<ListedDevice> out;
     std::istringstream lines(output);

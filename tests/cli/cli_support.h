@@ -1,6 +1,8 @@
 // Running the `lantern` binary from the CLI tests.
 #pragma once
 
+#include "support.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,9 +22,6 @@ RunResult run_lantern(const std::string& args, const std::string& env = "");
 
 // "\"<path>\"" for a command line.
 std::string quoted(const std::filesystem::path& p);
-
-void write_file(const std::filesystem::path& p, const std::string& text);
-std::string read_file(const std::filesystem::path& p);
 
 // A copy of `scene` (a path under the source tree) in `dir` as `name`, its integrator
 // object replaced by `integrator` (JSON text).

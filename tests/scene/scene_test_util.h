@@ -16,16 +16,6 @@ inline std::string scene_fixture(const std::string& name) {
     return source_path("tests/data/scenes/" + name);
 }
 
-inline void write_file(const std::string& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary);
-    out << bytes;
-}
-
-inline std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Runs `load` and returns the InputError it must throw.
 template <typename Load> InputError expect_input_error(Load&& load) {
     try {
