@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -142,6 +143,7 @@ class Importer {
           material_map_(model.materials.size(), -1) {}
 
     GltfContent run() {
+        check_extensions();
         std::vector<int> roots = root_nodes();
         walk(roots);
         if (content_.meshes.empty()) {
@@ -167,6 +169,35 @@ class Importer {
 
     [[noreturn]] void fail(const std::string& where, const std::string& message) const {
         throw InputError(path_, where, 0, 0, message);
+    }
+
+    // The extensions this importer reads. A required one it does not is an error (the model
+    // would render wrongly without it); a used one it does not gets one warning naming all
+    // of them, so that nothing is dropped silently.
+    void check_extensions() const {
+        static const std::set<std::string> implemented = {
+            "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
+            "KHR_materials_transmission"};
+        auto list = [](const std::set<std::string>& names) {
+            std::string out;
+            for (const std::string& n : names)
+                out += (out.empty() ? "" : ", ") + n;
+            return out;
+        };
+        for (size_t i = 0; i < model_.extensionsRequired.size(); ++i) {
+            const std::string& name = model_.extensionsRequired[i];
+            if (!implemented.count(name))
+                fail("extensionsRequired[" + std::to_string(i) + "]",
+                     "the model requires " + name + ", which Lantern does not implement (it "
+                     "implements " + list(implemented) + ")");
+        }
+        std::set<std::string> ignored;
+        for (const std::string& name : model_.extensionsUsed)
+            if (!implemented.count(name)) ignored.insert(name);
+        if (!ignored.empty())
+            warn_("ignoring extension" + std::string(ignored.size() > 1 ? "s " : " ") +
+                  list(ignored) + " (not implemented; the model renders without " +
+                  (ignored.size() > 1 ? "them)" : "it)"));
     }
 
     std::vector<int> root_nodes() const {

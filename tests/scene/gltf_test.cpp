@@ -232,6 +232,43 @@ TEST_CASE("gltf: a .glb whose image or accessor reaches past its data is refused
     CHECK_THAT(e.what_is_wrong, Catch::Contains("does not fit in bufferView 0 of 24 bytes"));
 }
 
+TEST_CASE("gltf: extensions it does not implement get one warning, or an error when required",
+          "[gltf][errors]") {
+    std::string dir = lantern::test::temp_dir("scene-gltf-extensions");
+    // Its first three points as one triangle, so the file has something to import.
+    std::string model = lines_only_gltf;
+    model.replace(model.find("\"mode\": 3"), 9, "\"mode\": 4");
+    model.replace(model.find("\"count\": 4"), 10, "\"count\": 3");
+    auto with = [&](const std::string& members) {
+        std::string text = model;
+        text.replace(text.find("\"asset\""), 0, members + ",\n  ");
+        return text;
+    };
+    const std::string path = dir + "/model.gltf";
+
+    write_file(path, with(R"("extensionsUsed": ["KHR_materials_sheen", "KHR_lights_punctual",
+                                                 "KHR_texture_transform"])"));
+    std::vector<std::string> warnings;
+    import_gltf(path, &warnings);
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0] == "ignoring extensions KHR_materials_sheen, KHR_texture_transform (not "
+                         "implemented; the model renders without them)");
+
+    warnings.clear();
+    write_file(path, with(R"("extensionsUsed": ["KHR_lights_punctual", "KHR_materials_ior"])"));
+    import_gltf(path, &warnings);
+    CHECK(warnings.empty());
+
+    write_file(path, with(R"("extensionsUsed": ["KHR_lights_punctual", "KHR_draco_mesh_compression"],
+  "extensionsRequired": ["KHR_lights_punctual", "KHR_draco_mesh_compression"])"));
+    InputError e = expect_input_error([&] { load_scene_file(path); });
+    CHECK(e.file == path);
+    CHECK(e.json_path == "extensionsRequired[1]");
+    CHECK_THAT(e.what_is_wrong,
+               Catch::StartsWith("the model requires KHR_draco_mesh_compression, which Lantern "
+                                 "does not implement"));
+}
+
 TEST_CASE("gltf: broken files give InputErrors naming the file", "[gltf][errors]") {
     std::string dir = lantern::test::temp_dir("scene-gltf");
     auto error_of = [](const std::string& path) {
