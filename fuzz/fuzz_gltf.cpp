@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -32,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string& path = input_path();
     if (!lantern::fuzz::write_input(path, data, size)) return 0;
     try {
-        lantern::Scene scene = lantern::load_gltf_scene(path);
+        // Collected, not printed: a warning per input would fill the log and slow the run.
+        std::vector<std::string> warnings;
+        lantern::Scene scene = lantern::load_model_scene(path, &warnings);
         lantern::flatten_scene(scene);
         if (std::getenv("LANTERN_FUZZ_VERBOSE")) std::fprintf(stderr, "fuzz_gltf: ok\n");
     } catch (const lantern::InputError& e) {

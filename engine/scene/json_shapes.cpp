@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "scene/file.h"
 #include "scene/gltf.h"
+#include "scene/mesh_file.h"
 #include "scene/transform.h"
 
 #include <cmath>
@@ -135,9 +136,9 @@ class ShapeReader {
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
         if (name.empty()) file.fail("expected a file name but found an empty string");
-        std::string ext = lowercase_extension(name);
-        if (ext != ".gltf" && ext != ".glb")
-            file.fail("expected a .gltf or .glb file but found '" + name + "'");
+        if (!is_model_file_name(name))
+            file.fail(std::string("expected a ") + model_file_types() + " file but found '" +
+                      name + "'");
         fs::path resolved =
             fs::path(name).is_absolute() ? fs::path(name) : fs::path(base_dir_) / name;
         std::string resolved_str = resolved.lexically_normal().string();
@@ -150,7 +151,7 @@ class ShapeReader {
         auto it = models_.find(key);
         if (it == models_.end()) {
             try {
-                it = models_.emplace(key, import_gltf(resolved_str)).first;
+                it = models_.emplace(key, import_model(resolved_str)).first;
             } catch (const InputError& e) {
                 // Keep both places: where the scene refers to the model, and what is wrong in it.
                 file.fail(std::string("cannot import model: ") + e.what());

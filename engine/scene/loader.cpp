@@ -5,6 +5,7 @@
 #include "scene/json.h"
 #include "scene/json_field.h"
 #include "scene/json_scene.h"
+#include "scene/mesh_file.h"
 
 #include <filesystem>
 
@@ -17,10 +18,11 @@ extern const char* const cornell_box_json;
 
 Scene load_scene_file(const std::string& path) {
     std::string ext = lowercase_extension(path);
-    if (ext == ".gltf" || ext == ".glb") return load_gltf_scene(path);
+    if (is_model_file_name(path)) return load_model_scene(path);
     if (ext != ".json")
         throw InputError(path, "", 0, 0,
-                         "unknown scene file type '" + ext + "' (expected .json, .gltf or .glb)");
+                         "unknown scene file type '" + ext + "' (expected .json, " +
+                             model_file_types() + ")");
     std::string text = read_whole_file(path);
     return load_scene_json(text, path, fs::path(path).parent_path().string());
 }

@@ -6,6 +6,7 @@
 #include "scene/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace lantern {
 
@@ -17,9 +18,11 @@ Scene load_scene_file(const std::string& path);
 Scene load_scene_json(const std::string& text, const std::string& source,
                       const std::string& base_dir);
 
-// A glTF/GLB file as a whole scene: its own camera and lights when it has them, else a
-// camera framing its bounds and a uniform white sky.
-Scene load_gltf_scene(const std::string& path);
+// A model file (glTF, GLB, OBJ, PLY, STL: scene/mesh_file.h) as a whole scene: its own
+// camera and lights when it has them, else a camera framing its bounds and a uniform white
+// sky. Warnings (skipped primitives, extensions or properties it does not implement) go to
+// stderr, or into `warnings` when given.
+Scene load_model_scene(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 // The built-in default scene: scenes/cornell-box.json, embedded at build time.
 Scene builtin_cornell_box();

@@ -19,9 +19,9 @@ namespace fs = std::filesystem;
 namespace lantern::test {
 
 RunResult run_lantern(const std::string& args, const std::string& env) {
-    // "exec" so that the shell becomes lantern and wait4 reports lantern's own peak memory.
-    const std::string cmd = env + (env.empty() ? "" : " ") + "exec \"" + LANTERN_CLI_PATH +
-                            "\" " + args + " 2>&1";
+    // wait4 reports the shell's peak memory or its children's, whichever is larger: lantern's.
+    const std::string cmd =
+        env + (env.empty() ? "" : " ") + "\"" + LANTERN_CLI_PATH + "\" " + args + " 2>&1";
     RunResult r;
     auto t0 = std::chrono::steady_clock::now();
     int fds[2];

@@ -13,7 +13,7 @@ struct RunResult {
     int exit_code = -1;
     std::string output; // stdout and stderr together
     double seconds = 0.0;
-    long max_rss_kib = 0; // the run's peak resident memory (the shell exec's lantern)
+    long max_rss_kib = 0; // the run's peak resident memory (lantern's, as wait4 gives it)
 };
 
 // Runs `lantern <args>` through the shell (so `args` may quote paths); `env` is put in

@@ -187,7 +187,7 @@ TEST_CASE("ao: SSAO vs ray-traced AO on the bunny: error reported and bounded") 
     std::string path = test::shared_data_path("meshes/bunny.glb");
     SKIP_WITHOUT(path);
     double s, r;
-    double mae = ssao_error(load_gltf_scene(path), s, r);
+    double mae = ssao_error(load_model_scene(path), s, r);
     WARN("bunny 64x64: mean |SSAO - RTAO| = " << mae << " (SSAO mean " << s << ", RTAO mean "
                                              << r << ")");
     CHECK(mae < kSsaoMaxError);

@@ -243,9 +243,9 @@ TEST_CASE("errors: referenced model files", "[errors][gltf]") {
         CHECK_THAT(std::string(e.what()), Catch::Contains("does not fit"));
     }
     SECTION("only glTF models can be referenced") {
-        check_scene_error_at(with_shape(R"({"type": "mesh", "file": "bunny.ply"})"),
-                             "shapes[0].file", "\"bunny.ply\"",
-                             "expected a .gltf or .glb file but found 'bunny.ply'");
+        check_scene_error_at(with_shape(R"({"type": "mesh", "file": "bunny.fbx"})"),
+                             "shapes[0].file", "\"bunny.fbx\"",
+                             "expected a .gltf, .glb, .obj, .ply or .stl file but found 'bunny.fbx'");
         check_scene_error_at(
             with_shape(R"({"type": "mesh", "file": "quad.gltf", "material": "blue"})"),
             "shapes[0].material", "\"blue\"", "unknown material 'blue'");
@@ -263,9 +263,10 @@ TEST_CASE("errors: scene files that cannot be read", "[errors]") {
     InputError dir = expect_input_error([&] { load_scene_file(dir_path); });
     CHECK_THAT(dir.what_is_wrong, Catch::Contains("cannot open file"));
 
-    InputError ext = expect_input_error([] { load_scene_file(scene_fixture("quad.obj")); });
+    InputError ext = expect_input_error([] { load_scene_file(scene_fixture("quad.fbx")); });
     CHECK_THAT(ext.what_is_wrong,
-               Catch::Contains("unknown scene file type '.obj' (expected .json, .gltf or .glb)"));
+               Catch::Contains("unknown scene file type '.fbx' (expected .json, .gltf, .glb, "
+                               ".obj, .ply or .stl)"));
 
     // Errors in a file carry its name and the place inside it.
     std::string tmp = lantern::test::temp_dir("scene-bad") + "/typo.json";

@@ -127,7 +127,7 @@ TEST_CASE("gltf: a model as a whole scene gets a framing camera", "[gltf]") {
 TEST_CASE("gltf: Khronos Box sample", "[gltf][shared]") {
     std::string path = shared_data_path("gltf/Box.gltf");
     SKIP_WITHOUT(path);
-    Scene s = load_gltf_scene(path);
+    Scene s = load_model_scene(path);
     CHECK(s.meshes.size() == 1);
     CHECK(s.triangle_count() == 12);
     REQUIRE(s.materials.size() == 1);

@@ -112,7 +112,7 @@ void bench_ao(BenchEnv& env) {
     if (env.options.quick) return;
     std::string bunny = bench_data_dir(env.options) + "/meshes/bunny.glb";
     if (std::filesystem::exists(bunny))
-        bench_scene(env, "bunny", load_gltf_scene(bunny));
+        bench_scene(env, "bunny", load_model_scene(bunny));
     else
         std::fprintf(stderr, "bench: ao: %s is absent; bunny skipped\n", bunny.c_str());
 }

@@ -309,9 +309,12 @@ int report_errors(const std::function<int()>& f) {
 
 void add_render_command(CLI::App& app, RenderArgs& a) {
     CLI::App* r = app.add_subcommand(
-        "render", "Render a scene (.json, .gltf or .glb) to a float RGB EXR and an sRGB PNG beside "
-                  "it. With no scene, renders the built-in Cornell box (scenes/cornell-box.json).");
-    r->add_option("scene", a.scene, "Scene file: Lantern JSON (docs/scene-format.md) or glTF 2.0");
+        "render", "Render a scene (.json) or a model (.gltf, .glb, .obj, .ply, .stl) to a float RGB "
+                  "EXR and an sRGB PNG beside it. With no scene, renders the built-in Cornell box "
+                  "(scenes/cornell-box.json).");
+    r->add_option("scene", a.scene,
+                  "Scene file: Lantern JSON (docs/scene-format.md), glTF 2.0, or an OBJ, PLY or "
+                  "STL mesh (framed by a made-up camera under a white sky)");
     r->add_option("-o,--output", a.output,
                   "Output file: X.exr writes X.exr and X.png; X.png writes only the PNG "
                   "[default: <scene name>.exr in the current directory]");

@@ -1,6 +1,8 @@
-// A glTF file rendered on its own: whatever the file lacks (a camera, any light) is made up
-// so that any model gives a sensible picture without a scene file.
+// A model file (glTF or a mesh format) rendered on its own: whatever the file lacks (a
+// camera, any light) is made up so that any model gives a sensible picture without a scene
+// file.
 #include "scene/gltf.h"
+#include "scene/mesh_file.h"
 #include "scene/loader.h"
 
 #include <algorithm>
@@ -34,8 +36,8 @@ Camera frame_bounds(const std::vector<TriangleMesh>& meshes) {
 
 } // namespace
 
-Scene load_gltf_scene(const std::string& path) {
-    GltfContent content = import_gltf(path);
+Scene load_model_scene(const std::string& path, std::vector<std::string>* warnings) {
+    GltfContent content = import_model(path, warnings);
     Scene scene;
     scene.source = path;
     // The materials index the model's textures: both move, or every texture is lost.

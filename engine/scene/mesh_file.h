@@ -1,0 +1,36 @@
+// Models from files: glTF (gltf.h) and the common mesh formats — Wavefront OBJ with its
+// MTL materials, PLY (ASCII and binary) and STL (ASCII and binary) — as a GltfContent, the
+// model IR both a whole-model scene (`lantern render bunny.ply`) and a JSON scene's `mesh`
+// shapes take. The mesh formats are read by Assimp (libassimp-dev in Debian): one
+// well-kept importer for all three and their variants, where tinyobjloader reads OBJ only
+// and hand-written PLY and STL parsers would be more code to get right. Assimp is asked
+// not to triangulate: faces of any size, concave ones included, go through the ear clipping
+// of polygon.h, which reports faces it cannot triangulate. Every index is checked against
+// the vertex count and every position, normal and texture coordinate for finiteness, so a
+// broken file is an InputError naming the file (and the mesh and face), never a crash.
+#pragma once
+
+#include "scene/gltf.h"
+
+#include <string>
+#include <vector>
+
+namespace lantern {
+
+// ".obj", ".ply", ".stl" (any case).
+bool is_mesh_file_name(const std::string& path);
+// A mesh file or a glTF file.
+bool is_model_file_name(const std::string& path);
+// "expected .gltf, .glb, .obj, .ply or .stl", for messages.
+const char* model_file_types();
+
+// A mesh file's triangles and materials. OBJ materials become `diffuse` ones: Kd the
+// albedo, map_Kd its texture (sRGB, relative to the .mtl), Ke the emission; PLY and STL
+// files get one grey material. Warnings (points and lines skipped, faces closed by a fan,
+// material properties not used) go to stderr, or into `warnings` when given.
+GltfContent import_mesh_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+// import_gltf or import_mesh_file by the file's extension.
+GltfContent import_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+} // namespace lantern
