@@ -70,10 +70,10 @@ void assemble_alone(const std::vector<lantern::NamedExr>& parts, bool allow_gaps
 }
 
 // The FLIP-like error costs about a thousand operations per pixel (its filters), which the
-// fuzzer's instrumentation makes slow: images beyond 2^16 pixels (the corpus holds 16x16
-// ones) get the other metrics only, so that a large but valid data window is not reported as
-// a hang.
-constexpr uint64_t kMaxFlipPixels = uint64_t(1) << 16;
+// fuzzer's instrumentation makes slow: images beyond 2^12 pixels (the corpus holds 16x16
+// ones) get the other metrics only, so that large but valid data windows are neither
+// reported as hangs nor left to dominate the run.
+constexpr uint64_t kMaxFlipPixels = uint64_t(1) << 12;
 
 void diff_with_itself(const lantern::ExrFile& file) {
     lantern::compare_images(file.rgb, file.rgb);
