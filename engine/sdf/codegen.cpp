@@ -24,6 +24,16 @@ std::string lit(glm::vec4 v) {
     return "vec4(" + lit(v.x) + ", " + lit(v.y) + ", " + lit(v.z) + ", " + lit(v.w) + ")";
 }
 
+// A name as it may stand in a // comment: printable ASCII only. A line break (\n, \r) would
+// end the comment and leave the rest of the name as code, and a backslash at the end would
+// splice the next line into the comment (found by fuzz_sdf: an object named "octa\rhedron").
+std::string comment_text(const std::string& name) {
+    std::string out = name;
+    for (char& c : out)
+        if (c < 0x20 || c > 0x7e || c == '\\') c = '?';
+    return out;
+}
+
 // Emits node `index` of `o` evaluated at point variable `p`: it defines d<index> (the
 // distance in the parent's frame) and m<index> (the material), in the same order of
 // operations as sdf::field (engine/sdf/evaluate.cpp).
@@ -175,7 +185,7 @@ std::string scene_glsl(const std::vector<SdfObject>& objects) {
         << "#include \"shared/math/sdf_operators.h\"\n#include \"shared/math/sdf_primitives.h\"\n\n";
     for (size_t k = 0; k < objects.size(); ++k) {
         const SdfObject& o = objects[k];
-        out << "// object " << k << (o.name.empty() ? "" : ": " + o.name) << "\n"
+        out << "// object " << k << (o.name.empty() ? "" : ": " + comment_text(o.name)) << "\n"
             << "float sdf_field_" << k << "(vec3 p, out uint material) {\n";
         Emitter(o, out).node(o.root, "p");
         out << "    material = m" << o.root << ";\n    return d" << o.root << ";\n}\n\n";
