@@ -311,6 +311,13 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
         size_t dot = name.rfind('.');
         std::string layer = dot == std::string::npos ? "" : name.substr(0, dot);
         std::string channel = dot == std::string::npos ? name : name.substr(dot + 1);
+        // "N." (no channel) or ".X" (no layer) cannot be told apart from other channels when
+        // written back as "<layer>.<channel>" (found by fuzz_exr: merge wrote "NX." and
+        // failed with an internal error).
+        if (channel.empty() || (dot != std::string::npos && layer.empty()))
+            input_error(path, "channel '" + name + "' has an empty " +
+                                  (channel.empty() ? "name after" : "layer name before") +
+                                  " its '.'");
         ChannelGroup& group = groups[layer];
         group.channels.push_back(channel);
         group.full_names.push_back(name);

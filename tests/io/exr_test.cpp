@@ -249,3 +249,35 @@ TEST_CASE("A header that claims more bytes or pixels than the file holds is an I
     patch_int(big_window, std::string("dataWindow\0box2i\0", 17), 17 + 4 + 12, 59999);
     CHECK_THROWS_WITH(read_exr(big_window), Catch::Contains("data window of 3600000000 pixels"));
 }
+
+TEST_CASE("Channels with an empty name or layer around their '.' are an InputError") {
+    // Written with OpenEXR directly, as another program might: "N." and ".Z" next to R, G,
+    // B. Read as layers they would be written back as "N." and "Z" (fuzz_exr found merge
+    // failing on the first with an internal error; its input is fuzz/regressions/exr/).
+    const std::string dir = test::temp_dir("exr-dots");
+    for (const char* odd : {"N.", ".Z"}) {
+        const std::string path = dir + "/odd.exr";
+        {
+            const int w = 2, h = 1;
+            std::vector<float> v(w * h, 0.5f);
+            Imf::Header header(w, h);
+            Imf::FrameBuffer frame;
+            for (const char* c : {"R", "G", "B", odd}) {
+                header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+                frame.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(v.data()),
+                                           sizeof(float), sizeof(float) * w));
+            }
+            Imf::OutputFile file(path.c_str(), header);
+            file.setFrameBuffer(frame);
+            file.writePixels(h);
+        }
+        INFO(odd);
+        try {
+            read_exr(path);
+            FAIL("expected an InputError");
+        } catch (const InputError& e) {
+            CHECK(e.file == path);
+            CHECK_THAT(e.what(), Catch::Contains(std::string("channel '") + odd + "' has an empty"));
+        }
+    }
+}
