@@ -168,9 +168,18 @@ class HeaderScan {
                             "reading its data window of " + std::to_string(window_pixels_) +
                                 " pixels",
                             path_);
+        // So do its tile buffers, whatever the data window: OpenEXR sizes them from the
+        // declared tile size when the file is opened (seen in fuzz_exr's profile: files of a
+        // few hundred bytes spent most of their time in newTileCompressor's memsets).
+        const double tile_bytes =
+            double(max_tile_pixels_) * double(std::max<int64_t>(channels_, 3)) * 4.0;
+        check_memory_budget(uint64_t(std::min(tile_bytes, 9e18)),
+                            "reading its tiles of " + std::to_string(max_tile_pixels_) + " pixels",
+                            path_);
         // Tile offset tables hold 8 bytes per tile of every level.
         if (tile_w_ > 0 && tile_h_ > 0 &&
-            window_pixels_ / (tile_w_ * tile_h_) * levels_ > (int64_t(1) << 22))
+            uint64_t(window_pixels_) / (uint64_t(tile_w_) * uint64_t(tile_h_)) * uint64_t(levels_) >
+                (uint64_t(1) << 22))
             fail(std::to_string(tile_w_) + "x" + std::to_string(tile_h_) +
                  " tiles are too small for the data window");
     }
@@ -230,6 +239,7 @@ class HeaderScan {
             } else if (name == "tiles" && type == "tiledesc") {
                 tile_w_ = uint32_t(read_int());
                 tile_h_ = uint32_t(read_int());
+                max_tile_pixels_ = std::max(max_tile_pixels_, uint64_t(tile_w_) * uint64_t(tile_h_));
                 const int mode = in_.get() & 0x0f;
                 levels_ = mode == 2 ? 4 : mode == 1 ? 2 : 1; // rip, mip, one level
             } else if (name == "chunkCount" && type == "int") {
@@ -273,6 +283,7 @@ class HeaderScan {
     int64_t window_pixels_ = 0;
     int64_t channels_ = 0;
     int64_t tile_w_ = 0, tile_h_ = 0, levels_ = 1;
+    uint64_t max_tile_pixels_ = 0; // over every part
 };
 
 void check_header_sizes(const std::string& path) { HeaderScan(path).run(); }

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 
 #include <catch2/catch.hpp>
 
@@ -248,6 +249,32 @@ TEST_CASE("A header that claims more bytes or pixels than the file holds is an I
     patch_int(big_window, std::string("dataWindow\0box2i\0", 17), 17 + 4 + 8, 59999);
     patch_int(big_window, std::string("dataWindow\0box2i\0", 17), 17 + 4 + 12, 59999);
     CHECK_THROWS_WITH(read_exr(big_window), Catch::Contains("data window of 3600000000 pixels"));
+
+    // A tiled file whose tiles are declared 65536 × 65536: OpenEXR sizes its tile buffers from
+    // that when the file is opened, whatever the data window (4 × 3 here).
+    const std::string big_tiles = dir + "/tiles.exr";
+    {
+        const int w = 4, h = 3;
+        std::vector<float> v(size_t(w) * h, 0.5f);
+        Imf::Header header(w, h);
+        header.setTileDescription(Imf::TileDescription(16, 16, Imf::ONE_LEVEL));
+        Imf::FrameBuffer frame;
+        for (const char* c : {"R", "G", "B"}) {
+            header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+            frame.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(v.data()), sizeof(float),
+                                       sizeof(float) * w));
+        }
+        Imf::TiledOutputFile file(big_tiles.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
+    }
+    REQUIRE_NOTHROW(read_exr(big_tiles));
+    // "tiles\0tiledesc\0" size (4 bytes), then the tile width and height.
+    patch_int(big_tiles, std::string("tiles\0tiledesc\0", 15), 15 + 4, 65536);
+    patch_int(big_tiles, std::string("tiles\0tiledesc\0", 15), 15 + 8, 65536);
+    CHECK_THROWS_WITH(read_exr(big_tiles), Catch::Contains("tiles.exr") &&
+                                               Catch::Contains("its tiles of 4294967296 pixels") &&
+                                               Catch::Contains("more than the memory budget"));
 }
 
 TEST_CASE("Channels with an empty name or layer around their '.' are an InputError") {
