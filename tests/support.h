@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,13 @@ std::string temp_dir(const std::string& tag);
 // A file's bytes replaced by `bytes`, and a file's bytes ("" when it cannot be read).
 void write_file(const std::filesystem::path& path, const std::string& bytes);
 std::string read_file(const std::filesystem::path& path);
+
+// Appends v's bytes (host order, little-endian here) to `out`: binary files built in tests.
+template <typename T> void put(std::string& out, T v) {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &v, sizeof(T));
+    out.append(bytes, sizeof(T));
+}
 
 } // namespace lantern::test
 

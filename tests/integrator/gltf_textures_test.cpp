@@ -16,14 +16,9 @@
 #include <filesystem>
 
 using namespace lantern;
+using lantern::test::put;
 
 namespace {
-
-template <typename T> void put(std::string& out, T v) {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &v, sizeof(T));
-    out.append(bytes, sizeof(T));
-}
 
 // The unit square in the xy plane: positions (48 bytes), uvs with v down the image (32),
 // six ushort indices (12).

@@ -10,6 +10,7 @@
 #include <cstring>
 
 using namespace lantern;
+using lantern::test::put;
 using lantern::test::base64;
 using lantern::test::expect_input_error;
 using lantern::test::png_bytes;
@@ -18,12 +19,6 @@ using lantern::test::temp_dir;
 using lantern::test::write_file;
 
 namespace {
-
-template <typename T> void put(std::string& out, T v) {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &v, sizeof(T));
-    out.append(bytes, sizeof(T));
-}
 
 // One quad in the xy plane: 4 positions (48 bytes), 4 normals (48), 4 uvs (32), 6 ushort
 // indices (12).

@@ -13,6 +13,7 @@
 #include <cstring>
 
 using namespace lantern;
+using lantern::test::put;
 using lantern::test::expect_input_error;
 using lantern::test::temp_dir;
 using lantern::test::write_file;
@@ -41,12 +42,6 @@ double signed_xy(const TriangleMesh& m, size_t t) {
     glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]),
         c(m.positions[m.indices[t + 2]]);
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
-template <typename T> void put(std::string& out, T v) {
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, &v, sizeof(T));
-    out.append(bytes, sizeof(T));
 }
 
 } // namespace
