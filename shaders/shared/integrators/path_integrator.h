@@ -258,7 +258,12 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
     vec3 throughput = vec3(1.0f);
     float prev_pdf = 0.0f;
     bool prev_delta = true;
-    for (uint bounce = 0u; bounce < frame.max_depth; ++bounce) {
+    // Vertex `bounce` scatters for bounce < max_depth. The ray leaving the last one is still
+    // traced, for the emission it finds: next-event estimation there is weighted by MIS
+    // against exactly that BSDF-sampled ray, and a uniform background is reached by it
+    // alone, so stopping before it lost light at the depth limit (a fifth of a glossy
+    // highlight's direct light at max_depth 1; found against Mitsuba 3, tests/reference/).
+    for (uint bounce = 0u; bounce <= frame.max_depth; ++bounce) {
         float t;
         uint prim_index;
         float u;
@@ -286,6 +291,7 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
                 w = power_heuristic(prev_pdf, emitter_solid_angle_pdf(prim, t, abs(dot(s.normal, dir))));
             radiance += throughput * le * w;
         }
+        if (bounce == frame.max_depth) break;
         uint type = material_type(sp.material);
         if (type == MATERIAL_GOOCH) {
             radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
