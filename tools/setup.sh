@@ -6,7 +6,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libembree-dev libtbb-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libassimp-dev
-  libopenexr-dev catch2 libcli11-dev
+  libopenexr-dev catch2 libcli11-dev libgsl-dev
   clang libfuzzer-14-dev libclang-rt-14-dev
 )
 missing=()

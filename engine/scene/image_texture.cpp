@@ -53,6 +53,32 @@ bool png_header_size(const unsigned char* bytes, size_t size, long long& width, 
     return true;
 }
 
+// Every chunk's declared length must fit in the file: stb_image grows its buffer to the
+// IDAT lengths a file declares before it reads them, so a 133-byte file declaring a 1.3 GB
+// IDAT chunk made it allocate 1.3 GB (found by fuzz_texture; 1.8 s under AddressSanitizer).
+void check_png_chunks(const unsigned char* bytes, size_t size, const std::string& file,
+                      const std::string& where) {
+    size_t at = 8;
+    while (at + 8 <= size) {
+        const uint32_t length = (uint32_t(bytes[at]) << 24) | (uint32_t(bytes[at + 1]) << 16) |
+                                (uint32_t(bytes[at + 2]) << 8) | uint32_t(bytes[at + 3]);
+        std::string type;
+        for (size_t k = 4; k < 8; ++k) {
+            const unsigned char c = bytes[at + k];
+            type += (c >= 0x20 && c < 0x7f) ? char(c) : '?';
+        }
+        const uint64_t left = size - at - 8;
+        if (uint64_t(length) + 4 > left)
+            throw InputError(file, where, 0, 0,
+                             "PNG chunk '" + type + "' at byte " + std::to_string(at) + " declares " +
+                                 std::to_string(length) + " bytes, but the file has " +
+                                 std::to_string(left >= 4 ? left - 4 : 0) +
+                                 " left (truncated or corrupt PNG)");
+        if (type == "IEND") return;
+        at += 12 + size_t(length);
+    }
+}
+
 // 8- or 16-bit RGBA as stb_image decodes it (through tinygltf) to linear floats.
 Texture texture_from_decoded(const tinygltf::Image& image, bool srgb) {
     Texture t;
@@ -147,7 +173,10 @@ Texture decode_image_texture(const unsigned char* bytes, size_t size, bool srgb,
     // Check the size from the header before decoding, so a hostile header cannot make the
     // decoder allocate gigabytes.
     long long png_w = 0, png_h = 0;
-    if (png_header_size(bytes, size, png_w, png_h)) check_size(png_w, png_h, file, where);
+    if (png_header_size(bytes, size, png_w, png_h)) {
+        check_size(png_w, png_h, file, where);
+        check_png_chunks(bytes, size, file, where);
+    }
     int w = 0, h = 0, comp = 0;
     if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp))
         throw InputError(file, where, 0, 0,

@@ -219,6 +219,29 @@ TEST_CASE("textures: missing, broken and ambiguous image files", "[textures][err
         CHECK_THAT(e.what_is_wrong,
                    Catch::Contains("image is 20000×1, larger than textures may be"));
     }
+    {
+        // A chunk longer than the file: stb_image would allocate what the IDAT length declares
+        // (1.3 GB here) before finding the data missing. The same for a file cut short.
+        std::string claims = png_bytes(2, 2, 3, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12});
+        REQUIRE(claims.compare(37, 4, "IDAT") == 0);
+        const std::string cut = claims.substr(0, claims.size() - 20);
+        claims[33] = char(0x4e);
+        claims[34] = char(0x2e);
+        claims[35] = char(0x44);
+        claims[36] = char(0x4c);
+        write_file(dir + "/claims.png", claims);
+        write_file(dir + "/cut.png", cut);
+        for (const char* name : {"claims.png", "cut.png"}) {
+            InputError e = error_in(dir, std::string(R"({"textures": {"t": {"type": "image", "file": ")") +
+                                             name + R"("}}})");
+            INFO(e.what());
+            CHECK(e.json_path == "textures.t.file");
+            CHECK_THAT(e.what_is_wrong, Catch::Contains("PNG chunk 'IDAT' at byte 33 declares"));
+            CHECK_THAT(e.what_is_wrong, Catch::Contains("(truncated or corrupt PNG)"));
+        }
+        InputError e = error_in(dir, R"({"textures": {"t": {"type": "image", "file": "claims.png"}}})");
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("declares 1311654988 bytes"));
+    }
     check_scene_error_at(R"({"textures": {"t": {"type": "image"}}})", "textures.t", "{\"type\"",
                          "missing required key 'file'");
     check_scene_error_at(R"({"textures": {"t": {"type": "image", "file": "a.png", "srgb": 1}}})",

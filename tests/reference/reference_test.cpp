@@ -1,0 +1,274 @@
+// Lantern against a renderer it shares no code with: every scene of tests/reference/scenes/,
+// rendered on both backends, is compared with its Mitsuba 3 reference
+// (tests/reference/mitsuba/<scene>.exr, made by tools/reference/mitsuba_reference.py: the
+// mean of many independent passes, and the variance of that mean).
+//
+// The comparison is a statistical test in the spirit of Mitsuba's own render tests: Lantern
+// renders the scene in kBatches batches of kBatchSpp samples (sample offsets 0, kBatchSpp,
+// ...), whose spread gives the variance of its mean. Each pixel and channel then gets
+// Welch's t statistic
+//     t = (mean_lantern - mean_reference) / sqrt(var_lantern + var_reference)
+// with Welch-Satterthwaite degrees of freedom, and its two-sided p-value (GSL's Student t
+// distribution, libgsl-dev). The same is done for 8 x 8 blocks of pixels (their average per
+// batch, so that correlated pixels are accounted for) and for the whole image, which catch a
+// small bias spread over many pixels that no single pixel shows. At each of the three levels
+// the scene fails when the smallest p-value is below the Sidak-corrected threshold
+// 1 - (1 - alpha)^(1/N) for N tests at that level: with alpha = 0.01 / 3, a correct renderer
+// fails a scene with probability at most 1 %.
+//
+// Pixels where both sides have zero variance (a lamp or the sky seen whole, black
+// background) must agree to within 1e-4 relative.
+#include <catch2/catch.hpp>
+
+#include "io/exr.h"
+#include "render_support.h"
+#include "scene/loader.h"
+#include "support.h"
+
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace lantern;
+
+namespace {
+
+constexpr uint32_t kBatches = 32;
+constexpr uint32_t kBatchSpp = 16;
+constexpr uint32_t kBlock = 8;
+constexpr double kAlpha = 0.01;
+
+struct Estimate {
+    uint32_t width = 0, height = 0;
+    std::vector<double> mean;     // 3 per pixel
+    std::vector<double> variance; // of the mean, 3 per pixel
+    double dof = 0;               // of the variance estimate (samples - 1)
+};
+
+// One level of the test: the smallest p-value among its statistics, where it is.
+struct Level {
+    explicit Level(const char* level_name) : name(level_name) {}
+    const char* name;
+    size_t tests = 0;
+    double min_p = 1.0;
+    double worst_t = 0.0;
+    std::string where;
+    size_t below = 0; // statistics under the threshold
+
+    double threshold() const {
+        return tests ? 1.0 - std::pow(1.0 - kAlpha / 3.0, 1.0 / double(tests)) : 0.0;
+    }
+    void add(double ml, double vl, double dl, double mr, double vr, double dr,
+             const std::string& at) {
+        ++tests;
+        double p;
+        double t;
+        const double v = vl + vr;
+        if (!std::isfinite(ml) || !std::isfinite(mr)) {
+            p = 0.0;
+            t = INFINITY;
+        } else if (v <= 0.0) {
+            const bool same = std::abs(ml - mr) <= 1e-4 * std::max(std::abs(mr), 1e-3);
+            p = same ? 1.0 : 0.0;
+            t = same ? 0.0 : INFINITY;
+        } else {
+            t = (ml - mr) / std::sqrt(v);
+            const double denom = vl * vl / dl + vr * vr / dr;
+            const double nu = denom > 0.0 ? v * v / denom : 1e9;
+            p = 2.0 * gsl_cdf_tdist_Q(std::abs(t), nu);
+        }
+        pending_.push_back(p);
+        if (p < min_p) {
+            min_p = p;
+            worst_t = t;
+            where = at;
+        }
+    }
+    void finish() {
+        const double th = threshold();
+        below = size_t(std::count_if(pending_.begin(), pending_.end(),
+                                     [&](double p) { return p < th; }));
+        pending_.clear();
+    }
+    bool ok() const { return below == 0; }
+    std::string describe() const {
+        std::ostringstream s;
+        s << name << ": " << tests << " tests, min p " << min_p << " (threshold " << threshold()
+          << "), t " << worst_t << " at " << where << ", " << below << " below";
+        return s.str();
+    }
+
+private:
+    std::vector<double> pending_;
+};
+
+const char* kChannel[3] = {"R", "G", "B"};
+
+Estimate read_reference(const std::string& path) {
+    const ExrFile f = read_exr(path);
+    Estimate e;
+    e.width = f.rgb.width;
+    e.height = f.rgb.height;
+    e.mean.assign(f.rgb.rgb.begin(), f.rgb.rgb.end());
+    const ImageLayer* var = nullptr;
+    for (const ImageLayer& l : f.layers)
+        if (l.name == "variance") var = &l;
+    if (!var || var->channels != std::vector<std::string>{"R", "G", "B"})
+        FAIL(path << " has no variance.R, variance.G, variance.B channels");
+    e.variance.assign(var->data.begin(), var->data.end());
+    const std::optional<int64_t> passes = find_int(f.meta, "lantern:passes");
+    if (!passes || *passes < 2) FAIL(path << " does not say how many passes it averages");
+    e.dof = double(*passes) - 1.0;
+    return e;
+}
+
+// Per pixel and per block, sums over batches of the value and its square.
+struct Batches {
+    uint32_t width, height, blocks_x, blocks_y;
+    std::vector<double> sum, sum2, block_sum, block_sum2;
+    double image_sum[3] = {}, image_sum2[3] = {};
+
+    Batches(uint32_t w, uint32_t h)
+        : width(w), height(h), blocks_x((w + kBlock - 1) / kBlock), blocks_y((h + kBlock - 1) / kBlock),
+          sum(size_t(w) * h * 3), sum2(size_t(w) * h * 3),
+          block_sum(size_t(blocks_x) * blocks_y * 3), block_sum2(size_t(blocks_x) * blocks_y * 3) {}
+
+    void add(const Image& img) {
+        std::vector<double> block(block_sum.size(), 0.0);
+        double image[3] = {};
+        for (uint32_t y = 0; y < height; ++y)
+            for (uint32_t x = 0; x < width; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    const double v = img.rgb[(size_t(y) * width + x) * 3 + c];
+                    sum[(size_t(y) * width + x) * 3 + c] += v;
+                    sum2[(size_t(y) * width + x) * 3 + c] += v * v;
+                    block[(size_t(y / kBlock) * blocks_x + x / kBlock) * 3 + c] += v;
+                    image[c] += v;
+                }
+        for (size_t i = 0; i < block.size(); ++i) {
+            block_sum[i] += block[i];
+            block_sum2[i] += block[i] * block[i];
+        }
+        for (int c = 0; c < 3; ++c) {
+            image_sum[c] += image[c];
+            image_sum2[c] += image[c] * image[c];
+        }
+    }
+};
+
+// Mean and variance of the mean from sums over n batches.
+void moments(double s, double s2, double n, double& mean, double& var) {
+    mean = s / n;
+    var = std::max(s2 / n - mean * mean, 0.0) * n / (n - 1.0) / n;
+}
+
+void check_scene(const std::string& name) {
+    const Backend backend = test::each_backend();
+    const std::string scene_path = test::source_path("tests/reference/scenes/" + name + ".json");
+    const std::string ref_path = test::source_path("tests/reference/mitsuba/" + name + ".exr");
+    if (!std::filesystem::exists(ref_path))
+        FAIL(ref_path << " is missing: tools/reference/mitsuba_reference.py makes it");
+    const Estimate ref = read_reference(ref_path);
+    const Scene scene = load_scene_file(scene_path);
+    REQUIRE(scene.film.width == ref.width);
+    REQUIRE(scene.film.height == ref.height);
+    const uint32_t w = ref.width, h = ref.height;
+
+    // Prepared once (BVH, kernel), rendered batch by batch.
+    const PreparedScene prepared(scene, backend, test::context_for(backend));
+    const std::unique_ptr<Integrator> integrator = make_integrator(scene.integrator, prepared);
+    Batches b(w, h);
+    for (uint32_t i = 0; i < kBatches; ++i) {
+        RenderOptions o;
+        o.spp = kBatchSpp;
+        o.sample_offset = i * kBatchSpp;
+        b.add(integrator->render(o).beauty);
+    }
+
+    const double n = kBatches, dl = kBatches - 1.0;
+    Level pixels("pixels"), blocks("8x8 blocks"), image("image");
+    double ref_image[3] = {}, ref_image_var[3] = {};
+    std::vector<double> ref_block(b.block_sum.size(), 0.0), ref_block_var(b.block_sum.size(), 0.0);
+    std::vector<double> block_pixels(b.block_sum.size(), 0.0);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const size_t i = (size_t(y) * w + x) * 3 + c;
+                double ml, vl;
+                moments(b.sum[i], b.sum2[i], n, ml, vl);
+                pixels.add(ml, vl, dl, ref.mean[i], ref.variance[i], ref.dof,
+                           "(" + std::to_string(x) + ", " + std::to_string(y) + ") " + kChannel[c]);
+                const size_t bi = (size_t(y / kBlock) * b.blocks_x + x / kBlock) * 3 + c;
+                ref_block[bi] += ref.mean[i];
+                ref_block_var[bi] += ref.variance[i]; // Mitsuba's passes are independent per pixel
+                block_pixels[bi] += 1.0;
+                ref_image[c] += ref.mean[i];
+                ref_image_var[c] += ref.variance[i];
+            }
+    for (size_t bi = 0; bi < ref_block.size(); ++bi) {
+        double ml, vl;
+        moments(b.block_sum[bi], b.block_sum2[bi], n, ml, vl);
+        const double k = block_pixels[bi];
+        const size_t blk = bi / 3;
+        blocks.add(ml / k, vl / (k * k), dl, ref_block[bi] / k, ref_block_var[bi] / (k * k), ref.dof,
+                   "block (" + std::to_string(blk % b.blocks_x * kBlock) + ", " +
+                       std::to_string(blk / b.blocks_x * kBlock) + ") " + kChannel[bi % 3]);
+    }
+    const double px = double(w) * h;
+    double ratio[3];
+    for (int c = 0; c < 3; ++c) {
+        double ml, vl;
+        moments(b.image_sum[c], b.image_sum2[c], n, ml, vl);
+        ratio[c] = ref_image[c] > 0 ? ml / ref_image[c] : 1.0;
+        image.add(ml / px, vl / (px * px), dl, ref_image[c] / px, ref_image_var[c] / (px * px),
+                  ref.dof, std::string("channel ") + kChannel[c]);
+    }
+    pixels.finish();
+    blocks.finish();
+    image.finish();
+    std::ostringstream summary;
+    summary << "reference " << name << " (" << backend_name(backend) << ", " << kBatches << " x "
+            << kBatchSpp << " spp against " << ref.dof + 1 << " Mitsuba passes): mean ratio "
+            << ratio[0] << " " << ratio[1] << " " << ratio[2] << "; " << pixels.describe() << "; "
+            << blocks.describe() << "; " << image.describe();
+    std::printf("%s\n", summary.str().c_str());
+    INFO(summary.str());
+    CHECK(pixels.ok());
+    CHECK(blocks.ok());
+    CHECK(image.ok());
+}
+
+} // namespace
+
+TEST_CASE("reference: Cornell box (diffuse, area light, 8 bounces) agrees with Mitsuba 3") {
+    check_scene("cornell");
+}
+TEST_CASE("reference: point and spot lights agree with Mitsuba 3") { check_scene("point-spot"); }
+TEST_CASE("reference: directional light and uniform sky agree with Mitsuba 3") {
+    check_scene("directional");
+}
+TEST_CASE("reference: smooth conductor (mirror) agrees with Mitsuba 3") { check_scene("mirror"); }
+TEST_CASE("reference: rough conductors, direct light only, agree with Mitsuba 3") {
+    check_scene("rough-metal");
+}
+TEST_CASE("reference: smooth dielectric sphere on a textured floor agrees with Mitsuba 3") {
+    check_scene("glass");
+}
+TEST_CASE("reference: rough dielectrics agree with Mitsuba 3") { check_scene("rough-glass"); }
+TEST_CASE("reference: glass block with total internal reflection under an HDR sky agrees with Mitsuba 3") {
+    check_scene("glass-block");
+}
+TEST_CASE("reference: image textures agree with Mitsuba 3") { check_scene("textured"); }
+TEST_CASE("reference: HDR environment light agrees with Mitsuba 3") { check_scene("environment"); }
+TEST_CASE("reference: thin-lens depth of field agrees with Mitsuba 3") {
+    check_scene("depth-of-field");
+}
+TEST_CASE("reference: spherical area light agrees with Mitsuba 3") { check_scene("sphere-light"); }
