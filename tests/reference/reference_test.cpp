@@ -16,8 +16,11 @@
 // 1 - (1 - alpha)^(1/N) for N tests at that level: with alpha = 0.01 / 3, a correct renderer
 // fails a scene with probability at most 1 %.
 //
-// Pixels where both sides have zero variance (a lamp or the sky seen whole, black
-// background) must agree to within 1e-4 relative.
+// Lantern's variance is the larger of its batches' estimate and the reference's variance per
+// sample scaled to Lantern's samples (see Level::add).
+//
+// A relative 1e-5 of each value is added to the variance as 32-bit rounding (see Level::add),
+// so that noise-free pixels (a lamp, a smooth sky) are held to float precision, not beyond.
 #include <catch2/catch.hpp>
 
 #include "io/exr.h"
@@ -50,7 +53,8 @@ struct Estimate {
     uint32_t width = 0, height = 0;
     std::vector<double> mean;     // 3 per pixel
     std::vector<double> variance; // of the mean, 3 per pixel
-    double dof = 0;               // of the variance estimate (samples - 1)
+    double dof = 0;               // of the variance estimate (passes - 1)
+    double samples = 0;           // per pixel, over all passes
 };
 
 // One level of the test: the smallest p-value among its statistics, where it is.
@@ -66,19 +70,33 @@ struct Level {
     double threshold() const {
         return tests ? 1.0 - std::pow(1.0 - kAlpha / 3.0, 1.0 / double(tests)) : 0.0;
     }
+    // Lantern's mean ml with the variance vl estimated from batches (dl degrees of freedom),
+    // the reference's mr, vr (dr); per_sample_ratio = reference samples / Lantern samples.
     void add(double ml, double vl, double dl, double mr, double vr, double dr,
-             const std::string& at) {
+             double per_sample_ratio, const std::string& at) {
         ++tests;
+        // 32 batches of 16 samples underestimate the variance where rare paths carry much
+        // of a pixel's light (they fail to show up, and then the mean is low too): the
+        // reference's variance per sample, from 2048 times as many samples, scaled to
+        // Lantern's sample count, is the estimate used where it is larger.
+        const double vl_from_ref = vr * per_sample_ratio;
+        if (vl_from_ref > vl) {
+            vl = vl_from_ref;
+            dl = dr;
+        }
+        // Both renderers compute in 32-bit floats: a relative 1e-5 of the value is added as
+        // rounding noise, or pixels that show a smooth sky or a lamp (almost no variance)
+        // would fail on the last bits of a float.
+        const double rounding = 1e-5 * std::max(std::abs(ml), std::abs(mr));
+        const double v = vl + vr + rounding * rounding;
         double p;
         double t;
-        const double v = vl + vr;
         if (!std::isfinite(ml) || !std::isfinite(mr)) {
             p = 0.0;
             t = INFINITY;
-        } else if (v <= 0.0) {
-            const bool same = std::abs(ml - mr) <= 1e-4 * std::max(std::abs(mr), 1e-3);
-            p = same ? 1.0 : 0.0;
-            t = same ? 0.0 : INFINITY;
+        } else if (v <= 0.0) { // both exactly 0
+            p = 1.0;
+            t = 0.0;
         } else {
             t = (ml - mr) / std::sqrt(v);
             const double denom = vl * vl / dl + vr * vr / dr;
@@ -127,6 +145,9 @@ Estimate read_reference(const std::string& path) {
     const std::optional<int64_t> passes = find_int(f.meta, "lantern:passes");
     if (!passes || *passes < 2) FAIL(path << " does not say how many passes it averages");
     e.dof = double(*passes) - 1.0;
+    const std::optional<int64_t> pass_spp = find_int(f.meta, "lantern:pass_spp");
+    if (!pass_spp || *pass_spp < 1) FAIL(path << " does not say how many samples a pass has");
+    e.samples = double(*passes) * double(*pass_spp);
     return e;
 }
 
@@ -194,6 +215,7 @@ void check_scene(const std::string& name) {
     }
 
     const double n = kBatches, dl = kBatches - 1.0;
+    const double ratio_spp = ref.samples / (double(kBatches) * kBatchSpp);
     Level pixels("pixels"), blocks("8x8 blocks"), image("image");
     double ref_image[3] = {}, ref_image_var[3] = {};
     std::vector<double> ref_block(b.block_sum.size(), 0.0), ref_block_var(b.block_sum.size(), 0.0);
@@ -204,7 +226,7 @@ void check_scene(const std::string& name) {
                 const size_t i = (size_t(y) * w + x) * 3 + c;
                 double ml, vl;
                 moments(b.sum[i], b.sum2[i], n, ml, vl);
-                pixels.add(ml, vl, dl, ref.mean[i], ref.variance[i], ref.dof,
+                pixels.add(ml, vl, dl, ref.mean[i], ref.variance[i], ref.dof, ratio_spp,
                            "(" + std::to_string(x) + ", " + std::to_string(y) + ") " + kChannel[c]);
                 const size_t bi = (size_t(y / kBlock) * b.blocks_x + x / kBlock) * 3 + c;
                 ref_block[bi] += ref.mean[i];
@@ -219,7 +241,7 @@ void check_scene(const std::string& name) {
         const double k = block_pixels[bi];
         const size_t blk = bi / 3;
         blocks.add(ml / k, vl / (k * k), dl, ref_block[bi] / k, ref_block_var[bi] / (k * k), ref.dof,
-                   "block (" + std::to_string(blk % b.blocks_x * kBlock) + ", " +
+                   ratio_spp, "block (" + std::to_string(blk % b.blocks_x * kBlock) + ", " +
                        std::to_string(blk / b.blocks_x * kBlock) + ") " + kChannel[bi % 3]);
     }
     const double px = double(w) * h;
@@ -229,7 +251,7 @@ void check_scene(const std::string& name) {
         moments(b.image_sum[c], b.image_sum2[c], n, ml, vl);
         ratio[c] = ref_image[c] > 0 ? ml / ref_image[c] : 1.0;
         image.add(ml / px, vl / (px * px), dl, ref_image[c] / px, ref_image_var[c] / (px * px),
-                  ref.dof, std::string("channel ") + kChannel[c]);
+                  ref.dof, ratio_spp, std::string("channel ") + kChannel[c]);
     }
     pixels.finish();
     blocks.finish();

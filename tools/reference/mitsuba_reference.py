@@ -20,8 +20,9 @@ converted here:
   mirror      conductor with material "none" (reflectance 1) times the albedo
   metal_rough metallic 1 with a white base colour: Schlick's Fresnel with F0 = 1 is 1, so
               it is roughconductor "none" (GGX, alpha = roughness^2)
-  environment Lantern's nearest-texel lookup in its own (u, v) layout, resampled finely into
-              Mitsuba's layout (environment_for_mitsuba)
+  environment Lantern's bilinear lookup in its own (u, v) layout, resampled into Mitsuba's
+              layout on a grid that makes Mitsuba's interpolation equal Lantern's
+              (environment_for_mitsuba)
   spot        Mitsuba's spot ramps between beam_width and cutoff_angle; the reference uses a
               ramp 0.01 degree wide at Lantern's hard cone_angle (exponent 0 only)
 
@@ -116,20 +117,37 @@ def apply(m, p):
     return list((m @ np.array([p[0], p[1], p[2], 1.0]))[:3])
 
 
-def environment_for_mitsuba(lantern, factor=8):
-    """Lantern looks its environment up by nearest texel, texel (i, j) centred at
-    ((i + 0.5) / W, (j + 0.5) / H), with u = 0.5 + atan2(x, -z) / 2 pi. Mitsuba's envmap
-    interpolates bilinearly, centres its rows at j / (H - 1) (the first and last rows on
-    the poles) and has u = atan2(x, -z) / 2 pi. Sampled `factor` times finer in Mitsuba's
-    layout from Lantern's nearest-texel function, the two differ only within a sixteenth of
-    a texel of Lantern's texel edges."""
+def lantern_environment_lookup(img, u, v):
+    """Lantern's environment lookup (shaders/shared/integrators/environment.h): bilinear
+    between texel centres ((i + 0.5) / W, (j + 0.5) / H), wrapping in u, clamped in v."""
+    h, w = img.shape[:2]
+    px = u * w - 0.5
+    py = v * h - 0.5
+    x0 = np.floor(px).astype(int)
+    y0 = np.floor(py).astype(int)
+    fx = (px - x0)[None, :, None]
+    fy = (py - y0)[:, None, None]
+    xa, xb = x0 % w, (x0 + 1) % w
+    ya, yb = np.clip(y0, 0, h - 1), np.clip(y0 + 1, 0, h - 1)
+    top = img[ya][:, xa] * (1 - fx) + img[ya][:, xb] * fx
+    bottom = img[yb][:, xa] * (1 - fx) + img[yb][:, xb] * fx
+    return top * (1 - fy) + bottom * fy
+
+
+def environment_for_mitsuba(lantern, ku=5, qv=2):
+    """Lantern's environment map in Mitsuba's layout. Mitsuba's envmap also interpolates
+    bilinearly, but centres its columns at u_M = (i + 0.5) / W with u_M = u - 0.5 (its
+    u = atan2(x, -z) / 2 pi against Lantern's 0.5 + that), and its rows at j / (H - 1) (the
+    first and last rows on the poles). The image handed to it samples Lantern's lookup on a
+    finer grid whose lines include every line through Lantern's texel centres (where its
+    interpolant has kinks): ku (odd) columns per Lantern column, 2 qv rows per Lantern row
+    plus one. Mitsuba's bilinear interpolation of those samples is then Lantern's own,
+    exactly."""
     h, w = lantern.shape[:2]
-    hh, ww = h * factor, w * factor
-    v = np.arange(hh) / (hh - 1)
+    ww, hh = ku * w, 2 * qv * h + 1
     u = ((np.arange(ww) + 0.5) / ww + 0.5) % 1.0
-    rows = np.minimum((v * h).astype(int), h - 1)
-    cols = np.minimum((u * w).astype(int), w - 1)
-    return np.ascontiguousarray(lantern[rows][:, cols].astype(np.float32))
+    v = np.arange(hh) / (hh - 1)
+    return np.ascontiguousarray(lantern_environment_lookup(lantern, u, v).astype(np.float32))
 
 
 # ---- the scene ----

@@ -1,10 +1,12 @@
 // The environment: a constant background, or an equirectangular map (+Y up;
 // u = 0.5 + atan2(d.x, -d.z) / 2π, v = acos(d.y) / π) importance-sampled by texel
-// luminance × sin θ through the tables in env_cdf (built by engine/scene/environment_cdf).
+// (luminance + floor) × sin θ through the tables in env_cdf (built by
+// engine/render/environment_cdf).
 //
 // Table layout (W × H texels): env_cdf[0 .. H] the marginal CDF over rows; then for each
-// row y, W + 1 entries of its conditional CDF at (H + 1) + y (W + 1); the last entry, at
-// (H + 1) + H (W + 1), is the mean of luminance × sin θ over the texels (the normaliser).
+// row y, W + 1 entries of its conditional CDF at (H + 1) + y (W + 1); at (H + 1) + H (W + 1)
+// the mean of (luminance + floor) × sin θ over the texels (the normaliser), and after it the
+// floor: a hundredth of the map's mean luminance.
 //
 // Context-included (no include guard), like path_integrator.h: reads frame, textures[],
 // texels[] and env_cdf[].
@@ -39,12 +41,24 @@ INLINE uvec2 environment_texel_of(vec2 uv) {
     return uvec2(x, y);
 }
 
-// Radiance arriving from direction d (texels are looked up nearest, matching the
-// piecewise-constant sampling density).
+// Radiance arriving from direction d: the texels interpolated bilinearly between their
+// centres, wrapping around in u and clamped at the poles in v.
 INLINE vec3 environment_radiance(vec3 d) {
     if (!environment_has_map()) return vec3(frame.background);
-    uvec2 t = environment_texel_of(environment_uv(d));
-    return environment_texel(t.x, t.y) * frame.environment.y;
+    vec2 uv = environment_uv(d);
+    uvec2 size = environment_size();
+    vec2 p = uv * vec2(size) - vec2(0.5f);
+    vec2 p0 = floor(p);
+    vec2 f = p - p0;
+    int w = int(size.x);
+    int h = int(size.y);
+    uint x0 = uint(((int(p0.x) % w) + w) % w);
+    uint x1 = (x0 + 1u) % size.x;
+    uint y0 = uint(clamp(int(p0.y), 0, h - 1));
+    uint y1 = uint(clamp(int(p0.y) + 1, 0, h - 1));
+    vec3 top = mix(environment_texel(x0, y0), environment_texel(x1, y0), f.x);
+    vec3 bottom = mix(environment_texel(x0, y1), environment_texel(x1, y1), f.x);
+    return mix(top, bottom, f.y) * frame.environment.y;
 }
 
 INLINE float environment_normaliser() {
@@ -52,7 +66,15 @@ INLINE float environment_normaliser() {
     return env_cdf[(size.y + 1u) + size.y * (size.x + 1u)];
 }
 
-// Solid-angle density of sample_environment; 0 for a constant background (not sampled).
+// The luminance added to every texel's in the sampling density, so that it is positive
+// wherever the interpolated radiance can be (next to a bright texel, say).
+INLINE float environment_density_floor() {
+    uvec2 size = environment_size();
+    return env_cdf[(size.y + 1u) + size.y * (size.x + 1u) + 1u];
+}
+
+// Solid-angle density of sample_environment: piecewise constant per texel, in proportion
+// to (luminance + floor) × sin θ; 0 for a constant background (not sampled).
 INLINE float environment_pdf(vec3 d) {
     if (!environment_has_map()) return 0.0f;
     vec2 uv = environment_uv(d);
@@ -61,7 +83,7 @@ INLINE float environment_pdf(vec3 d) {
     if (s <= 0.0f || total <= 0.0f) return 0.0f;
     uvec2 t = environment_texel_of(uv);
     float theta_c = (float(t.y) + 0.5f) / float(environment_size().y) * PI;
-    float f = luminance(environment_texel(t.x, t.y)) * sin(theta_c);
+    float f = (luminance(environment_texel(t.x, t.y)) + environment_density_floor()) * sin(theta_c);
     return (f / total) / (2.0f * PI * PI * s);
 }
 
