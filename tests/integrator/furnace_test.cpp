@@ -62,3 +62,30 @@ TEST_CASE("white furnace: albedo-1 objects under a uniform sky of 1 are invisibl
     CHECK(m > 0.3);
     if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("depth limit: at max_depth 1 a sphere of albedo 0.5 under a uniform sky of 1 shows 0.5") {
+    // The sky is reached only by the ray the last vertex samples: a path tracer that stops
+    // before tracing it (as Lantern's did until the Mitsuba references caught it) shows 0.
+    const Backend backend = test::each_backend();
+    Scene scene = load_scene_json(R"({
+        "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 30},
+        "film": {"resolution": [24, 24]},
+        "integrator": {"type": "path", "max_depth": 1},
+        "background": [1, 1, 1],
+        "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+        "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 0.8, "material": "grey"}]})",
+                                  "depth-limit.json", ".");
+    const RenderOutput out = test::render(backend, scene, 16);
+    // Each sample is albedo × sky exactly; only silhouette pixels mix in the sky.
+    size_t exact = 0, seen = 0;
+    const std::vector<uint8_t> mask = test::surface_mask(out);
+    for (size_t i = 0; i < mask.size(); ++i) {
+        if (!mask[i]) continue;
+        ++seen;
+        exact += std::abs(out.beauty.rgb[i * 3] - 0.5f) < 1e-5f;
+    }
+    INFO(exact << " of the " << seen << " pixels that see the sphere are 0.5");
+    CHECK(seen > 200);
+    CHECK(exact > seen * 7 / 10); // 81 % measured; the rest are silhouette pixels
+    if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
+}

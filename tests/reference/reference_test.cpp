@@ -285,6 +285,9 @@ TEST_CASE("reference: smooth dielectric sphere on a textured floor agrees with M
     check_scene("glass");
 }
 TEST_CASE("reference: rough dielectrics agree with Mitsuba 3") { check_scene("rough-glass"); }
+TEST_CASE("reference: Fresnel reflectance of a glass slab at grazing angles agrees with Mitsuba 3") {
+    check_scene("glass-fresnel");
+}
 TEST_CASE("reference: glass block with total internal reflection under an HDR sky agrees with Mitsuba 3") {
     check_scene("glass-block");
 }
