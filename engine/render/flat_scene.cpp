@@ -43,9 +43,19 @@ void add_texture(const Texture& t, FlatScene& flat) {
     bool image = t.kind == TextureKind::image;
     g.info = glm::vec4(uint_bits(uint32_t(t.kind)), uint_bits(first),
                        uint_bits(image ? t.width : 0u), uint_bits(image ? t.height : 0u));
-    float param = image ? (t.srgb_decoded ? 1.0f : 0.0f) : t.param;
-    g.color_a = glm::vec4(t.color_a, t.scale);
-    g.color_b = glm::vec4(t.color_b, param);
+    if (image) {
+        // The sampler: the uv transform's matrix (column-major) in color_a, its offset, the
+        // wrap and filter bits and the sRGB flag in color_b (layout in shared/data/scene_data.h).
+        const uint32_t sampler = uint32_t(t.wrap_u) | (uint32_t(t.wrap_v) << 2) |
+                                 (t.nearest ? shader::TEXTURE_SAMPLER_NEAREST : 0u);
+        g.color_a = glm::vec4(t.uv_matrix[0][0], t.uv_matrix[0][1], t.uv_matrix[1][0],
+                              t.uv_matrix[1][1]);
+        g.color_b = glm::vec4(t.uv_offset.x, t.uv_offset.y, uint_bits(sampler),
+                              t.srgb_decoded ? 1.0f : 0.0f);
+    } else {
+        g.color_a = glm::vec4(t.color_a, t.scale);
+        g.color_b = glm::vec4(t.color_b, t.param);
+    }
     if (image) flat.texels.insert(flat.texels.end(), t.texels.begin(), t.texels.end());
     flat.textures.push_back(g);
 }

@@ -16,7 +16,9 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <array>
 #include <map>
+#include <tuple>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -162,8 +164,21 @@ class Importer {
     std::string prefix_;
     std::vector<int> material_map_; // glTF material -> index in content_.materials
     int default_material_ = -1;
-    // (glTF image, decoded as sRGB) -> index in content_.textures
-    std::map<std::pair<int, bool>, uint32_t> texture_map_;
+    // A texture reference as the scene sees it: the glTF image, its colour space, the
+    // sampler and the uv transform.
+    struct SamplerKey {
+        int source;
+        bool srgb;
+        uint32_t wrap_u, wrap_v;
+        bool nearest;
+        std::array<float, 6> transform;
+        bool operator<(const SamplerKey& o) const {
+            return std::tie(source, srgb, wrap_u, wrap_v, nearest, transform) <
+                   std::tie(o.source, o.srgb, o.wrap_u, o.wrap_v, o.nearest, o.transform);
+        }
+    };
+    // -> index in content_.textures
+    std::map<SamplerKey, uint32_t> texture_map_;
     size_t skipped_primitives_ = 0;
     GltfContent content_;
 
@@ -177,7 +192,7 @@ class Importer {
     void check_extensions() const {
         static const std::set<std::string> implemented = {
             "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
-            "KHR_materials_transmission"};
+            "KHR_materials_transmission", "KHR_texture_transform"};
         auto list = [](const std::set<std::string>& names) {
             std::string out;
             for (const std::string& n : names)
@@ -538,12 +553,74 @@ class Importer {
         return x;
     }
 
+    // The sampler of texture `index` (repeat and bilinear when it has none): glTF's wrapS
+    // and wrapT, and magFilter nearest or linear (minFilter asks for mip-maps, which are not
+    // built: it is ignored).
+    void read_sampler(int index, Texture& t) const {
+        int sampler = model_.textures[size_t(index)].sampler;
+        if (sampler < 0) return;
+        std::string at = "samplers[" + std::to_string(sampler) + "]";
+        if (size_t(sampler) >= model_.samplers.size())
+            fail("textures[" + std::to_string(index) + "].sampler",
+                 "sampler " + std::to_string(sampler) + " does not exist");
+        const tinygltf::Sampler& s = model_.samplers[size_t(sampler)];
+        auto wrap = [&](int mode, const char* key) {
+            if (mode == TINYGLTF_TEXTURE_WRAP_REPEAT) return TextureWrap::repeat;
+            if (mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return TextureWrap::clamp;
+            if (mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return TextureWrap::mirror;
+            fail(at + "." + key, "unknown wrap mode " + std::to_string(mode) +
+                                     " (expected 10497 repeat, 33071 clamp or 33648 mirrored repeat)");
+        };
+        t.wrap_u = wrap(s.wrapS, "wrapS");
+        t.wrap_v = wrap(s.wrapT, "wrapT");
+        t.nearest = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+    }
+
+    // KHR_texture_transform on a texture reference: sets t's uv transform; returns the
+    // texCoord it overrides (or `tex_coord`).
+    int read_texture_transform(const tinygltf::ExtensionMap& extensions, int tex_coord,
+                               const std::string& where, Texture& t) const {
+        auto ext = extensions.find("KHR_texture_transform");
+        if (ext == extensions.end()) return tex_coord;
+        const std::string at = where + ".extensions.KHR_texture_transform";
+        const tinygltf::Value& v = ext->second;
+        if (!v.IsObject()) fail(at, "expected an object");
+        auto number = [&](const tinygltf::Value& x, const std::string& key) {
+            double d = x.IsNumber() ? x.GetNumberAsDouble() : std::nan("");
+            if (!std::isfinite(d) || std::abs(d) > 1e6) fail(at + "." + key, "expected a finite number");
+            return float(d);
+        };
+        auto pair = [&](const char* key, glm::vec2 fallback) {
+            if (!v.Has(key)) return fallback;
+            const tinygltf::Value& a = v.Get(key);
+            if (!a.IsArray() || a.ArrayLen() != 2) fail(at + "." + key, "expected an array of 2 numbers");
+            return glm::vec2(number(a.Get(0), std::string(key) + "[0]"),
+                             number(a.Get(1), std::string(key) + "[1]"));
+        };
+        glm::vec2 offset = pair("offset", glm::vec2(0.0f));
+        glm::vec2 scale = pair("scale", glm::vec2(1.0f));
+        float rotation = v.Has("rotation") ? number(v.Get("rotation"), "rotation") : 0.0f;
+        uv_transform_from_trs(offset, rotation, scale, t);
+        if (v.Has("texCoord")) {
+            const tinygltf::Value& c = v.Get("texCoord");
+            if (!c.IsInt() || c.GetNumberAsInt() < 0) fail(at + ".texCoord", "expected an index >= 0");
+            return c.GetNumberAsInt();
+        }
+        return tex_coord;
+    }
+
     // The Scene texture of a material's texture reference, decoding its image on first
-    // use; no_texture when there is none or it cannot be used (with a warning).
-    uint32_t texture(int index, int tex_coord, bool srgb, const std::string& where) {
+    // use; no_texture when there is none or it cannot be used (with a warning). References
+    // to one image with different samplers or transforms share the decoded texels' source
+    // but get a Texture each.
+    uint32_t texture(int index, int tex_coord, const tinygltf::ExtensionMap& extensions, bool srgb,
+                     const std::string& where) {
         if (index < 0) return no_texture;
         if (size_t(index) >= model_.textures.size())
             fail(where + ".index", "texture " + std::to_string(index) + " does not exist");
+        Texture sampled;
+        read_sampler(index, sampled);
+        tex_coord = read_texture_transform(extensions, tex_coord, where, sampled);
         if (tex_coord != 0)
             warn_(where + " uses TEXCOORD_" + std::to_string(tex_coord) +
                   "; only TEXCOORD_0 is read, so it is used instead");
@@ -557,18 +634,36 @@ class Importer {
         if (size_t(source) >= model_.images.size())
             fail("textures[" + std::to_string(index) + "].source",
                  "image " + std::to_string(source) + " does not exist");
-        auto key = std::make_pair(source, srgb);
+        const SamplerKey key{source, srgb, uint32_t(sampled.wrap_u), uint32_t(sampled.wrap_v),
+                             sampled.nearest,
+                             {sampled.uv_matrix[0][0], sampled.uv_matrix[0][1],
+                              sampled.uv_matrix[1][0], sampled.uv_matrix[1][1],
+                              sampled.uv_offset.x, sampled.uv_offset.y}};
         auto known = texture_map_.find(key);
         if (known != texture_map_.end()) return known->second;
-        const tinygltf::Image& image = model_.images[size_t(source)];
-        if (image.image.empty())
-            fail(at, "image data could not be loaded" +
-                         (image.uri.empty() || image.uri.rfind("data:", 0) == 0
-                              ? std::string()
-                              : " (from '" + image.uri + "')"));
-        Texture t = decode_image_texture(image.image.data(), image.image.size(), srgb, path_, at);
-        t.name =
-            prefix_ + "/" + (image.name.empty() ? "image" + std::to_string(source) : image.name);
+        // The image decoded once per colour space; a variant copies its texels.
+        const Texture* decoded = nullptr;
+        for (const auto& [k, i] : texture_map_)
+            if (k.source == source && k.srgb == srgb) decoded = &content_.textures[i];
+        Texture t;
+        if (decoded) {
+            t = *decoded;
+        } else {
+            const tinygltf::Image& image = model_.images[size_t(source)];
+            if (image.image.empty())
+                fail(at, "image data could not be loaded" +
+                             (image.uri.empty() || image.uri.rfind("data:", 0) == 0
+                                  ? std::string()
+                                  : " (from '" + image.uri + "')"));
+            t = decode_image_texture(image.image.data(), image.image.size(), srgb, path_, at);
+            t.name = prefix_ + "/" +
+                     (image.name.empty() ? "image" + std::to_string(source) : image.name);
+        }
+        t.wrap_u = sampled.wrap_u;
+        t.wrap_v = sampled.wrap_v;
+        t.nearest = sampled.nearest;
+        t.uv_matrix = sampled.uv_matrix;
+        t.uv_offset = sampled.uv_offset;
         uint32_t mapped = uint32_t(content_.textures.size());
         content_.textures.push_back(std::move(t));
         texture_map_.emplace(key, mapped);
@@ -594,16 +689,19 @@ class Importer {
         m.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
         std::string pbr_at = where + ".pbrMetallicRoughness";
         m.base_color_texture = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                       true, pbr_at + ".baseColorTexture");
+                                       pbr.baseColorTexture.extensions, true,
+                                       pbr_at + ".baseColorTexture");
         m.metal_rough_texture =
             texture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                    false, pbr_at + ".metallicRoughnessTexture");
-        m.normal_texture = texture(src.normalTexture.index, src.normalTexture.texCoord, false,
-                                   where + ".normalTexture");
+                    pbr.metallicRoughnessTexture.extensions, false,
+                    pbr_at + ".metallicRoughnessTexture");
+        m.normal_texture = texture(src.normalTexture.index, src.normalTexture.texCoord,
+                                   src.normalTexture.extensions, false, where + ".normalTexture");
         if (!std::isfinite(src.normalTexture.scale))
             fail(where + ".normalTexture.scale", "scale is not finite");
         m.normal_scale = float(src.normalTexture.scale);
-        m.emission_texture = texture(src.emissiveTexture.index, src.emissiveTexture.texCoord, true,
+        m.emission_texture = texture(src.emissiveTexture.index, src.emissiveTexture.texCoord,
+                                     src.emissiveTexture.extensions, true,
                                      where + ".emissiveTexture");
         if (src.emissiveFactor.size() == 3) {
             if (!all_finite(src.emissiveFactor)) fail(where, "emissiveFactor is not finite");

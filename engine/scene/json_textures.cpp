@@ -37,6 +37,53 @@ void read_pattern_colors(const JsonField& t, Texture& texture) {
     if (auto f = t.find("scale")) texture.scale = f->as_float_min(0.0f, false);
 }
 
+TextureWrap parse_wrap(const JsonField& f) {
+    const std::string& name = f.as_string();
+    if (name == "repeat") return TextureWrap::repeat;
+    if (name == "clamp") return TextureWrap::clamp;
+    if (name == "mirror") return TextureWrap::mirror;
+    f.fail("unknown wrap mode '" + name + "' (expected one of: repeat, clamp, mirror)");
+}
+
+glm::vec2 as_vec2(const JsonField& f) {
+    f.require_array();
+    if (f.size() != 2) f.fail("expected an array of 2 numbers");
+    return glm::vec2(f.at(0).as_float(), f.at(1).as_float());
+}
+
+// An image's sampler: "wrap" (one mode, or [u mode, v mode]), "filter" and "uv_transform"
+// ({offset, rotation in degrees, scale}: uv' = T(offset) R(rotation) S(scale) uv, the order
+// and sense of glTF's KHR_texture_transform).
+void read_sampler(const JsonField& t, Texture& texture) {
+    if (auto f = t.find("wrap")) {
+        if (f->value().is_array()) {
+            if (f->size() != 2) f->fail("expected a wrap mode or an array of 2 (u, v)");
+            texture.wrap_u = parse_wrap(f->at(0));
+            texture.wrap_v = parse_wrap(f->at(1));
+        } else {
+            texture.wrap_u = texture.wrap_v = parse_wrap(*f);
+        }
+    }
+    if (auto f = t.find("filter")) {
+        const std::string& name = f->as_string();
+        if (name != "linear" && name != "nearest")
+            f->fail("unknown filter '" + name + "' (expected linear or nearest)");
+        texture.nearest = name == "nearest";
+    }
+    if (auto f = t.find("uv_transform")) {
+        f->expect_keys({"offset", "rotation", "scale"});
+        glm::vec2 offset(0.0f), scale(1.0f);
+        float rotation = 0.0f;
+        if (auto o = f->find("offset")) offset = as_vec2(*o);
+        if (auto r = f->find("rotation")) rotation = glm::radians(r->as_float());
+        if (auto sc = f->find("scale")) {
+            scale = sc->value().is_array() ? as_vec2(*sc) : glm::vec2(sc->as_float());
+            if (scale.x == 0.0f || scale.y == 0.0f) sc->fail("expected a nonzero scale");
+        }
+        uv_transform_from_trs(offset, rotation, scale, texture);
+    }
+}
+
 enum class Use { none, color, data, both };
 
 Use combine(Use a, Use b) {
@@ -74,8 +121,9 @@ std::vector<PendingImage> read_textures(const JsonField& field, const std::strin
         texture.name = member.key;
         uint32_t index = uint32_t(scene.textures.size());
         if (kind == "image") {
-            t.expect_keys({"type", "file", "srgb"});
+            t.expect_keys({"type", "file", "srgb", "wrap", "filter", "uv_transform"});
             texture.kind = TextureKind::image;
+            read_sampler(t, texture);
             PendingImage image = read_image_file(t.get("file"), base_dir, index);
             if (auto f = t.find("srgb")) {
                 image.srgb = f->as_bool();

@@ -50,3 +50,14 @@ bool Scene::has_emitters() const {
 }
 
 } // namespace lantern
+
+namespace lantern {
+
+void uv_transform_from_trs(glm::vec2 offset, float rotation, glm::vec2 scale, Texture& texture) {
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    // Columns of R · S: R = [[c, s], [-s, c]] (rows), S = diag(sx, sy).
+    texture.uv_matrix = glm::mat2(glm::vec2(c * scale.x, -s * scale.x), glm::vec2(s * scale.y, c * scale.y));
+    texture.uv_offset = offset;
+}
+
+} // namespace lantern

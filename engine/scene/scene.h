@@ -81,6 +81,10 @@ struct Material {
 
 enum class TextureKind : uint32_t { image = 0, brick = 1, perlin = 2, wood = 3, checker = 4 };
 
+// How an image texture is read outside [0, 1) (glTF's sampler wrap modes; the numbers are the
+// GPU's TEXTURE_WRAP_*).
+enum class TextureWrap : uint32_t { repeat = 0, clamp = 1, mirror = 2 };
+
 // An image (decoded to linear texels at load) or one of the notes' procedural patterns.
 // The numbers of TextureKind are the GPU's TEXTURE_* kinds.
 struct Texture {
@@ -93,11 +97,24 @@ struct Texture {
     // and metallic-roughness maps are kept as stored.
     std::vector<glm::vec4> texels;
     bool srgb_decoded = false;
+    // Image only: the sampler. Texture coordinates are first mapped by uv_transform
+    // (uv' = uv_matrix · uv + uv_offset: glTF's KHR_texture_transform), then wrapped per
+    // axis, then read bilinearly between texel centres, or from the nearest texel.
+    TextureWrap wrap_u = TextureWrap::repeat;
+    TextureWrap wrap_v = TextureWrap::repeat;
+    bool nearest = false;
+    glm::mat2 uv_matrix{1.0f}; // column-major, as glm
+    glm::vec2 uv_offset{0.0f};
     glm::vec3 color_a{1.0f}; // brick, checker: first colour; perlin: at noise -1; wood: early
     glm::vec3 color_b{0.0f}; // brick: mortar; checker: second; perlin: at +1; wood: late
     float scale = 1.0f;      // frequency: repetitions per unit of uv or of world space
     float param = 0.0f;      // brick: mortar width (fraction of a brick); perlin, wood: octaves
 };
+
+// Sets texture.uv_matrix and uv_offset to glTF's KHR_texture_transform
+// T(offset) · R(rotation) · S(scale): u' = cos r · sx u + sin r · sy v + offset.x,
+// v' = -sin r · sx u + cos r · sy v + offset.y (rotation in radians).
+void uv_transform_from_trs(glm::vec2 offset, float rotation, glm::vec2 scale, Texture& texture);
 
 struct Sphere {
     glm::vec3 center{0.0f};

@@ -292,6 +292,9 @@ TEST_CASE("reference: glass block with total internal reflection under an HDR sk
     check_scene("glass-block");
 }
 TEST_CASE("reference: image textures agree with Mitsuba 3") { check_scene("textured"); }
+TEST_CASE("reference: texture wrap modes, nearest filter and uv transforms agree with Mitsuba 3") {
+    check_scene("texture-sampling");
+}
 TEST_CASE("reference: HDR environment light agrees with Mitsuba 3") { check_scene("environment"); }
 TEST_CASE("reference: thin-lens depth of field agrees with Mitsuba 3") {
     check_scene("depth-of-field");

@@ -247,15 +247,16 @@ TEST_CASE("gltf: extensions it does not implement get one warning, or an error w
     const std::string path = dir + "/model.gltf";
 
     write_file(path, with(R"("extensionsUsed": ["KHR_materials_sheen", "KHR_lights_punctual",
-                                                 "KHR_texture_transform"])"));
+                                                 "KHR_materials_unlit"])"));
     std::vector<std::string> warnings;
     import_gltf(path, &warnings);
     REQUIRE(warnings.size() == 1);
-    CHECK(warnings[0] == "ignoring extensions KHR_materials_sheen, KHR_texture_transform (not "
+    CHECK(warnings[0] == "ignoring extensions KHR_materials_sheen, KHR_materials_unlit (not "
                          "implemented; the model renders without them)");
 
     warnings.clear();
-    write_file(path, with(R"("extensionsUsed": ["KHR_lights_punctual", "KHR_materials_ior"])"));
+    write_file(path, with(R"("extensionsUsed": ["KHR_lights_punctual", "KHR_materials_ior",
+                                                 "KHR_texture_transform"])"));
     import_gltf(path, &warnings);
     CHECK(warnings.empty());
 

@@ -43,6 +43,7 @@ struct Model {
     std::string base_color_texture = R"({"index": 0})";
     std::string extra_images; // appended to "images"
     std::string extra_textures;
+    std::string extra_members; // top-level members, each followed by a comma
 };
 
 std::string model_json(const Model& m) {
@@ -50,9 +51,10 @@ std::string model_json(const Model& m) {
     std::string flat_normal = png_bytes(1, 1, 3, {128, 128, 255});
     std::string buffer = quad_buffer();
     return R"({
+  )" + m.extra_members + R"(
   "asset": {"version": "2.0"},
   "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_transmission", "KHR_materials_ior",
-                     "KHR_materials_emissive_strength"],
+                     "KHR_materials_emissive_strength", "KHR_texture_transform"],
   "extensions": {"KHR_lights_punctual": {"lights": [
     {"name": "torch", "type": "spot", "intensity": 5, "spot": {"outerConeAngle": 0.5}},
     {"name": "sun", "type": "directional", "color": [1, 0.5, 0.5], "intensity": 2}
@@ -189,6 +191,54 @@ TEST_CASE("gltf: textured metallic-roughness materials, transmission and ior", "
     CHECK(glass.albedo == glm::vec3(0.9f, 1.0f, 0.9f));
     CHECK(glass.transmission == Approx(0.9f));
     CHECK(glass.ior == 1.5f);
+}
+
+TEST_CASE("gltf: samplers and KHR_texture_transform give each use of an image its own texture",
+          "[gltf]") {
+    Model m;
+    // Texture 2: image 0 through sampler 0; the base colour reads it scaled, turned a
+    // quarter and moved; the emission reads image 0 plainly (texture 0).
+    m.extra_textures = R"(, {"source": 0, "sampler": 0})";
+    m.extra_members = R"("samplers": [{"wrapS": 33071, "wrapT": 33648, "magFilter": 9728,
+                                       "minFilter": 9987}],)";
+    m.base_color_texture = R"({"index": 2, "extensions": {"KHR_texture_transform":
+        {"offset": [0.5, 0], "rotation": 1.5707963267948966, "scale": [2, 3]}}})";
+    std::vector<std::string> warnings;
+    GltfContent c = import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings);
+    const Material& painted = c.materials[c.meshes[0].material];
+    REQUIRE(painted.base_color_texture != painted.emission_texture);
+    const Texture& sampled = c.textures[painted.base_color_texture];
+    const Texture& plain = c.textures[painted.emission_texture];
+    CHECK(sampled.texels == plain.texels);
+    CHECK(sampled.srgb_decoded);
+    CHECK(sampled.wrap_u == TextureWrap::clamp);
+    CHECK(sampled.wrap_v == TextureWrap::mirror);
+    CHECK(sampled.nearest);
+    // u' = cos r sx u + sin r sy v + 0.5 = 3 v + 0.5; v' = -sin r sx u + cos r sy v = -2 u.
+    const glm::vec2 uv = sampled.uv_matrix * glm::vec2(0.25f, 0.5f) + sampled.uv_offset;
+    CHECK(uv.x == Approx(2.0f));
+    CHECK(uv.y == Approx(-0.5f));
+    CHECK(plain.wrap_u == TextureWrap::repeat);
+    CHECK(plain.wrap_v == TextureWrap::repeat);
+    CHECK_FALSE(plain.nearest);
+    CHECK(plain.uv_matrix == glm::mat2(1.0f));
+    CHECK(plain.uv_offset == glm::vec2(0.0f));
+    // 3 textures before, plus the sampled variant.
+    CHECK(c.textures.size() == 4);
+
+    // A transform that switches to another coordinate set is read, with a warning that
+    // TEXCOORD_0 is used instead; an unknown wrap mode is an error at the sampler.
+    m.base_color_texture = R"({"index": 2, "extensions": {"KHR_texture_transform":
+        {"texCoord": 1}}})";
+    warnings.clear();
+    import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings);
+    REQUIRE(warnings.size() == 1);
+    CHECK_THAT(warnings[0], Catch::Contains("uses TEXCOORD_1; only TEXCOORD_0 is read"));
+    m.extra_members = R"("samplers": [{"wrapS": 1234}],)";
+    InputError e = expect_input_error(
+        [&] { import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings); });
+    CHECK(e.json_path == "samplers[0].wrapS");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("unknown wrap mode 1234"));
 }
 
 TEST_CASE("gltf: spot and directional lights shine down their node's -Z", "[gltf]") {

@@ -1,5 +1,5 @@
 // shaders/shared/integrators/texture_eval.h in a C++ context of its own, on flattened scenes: bilinear
-// image lookups with repeat, procedural textures, interpolated normals and uvs, normal
+// and nearest image lookups with their wrap modes and uv transforms, procedural textures, interpolated normals and uvs, normal
 // mapping and materials with their textures applied.
 #include "render/flat_scene.h"
 #include "scene_test_util.h"
@@ -105,6 +105,46 @@ TEST_CASE("texture eval: coordinates repeat, and the seam blends both edges", "[
     // Coordinates that are not numbers read a texel rather than out of bounds.
     glm::vec4 nan_read = ctx.eval_texture(0u, glm::vec2(std::nanf(""), INFINITY), glm::vec3(0.0f));
     CHECK(std::isfinite(nan_read.x));
+}
+
+TEST_CASE("texture eval: clamp and mirror wrap modes, the nearest filter and uv transforms",
+          "[textures][eval]") {
+    // Texel (x, y) of the 3×2 image has red x + 3y.
+    auto red = [](glm::vec4 v) { return v.x; };
+    Texture clamp = test_image();
+    clamp.wrap_u = TextureWrap::clamp;
+    clamp.wrap_v = TextureWrap::clamp;
+    Texture mirror = test_image();
+    mirror.wrap_u = TextureWrap::mirror;
+    mirror.wrap_v = TextureWrap::mirror;
+    Texture nearest = test_image();
+    nearest.nearest = true;
+    Texture moved = test_image();
+    // uv' = (2 v + 0.5, -u): KHR_texture_transform with rotation 90°, scale (1, 2), offset (0.5, 0).
+    uv_transform_from_trs(glm::vec2(0.5f, 0.0f), 1.5707963f, glm::vec2(1.0f, 2.0f), moved);
+    FlatScene flat = flatten_scene(scene_with({clamp, mirror, nearest, moved, test_image()}));
+    TextureContext ctx = context(flat);
+    const glm::vec3 p(0.0f);
+    // Clamp: beyond the edge, the edge texels; at u = 0 no blend with the last column.
+    CHECK(red(ctx.eval_texture(0u, glm::vec2(-3.0f, 0.25f), p)) == Approx(0.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(0u, glm::vec2(7.0f, 0.25f), p)) == Approx(2.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(0u, glm::vec2(0.0f, 0.25f), p)) == Approx(0.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(0u, glm::vec2(0.5f / 3.0f, 5.0f), p)) == Approx(3.0f).margin(1e-4));
+    // Mirror: [1, 2) reads the image reversed, [2, 3) as it is; u = 1 is the last column,
+    // not a blend with the first.
+    CHECK(red(ctx.eval_texture(1u, glm::vec2(1.0f + 0.5f / 3.0f, 0.25f), p)) == Approx(2.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(1u, glm::vec2(2.0f + 0.5f / 3.0f, 0.25f), p)) == Approx(0.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(1u, glm::vec2(1.0f, 0.25f), p)) == Approx(2.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(1u, glm::vec2(-0.5f / 3.0f, 0.25f), p)) == Approx(0.0f).margin(1e-4));
+    // Nearest: the texel the point lies in, no blending, repeating.
+    CHECK(red(ctx.eval_texture(2u, glm::vec2(0.34f, 0.49f), p)) == Approx(1.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(2u, glm::vec2(0.99f, 0.51f), p)) == Approx(5.0f).margin(1e-4));
+    CHECK(red(ctx.eval_texture(2u, glm::vec2(-0.01f, -0.01f), p)) == Approx(5.0f).margin(1e-4));
+    // Transformed: the lookup reads the plain texture at the transformed coordinates.
+    for (glm::vec2 uv : {glm::vec2(0.1f, 0.2f), glm::vec2(0.7f, 0.35f), glm::vec2(-0.4f, 1.3f)}) {
+        const glm::vec2 moved_uv(2.0f * uv.y + 0.5f, -uv.x);
+        check_near(ctx.eval_texture(3u, uv, p), ctx.eval_texture(4u, moved_uv, p), 1e-4f);
+    }
 }
 
 TEST_CASE("texture eval: procedural textures mix their two colours", "[textures][eval]") {

@@ -139,6 +139,42 @@ TEST_CASE("textures: images decode to linear texels, sRGB for colours only", "[t
     CHECK(s.textures[3].srgb_decoded);
 }
 
+TEST_CASE("textures: an image's wrap modes, filter and uv transform", "[textures]") {
+    std::string dir = temp_dir("textures-sampler");
+    write_file(dir + "/quad.png", quad_png());
+    Scene s = load_in(dir, R"({
+      "textures": {
+        "plain": {"type": "image", "file": "quad.png"},
+        "set":   {"type": "image", "file": "quad.png", "wrap": ["clamp", "mirror"],
+                  "filter": "nearest",
+                  "uv_transform": {"offset": [0.5, 0], "rotation": 90, "scale": [2, 3]}},
+        "both":  {"type": "image", "file": "quad.png", "wrap": "mirror",
+                  "uv_transform": {"scale": 4}}
+      }})");
+    REQUIRE(s.textures.size() == 3);
+    CHECK(s.textures[0].wrap_u == TextureWrap::repeat);
+    CHECK_FALSE(s.textures[0].nearest);
+    CHECK(s.textures[0].uv_matrix == glm::mat2(1.0f));
+    const Texture& t = s.textures[1];
+    CHECK(t.wrap_u == TextureWrap::clamp);
+    CHECK(t.wrap_v == TextureWrap::mirror);
+    CHECK(t.nearest);
+    // As glTF's KHR_texture_transform: u' = 3 v + 0.5, v' = -2 u for a quarter turn.
+    const glm::vec2 uv = t.uv_matrix * glm::vec2(0.25f, 0.5f) + t.uv_offset;
+    CHECK(uv.x == Approx(2.0f));
+    CHECK(uv.y == Approx(-0.5f));
+    CHECK(s.textures[2].wrap_v == TextureWrap::mirror);
+    CHECK(s.textures[2].uv_matrix == glm::mat2(4.0f));
+    check_scene_error_at(R"({"textures": {"t": {"type": "image", "file": "quad.png", "wrap": "tile"}}})",
+                         "textures.t.wrap", "\"tile\"",
+                         "unknown wrap mode 'tile' (expected one of: repeat, clamp, mirror)");
+    check_scene_error_at(R"({"textures": {"t": {"type": "image", "file": "quad.png", "filter": "cubic"}}})",
+                         "textures.t.filter", "\"cubic\"", "unknown filter 'cubic'");
+    check_scene_error_at(R"({"textures": {"t": {"type": "image", "file": "quad.png",
+                         "uv_transform": {"scale": [1, 0]}}}})",
+                         "textures.t.uv_transform.scale", "[1, 0]", "expected a nonzero scale");
+}
+
 TEST_CASE("textures: OpenEXR images are linear", "[textures]") {
     std::string dir = temp_dir("textures-exr");
     write_exr_2x1(dir + "/sky.exr");

@@ -4,6 +4,8 @@
   textures/tiles.png  64 x 64 sRGB: coloured tiles with thin dark grout and a smooth
                       gradient inside each tile, so both texel edges and bilinear
                       interpolation show
+  textures/small.png  4 x 4 sRGB: sixteen distinct colours, large enough on screen for the
+                      samplers' wrap modes, filters and uv transforms to show
   textures/sky.exr    128 x 64 linear HDR environment (Lantern's layout: +Y up, the
                       centre column looking along -z): a blue-to-white sky, a warm sun
                       blob of peak 12 and a dark brown ground; smooth, so the two
@@ -35,6 +37,13 @@ grout = ((x % tile) == 0) | ((y % tile) == 0)
 img[grout] = [25, 25, 25]
 mi.Bitmap(np.clip(img + 0.5, 0, 255).astype(np.uint8), mi.Bitmap.PixelFormat.RGB).write(
     os.path.join(here, "tiles.png"))
+
+# small
+small = np.array([[[230, 40, 40], [40, 200, 60], [40, 60, 230], [240, 220, 40]],
+                  [[250, 250, 250], [20, 20, 20], [200, 60, 200], [40, 210, 220]],
+                  [[120, 80, 40], [250, 140, 20], [100, 100, 100], [160, 230, 120]],
+                  [[60, 20, 120], [240, 170, 190], [10, 90, 60], [190, 190, 250]]], np.uint8)
+mi.Bitmap(small, mi.Bitmap.PixelFormat.RGB).write(os.path.join(here, "small.png"))
 
 # sky
 w, h = 128, 64

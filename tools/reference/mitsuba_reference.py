@@ -11,6 +11,8 @@ converted here:
 
   camera      Lantern's vertical field of view 2 atan(1 / plane_distance) -> perspective
               (or thinlens) with fov_axis "y"; look_at(position, position + direction, up)
+  textures    image textures with their wrap mode (one for both axes), filter and uv
+              transform (Mitsuba's to_uv)
   film        box pixel filter (Lantern's jittered samples are uniform over the pixel)
   max_depth   Lantern counts bounces (1 = direct light); Mitsuba counts path segments
               (2 = direct light), so Mitsuba's is Lantern's + 1
@@ -150,6 +152,18 @@ def environment_for_mitsuba(lantern, ku=5, qv=2):
     return np.ascontiguousarray(lantern_environment_lookup(lantern, u, v).astype(np.float32))
 
 
+def uv_transform(t, where):
+    """Lantern's (and glTF's KHR_texture_transform) T(offset) R(rotation) S(scale), rotation
+    in degrees: u' = cos r sx u + sin r sy v + ox, v' = -sin r sx u + cos r sy v + oy."""
+    check_keys(t, {"offset", "rotation", "scale"}, where)
+    ox, oy = t.get("offset", [0, 0])
+    r = math.radians(float(t.get("rotation", 0)))
+    sc = t.get("scale", 1)
+    sx, sy = (sc, sc) if isinstance(sc, (int, float)) else sc
+    c, s = math.cos(r), math.sin(r)
+    return mi.ScalarTransform3f([[c * sx, s * sy, ox], [-s * sx, c * sy, oy], [0, 0, 1]])
+
+
 # ---- the scene ----
 
 class Translator:
@@ -206,11 +220,20 @@ class Translator:
         if tex.get("type") != "image":
             refuse(twhere + ".type", "only image textures are translated (Mitsuba's procedural "
                    "textures are not Lantern's)")
-        check_keys(tex, {"type", "file", "srgb"}, twhere)
+        check_keys(tex, {"type", "file", "srgb", "wrap", "filter", "uv_transform"}, twhere)
         f = self.file(tex["file"])
         srgb = tex.get("srgb", as_colour and not f.lower().endswith(".exr"))
-        return {"type": "bitmap", "filename": f, "raw": not srgb, "filter_type": "bilinear",
-                "wrap_mode": "repeat"}
+        wrap = tex.get("wrap", "repeat")
+        if isinstance(wrap, list):
+            if wrap[0] != wrap[1]:
+                refuse(twhere + ".wrap", "Mitsuba's bitmap has one wrap mode for both axes")
+            wrap = wrap[0]
+        d = {"type": "bitmap", "filename": f, "raw": not srgb,
+             "filter_type": "nearest" if tex.get("filter", "linear") == "nearest" else "bilinear",
+             "wrap_mode": wrap}
+        if "uv_transform" in tex:
+            d["to_uv"] = uv_transform(tex["uv_transform"], twhere + ".uv_transform")
+        return d
 
     def colour_or_texture(self, m, where, default):
         albedo = colour(m.get("albedo", default), where + ".albedo")

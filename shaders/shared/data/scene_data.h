@@ -56,12 +56,22 @@ const uint TEXTURE_PERLIN = 2u;  // Perlin gradient noise of the world position,
 const uint TEXTURE_WOOD = 3u;    // the notes' wood rings (x² + z² + noise) mod 1
 const uint TEXTURE_CHECKER = 4u; // checkerboard on (u, v)
 
+// Image samplers: wrap modes per axis (bits 0-1 u, 2-3 v) and the filter bit, in
+// GpuTexture.color_b.z (uint bits) of an image.
+const uint TEXTURE_WRAP_REPEAT = 0u;
+const uint TEXTURE_WRAP_CLAMP = 1u;
+const uint TEXTURE_WRAP_MIRROR = 2u;
+const uint TEXTURE_SAMPLER_NEAREST = 16u;
+
 // 48 bytes.
 struct GpuTexture {
     vec4 info;    // uint bits: x kind, y first texel, z width, w height
-    vec4 color_a; // rgb: first colour (brick, early wood, noise low); w: scale (frequency)
-    vec4 color_b; // rgb: second colour (mortar, late wood, noise high); w: parameter
-                  // (brick: mortar width; perlin/wood: octaves; image: 1 if sRGB-decoded)
+    vec4 color_a; // procedural: rgb first colour (brick, early wood, noise low), w scale
+                  // (frequency). Image: the uv transform's 2x2 matrix, column-major
+    vec4 color_b; // procedural: rgb second colour (mortar, late wood, noise high), w parameter
+                  // (brick: mortar width; perlin/wood: octaves). Image: xy the uv offset,
+                  // z (uint bits) wrap and filter (TEXTURE_WRAP_*, TEXTURE_SAMPLER_NEAREST),
+                  // w 1 if sRGB-decoded
 };
 STATIC_ASSERT_SIZE(GpuTexture, 48);
 

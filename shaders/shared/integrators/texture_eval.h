@@ -1,7 +1,8 @@
 // Textures and the surface attributes shading needs beyond the hit: texture lookups (images
-// bilinear with repeat wrap, the procedural patterns of shared/math/noise.h), the interpolated
-// shading normal and texture coordinates of a hit, normal mapping, and a material with its
-// textures applied, so that the BSDF code never sees a texture.
+// through their samplers: uv transform, wrap modes, bilinear or nearest; the procedural
+// patterns of shared/math/noise.h), the interpolated shading normal and texture coordinates
+// of a hit, normal mapping, and a material with its textures applied, so that the BSDF code
+// never sees a texture.
 //
 // Included INSIDE a kernel context (like path_integrator.h; no include guard), which must
 // provide the arrays textures[] (GpuTexture), texels[] (vec4) and shading[]
@@ -19,26 +20,57 @@ INLINE vec4 image_texel(GpuTexture t, uint x, uint y) {
     return texels[floatBitsToUint(t.info.y) + y * floatBitsToUint(t.info.z) + x];
 }
 
-// Bilinear interpolation between the four texel centres around uv, texel (i, j) having its
-// centre at ((i + 0.5) / width, (j + 0.5) / height); coordinates repeat outside [0, 1).
-INLINE vec4 image_bilinear(GpuTexture t, vec2 uv) {
+// Texel index i of a row or column of n texels under a wrap mode: repeat (modulo n), clamp
+// (to the edge) or mirror (repeat with every other copy reversed, as GL's mirrored repeat).
+INLINE uint wrap_texel_index(int i, int n, uint mode) {
+    if (mode == TEXTURE_WRAP_CLAMP) return uint(clamp(i, 0, n - 1));
+    if (mode == TEXTURE_WRAP_MIRROR) {
+        int k = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return uint(k < n ? k : 2 * n - 1 - k);
+    }
+    return uint(((i % n) + n) % n);
+}
+
+// A coordinate brought into one period of its wrap mode before it becomes a texel index,
+// so that indices stay small and exact: [0, 1) for repeat, [0, 2) for mirror, [-1, 2] for
+// clamp. Non-finite coordinates read as 0.
+INLINE float reduce_texture_coordinate(float s, uint mode) {
+    if (isnan(s) || isinf(s)) return 0.0f;
+    if (mode == TEXTURE_WRAP_CLAMP) return clamp(s, -1.0f, 2.0f);
+    if (mode == TEXTURE_WRAP_MIRROR) return s - 2.0f * floor(0.5f * s);
+    return fract(s);
+}
+
+// An image at uv through its sampler: uv mapped by the texture's uv transform, then read
+// bilinearly between texel centres (texel (i, j) centred at ((i + 0.5) / width,
+// (j + 0.5) / height)) or from the nearest texel, the texel indices wrapped per axis.
+INLINE vec4 image_sample(GpuTexture t, vec2 uv) {
     uint w = floatBitsToUint(t.info.z);
     uint h = floatBitsToUint(t.info.w);
     if (w == 0u || h == 0u) return vec4(1.0f);
-    vec2 st = uv;
-    if (isnan(st.x) || isinf(st.x)) st.x = 0.0f;
-    if (isnan(st.y) || isinf(st.y)) st.y = 0.0f;
-    float x = fract(st.x) * float(w) - 0.5f;
-    float y = fract(st.y) * float(h) - 0.5f;
+    vec2 st = vec2(t.color_a.x * uv.x + t.color_a.z * uv.y + t.color_b.x,
+                   t.color_a.y * uv.x + t.color_a.w * uv.y + t.color_b.y);
+    uint sampler_bits = floatBitsToUint(t.color_b.z);
+    uint wrap_u = sampler_bits & 3u;
+    uint wrap_v = (sampler_bits >> 2u) & 3u;
+    st = vec2(reduce_texture_coordinate(st.x, wrap_u), reduce_texture_coordinate(st.y, wrap_v));
+    int iw = int(w);
+    int ih = int(h);
+    if ((sampler_bits & TEXTURE_SAMPLER_NEAREST) != 0u) {
+        uint x = wrap_texel_index(int(floor(st.x * float(w))), iw, wrap_u);
+        uint y = wrap_texel_index(int(floor(st.y * float(h))), ih, wrap_v);
+        return image_texel(t, x, y);
+    }
+    float x = st.x * float(w) - 0.5f;
+    float y = st.y * float(h) - 0.5f;
     float fx = floor(x);
     float fy = floor(y);
     float ax = x - fx;
     float ay = y - fy;
-    // fx is in [-1, w - 1]: -1 is the last column, reached across the seam.
-    uint x0 = fx < 0.0f ? w - 1u : min(uint(fx), w - 1u);
-    uint y0 = fy < 0.0f ? h - 1u : min(uint(fy), h - 1u);
-    uint x1 = x0 + 1u >= w ? 0u : x0 + 1u;
-    uint y1 = y0 + 1u >= h ? 0u : y0 + 1u;
+    uint x0 = wrap_texel_index(int(fx), iw, wrap_u);
+    uint x1 = wrap_texel_index(int(fx) + 1, iw, wrap_u);
+    uint y0 = wrap_texel_index(int(fy), ih, wrap_v);
+    uint y1 = wrap_texel_index(int(fy) + 1, ih, wrap_v);
     vec4 top = mix(image_texel(t, x0, y0), image_texel(t, x1, y0), ax);
     vec4 bottom = mix(image_texel(t, x0, y1), image_texel(t, x1, y1), ax);
     return mix(top, bottom, ay);
@@ -53,7 +85,7 @@ INLINE vec4 eval_texture(uint id, vec2 uv, vec3 p) {
     vec3 b = vec3(t.color_b);
     float scale = t.color_a.w;
     float param = t.color_b.w;
-    if (kind == TEXTURE_IMAGE) return image_bilinear(t, uv);
+    if (kind == TEXTURE_IMAGE) return image_sample(t, uv);
     if (kind == TEXTURE_BRICK) return vec4(mix(a, b, brick_mortar(uv, scale, param)), 1.0f);
     if (kind == TEXTURE_CHECKER) return vec4(mix(a, b, checker(uv, scale)), 1.0f);
     if (kind == TEXTURE_PERLIN) {
