@@ -59,8 +59,10 @@ struct Estimate {
 
 // One level of the test: the smallest p-value among its statistics, where it is.
 struct Level {
-    explicit Level(const char* level_name) : name(level_name) {}
+    Level(const char* level_name, double relative_allowance)
+        : name(level_name), allowance(relative_allowance) {}
     const char* name;
+    double allowance; // relative difference treated as noise (float rounding, see add)
     size_t tests = 0;
     double min_p = 1.0;
     double worst_t = 0.0;
@@ -84,10 +86,10 @@ struct Level {
             vl = vl_from_ref;
             dl = dr;
         }
-        // Both renderers compute in 32-bit floats: a relative 1e-5 of the value is added as
-        // rounding noise, or pixels that show a smooth sky or a lamp (almost no variance)
-        // would fail on the last bits of a float.
-        const double rounding = 1e-5 * std::max(std::abs(ml), std::abs(mr));
+        // Both renderers compute in 32-bit floats: `allowance` (a relative 1e-5 for Mitsuba)
+        // of the value is added as rounding noise, or pixels that show a smooth sky or a
+        // lamp (almost no variance) would fail on the last bits of a float.
+        const double rounding = allowance * std::max(std::abs(ml), std::abs(mr));
         const double v = vl + vr + rounding * rounding;
         double p;
         double t;
@@ -191,14 +193,27 @@ void moments(double s, double s2, double n, double& mean, double& var) {
     var = std::max(s2 / n - mean * mean, 0.0) * n / (n - 1.0) / n;
 }
 
-void check_scene(const std::string& name) {
+// Which image of a render is compared: the beauty (R, G, B) or an AOV layer.
+Image image_of(const RenderOutput& out, const std::string& layer) {
+    if (layer.empty()) return out.beauty;
+    for (const ImageLayer& l : out.layers)
+        if (l.name == layer && l.channels.size() == 3) {
+            Image img = make_image(out.beauty.width, out.beauty.height);
+            img.rgb.assign(l.data.begin(), l.data.end());
+            return img;
+        }
+    FAIL("the render has no layer '" << layer << "'");
+    return {};
+}
+
+// `scene` on this test's backend against the reference at ref_path: its beauty, or its
+// `layer` (the albedo AOV against Blender's base colour).
+void check_against(const std::string& name, const Scene& scene, const std::string& ref_path,
+                   const char* renderer, const std::string& layer, double allowance) {
     const Backend backend = test::each_backend();
-    const std::string scene_path = test::source_path("tests/reference/scenes/" + name + ".json");
-    const std::string ref_path = test::source_path("tests/reference/mitsuba/" + name + ".exr");
     if (!std::filesystem::exists(ref_path))
-        FAIL(ref_path << " is missing: tools/reference/mitsuba_reference.py makes it");
+        FAIL(ref_path << " is missing: tools/reference/ has the script that makes it");
     const Estimate ref = read_reference(ref_path);
-    const Scene scene = load_scene_file(scene_path);
     REQUIRE(scene.film.width == ref.width);
     REQUIRE(scene.film.height == ref.height);
     const uint32_t w = ref.width, h = ref.height;
@@ -211,12 +226,12 @@ void check_scene(const std::string& name) {
         RenderOptions o;
         o.spp = kBatchSpp;
         o.sample_offset = i * kBatchSpp;
-        b.add(integrator->render(o).beauty);
+        b.add(image_of(integrator->render(o), layer));
     }
 
     const double n = kBatches, dl = kBatches - 1.0;
     const double ratio_spp = ref.samples / (double(kBatches) * kBatchSpp);
-    Level pixels("pixels"), blocks("8x8 blocks"), image("image");
+    Level pixels("pixels", allowance), blocks("8x8 blocks", allowance), image("image", allowance);
     double ref_image[3] = {}, ref_image_var[3] = {};
     std::vector<double> ref_block(b.block_sum.size(), 0.0), ref_block_var(b.block_sum.size(), 0.0);
     std::vector<double> block_pixels(b.block_sum.size(), 0.0);
@@ -258,7 +273,8 @@ void check_scene(const std::string& name) {
     image.finish();
     std::ostringstream summary;
     summary << "reference " << name << " (" << backend_name(backend) << ", " << kBatches << " x "
-            << kBatchSpp << " spp against " << ref.dof + 1 << " Mitsuba passes): mean ratio "
+            << kBatchSpp << " spp against " << ref.dof + 1 << " " << renderer
+            << " passes): mean ratio "
             << ratio[0] << " " << ratio[1] << " " << ratio[2] << "; " << pixels.describe() << "; "
             << blocks.describe() << "; " << image.describe();
     std::printf("%s\n", summary.str().c_str());
@@ -266,6 +282,26 @@ void check_scene(const std::string& name) {
     CHECK(pixels.ok());
     CHECK(blocks.ok());
     CHECK(image.ok());
+}
+
+void check_scene(const std::string& name) {
+    const Scene scene =
+        load_scene_file(test::source_path("tests/reference/scenes/" + name + ".json"));
+    check_against(name, scene, test::source_path("tests/reference/mitsuba/" + name + ".exr"),
+                  "Mitsuba", "", 1e-5);
+}
+
+// A glTF model of tests/reference/gltf/ rendered whole (its own camera), at the
+// reference's 48 x 48: its albedo AOV against the base colour Blender's importer gives it.
+// The base colour has almost no variance, and Blender's silhouettes sit about 0.004 pixel
+// from Lantern's (edge pixels differ by up to 0.4 % of their value; not traced further), so
+// a relative 1e-3 is allowed: a 1 % factor or a dropped texture still fails by far.
+void check_gltf_albedo(const std::string& name) {
+    Scene scene = load_model_scene(test::source_path("tests/reference/gltf/" + name + ".gltf"));
+    scene.film.width = scene.film.height = 48;
+    check_against("gltf/" + name, scene,
+                  test::source_path("tests/reference/blender/" + name + ".exr"), "Blender",
+                  "albedo", 1e-3);
 }
 
 } // namespace
@@ -300,3 +336,16 @@ TEST_CASE("reference: thin-lens depth of field agrees with Mitsuba 3") {
     check_scene("depth-of-field");
 }
 TEST_CASE("reference: spherical area light agrees with Mitsuba 3") { check_scene("sphere-light"); }
+
+TEST_CASE("reference: a glTF model's base colour texture, as Blender's glTF importer shows it") {
+    check_gltf_albedo("textured");
+}
+TEST_CASE("reference: a glTF model's base colour factor times texture, as Blender shows it") {
+    check_gltf_albedo("factor-texture");
+}
+TEST_CASE("reference: a glTF model's KHR_texture_transform, as Blender shows it") {
+    check_gltf_albedo("transformed");
+}
+TEST_CASE("reference: a glTF model's clamp, mirrored-repeat and nearest samplers, as Blender shows them") {
+    check_gltf_albedo("samplers");
+}

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Writes the glTF 2.0 test models of tests/reference/gltf/, deterministically. Each is a
+few textured quads in the plane z = 0 facing +z, with a perspective camera at z = 4 looking
+down -z, so that Lantern and Blender see them through the model's own camera. The texture
+is tests/reference/textures/small.png, embedded as a data URI.
+
+  textured.gltf        a base colour texture
+  factor-texture.gltf  baseColorFactor times the texture
+  transformed.gltf     KHR_texture_transform: offset, rotation and scale
+  samplers.gltf        clamp-to-edge, mirrored repeat and nearest samplers, on texture
+                       coordinates that run from -0.5 to 1.5
+
+Check them with the Khronos validator (npm install gltf-validator), through
+tools/reference/validate_gltf.js (tests/reference/README.md). Needs only the Python
+standard library.
+"""
+import base64
+import json
+import os
+import struct
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.join(here, "..", "..", "tests", "reference")
+out_dir = os.path.join(root, "gltf")
+os.makedirs(out_dir, exist_ok=True)
+with open(os.path.join(root, "textures", "small.png"), "rb") as f:
+    png_uri = "data:image/png;base64," + base64.b64encode(f.read()).decode()
+
+
+def quads(centres, half, uv_lo, uv_hi):
+    """Positions, uvs and indices of square quads facing +z, counter-clockwise seen from
+    the camera; uv (uv_lo, uv_lo) at the top-left corner (glTF: v down the image)."""
+    pos, uv, idx = [], [], []
+    for cx, cy in centres:
+        base = len(pos)
+        for (dx, dy), (u, v) in [((-1, 1), (uv_lo, uv_lo)), ((-1, -1), (uv_lo, uv_hi)),
+                                 ((1, -1), (uv_hi, uv_hi)), ((1, 1), (uv_hi, uv_lo))]:
+            pos.append((cx + dx * half, cy + dy * half, 0.0))
+            uv.append((u, v))
+        idx += [base, base + 1, base + 2, base, base + 2, base + 3]
+    return pos, uv, idx
+
+
+def model(name, meshes, materials, textures, samplers=None, extensions_used=None):
+    """meshes: list of (positions, uvs, indices, material index), one node each."""
+    blob = b""
+    views, accessors, gl_meshes, nodes = [], [], [], []
+    for pos, uv, idx, mat in meshes:
+        def add(data, target):
+            nonlocal blob
+            while len(blob) % 4:
+                blob += b"\0"
+            views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data),
+                          "target": target})
+            blob += data
+            return len(views) - 1
+        p = add(b"".join(struct.pack("<3f", *v) for v in pos), 34962)
+        t = add(b"".join(struct.pack("<2f", *v) for v in uv), 34962)
+        i = add(b"".join(struct.pack("<H", v) for v in idx), 34963)
+        lo = [min(v[k] for v in pos) for k in range(3)]
+        hi = [max(v[k] for v in pos) for k in range(3)]
+        accessors += [
+            {"bufferView": p, "componentType": 5126, "count": len(pos), "type": "VEC3",
+             "min": lo, "max": hi},
+            {"bufferView": t, "componentType": 5126, "count": len(uv), "type": "VEC2"},
+            {"bufferView": i, "componentType": 5123, "count": len(idx), "type": "SCALAR"}]
+        a = len(accessors) - 3
+        gl_meshes.append({"primitives": [{"attributes": {"POSITION": a, "TEXCOORD_0": a + 1},
+                                          "indices": a + 2, "material": mat}]})
+        nodes.append({"mesh": len(gl_meshes) - 1})
+    nodes.append({"camera": 0, "translation": [0, 0, 4]})
+    doc = {
+        "asset": {"version": "2.0", "generator": "Lantern tools/reference/make_gltf_models.py"},
+        "scene": 0,
+        "scenes": [{"nodes": list(range(len(nodes)))}],
+        "nodes": nodes,
+        "cameras": [{"type": "perspective",
+                     "perspective": {"yfov": 0.6, "aspectRatio": 1.0, "znear": 0.01}}],
+        "meshes": gl_meshes,
+        "materials": materials,
+        "textures": textures,
+        "images": [{"uri": png_uri, "name": "small"}],
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," +
+                            base64.b64encode(blob).decode()}],
+        "bufferViews": views,
+        "accessors": accessors,
+    }
+    if samplers:
+        doc["samplers"] = samplers
+    if extensions_used:
+        doc["extensionsUsed"] = extensions_used
+    path = os.path.join(out_dir, name + ".gltf")
+    with open(path, "w") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+    print("wrote", path)
+
+
+def matte(texture, factor=None, extensions=None):
+    info = {"index": texture}
+    if extensions:
+        info["extensions"] = extensions
+    pbr = {"baseColorTexture": info, "metallicFactor": 0.0, "roughnessFactor": 1.0}
+    if factor:
+        pbr["baseColorFactor"] = factor
+    return {"pbrMetallicRoughness": pbr}
+
+
+one = [quads([(0, 0)], 0.9, 0.0, 1.0) + (0,)]
+model("textured", one, [matte(0)], [{"source": 0}])
+model("factor-texture", one, [matte(0, [0.9, 0.55, 0.3, 1.0])], [{"source": 0}])
+model("transformed", one,
+      [matte(0, extensions={"KHR_texture_transform":
+                            {"offset": [0.2, 0.1], "rotation": 0.5, "scale": [1.5, 2.0]}})],
+      [{"source": 0}], extensions_used=["KHR_texture_transform"])
+pos3 = []
+for k, (cx, cy) in enumerate([(-0.6, 0.5), (0.6, 0.5), (0.0, -0.6)]):
+    p, uv, idx = quads([(cx, cy)], 0.5, -0.5, 1.5)
+    pos3.append((p, uv, idx, k))
+model("samplers", pos3, [matte(0), matte(1), matte(2)],
+      [{"source": 0, "sampler": 0}, {"source": 0, "sampler": 1}, {"source": 0, "sampler": 2}],
+      samplers=[{"wrapS": 33071, "wrapT": 33071},
+                {"wrapS": 33648, "wrapT": 33648},
+                {"magFilter": 9728, "minFilter": 9728}])
