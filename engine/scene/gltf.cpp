@@ -105,16 +105,25 @@ tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
     // Decide by content, not by name: a renamed .glb still loads, and a .glb without the
     // magic gets a clear message instead of a JSON parse error about binary bytes.
     bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    bool ok;
-    if (binary) {
-        ok = loader.LoadBinaryFromMemory(&model, &err, &warnings,
-                                         reinterpret_cast<const unsigned char*>(bytes.data()),
-                                         static_cast<unsigned int>(bytes.size()), base_dir);
-    } else if (lowercase_extension(path) == ".glb") {
+    if (!binary && lowercase_extension(path) == ".glb")
         throw InputError(path, "", 0, 0, "not a binary glTF file (it does not start with 'glTF')");
-    } else {
-        ok = loader.LoadASCIIFromString(&model, &err, &warnings, bytes.data(),
-                                        static_cast<unsigned int>(bytes.size()), base_dir);
+    bool ok;
+    // tinygltf indexes some arrays with .at(): an accessor whose bufferView the file does not
+    // have made it throw std::out_of_range, which ended the process (found by fuzz_gltf
+    // after 7.3 million executions; the input is in fuzz/regressions/gltf/).
+    try {
+        if (binary)
+            ok = loader.LoadBinaryFromMemory(&model, &err, &warnings,
+                                             reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()), base_dir);
+        else
+            ok = loader.LoadASCIIFromString(&model, &err, &warnings, bytes.data(),
+                                            static_cast<unsigned int>(bytes.size()), base_dir);
+    } catch (const std::exception& e) {
+        throw InputError(path, "", 0, 0,
+                         std::string("cannot read glTF: the file refers to something it does not "
+                                     "have (tinygltf: ") +
+                             e.what() + ")");
     }
     if (!ok) {
         err = trim(err);

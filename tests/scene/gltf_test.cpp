@@ -270,6 +270,18 @@ TEST_CASE("gltf: extensions it does not implement get one warning, or an error w
                                  "does not implement"));
 }
 
+TEST_CASE("gltf: a GLB whose accessors point at bufferViews it lacks is an input error, not an abort",
+          "[gltf][errors]") {
+    // fuzz_gltf's input: "bufferViews" misspelled, so accessor 0's bufferView 0 is missing;
+    // tinygltf threw std::out_of_range from inside its loader.
+    const std::string path =
+        lantern::test::source_path("fuzz/regressions/gltf/accessor-of-a-missing-buffer-view.glb");
+    InputError e = expect_input_error([&] { load_scene_file(path); });
+    INFO(e.what());
+    CHECK(e.file == path);
+    CHECK_THAT(e.what_is_wrong, Catch::StartsWith("cannot read glTF"));
+}
+
 TEST_CASE("gltf: broken files give InputErrors naming the file", "[gltf][errors]") {
     std::string dir = lantern::test::temp_dir("scene-gltf");
     auto error_of = [](const std::string& path) {
