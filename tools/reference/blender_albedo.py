@@ -14,8 +14,8 @@ sRGB images are handed to Cycles as linear float copies (linear_float_images say
 
 The reference EXR has the same layout as the Mitsuba ones: R, G, B the mean of P passes
 (Cycles seeds 0..P-1), variance.R/G/B the variance of that mean from the spread of the
-passes, and lantern:passes, lantern:pass_spp in the header. It is written with Mitsuba's
-Bitmap when the mitsuba module is importable, which the reference venv has.
+passes, and lantern:passes, lantern:pass_spp in the header. It is written by reference_exr.py,
+with Mitsuba's Bitmap.
 
 Needs: pip install bpy==5.0.1 (Blender 5.0 as a Python module) numpy mitsuba==3.9.1.
 Usage: blender_albedo.py [--passes P] [--spp S] [--size N] [--out DIR] MODEL.gltf...
@@ -25,11 +25,13 @@ import argparse
 import os
 import sys
 import tempfile
-import time
 
 import numpy as np
 
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from reference_exr import render_reference  # noqa: E402
 
 
 def emission_from_base_colour(material):
@@ -129,38 +131,16 @@ def main():
     ap.add_argument("--out", default=None, help="default: ../blender/ beside each model")
     ap.add_argument("models", nargs="+")
     a = ap.parse_args()
-    import mitsuba as mi
-    mi.set_variant("scalar_rgb")
     tmp = tempfile.mkdtemp(prefix="lantern-blender-")
     for model in a.models:
         model = os.path.abspath(model)
         name = os.path.splitext(os.path.basename(model))[0]
         out_dir = a.out or os.path.join(os.path.dirname(model), "..", "blender")
         os.makedirs(out_dir, exist_ok=True)
-        started = time.time()
-        total = total2 = None
-        for p in range(a.passes):
-            img = render_pass(model, a.size, a.spp, p, os.path.join(tmp, f"{name}-{p}.exr"))
-            total = img if total is None else total + img
-            total2 = img * img if total2 is None else total2 + img * img
-            print(f"{name}: pass {p + 1}/{a.passes} ({time.time() - started:.0f} s)",
-                  file=sys.stderr, flush=True)
-        n = a.passes
-        mean = total / n
-        var = np.maximum(total2 / n - mean * mean, 0.0) * n / (n - 1) / n
-        data = np.concatenate([mean, var], axis=2).astype(np.float32)
-        bmp = mi.Bitmap(np.ascontiguousarray(data), mi.Bitmap.PixelFormat.MultiChannel,
-                        ["R", "G", "B", "variance.R", "variance.G", "variance.B"])
-        meta = bmp.metadata()
-        meta["lantern:renderer"] = f"Blender {bpy.app.version_string} glTF importer, Cycles"
-        meta["lantern:passes"] = str(n)
-        meta["lantern:pass_spp"] = str(a.spp)
-        meta["lantern:scene"] = os.path.basename(model)
-        out = os.path.join(out_dir, name + ".exr")
-        bmp.write(out + ".tmp.exr")
-        os.replace(out + ".tmp.exr", out)
-        print(f"{name}: wrote {out} ({n} x {a.spp} spp, {time.time() - started:.0f} s)",
-              file=sys.stderr)
+        render_reference(
+            name, lambda p: render_pass(model, a.size, a.spp, p, os.path.join(tmp, f"{name}-{p}.exr")),
+            a.passes, a.spp, os.path.join(out_dir, name + ".exr"),
+            f"Blender {bpy.app.version_string} glTF importer, Cycles", os.path.basename(model))
 
 
 if __name__ == "__main__":

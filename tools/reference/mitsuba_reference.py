@@ -45,7 +45,6 @@ import math
 import os
 import sys
 import tempfile
-import time
 
 import numpy as np
 
@@ -53,6 +52,9 @@ import mitsuba as mi
 
 mi.set_variant("scalar_rgb")
 from mitsuba import ScalarTransform4f as T  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from reference_exr import render_reference  # noqa: E402
 
 
 class Untranslatable(Exception):
@@ -421,36 +423,12 @@ class Translator:
         return scene
 
 
-def render_reference(path, out_dir, passes, spp):
+def render_scene_reference(path, out_dir, passes, spp):
     tr = Translator(path)
     name = os.path.splitext(os.path.basename(path))[0]
-    started = time.time()
-    total = None
-    total2 = None
-    for p in range(passes):
-        scene = mi.load_dict(tr.scene(spp, p))
-        img = np.array(mi.render(scene, spp=spp, seed=p), dtype=np.float64)
-        total = img if total is None else total + img
-        total2 = img * img if total2 is None else total2 + img * img
-        print(f"{name}: pass {p + 1}/{passes} ({time.time() - started:.0f} s)", file=sys.stderr,
-              flush=True)
-    mean = total / passes
-    # Variance of the mean of the passes: the unbiased sample variance over passes / passes.
-    var = np.maximum(total2 / passes - mean * mean, 0.0) * passes / (passes - 1) / passes
-    data = np.concatenate([mean, var], axis=2).astype(np.float32)
-    bmp = mi.Bitmap(np.ascontiguousarray(data), mi.Bitmap.PixelFormat.MultiChannel,
-                    ["R", "G", "B", "variance.R", "variance.G", "variance.B"])
-    meta = bmp.metadata()
-    meta["lantern:renderer"] = f"Mitsuba {mi.__version__} scalar_rgb"
-    meta["lantern:passes"] = str(passes)
-    meta["lantern:pass_spp"] = str(spp)
-    meta["lantern:scene"] = os.path.basename(path)
-    out = os.path.join(out_dir, name + ".exr")
-    tmp = out + ".tmp.exr"
-    bmp.write(tmp)
-    os.replace(tmp, out)
-    print(f"{name}: wrote {out} ({passes} x {spp} spp, {time.time() - started:.0f} s)",
-          file=sys.stderr)
+    render_reference(name, lambda p: mi.render(mi.load_dict(tr.scene(spp, p)), spp=spp, seed=p),
+                     passes, spp, os.path.join(out_dir, name + ".exr"),
+                     f"Mitsuba {mi.__version__} scalar_rgb", os.path.basename(path))
 
 
 def main():
@@ -468,7 +446,7 @@ def main():
         out_dir = a.out or os.path.join(os.path.dirname(os.path.abspath(s)), "..", "mitsuba")
         os.makedirs(out_dir, exist_ok=True)
         try:
-            render_reference(s, out_dir, a.passes, a.spp)
+            render_scene_reference(s, out_dir, a.passes, a.spp)
         except Untranslatable as e:
             print(f"{s}: {e}", file=sys.stderr)
             status = 2
