@@ -10,6 +10,7 @@ endfunction()
 
 lantern_fuzzer(fuzz_scene_json)
 lantern_fuzzer(fuzz_gltf)
+lantern_fuzzer(fuzz_mesh)
 lantern_fuzzer(fuzz_texture)
 lantern_fuzzer(fuzz_exr lantern_io)
 lantern_fuzzer(fuzz_sdf lantern_sdf lantern_vk)

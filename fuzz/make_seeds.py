@@ -518,7 +518,21 @@ def gltf_seeds():
     nodes = [{"mesh": 0, "translation": [-1.5, 0, 0]}, {"mesh": 1, "translation": [1.5, 0, 0]}]
     seeds["gltf-component-types.gltf"] = as_gltf_embedded(gltf_doc(b, meshes, nodes), b)
 
-    # A sparse POSITION accessor, which Lantern refuses (the error path).
+    # Vertex colours (normalized RGBA bytes, and float RGB) and the alpha modes.
+    b = Builder()
+    prims = [quad(b), quad(b)]
+    rgba = bytes([255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 0, 255, 255, 255, 64])
+    prims[0]["attributes"]["COLOR_0"] = b.accessor(b.view(rgba, ARRAY_BUFFER), UBYTE, 4, "VEC4",
+                                                   normalized=True)
+    prims[1]["attributes"]["COLOR_0"] = b.floats([1, 0.5, 0.25] * 4, "VEC3", 3)
+    prims[1]["material"] = 1
+    doc = gltf_doc(b, [{"primitives": prims}], [{"mesh": 0}, camera_node()], {
+        "materials": [{"alphaMode": "MASK", "alphaCutoff": 0.4,
+                       "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 0.9]}},
+                      {"alphaMode": "BLEND", "doubleSided": True}]})
+    seeds["gltf-colors-alpha.gltf"] = as_gltf_embedded(doc, b)
+
+    # A sparse POSITION accessor (one substitution over the view's values).
     b = Builder()
     prim = quad(b)
     sparse_idx = b.view(struct.pack("<H", 1))
@@ -646,6 +660,79 @@ def sdf_seeds():
                                                     "transform": {"scale": [1, 2, 1]}}}])
     return seeds
 
+# --------------------------------------------------------------------------------------
+# Mesh files for fuzz_mesh: OBJ (triangles, quads, a concave polygon, negative and
+# slashed indices, texture coordinates, normals, groups and materials), PLY (ASCII and
+# binary little- and big-endian, with normals, texture coordinates and polygons) and STL
+# (ASCII and binary).
+
+def mesh_seeds():
+    seeds = {}
+    seeds["quad.obj"] = b"""# a quad and a triangle
+o shape
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0.5 2 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 0 1
+f 1/1/1 2/2/1 3/3/1 4/4/1
+f -3//1 -2//1 -1//1
+"""
+    seeds["concave.obj"] = b"""mtllib missing.mtl
+g arrow
+usemtl paint
+v 0 0 0
+v 4 0 0
+v 4 4 0
+v 2 1 0
+v 0 4 0
+f 1 2 3 4 5
+l 1 2
+p 3
+"""
+    ply_header = ("ply\nformat %s 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                  "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                  "property float s\nproperty float t\nelement face 2\n"
+                  "property list uchar int vertex_indices\nend_header\n")
+    verts = [(0, 0, 0, 0, 0, 1, 0, 0), (1, 0, 0, 0, 0, 1, 1, 0), (1, 1, 0, 0, 0, 1, 1, 1),
+             (0, 1, 0, 0, 0, 1, 0, 1)]
+    faces = [(0, 1, 2), (0, 2, 3)]
+    text = ply_header % "ascii"
+    text += "".join(" ".join(str(v) for v in vert) + "\n" for vert in verts)
+    text += "".join("3 " + " ".join(str(i) for i in f) + "\n" for f in faces)
+    seeds["quad-ascii.ply"] = text.encode()
+    for order, name in (("<", "binary_little_endian"), (">", "binary_big_endian")):
+        blob = (ply_header % name).encode()
+        blob += b"".join(struct.pack(order + "8f", *vert) for vert in verts)
+        blob += b"".join(struct.pack(order + "B3i", 3, *f) for f in faces)
+        seeds["quad-%s.ply" % name.split("_")[1]] = blob
+    seeds["pentagon.ply"] = (b"ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
+                             b"property float y\nproperty float z\nelement face 1\n"
+                             b"property list uchar int vertex_indices\nend_header\n"
+                             b"0 0 0\n4 0 0\n4 4 0\n2 1 0\n0 4 0\n5 0 1 2 3 4\n")
+    seeds["tri-ascii.stl"] = b"""solid tri
+facet normal 0 0 1
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 0 1 0
+ endloop
+endfacet
+endsolid tri
+"""
+    tris = [((0, 0, 1), (0, 0, 0), (1, 0, 0), (0, 1, 0)),
+            ((0, 0, 1), (1, 0, 0), (1, 1, 0), (0, 1, 0))]
+    blob = b"binary stl seed".ljust(80, b"\0") + struct.pack("<I", len(tris))
+    for t in tris:
+        blob += struct.pack("<12fH", *(c for v in t for c in v), 0)
+    seeds["quad-binary.stl"] = blob
+    return seeds
+
 
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "corpus")
@@ -657,7 +744,8 @@ def main():
         print("make_seeds: cjpeg not found; JPEG seeds left as they are", file=sys.stderr)
     else:
         texture.update(jpegs)
-    corpora = {"gltf": gltf_seeds(), "texture": texture, "exr": exrs, "sdf": sdf_seeds()}
+    corpora = {"gltf": gltf_seeds(), "texture": texture, "exr": exrs, "sdf": sdf_seeds(),
+               "mesh": mesh_seeds()}
     for target, seeds in corpora.items():
         for name, data in sorted(seeds.items()):
             write(os.path.join(out, target, name), data)

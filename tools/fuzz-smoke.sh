@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# A short libFuzzer run of the scene parser, glTF import, image-texture decoding, the EXR
-# inputs of merge/assemble/diff and SDF code generation through glslang, part of CI (the
+# A short libFuzzer run of the scene parser, glTF import, the mesh-file readers (OBJ, PLY,
+# STL), image-texture decoding, the EXR inputs of merge/assemble/diff and SDF code
+# generation through glslang, part of CI (the
 # README's test command runs it before ctest).
 # Builds the fuzz targets with clang, AddressSanitizer and coverage instrumentation in their
 # own build directory, then fuzzes each for a few seconds from a seed corpus: the scenes
@@ -15,8 +16,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-20}
-# Each of them has run 10^7 executions without a crash (fuzz/README.md, "Long runs").
-targets=(scene_json gltf texture exr sdf)
+# Their long runs are in fuzz/README.md, "Long runs".
+targets=(scene_json gltf mesh texture exr sdf)
 tools/fuzz-build.sh "$build" fuzz-smoke "${targets[@]}"
 
 work=$(mktemp -d)

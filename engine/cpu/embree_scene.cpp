@@ -3,6 +3,9 @@
 #include "core/error.h"
 #include "sdf/marcher.h"
 #include "shared/math/intersect.h"
+#include "shared/math/noise.h"
+#include "shared/math/rng.h"
+#include "shared/math/sampling.h"
 
 #include <tbb/parallel_for.h>
 
@@ -14,6 +17,8 @@
 namespace lantern::cpu {
 
 namespace {
+
+using namespace shader;
 
 const unsigned kTriangleGeometry = 0;
 const unsigned kSphereGeometry = 1;
@@ -127,6 +132,32 @@ void sdf_occluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+// The alpha test of alpha-tested triangles (glTF MASK and BLEND): shared/integrators/texture_eval.h's
+// alpha_passes over the flattened scene, in Embree's filter functions on the triangles (as
+// the GPU traversals call it on a candidate hit), for closest and any-hit queries alike.
+struct AlphaGeometry {
+    const shader::GpuTexture* textures;
+    const glm::vec4* texels;
+    const shader::GpuTriangleShading* shading;
+    const shader::GpuMaterial* materials;
+    const shader::GpuPrimitive* primitives; // the triangles: Embree's primID is the index
+#include "shared/integrators/texture_eval.h"
+};
+
+void alpha_filter(const RTCFilterFunctionNArguments* args) {
+    auto* g = static_cast<AlphaGeometry*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const shader::GpuPrimitive& p = g->primitives[RTCHitN_primID(args->hit, args->N, i)];
+        if (!shader::prim_alpha_tested(p)) continue;
+        glm::vec3 dir(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                      RTCRayN_dir_z(args->ray, args->N, i));
+        if (!g->alpha_passes(p, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i),
+                             dir))
+            args->valid[i] = 0;
+    }
+}
+
 // Global id of hit (geometry, primitive): triangles, then spheres, then SDF objects.
 uint32_t global_id(const FlatScene& flat, unsigned geom, unsigned prim) {
     if (geom == kTriangleGeometry) return prim;
@@ -166,6 +197,15 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
                 vertices[9 * t + 3 * k + 2] = v[k]->z;
                 indices[3 * t + k] = 3 * t + k;
             }
+        }
+        if (flat.alpha_tested) {
+            auto* user = new AlphaGeometry{flat.textures.data(), flat.texels.data(),
+                                           flat.shading.data(), flat.materials.data(),
+                                           flat.primitives.data()};
+            alpha_user_ = user;
+            rtcSetGeometryUserData(geom, user);
+            rtcSetGeometryIntersectFilterFunction(geom, alpha_filter);
+            rtcSetGeometryOccludedFilterFunction(geom, alpha_filter);
         }
         rtcCommitGeometry(geom);
         rtcAttachGeometryByID(scene_, geom, kTriangleGeometry);
@@ -217,6 +257,8 @@ void EmbreeScene::release() {
     if (device_) rtcReleaseDevice(device_);
     delete static_cast<SphereGeometry*>(sphere_user_);
     delete static_cast<SdfGeometry*>(sdf_user_);
+    delete static_cast<AlphaGeometry*>(alpha_user_);
+    alpha_user_ = nullptr;
     scene_ = nullptr;
     device_ = nullptr;
     sphere_user_ = nullptr;

@@ -46,6 +46,7 @@ class EmbreeScene {
     RTCScene scene_ = nullptr;
     void* sphere_user_ = nullptr; // the spheres' user-geometry data
     void* sdf_user_ = nullptr;    // the SDF objects' user-geometry data
+    void* alpha_user_ = nullptr;  // the alpha test's data (alpha-tested triangles)
     double build_ms_ = 0.0;
 };
 

@@ -2,6 +2,7 @@
 
 #include "gpu/accumulation_image.h"
 #include "gpu/passes.h"
+#include "gpu/scene_kernel.h"
 #include "shared/data/radiosity_bindings.h"
 
 #include "shaders/radiosity_display.spv.h"
@@ -17,9 +18,11 @@ static_assert(kTileSize % RAD_DISPLAY_GROUP_X == 0 && kTileSize % RAD_DISPLAY_GR
 Radiosity::Radiosity(const PreparedScene& scene) : scene_(scene), ctx_(scene.ctx()) {
     form_factors_ = std::make_unique<RadiosityFormFactors>(
         ctx_, scene.buffers(), scene.scene().radiosity, scene.scene().film.seed);
-    display_ = std::make_unique<vk::ComputePipeline>(
-        ctx_, lantern_spv_radiosity_display, sizeof(lantern_spv_radiosity_display),
-        RAD_DISPLAY_BINDING_COUNT, sizeof(shader::RadiosityDisplayParams), "radiosity_display");
+    display_ = make_scene_kernel(
+        ctx_, scene.buffers().kernel_files(),
+        KernelSpec{"kernels/radiosity_display.comp", lantern_spv_radiosity_display,
+                   sizeof(lantern_spv_radiosity_display), RAD_DISPLAY_BINDING_COUNT,
+                   sizeof(shader::RadiosityDisplayParams), "radiosity_display"});
 }
 
 Radiosity::~Radiosity() = default;

@@ -1,5 +1,6 @@
 #include "gpu/radiosity_form_factors.h"
 
+#include "gpu/scene_kernel.h"
 #include "radiosity/hemicube.h"
 #include "shared/math/form_factor.h"
 #include "shared/data/radiosity_bindings.h"
@@ -16,15 +17,19 @@ RadiosityFormFactors::RadiosityFormFactors(vk::Context& ctx, const SceneBuffers&
                                            const RadiositySettings& settings, uint32_t seed)
     : ctx_(ctx), buffers_(buffers), settings_(settings), seed_(seed) {
     // Only the kernel the method needs is built (pipeline creation is slow on CPU devices).
+    // Alpha-tested triangles need the kernels compiled with the scene's features.
     if (settings.form_factors == FormFactorMethod::hemicube)
-        hemicube_pipeline_ = std::make_unique<vk::ComputePipeline>(
-            ctx, lantern_spv_radiosity_hemicube, sizeof(lantern_spv_radiosity_hemicube),
-            RAD_HEMICUBE_BINDING_COUNT, sizeof(shader::HemicubeParams), "radiosity_hemicube");
+        hemicube_pipeline_ = make_scene_kernel(
+            ctx, buffers.kernel_files(),
+            KernelSpec{"kernels/radiosity_hemicube.comp", lantern_spv_radiosity_hemicube,
+                       sizeof(lantern_spv_radiosity_hemicube), RAD_HEMICUBE_BINDING_COUNT,
+                       sizeof(shader::HemicubeParams), "radiosity_hemicube"});
     else
-        form_factor_pipeline_ = std::make_unique<vk::ComputePipeline>(
-            ctx, lantern_spv_radiosity_form_factors, sizeof(lantern_spv_radiosity_form_factors),
-            RAD_FORM_FACTOR_BINDING_COUNT, sizeof(shader::FormFactorParams),
-            "radiosity_form_factors");
+        form_factor_pipeline_ = make_scene_kernel(
+            ctx, buffers.kernel_files(),
+            KernelSpec{"kernels/radiosity_form_factors.comp", lantern_spv_radiosity_form_factors,
+                       sizeof(lantern_spv_radiosity_form_factors), RAD_FORM_FACTOR_BINDING_COUNT,
+                       sizeof(shader::FormFactorParams), "radiosity_form_factors"});
 }
 
 RadiosityFormFactors::~RadiosityFormFactors() = default;

@@ -1,5 +1,7 @@
 #include "gpu/ray_tracer.h"
 
+#include "gpu/scene_kernel.h"
+
 #include "shared/data/bindings.h"
 #include "vk/timer.h"
 
@@ -30,24 +32,22 @@ RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, const FlatScene& flat
 RayTracer::~RayTracer() = default;
 
 void RayTracer::make_pipeline() {
-    switch (buffers_->layout()) {
-    case BvhLayout::bvh2:
-        pipeline_ = std::make_unique<vk::ComputePipeline>(
-            ctx_, lantern_spv_trace_rays, sizeof(lantern_spv_trace_rays), TRACE_BINDING_COUNT,
-            sizeof(shader::RayBatchParams), "trace_rays");
-        break;
-    case BvhLayout::bvh8q:
+    const uint32_t push = sizeof(shader::RayBatchParams);
+    KernelSpec spec{"kernels/trace_rays.comp", lantern_spv_trace_rays, sizeof(lantern_spv_trace_rays),
+                    TRACE_BINDING_COUNT, push, "trace_rays"};
+    if (buffers_->layout() == BvhLayout::bvh8q) {
         // Without spheres, the kernel that has no sphere test (lavapipe runs every branch).
-        if (triangles_only_)
-            pipeline_ = std::make_unique<vk::ComputePipeline>(
-                ctx_, lantern_spv_trace_rays_bvh8q_tri, sizeof(lantern_spv_trace_rays_bvh8q_tri),
-                TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q_tri");
-        else
-            pipeline_ = std::make_unique<vk::ComputePipeline>(
-                ctx_, lantern_spv_trace_rays_bvh8q, sizeof(lantern_spv_trace_rays_bvh8q),
-                TRACE_BINDING_COUNT, sizeof(shader::RayBatchParams), "trace_rays_bvh8q");
-        break;
+        spec = triangles_only_
+                   ? KernelSpec{"kernels/trace_rays_bvh8q_tri.comp", lantern_spv_trace_rays_bvh8q_tri,
+                                sizeof(lantern_spv_trace_rays_bvh8q_tri), TRACE_BINDING_COUNT, push,
+                                "trace_rays_bvh8q_tri"}
+                   : KernelSpec{"kernels/trace_rays_bvh8q.comp", lantern_spv_trace_rays_bvh8q,
+                                sizeof(lantern_spv_trace_rays_bvh8q), TRACE_BINDING_COUNT, push,
+                                "trace_rays_bvh8q"};
     }
+    // Alpha-tested triangles need the kernel compiled with the scene's features (SDF
+    // objects are passed over by ray batches, as they always were).
+    pipeline_ = make_scene_kernel(ctx_, buffers_->kernel_files(), spec);
 }
 
 std::vector<shader::GpuHit> RayTracer::trace(const std::vector<shader::GpuRay>& rays, bool any_hit,

@@ -1,5 +1,7 @@
 #include "gpu/scene_buffers.h"
 
+#include "gpu/scene_kernel.h"
+
 #include <chrono>
 
 namespace lantern::gpu {
@@ -30,6 +32,7 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene
 void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh,
                           BvhLayout layout) {
     auto t0 = std::chrono::steady_clock::now();
+    kernel_files_ = scene_kernel_files(flat, false);
     GpuBvh gpu_bvh = make_gpu_bvh(layout, bvh, flat.primitives);
     stats_.convert_ms = ms_since(t0);
     stats_.layout = layout;

@@ -5,6 +5,7 @@
 
 #include "bvh/gpu_layout.h"
 #include "render/flat_scene.h"
+#include "vk/shader_compiler.h"
 #include "vk/buffer.h"
 
 #include <vector>
@@ -35,6 +36,9 @@ class SceneBuffers {
     const shader::FrameParams& frame() const { return frame_; }
     const BvhStats& bvh_stats() const { return stats_; }
     BvhLayout layout() const { return stats_.layout; }
+    // The generated files the scene's kernels compile with for its features (alpha-tested
+    // triangles; engine/gpu/scene_kernel.h), SDF objects aside; empty for most scenes.
+    const std::vector<vk::ShaderFile>& kernel_files() const { return kernel_files_; }
 
   private:
     void upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh, BvhLayout layout);
@@ -43,6 +47,7 @@ class SceneBuffers {
     BvhStats stats_;
     vk::Buffer nodes_, primitives_, materials_, emitters_, point_lights_, frame_buffer_;
     vk::Buffer textures_, texels_, shading_, env_cdf_;
+    std::vector<vk::ShaderFile> kernel_files_;
 };
 
 } // namespace lantern::gpu

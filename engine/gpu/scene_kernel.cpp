@@ -10,18 +10,37 @@
 
 namespace lantern::gpu {
 
+std::string scene_features_glsl(const FlatScene& flat) {
+    return "// The features of this scene (engine/gpu/scene_kernel.cpp).\n"
+           "#define SCENE_ALPHA_TESTED " +
+           std::string(flat.alpha_tested ? "1" : "0") + "\n";
+}
+
+std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf) {
+    std::vector<vk::ShaderFile> files;
+    if (with_sdf && !flat.sdf_objects.empty())
+        files.push_back({sdf::kGeneratedInclude, sdf::scene_glsl(flat.sdf_objects)});
+    if (flat.alpha_tested) files.push_back({kSceneFeaturesInclude, scene_features_glsl(flat)});
+    return files;
+}
+
 std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx, const FlatScene& flat,
                                                        const KernelSpec& spec) {
-    if (flat.sdf_objects.empty())
+    return make_scene_kernel(ctx, scene_kernel_files(flat), spec);
+}
+
+std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx,
+                                                       const std::vector<vk::ShaderFile>& files,
+                                                       const KernelSpec& spec) {
+    if (files.empty())
         return std::make_unique<vk::ComputePipeline>(ctx, spec.spirv, spec.spirv_bytes,
                                                      spec.binding_count, spec.push_bytes,
                                                      spec.name);
     std::vector<uint32_t> spirv;
     try {
-        spirv = vk::compile_kernel(spec.source,
-                                   {{sdf::kGeneratedInclude, sdf::scene_glsl(flat.sdf_objects)}});
+        spirv = vk::compile_kernel(spec.source, files);
     } catch (const std::runtime_error& e) {
-        throw DeviceError(std::string("the scene's SDF kernel ") + spec.name +
+        throw DeviceError(std::string("the scene's kernel ") + spec.name +
                           " does not compile: " + e.what());
     }
     return std::make_unique<vk::ComputePipeline>(ctx, spirv.data(),

@@ -7,6 +7,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace lantern {
 
 using shader::GpuPrimitive;
@@ -33,21 +36,62 @@ shader::GpuMaterial make_material(const Material& m, const Scene& scene) {
                            uint_bits(texture_id(m.metal_rough_texture, scene)),
                            uint_bits(texture_id(m.normal_texture, scene)),
                            uint_bits(texture_id(m.emission_texture, scene)));
+    g.alpha = glm::vec4(m.alpha, m.alpha_cutoff, uint_bits(uint32_t(m.alpha_mode)), 0.0f);
     return g;
 }
 
-// Appends the texture's descriptor, and its texels when it is an image.
-void add_texture(const Texture& t, FlatScene& flat) {
+// One level down a mip chain: each texel of the w2 x h2 result (w2 = max(w / 2, 1), ...) is
+// the mean of the area of the source it covers, fractional texels weighted by how much of
+// them it covers (odd sizes too), so that every level keeps the image's mean. Separable:
+// rows, then columns.
+std::vector<glm::vec4> next_mip_level(const std::vector<glm::vec4>& src, uint32_t w, uint32_t h,
+                                      uint32_t w2, uint32_t h2) {
+    // The weights of source texels [0, n) over destination texel i of m.
+    auto filter = [](uint32_t n, uint32_t m, uint32_t i, auto&& add) {
+        const double lo = double(i) * n / m, hi = double(i + 1) * n / m;
+        for (uint32_t k = uint32_t(lo); k < n && double(k) < hi; ++k) {
+            double cover = std::min(hi, double(k + 1)) - std::max(lo, double(k));
+            if (cover > 0.0) add(k, float(cover * m / n));
+        }
+    };
+    std::vector<glm::vec4> rows(size_t(w2) * h, glm::vec4(0.0f));
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w2; ++x)
+            filter(w, w2, x, [&](uint32_t k, float weight) {
+                rows[size_t(y) * w2 + x] += weight * src[size_t(y) * w + k];
+            });
+    std::vector<glm::vec4> out(size_t(w2) * h2, glm::vec4(0.0f));
+    for (uint32_t y = 0; y < h2; ++y)
+        for (uint32_t x = 0; x < w2; ++x)
+            filter(h, h2, y, [&](uint32_t k, float weight) {
+                out[size_t(y) * w2 + x] += weight * rows[size_t(k) * w2 + x];
+            });
+    return out;
+}
+
+// Appends the texture's descriptor, and its texels when it is an image: level 0, then its
+// mip levels down to 1 x 1 when it has mip-maps (layout in shared/integrators/texture_eval.h
+// mip_level).
+void add_texture(const Texture& t, bool mipmaps, FlatScene& flat) {
     shader::GpuTexture g;
     uint32_t first = uint32_t(flat.texels.size());
     bool image = t.kind == TextureKind::image;
     g.info = glm::vec4(uint_bits(uint32_t(t.kind)), uint_bits(first),
                        uint_bits(image ? t.width : 0u), uint_bits(image ? t.height : 0u));
+    uint32_t levels = 0; // mip levels after level 0
+    if (image && mipmaps && t.mipmaps && !t.nearest && !t.texels.empty())
+        for (uint32_t w = t.width, h = t.height; w > 1 || h > 1; ++levels) {
+            w = std::max(w / 2, 1u);
+            h = std::max(h / 2, 1u);
+        }
     if (image) {
         // The sampler: the uv transform's matrix (column-major) in color_a, its offset, the
-        // wrap and filter bits and the sRGB flag in color_b (layout in shared/data/scene_data.h).
+        // wrap, filter, uv-set and mip-level bits and the sRGB flag in color_b (layout in
+        // shared/data/scene_data.h).
         const uint32_t sampler = uint32_t(t.wrap_u) | (uint32_t(t.wrap_v) << 2) |
-                                 (t.nearest ? shader::TEXTURE_SAMPLER_NEAREST : 0u);
+                                 (t.nearest ? shader::TEXTURE_SAMPLER_NEAREST : 0u) |
+                                 (t.uv_set == 1 ? shader::TEXTURE_SAMPLER_UV1 : 0u) |
+                                 (levels << shader::TEXTURE_SAMPLER_LEVELS_SHIFT);
         g.color_a = glm::vec4(t.uv_matrix[0][0], t.uv_matrix[0][1], t.uv_matrix[1][0],
                               t.uv_matrix[1][1]);
         g.color_b = glm::vec4(t.uv_offset.x, t.uv_offset.y, uint_bits(sampler),
@@ -56,13 +100,26 @@ void add_texture(const Texture& t, FlatScene& flat) {
         g.color_a = glm::vec4(t.color_a, t.scale);
         g.color_b = glm::vec4(t.color_b, t.param);
     }
-    if (image) flat.texels.insert(flat.texels.end(), t.texels.begin(), t.texels.end());
+    if (image) {
+        flat.texels.insert(flat.texels.end(), t.texels.begin(), t.texels.end());
+        std::vector<glm::vec4> level = t.texels;
+        for (uint32_t k = 0, w = t.width, h = t.height; k < levels; ++k) {
+            uint32_t w2 = std::max(w / 2, 1u), h2 = std::max(h / 2, 1u);
+            level = next_mip_level(level, w, h, w2, h2);
+            flat.texels.insert(flat.texels.end(), level.begin(), level.end());
+            w = w2;
+            h = h2;
+        }
+    }
     flat.textures.push_back(g);
 }
 
 // What a triangle carries beyond its positions: vertex normals and texture coordinates,
-// when its mesh has them (one per position).
-shader::GpuTriangleShading make_shading(const TriangleMesh& mesh, size_t triangle) {
+// when its mesh has them (one per position). Vertex colours and second texture coordinates
+// go to two extra records, appended to `extras` (layout in shared/data/scene_data.h).
+shader::GpuTriangleShading make_shading(const TriangleMesh& mesh, size_t triangle,
+                                        std::vector<shader::GpuTriangleShading>& extras,
+                                        uint32_t extras_base) {
     shader::GpuTriangleShading s{};
     uint32_t i0 = mesh.indices[3 * triangle];
     uint32_t i1 = mesh.indices[3 * triangle + 1];
@@ -73,14 +130,39 @@ shader::GpuTriangleShading make_shading(const TriangleMesh& mesh, size_t triangl
         n0 = mesh.normals[i0];
         n1 = mesh.normals[i1];
         n2 = mesh.normals[i2];
-        flags |= 1u;
+        flags |= shader::SHADING_NORMALS;
     }
     glm::vec2 t0(0.0f), t1(1.0f, 0.0f), t2(0.0f, 1.0f);
     if (mesh.uvs.size() == mesh.positions.size()) {
         t0 = mesh.uvs[i0];
         t1 = mesh.uvs[i1];
         t2 = mesh.uvs[i2];
-        flags |= 2u;
+        flags |= shader::SHADING_UVS;
+    }
+    const bool colors = mesh.colors.size() == mesh.positions.size();
+    const bool uvs1 = mesh.uvs1.size() == mesh.positions.size();
+    if (colors || uvs1) {
+        uint64_t index = uint64_t(extras_base) + extras.size();
+        if (index >= (uint64_t(1) << (32 - shader::SHADING_EXTRAS_SHIFT)))
+            throw std::length_error("too many triangles with vertex colours or TEXCOORD_1");
+        flags |= shader::SHADING_EXTRAS | (uint32_t(index) << shader::SHADING_EXTRAS_SHIFT);
+        glm::vec4 c0(1.0f), c1(1.0f), c2(1.0f);
+        if (colors) {
+            c0 = mesh.colors[i0];
+            c1 = mesh.colors[i1];
+            c2 = mesh.colors[i2];
+        }
+        glm::vec2 s0 = t0, s1 = t1, s2 = t2;
+        if (uvs1) {
+            s0 = mesh.uvs1[i0];
+            s1 = mesh.uvs1[i1];
+            s2 = mesh.uvs1[i2];
+        }
+        shader::GpuTriangleShading a{c0, c1, c2, glm::vec4(s0, s1)};
+        shader::GpuTriangleShading b{glm::vec4(s2, 0.0f, 0.0f), glm::vec4(0.0f),
+                                     glm::vec4(0.0f), glm::vec4(0.0f)};
+        extras.push_back(a);
+        extras.push_back(b);
     }
     s.n0_u0 = glm::vec4(n0, t0.x);
     s.n1_v0 = glm::vec4(n1, t0.y);
@@ -125,17 +207,29 @@ FlatScene flatten_scene(const Scene& scene) {
     FlatScene flat;
     for (const Material& m : scene.materials)
         flat.materials.push_back(make_material(m, scene));
-    for (const Texture& t : scene.textures)
-        add_texture(t, flat);
+    // The environment map is looked up by direction, never minified through a cone: it
+    // gets no mip-maps.
+    for (size_t i = 0; i < scene.textures.size(); ++i)
+        add_texture(scene.textures[i], i != scene.environment.texture, flat);
+    // The extras go after every primitive's record, whose count is known now.
+    const size_t primitive_total =
+        size_t(scene.triangle_count()) + scene.spheres.size() + scene.sdf_objects.size();
+    std::vector<shader::GpuTriangleShading> extras;
     for (const TriangleMesh& mesh : scene.meshes) {
         for (size_t t = 0; t < mesh.triangle_count(); ++t) {
             uint32_t material =
                 mesh.triangle_materials.empty() ? mesh.material : mesh.triangle_materials[t];
-            flat.primitives.push_back(make_triangle(
+            GpuPrimitive p = make_triangle(
                 mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
                 mesh.positions[mesh.indices[3 * t + 2]], material,
-                uint32_t(flat.primitives.size())));
-            flat.shading.push_back(make_shading(mesh, t));
+                uint32_t(flat.primitives.size()));
+            if (material < scene.materials.size() &&
+                scene.materials[material].alpha_mode != AlphaMode::opaque) {
+                p.p0.w = uint_bits(shader::PRIM_TRIANGLE | shader::PRIM_ALPHA_TESTED);
+                flat.alpha_tested = true;
+            }
+            flat.primitives.push_back(p);
+            flat.shading.push_back(make_shading(mesh, t, extras, uint32_t(primitive_total)));
         }
     }
     flat.triangle_count = uint32_t(flat.primitives.size());
@@ -160,6 +254,7 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
+    flat.shading.insert(flat.shading.end(), extras.begin(), extras.end());
 
     // Emitters are picked in proportion to their power (area × luminance of emission).
     double total = 0.0;

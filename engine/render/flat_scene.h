@@ -24,6 +24,7 @@ struct FlatScene {
     uint32_t env_cdf_width = 0, env_cdf_height = 0;
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
+    bool alpha_tested = false; // some primitive has PRIM_ALPHA_TESTED
     std::vector<SdfObject> sdf_objects; // PRIM_SDF primitive k marches sdf_objects[k]
 };
 

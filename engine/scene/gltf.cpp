@@ -1,6 +1,7 @@
 #include "scene/gltf.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "scene/file.h"
 #include "scene/image_texture.h"
 #include "scene/transform.h"
@@ -139,14 +140,6 @@ bool all_finite(const std::vector<double>& values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
-// Where an accessor's elements are, once every bound has been checked.
-struct AccessorData {
-    const unsigned char* first = nullptr;
-    size_t stride = 0;
-    size_t count = 0;
-    int component_type = 0;
-};
-
 class Importer {
   public:
     Importer(const tinygltf::Model& model, const std::string& path, const Warnings& warn)
@@ -180,10 +173,13 @@ class Importer {
         bool srgb;
         uint32_t wrap_u, wrap_v;
         bool nearest;
+        bool mipmaps;
         std::array<float, 6> transform;
+        uint32_t uv_set;
         bool operator<(const SamplerKey& o) const {
-            return std::tie(source, srgb, wrap_u, wrap_v, nearest, transform) <
-                   std::tie(o.source, o.srgb, o.wrap_u, o.wrap_v, o.nearest, o.transform);
+            return std::tie(source, srgb, wrap_u, wrap_v, nearest, mipmaps, transform, uv_set) <
+                   std::tie(o.source, o.srgb, o.wrap_u, o.wrap_v, o.nearest, o.mipmaps,
+                            o.transform, o.uv_set);
         }
     };
     // -> index in content_.textures
@@ -397,23 +393,14 @@ class Importer {
         content_.point_lights.push_back(p);
     }
 
-    AccessorData accessor(int index, const std::string& where, int type, const char* type_name,
-                          std::initializer_list<int> component_types) const {
-        std::string acc_name = "accessor " + std::to_string(index);
-        if (index < 0 || size_t(index) >= model_.accessors.size())
-            fail(where, acc_name + " does not exist (the file has " +
-                            std::to_string(model_.accessors.size()) + " accessors)");
-        const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
-        if (acc.sparse.isSparse) fail(where, acc_name + " is sparse, which is not supported");
-        if (acc.type != type) fail(where, "expected " + acc_name + " to have type " + type_name);
-        if (std::find(component_types.begin(), component_types.end(), acc.componentType) ==
-            component_types.end())
-            fail(where,
-                 acc_name + " has unsupported component type " + std::to_string(acc.componentType));
-        if (acc.bufferView < 0 || size_t(acc.bufferView) >= model_.bufferViews.size())
-            fail(where, acc_name + " has no valid bufferView");
-        const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
-        std::string view_name = "bufferView " + std::to_string(acc.bufferView);
+    // The bytes of bufferView `index`, checked against its buffer; `where` and `owner` name
+    // the place that refers to it.
+    std::pair<const unsigned char*, size_t> view_bytes(int index, const std::string& where,
+                                                       const std::string& owner) const {
+        if (index < 0 || size_t(index) >= model_.bufferViews.size())
+            fail(where, owner + " has no valid bufferView (" + std::to_string(index) + ")");
+        const tinygltf::BufferView& view = model_.bufferViews[size_t(index)];
+        std::string view_name = "bufferView " + std::to_string(index);
         if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size())
             fail(where, view_name + " refers to a buffer that does not exist");
         const tinygltf::Buffer& buffer = model_.buffers[size_t(view.buffer)];
@@ -422,105 +409,225 @@ class Importer {
             fail(where, view_name + " (bytes " + std::to_string(view.byteOffset) + " + " +
                             std::to_string(view.byteLength) + ") lies outside its buffer of " +
                             std::to_string(buffer.data.size()) + " bytes");
+        return {buffer.data.data() + view.byteOffset, view.byteLength};
+    }
 
-        size_t components = size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
+    // One component at p, as glTF defines its value: integers normalized to [0, 1] (unsigned)
+    // or [-1, 1] (signed) when `normalize`, else their value.
+    static double component(const unsigned char* p, int type, bool normalize) {
+        switch (type) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            int8_t c;
+            std::memcpy(&c, p, 1);
+            return normalize ? std::max(double(c) / 127.0, -1.0) : double(c);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalize ? double(*p) / 255.0 : double(*p);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t c;
+            std::memcpy(&c, p, 2);
+            return normalize ? std::max(double(c) / 32767.0, -1.0) : double(c);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t c;
+            std::memcpy(&c, p, 2);
+            return normalize ? double(c) / 65535.0 : double(c);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            uint32_t c;
+            std::memcpy(&c, p, 4);
+            return normalize ? double(c) / 4294967295.0 : double(c);
+        }
+        default: {
+            float c;
+            std::memcpy(&c, p, 4); // may be unaligned
+            return double(c);
+        }
+        }
+    }
+
+    // An accessor's elements, `components` numbers each (row by row), once every byte range
+    // it names has been checked: read from its bufferView, or zeros where it has none, then
+    // with its sparse substitutions applied (glTF 2.0 section 3.6.2.3). Integer components
+    // are normalized when `normalize` (the texture coordinates and colours, which glTF
+    // requires to be normalized when they are integers), else read as their values.
+    struct Numbers {
+        std::vector<double> values;
+        size_t count = 0;
+        size_t components = 0;
+    };
+    Numbers read_numbers(int index, const std::string& where,
+                         std::initializer_list<std::pair<int, const char*>> types,
+                         std::initializer_list<int> component_types, bool normalize) const {
+        std::string acc_name = "accessor " + std::to_string(index);
+        if (index < 0 || size_t(index) >= model_.accessors.size())
+            fail(where, acc_name + " does not exist (the file has " +
+                            std::to_string(model_.accessors.size()) + " accessors)");
+        const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
+        std::string type_names;
+        bool type_ok = false;
+        for (const auto& [t, name] : types) {
+            type_ok = type_ok || acc.type == t;
+            type_names += (type_names.empty() ? "" : " or ") + std::string(name);
+        }
+        if (!type_ok) fail(where, "expected " + acc_name + " to have type " + type_names);
+        if (std::find(component_types.begin(), component_types.end(), acc.componentType) ==
+            component_types.end())
+            fail(where,
+                 acc_name + " has unsupported component type " + std::to_string(acc.componentType));
+        Numbers out;
+        out.components = size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
+        out.count = acc.count;
         size_t component_size =
             size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
-        size_t element = components * component_size;
-        size_t stride = view.byteStride == 0 ? element : view.byteStride;
-        if (stride < element)
-            fail(where, view_name + " has byteStride " + std::to_string(stride) +
-                            ", less than the " + std::to_string(element) + "-byte element");
-        AccessorData data;
-        data.stride = stride;
-        data.count = acc.count;
-        data.component_type = acc.componentType;
-        if (acc.count == 0) return data;
-        // The last element must end inside the view; written to avoid overflow.
-        bool fits = acc.byteOffset <= view.byteLength &&
-                    element <= view.byteLength - acc.byteOffset &&
-                    (acc.count - 1) <= (view.byteLength - acc.byteOffset - element) / stride;
-        if (!fits)
-            fail(where, acc_name + " (" + std::to_string(acc.count) + " elements of " +
-                            std::to_string(element) + " bytes, stride " + std::to_string(stride) +
-                            ", offset " + std::to_string(acc.byteOffset) + ") does not fit in " +
-                            view_name + " of " + std::to_string(view.byteLength) + " bytes");
-        data.first = buffer.data.data() + view.byteOffset + acc.byteOffset;
-        return data;
+        size_t element = out.components * component_size;
+        const unsigned char* first = nullptr;
+        size_t stride = element;
+        if (acc.bufferView >= 0) {
+            auto [bytes, length] = view_bytes(acc.bufferView, where, acc_name);
+            const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
+            std::string view_name = "bufferView " + std::to_string(acc.bufferView);
+            stride = view.byteStride == 0 ? element : view.byteStride;
+            if (stride < element)
+                fail(where, view_name + " has byteStride " + std::to_string(stride) +
+                                ", less than the " + std::to_string(element) + "-byte element");
+            // The last element must end inside the view; written to avoid overflow.
+            bool fits = acc.count == 0 ||
+                        (acc.byteOffset <= length && element <= length - acc.byteOffset &&
+                         (acc.count - 1) <= (length - acc.byteOffset - element) / stride);
+            if (!fits)
+                fail(where, acc_name + " (" + std::to_string(acc.count) + " elements of " +
+                                std::to_string(element) + " bytes, stride " +
+                                std::to_string(stride) + ", offset " +
+                                std::to_string(acc.byteOffset) + ") does not fit in " +
+                                view_name + " of " + std::to_string(length) + " bytes");
+            first = bytes + acc.byteOffset;
+        } else if (!acc.sparse.isSparse && acc.count > 0) {
+            fail(where, acc_name + " has no bufferView and is not sparse");
+        }
+        // Without a view the count is bounded by nothing in the file: charge it first.
+        if (acc.count > (uint64_t(1) << 40) / (out.components * sizeof(double)))
+            fail(where, acc_name + " declares " + std::to_string(acc.count) + " elements");
+        check_memory_budget(uint64_t(acc.count) * out.components * sizeof(double),
+                            acc_name + " (" + std::to_string(acc.count) + " elements)", path_,
+                            where);
+        out.values.assign(out.count * out.components, 0.0);
+        if (first) {
+            for (size_t i = 0; i < out.count; ++i)
+                for (size_t c = 0; c < out.components; ++c)
+                    out.values[i * out.components + c] = component(
+                        first + i * stride + c * component_size, acc.componentType, normalize);
+        }
+        if (acc.sparse.isSparse) apply_sparse(acc, acc_name, where, element, component_size,
+                                              normalize, out);
+        return out;
+    }
+
+    void apply_sparse(const tinygltf::Accessor& acc, const std::string& acc_name,
+                      const std::string& where, size_t element, size_t component_size,
+                      bool normalize, Numbers& out) const {
+        const std::string at = where + " (" + acc_name + ".sparse)";
+        const auto& sparse = acc.sparse;
+        if (sparse.count < 1 || size_t(sparse.count) > acc.count)
+            fail(at, "sparse count " + std::to_string(sparse.count) + " must be in [1, " +
+                         std::to_string(acc.count) + "]");
+        size_t n = size_t(sparse.count);
+        int index_type = sparse.indices.componentType;
+        if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(at, "sparse indices have component type " + std::to_string(index_type) +
+                         " (expected 5121, 5123 or 5125)");
+        size_t index_size = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(index_type)));
+        // A packed run of n items of `size` bytes at `offset` in view `view`.
+        auto run = [&](int view, int offset, size_t size, const char* what) {
+            auto [bytes, length] = view_bytes(view, at, std::string("sparse ") + what);
+            if (offset < 0 || size_t(offset) > length || n > (length - size_t(offset)) / size)
+                fail(at, "sparse " + std::string(what) + " (" + std::to_string(n) + " of " +
+                             std::to_string(size) + " bytes at offset " +
+                             std::to_string(offset) + ") do not fit in bufferView " +
+                             std::to_string(view) + " of " + std::to_string(length) +
+                             " bytes");
+            return bytes + offset;
+        };
+        const unsigned char* indices =
+            run(sparse.indices.bufferView, sparse.indices.byteOffset, index_size, "indices");
+        const unsigned char* values =
+            run(sparse.values.bufferView, sparse.values.byteOffset, element, "values");
+        double previous = -1.0;
+        for (size_t k = 0; k < n; ++k) {
+            double i = component(indices + k * index_size, index_type, false);
+            if (i <= previous || i >= double(acc.count))
+                fail(at, "sparse index " + std::to_string(k) + " is " +
+                             std::to_string(uint64_t(i)) +
+                             (i <= previous ? ", not greater than the one before"
+                                            : ", past the accessor's " +
+                                                  std::to_string(acc.count) + " elements"));
+            previous = i;
+            for (size_t c = 0; c < out.components; ++c)
+                out.values[size_t(i) * out.components + c] =
+                    component(values + k * element + c * component_size, acc.componentType,
+                              normalize);
+        }
+    }
+
+    // The accessor's elements as float vectors of N components, each finite.
+    template <int N>
+    std::vector<glm::vec<N, float>> read_vectors(const Numbers& numbers, const std::string& where,
+                                                 const char* what) const {
+        std::vector<glm::vec<N, float>> out(numbers.count, glm::vec<N, float>(1.0f));
+        for (size_t i = 0; i < numbers.count; ++i) {
+            for (size_t c = 0; c < numbers.components && c < size_t(N); ++c) {
+                double x = numbers.values[i * numbers.components + c];
+                if (!std::isfinite(x) || std::abs(x) > 3.4e38)
+                    fail(where, std::string(what) + " " + std::to_string(i) + " is not finite");
+                out[i][int(c)] = float(x);
+            }
+        }
+        return out;
     }
 
     std::vector<glm::vec3> read_positions(int index, const std::string& where) const {
-        AccessorData data =
-            accessor(index, where, TINYGLTF_TYPE_VEC3, "VEC3", {TINYGLTF_COMPONENT_TYPE_FLOAT});
-        std::vector<glm::vec3> positions(data.count);
-        for (size_t i = 0; i < data.count; ++i) {
-            float xyz[3];
-            std::memcpy(xyz, data.first + i * data.stride, sizeof xyz); // may be unaligned
-            if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
-                fail(where, "position " + std::to_string(i) + " is not finite");
-            positions[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
-        }
-        return positions;
+        return read_vectors<3>(read_numbers(index, where, {{TINYGLTF_TYPE_VEC3, "VEC3"}},
+                                            {TINYGLTF_COMPONENT_TYPE_FLOAT}, false),
+                               where, "position");
     }
 
     std::vector<glm::vec3> read_normals(int index, const std::string& where) const {
-        AccessorData data =
-            accessor(index, where, TINYGLTF_TYPE_VEC3, "VEC3", {TINYGLTF_COMPONENT_TYPE_FLOAT});
-        std::vector<glm::vec3> normals(data.count);
-        for (size_t i = 0; i < data.count; ++i) {
-            float xyz[3];
-            std::memcpy(xyz, data.first + i * data.stride, sizeof xyz);
-            if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
-                fail(where, "normal " + std::to_string(i) + " is not finite");
-            normals[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
-        }
-        return normals;
+        return read_vectors<3>(read_numbers(index, where, {{TINYGLTF_TYPE_VEC3, "VEC3"}},
+                                            {TINYGLTF_COMPONENT_TYPE_FLOAT}, false),
+                               where, "normal");
     }
 
     // Floats, or unsigned bytes and shorts normalized to [0, 1], as glTF allows.
     std::vector<glm::vec2> read_uvs(int index, const std::string& where) const {
-        AccessorData data =
-            accessor(index, where, TINYGLTF_TYPE_VEC2, "VEC2",
-                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
-        std::vector<glm::vec2> uvs(data.count);
-        for (size_t i = 0; i < data.count; ++i) {
-            const unsigned char* p = data.first + i * data.stride;
-            if (data.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-                float uv[2];
-                std::memcpy(uv, p, sizeof uv);
-                if (!std::isfinite(uv[0]) || !std::isfinite(uv[1]))
-                    fail(where, "texture coordinate " + std::to_string(i) + " is not finite");
-                uvs[i] = glm::vec2(uv[0], uv[1]);
-            } else if (data.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-                uvs[i] = glm::vec2(float(p[0]) / 255.0f, float(p[1]) / 255.0f);
-            } else {
-                uint16_t uv[2];
-                std::memcpy(uv, p, sizeof uv);
-                uvs[i] = glm::vec2(float(uv[0]) / 65535.0f, float(uv[1]) / 65535.0f);
-            }
-        }
-        return uvs;
+        return read_vectors<2>(
+            read_numbers(index, where, {{TINYGLTF_TYPE_VEC2, "VEC2"}},
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                         true),
+            where, "texture coordinate");
+    }
+
+    // COLOR_0: RGB (alpha 1) or RGBA, floats or normalized unsigned bytes and shorts; linear.
+    std::vector<glm::vec4> read_colors(int index, const std::string& where) const {
+        return read_vectors<4>(
+            read_numbers(index, where, {{TINYGLTF_TYPE_VEC3, "VEC3"}, {TINYGLTF_TYPE_VEC4, "VEC4"}},
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                         true),
+            where, "colour");
     }
 
     std::vector<uint32_t> read_indices(int index, const std::string& where) const {
-        AccessorData data =
-            accessor(index, where, TINYGLTF_TYPE_SCALAR, "SCALAR",
-                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
-        std::vector<uint32_t> indices(data.count);
-        for (size_t i = 0; i < data.count; ++i) {
-            const unsigned char* p = data.first + i * data.stride;
-            if (data.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-                indices[i] = *p;
-            } else if (data.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-                uint16_t v;
-                std::memcpy(&v, p, sizeof v);
-                indices[i] = v;
-            } else {
-                std::memcpy(&indices[i], p, sizeof(uint32_t));
-            }
-        }
+        Numbers numbers =
+            read_numbers(index, where, {{TINYGLTF_TYPE_SCALAR, "SCALAR"}},
+                         {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                         false);
+        std::vector<uint32_t> indices(numbers.count);
+        for (size_t i = 0; i < numbers.count; ++i)
+            indices[i] = uint32_t(numbers.values[i]);
         return indices;
     }
 
@@ -562,9 +669,9 @@ class Importer {
         return x;
     }
 
-    // The sampler of texture `index` (repeat and bilinear when it has none): glTF's wrapS
-    // and wrapT, and magFilter nearest or linear (minFilter asks for mip-maps, which are not
-    // built: it is ignored).
+    // The sampler of texture `index` (repeat, bilinear and mip-mapped when it has none):
+    // glTF's wrapS and wrapT, magFilter nearest or linear, and whether minFilter asks for
+    // mip-maps.
     void read_sampler(int index, Texture& t) const {
         int sampler = model_.textures[size_t(index)].sampler;
         if (sampler < 0) return;
@@ -583,6 +690,10 @@ class Importer {
         t.wrap_u = wrap(s.wrapS, "wrapS");
         t.wrap_v = wrap(s.wrapT, "wrapT");
         t.nearest = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+        // minFilter NEAREST or LINEAR asks for no mip-maps; the *_MIPMAP_* filters (and no
+        // minFilter) get them, read trilinearly.
+        t.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST &&
+                    s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
     }
 
     // KHR_texture_transform on a texture reference: sets t's uv transform; returns the
@@ -630,9 +741,12 @@ class Importer {
         Texture sampled;
         read_sampler(index, sampled);
         tex_coord = read_texture_transform(extensions, tex_coord, where, sampled);
-        if (tex_coord != 0)
+        if (tex_coord > 1) {
             warn_(where + " uses TEXCOORD_" + std::to_string(tex_coord) +
-                  "; only TEXCOORD_0 is read, so it is used instead");
+                  "; only TEXCOORD_0 and TEXCOORD_1 are read, so TEXCOORD_0 is used instead");
+            tex_coord = 0;
+        }
+        sampled.uv_set = uint32_t(tex_coord);
         int source = model_.textures[size_t(index)].source;
         if (source < 0) {
             warn_("ignoring " + where + ": texture " + std::to_string(index) +
@@ -644,10 +758,11 @@ class Importer {
             fail("textures[" + std::to_string(index) + "].source",
                  "image " + std::to_string(source) + " does not exist");
         const SamplerKey key{source, srgb, uint32_t(sampled.wrap_u), uint32_t(sampled.wrap_v),
-                             sampled.nearest,
+                             sampled.nearest, sampled.mipmaps,
                              {sampled.uv_matrix[0][0], sampled.uv_matrix[0][1],
                               sampled.uv_matrix[1][0], sampled.uv_matrix[1][1],
-                              sampled.uv_offset.x, sampled.uv_offset.y}};
+                              sampled.uv_offset.x, sampled.uv_offset.y},
+                             sampled.uv_set};
         auto known = texture_map_.find(key);
         if (known != texture_map_.end()) return known->second;
         // The image decoded once per colour space; a variant copies its texels.
@@ -671,8 +786,10 @@ class Importer {
         t.wrap_u = sampled.wrap_u;
         t.wrap_v = sampled.wrap_v;
         t.nearest = sampled.nearest;
+        t.mipmaps = sampled.mipmaps;
         t.uv_matrix = sampled.uv_matrix;
         t.uv_offset = sampled.uv_offset;
+        t.uv_set = sampled.uv_set;
         uint32_t mapped = uint32_t(content_.textures.size());
         content_.textures.push_back(std::move(t));
         texture_map_.emplace(key, mapped);
@@ -690,7 +807,19 @@ class Importer {
         if (base.size() >= 3) {
             if (!all_finite(base)) fail(where, "baseColorFactor is not finite");
             m.albedo = glm::clamp(glm::vec3(base[0], base[1], base[2]), 0.0f, 1.0f);
+            if (base.size() >= 4) m.alpha = std::clamp(float(base[3]), 0.0f, 1.0f);
         }
+        if (src.alphaMode == "MASK") {
+            m.alpha_mode = AlphaMode::mask;
+        } else if (src.alphaMode == "BLEND") {
+            m.alpha_mode = AlphaMode::blend;
+        } else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty()) {
+            fail(where + ".alphaMode",
+                 "unknown alphaMode '" + src.alphaMode + "' (expected OPAQUE, MASK or BLEND)");
+        }
+        if (!std::isfinite(src.alphaCutoff) || src.alphaCutoff < 0.0)
+            fail(where + ".alphaCutoff", "alphaCutoff must be a number >= 0");
+        m.alpha_cutoff = float(src.alphaCutoff);
         if (!std::isfinite(pbr.metallicFactor) || !std::isfinite(pbr.roughnessFactor))
             fail(where + ".pbrMetallicRoughness",
                  "metallicFactor or roughnessFactor is not finite");
@@ -735,24 +864,38 @@ class Importer {
         return m;
     }
 
-    // NORMAL and TEXCOORD_0, when present; each must have one element per position.
+    // NORMAL, TEXCOORD_0, TEXCOORD_1 and COLOR_0, when present; each must have one element
+    // per position.
     void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& where,
                                 TriangleMesh& out) const {
+        auto check_count = [&](size_t n, const std::string& at, const char* what) {
+            if (n != out.positions.size())
+                fail(at, std::to_string(n) + " " + what + " for " +
+                             std::to_string(out.positions.size()) + " positions");
+        };
         auto normal = prim.attributes.find("NORMAL");
         if (normal != prim.attributes.end()) {
             std::string at = where + ".attributes.NORMAL";
             out.normals = read_normals(normal->second, at);
-            if (out.normals.size() != out.positions.size())
-                fail(at, std::to_string(out.normals.size()) + " normals for " +
-                             std::to_string(out.positions.size()) + " positions");
+            check_count(out.normals.size(), at, "normals");
         }
         auto uv = prim.attributes.find("TEXCOORD_0");
         if (uv != prim.attributes.end()) {
             std::string at = where + ".attributes.TEXCOORD_0";
             out.uvs = read_uvs(uv->second, at);
-            if (out.uvs.size() != out.positions.size())
-                fail(at, std::to_string(out.uvs.size()) + " texture coordinates for " +
-                             std::to_string(out.positions.size()) + " positions");
+            check_count(out.uvs.size(), at, "texture coordinates");
+        }
+        auto uv1 = prim.attributes.find("TEXCOORD_1");
+        if (uv1 != prim.attributes.end()) {
+            std::string at = where + ".attributes.TEXCOORD_1";
+            out.uvs1 = read_uvs(uv1->second, at);
+            check_count(out.uvs1.size(), at, "texture coordinates");
+        }
+        auto color = prim.attributes.find("COLOR_0");
+        if (color != prim.attributes.end()) {
+            std::string at = where + ".attributes.COLOR_0";
+            out.colors = read_colors(color->second, at);
+            check_count(out.colors.size(), at, "colours");
         }
     }
 

@@ -32,6 +32,20 @@ void read_common(const JsonField& m, const Scene& scene, Material& material) {
     if (auto f = m.find("emission_texture")) material.emission_texture = texture_index(*f, scene);
     if (auto f = m.find("normal_texture")) material.normal_texture = texture_index(*f, scene);
     if (auto f = m.find("normal_scale")) material.normal_scale = f->as_float_range(0.0f, 10.0f);
+    // glTF's alphaMode, alphaCutoff and baseColorFactor's alpha.
+    if (auto f = m.find("alpha_mode")) {
+        const std::string& mode = f->as_string();
+        if (mode == "opaque")
+            material.alpha_mode = AlphaMode::opaque;
+        else if (mode == "mask")
+            material.alpha_mode = AlphaMode::mask;
+        else if (mode == "blend")
+            material.alpha_mode = AlphaMode::blend;
+        else
+            f->fail("unknown alpha_mode '" + mode + "' (expected one of: opaque, mask, blend)");
+    }
+    if (auto f = m.find("opacity")) material.alpha = f->as_float_range(0.0f, 1.0f);
+    if (auto f = m.find("alpha_cutoff")) material.alpha_cutoff = f->as_float_range(0.0f, 1.0f);
 }
 
 void read_roughness_and_ior(const JsonField& m, Material& material) {
@@ -54,11 +68,13 @@ void read_materials(const JsonField& field, Scene& scene) {
         material.name = member.key;
         if (t == "diffuse") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale"});
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff"});
             material.type = MaterialType::diffuse;
         } else if (t == "phong") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale", "exponent", "ks",
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff", "exponent", "ks",
                            "specular_color"});
             material.type = MaterialType::phong;
             if (auto f = m.find("exponent"))
@@ -68,7 +84,8 @@ void read_materials(const JsonField& field, Scene& scene) {
                 material.specular_color = f->as_vec3_range(0.0f, 1.0f);
         } else if (t == "metal_rough") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale", "roughness",
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff", "roughness",
                            "metallic", "ior", "transmission", "anisotropy", "metal_rough_texture"});
             material.type = MaterialType::metal_rough;
             read_roughness_and_ior(m, material);
@@ -80,12 +97,14 @@ void read_materials(const JsonField& field, Scene& scene) {
                 material.metal_rough_texture = texture_index(*f, scene);
         } else if (t == "mirror") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale"});
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff"});
             material.type = MaterialType::mirror;
             material.albedo = glm::vec3(1.0f); // a perfect mirror unless tinted
         } else if (t == "glass") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale", "roughness",
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff", "roughness",
                            "ior"});
             material.type = MaterialType::glass;
             material.albedo = glm::vec3(1.0f); // clear unless tinted
@@ -94,7 +113,8 @@ void read_materials(const JsonField& field, Scene& scene) {
             read_roughness_and_ior(m, material);
         } else if (t == "gooch") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
-                           "emission_texture", "normal_texture", "normal_scale", "cool", "warm",
+                           "emission_texture", "normal_texture", "normal_scale",
+                           "alpha_mode", "opacity", "alpha_cutoff", "cool", "warm",
                            "alpha", "beta"});
             material.type = MaterialType::gooch;
             if (auto f = m.find("cool")) material.gooch_cool = f->as_vec3_range(0.0f, 1.0f);

@@ -51,7 +51,7 @@ glm::vec2 as_vec2(const JsonField& f) {
     return glm::vec2(f.at(0).as_float(), f.at(1).as_float());
 }
 
-// An image's sampler: "wrap" (one mode, or [u mode, v mode]), "filter" and "uv_transform"
+// An image's sampler: "wrap" (one mode, or [u mode, v mode]), "filter", "mipmaps" and "uv_transform"
 // ({offset, rotation in degrees, scale}: uv' = T(offset) R(rotation) S(scale) uv, the order
 // and sense of glTF's KHR_texture_transform).
 void read_sampler(const JsonField& t, Texture& texture) {
@@ -70,6 +70,7 @@ void read_sampler(const JsonField& t, Texture& texture) {
             f->fail("unknown filter '" + name + "' (expected linear or nearest)");
         texture.nearest = name == "nearest";
     }
+    if (auto f = t.find("mipmaps")) texture.mipmaps = f->as_bool();
     if (auto f = t.find("uv_transform")) {
         f->expect_keys({"offset", "rotation", "scale"});
         glm::vec2 offset(0.0f), scale(1.0f);
@@ -121,7 +122,7 @@ std::vector<PendingImage> read_textures(const JsonField& field, const std::strin
         texture.name = member.key;
         uint32_t index = uint32_t(scene.textures.size());
         if (kind == "image") {
-            t.expect_keys({"type", "file", "srgb", "wrap", "filter", "uv_transform"});
+            t.expect_keys({"type", "file", "srgb", "wrap", "filter", "uv_transform", "mipmaps"});
             texture.kind = TextureKind::image;
             read_sampler(t, texture);
             PendingImage image = read_image_file(t.get("file"), base_dir, index);

@@ -47,6 +47,12 @@ enum class MaterialType : uint32_t {
     gooch = 5,       // the notes' warm/cool non-photorealistic shading
 };
 
+// glTF's alphaMode (the numbers are the GPU's ALPHA_*): opaque ignores alpha; mask cuts the
+// surface out where alpha < alpha_cutoff; blend keeps each hit with probability alpha
+// (stochastic transparency). Alpha is Material::alpha × the base colour texture's alpha ×
+// the vertex colour's alpha.
+enum class AlphaMode : uint32_t { opaque = 0, mask = 1, blend = 2 };
+
 // An index into Scene::textures that refers to none.
 constexpr uint32_t no_texture = 0xffffffffu;
 
@@ -72,6 +78,9 @@ struct Material {
     float gooch_alpha = 0.3f; // the notes' DiffuseCool: how much albedo the cool colour takes
     float gooch_beta = 0.3f;  // the notes' DiffuseWarm
     float normal_scale = 1.0f;
+    AlphaMode alpha_mode = AlphaMode::opaque;
+    float alpha = 1.0f;        // [0, 1]: glTF baseColorFactor's fourth component
+    float alpha_cutoff = 0.5f; // mask only
     // Indices into Scene::textures, or no_texture.
     uint32_t base_color_texture = no_texture;  // multiplies albedo (rgb)
     uint32_t metal_rough_texture = no_texture; // glTF layout: G × roughness, B × metallic
@@ -103,6 +112,10 @@ struct Texture {
     TextureWrap wrap_u = TextureWrap::repeat;
     TextureWrap wrap_v = TextureWrap::repeat;
     bool nearest = false;
+    // Minified reads filtered through mip-maps (trilinear; linear filtering only): the
+    // renderers' ray cones give the footprint. Off: always the full-size image.
+    bool mipmaps = true;
+    uint32_t uv_set = 0;       // 0: the mesh's uvs; 1: its uvs1 (glTF TEXCOORD_1)
     glm::mat2 uv_matrix{1.0f}; // column-major, as glm
     glm::vec2 uv_offset{0.0f};
     glm::vec3 color_a{1.0f}; // brick, checker: first colour; perlin: at noise -1; wood: early
@@ -132,6 +145,8 @@ struct TriangleMesh {
     // world space.
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uvs;
+    std::vector<glm::vec2> uvs1;   // a second set (glTF TEXCOORD_1), for textures that ask
+    std::vector<glm::vec4> colors; // linear RGBA (glTF COLOR_0): multiplies the base colour
     uint32_t material = 0;
     std::vector<uint32_t> triangle_materials;
     size_t triangle_count() const { return indices.size() / 3; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 
 namespace lantern {
@@ -173,17 +174,20 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
         for (size_t t = 0; t < nf_in; ++t)
             std::fill_n(out.triangle_materials.begin() + t * per, per, mesh.triangle_materials[t]);
     }
-    if (mesh.uvs.empty()) {
+    const bool uvs = mesh.uvs.size() == mesh.positions.size();
+    const bool uvs1 = mesh.uvs1.size() == mesh.positions.size();
+    const bool colors = mesh.colors.size() == mesh.positions.size();
+    if (!uvs && !uvs1 && !colors) {
         out.positions.reserve(topo.positions.size());
         for (const glm::dvec3& p : topo.positions)
             out.positions.push_back(glm::vec3(p));
         out.indices = std::move(topo.indices);
         return out;
     }
-    // Texture coordinates: follow each output triangle's corners back through the splits
-    // as barycentric weights within its input triangle.
+    // Texture coordinates (and vertex colours): follow each output triangle's corners back
+    // through the splits as barycentric weights within its input triangle.
     out.positions.reserve(3 * nf_in * per);
-    out.uvs.reserve(3 * nf_in * per);
+    out.uvs.reserve(uvs ? 3 * nf_in * per : 0);
     out.indices.reserve(3 * nf_in * per);
     for (size_t t = 0; t < nf_in * per; ++t) {
         glm::dvec3 w[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -196,14 +200,18 @@ TriangleMesh loop_subdivide(const TriangleMesh& mesh, uint32_t levels) {
             }
             std::copy(nw, nw + 3, w);
         }
-        size_t parent = t / per;
-        glm::dvec2 uv[3];
-        for (int k = 0; k < 3; ++k)
-            uv[k] = glm::dvec2(mesh.uvs[mesh.indices[3 * parent + k]]);
+        const uint32_t* corner = &mesh.indices[3 * (t / per)];
+        auto blend = [&](const auto& values, int k) {
+            using T = std::decay_t<decltype(values[0])>;
+            return T(float(w[k].x) * values[corner[0]] + float(w[k].y) * values[corner[1]] +
+                     float(w[k].z) * values[corner[2]]);
+        };
         for (int k = 0; k < 3; ++k) {
             out.indices.push_back(uint32_t(out.positions.size()));
             out.positions.push_back(glm::vec3(topo.positions[topo.indices[3 * t + k]]));
-            out.uvs.push_back(glm::vec2(w[k].x * uv[0] + w[k].y * uv[1] + w[k].z * uv[2]));
+            if (uvs) out.uvs.push_back(blend(mesh.uvs, k));
+            if (uvs1) out.uvs1.push_back(blend(mesh.uvs1, k));
+            if (colors) out.colors.push_back(blend(mesh.colors, k));
         }
     }
     return out;

@@ -46,6 +46,10 @@ bool bvh2_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t
 #else
                 bool hit = intersect_primitive(primitives[i], origin, dir, t, ti, ui, vi);
 #endif
+#if SCENE_ALPHA_TESTED
+                if (hit && prim_alpha_tested(primitives[i]))
+                    hit = alpha_passes(primitives[i], ui, vi, dir);
+#endif
                 if (hit) {
                     t = ti;
                     u = ui;

@@ -192,7 +192,12 @@ INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 
 #endif
     if (prim_kind(p) != PRIM_TRIANGLE) return false; // SDF objects without their functions
 #endif
-    return bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
+    bool hit = bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
+#if SCENE_ALPHA_TESTED
+    // (A scene with cut-outs gets a kernel compiled with this; the others pay nothing.)
+    if (hit && prim_alpha_tested(p)) hit = alpha_passes(p, u, v, dir);
+#endif
+    return hit;
 }
 
 // Register stack of node groups: entry 0 is the top; `push` and `pop` shift all entries.

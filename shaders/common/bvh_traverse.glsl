@@ -2,8 +2,14 @@
 // trace_closest and trace_occluded over the scene bindings of kernels/scene_bindings.glsl.
 // The scene's SDF functions (engine/sdf; the shipped file has none) come first: the
 // traversals march SDF objects with shared/integrators/sphere_trace.h.
+// The scene's features (shaders/generated/scene_features.glsl: none in the shipped file)
+// decide what the traversal tests: with alpha-tested triangles, their alpha (texture_eval.h).
 #include "shared/data/bvh_node.h"
 #include "generated/sdf_scene.glsl"
+#include "generated/scene_features.glsl"
+#if SCENE_ALPHA_TESTED
+#include "shared/integrators/texture_eval.h"
+#endif
 #if SDF_OBJECT_COUNT > 0
 #include "shared/data/sdf_hit.h"
 #include "shared/integrators/sphere_trace.h"

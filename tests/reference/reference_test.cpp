@@ -349,3 +349,15 @@ TEST_CASE("reference: a glTF model's KHR_texture_transform, as Blender shows it"
 TEST_CASE("reference: a glTF model's clamp, mirrored-repeat and nearest samplers, as Blender shows them") {
     check_gltf_albedo("samplers");
 }
+TEST_CASE("reference: a glTF model's vertex colours times factor times texture, as Blender shows them") {
+    check_gltf_albedo("vertex-colors");
+}
+TEST_CASE("reference: a glTF texture read through TEXCOORD_1, as Blender shows it") {
+    check_gltf_albedo("texcoord1");
+}
+TEST_CASE("reference: a glTF alphaMode MASK cut-out in front of another quad, as Blender shows it") {
+    check_gltf_albedo("alpha-mask");
+}
+TEST_CASE("reference: a glTF alphaMode BLEND quad (texture, factor and vertex alpha), as Blender shows it") {
+    check_gltf_albedo("alpha-blend");
+}

@@ -95,8 +95,11 @@ TEST_CASE("flatten: textures and their texels", "[flatten][textures]") {
     s.textures = {first, brick, second};
     FlatScene flat = flatten_scene(s);
     REQUIRE(flat.textures.size() == 3);
-    REQUIRE(flat.texels.size() == 5);
-    CHECK(flat.texels[2] == glm::vec4(3));
+    // Each image's texels, then its mip levels (2 x 1 -> 1 x 1; 1 x 3 -> 1 x 1).
+    REQUIRE(flat.texels.size() == 2 + 1 + 3 + 1);
+    CHECK(flat.texels[2] == glm::vec4(1.5f));
+    CHECK(flat.texels[3] == glm::vec4(3));
+    CHECK(flat.texels[6] == glm::vec4(4));
     const shader::GpuTexture& a = flat.textures[0];
     CHECK(bits(a.info.x) == shader::TEXTURE_IMAGE);
     CHECK(bits(a.info.y) == 0);
@@ -109,7 +112,7 @@ TEST_CASE("flatten: textures and their texels", "[flatten][textures]") {
     CHECK(b.color_a == glm::vec4(0.1f, 0.2f, 0.3f, 8.0f));
     CHECK(b.color_b == glm::vec4(0.4f, 0.5f, 0.6f, 0.05f));
     const shader::GpuTexture& c = flat.textures[2];
-    CHECK(bits(c.info.y) == 2);
+    CHECK(bits(c.info.y) == 3);
     CHECK(bits(c.info.z) == 1);
     CHECK(bits(c.info.w) == 3);
     CHECK(c.color_b.w == 0.0f);

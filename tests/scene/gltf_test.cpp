@@ -165,24 +165,6 @@ TEST_CASE("gltf: the Stanford bunny", "[gltf][shared]") {
 
 namespace {
 
-// A binary glTF: the 12-byte header, a JSON chunk and a BIN chunk, each padded to 4 bytes.
-std::string make_glb(std::string json, std::string bin) {
-    while (json.size() % 4) json += ' ';
-    while (bin.size() % 4) bin += '\0';
-    std::string out;
-    auto u32 = [&](uint32_t v) {
-        for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
-    };
-    out += "glTF";
-    u32(2);
-    u32(uint32_t(12 + 8 + json.size() + 8 + bin.size()));
-    u32(uint32_t(json.size()));
-    out += "JSON" + json;
-    u32(uint32_t(bin.size()));
-    out += std::string("BIN\0", 4) + bin;
-    return out;
-}
-
 // One triangle (three float positions at the start of the BIN chunk) and, when given, an
 // image stored in bufferView 1.
 std::string triangle_glb(const std::string& position_view, const std::string& image_view,
@@ -199,7 +181,7 @@ std::string triangle_glb(const std::string& position_view, const std::string& im
     std::string bin(bin_bytes, '\0');
     const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     std::memcpy(bin.data(), corners, std::min(sizeof corners, bin.size()));
-    return make_glb(json, bin);
+    return lantern::test::make_glb(json, bin);
 }
 
 } // namespace

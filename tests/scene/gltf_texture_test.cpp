@@ -226,14 +226,21 @@ TEST_CASE("gltf: samplers and KHR_texture_transform give each use of an image it
     // 3 textures before, plus the sampled variant.
     CHECK(c.textures.size() == 4);
 
-    // A transform that switches to another coordinate set is read, with a warning that
-    // TEXCOORD_0 is used instead; an unknown wrap mode is an error at the sampler.
+    // A transform that switches to another coordinate set is read: TEXCOORD_1 is, a third
+    // set is not (TEXCOORD_0 then, with a warning); an unknown wrap mode is an error at the
+    // sampler.
     m.base_color_texture = R"({"index": 2, "extensions": {"KHR_texture_transform":
         {"texCoord": 1}}})";
     warnings.clear();
-    import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings);
+    c = import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings);
+    CHECK(warnings.empty());
+    CHECK(c.textures[c.materials[0].base_color_texture].uv_set == 1);
+    m.base_color_texture = R"({"index": 2, "extensions": {"KHR_texture_transform":
+        {"texCoord": 2}}})";
+    c = import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings);
     REQUIRE(warnings.size() == 1);
-    CHECK_THAT(warnings[0], Catch::Contains("uses TEXCOORD_1; only TEXCOORD_0 is read"));
+    CHECK_THAT(warnings[0], Catch::Contains("uses TEXCOORD_2; only TEXCOORD_0 and TEXCOORD_1 are read"));
+    CHECK(c.textures[c.materials[0].base_color_texture].uv_set == 0);
     m.extra_members = R"("samplers": [{"wrapS": 1234}],)";
     InputError e = expect_input_error(
         [&] { import_gltf(write_model(temp_dir("gltf-sampler"), m), &warnings); });
@@ -319,9 +326,12 @@ TEST_CASE("gltf: broken or missing images fail only when used", "[gltf][errors]"
     Model second_set;
     second_set.base_color_texture = R"({"index": 0, "texCoord": 1})";
     warnings.clear();
-    import_gltf(write_model(dir, second_set), &warnings);
-    REQUIRE(warnings.size() == 1);
-    CHECK_THAT(warnings[0], Catch::Contains("TEXCOORD_1"));
+    GltfContent two = import_gltf(write_model(dir, second_set), &warnings);
+    CHECK(warnings.empty());
+    // The same image through the other set is a texture of its own.
+    CHECK(two.textures[two.materials[0].base_color_texture].uv_set == 1);
+    CHECK(two.textures[two.materials[0].emission_texture].uv_set == 0);
+    CHECK(two.materials[0].base_color_texture != two.materials[0].emission_texture);
 }
 
 TEST_CASE("gltf: normals and texture coordinates are bounds-checked", "[gltf][errors]") {

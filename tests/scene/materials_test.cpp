@@ -159,6 +159,27 @@ TEST_CASE("materials: values out of range and keys of other types are errors", "
                          "\"roughnes\"", "unknown key 'roughnes'");
 }
 
+TEST_CASE("materials: alpha_mode, opacity and alpha_cutoff, as glTF's alpha", "[materials]") {
+    Scene s = load(R"({"materials": {
+        "leaf": {"type": "diffuse", "alpha_mode": "mask", "alpha_cutoff": 0.3},
+        "veil": {"type": "glass", "alpha_mode": "blend", "opacity": 0.25},
+        "wall": {"type": "phong"}}})");
+    CHECK(named(s, "leaf").alpha_mode == AlphaMode::mask);
+    CHECK(named(s, "leaf").alpha_cutoff == 0.3f);
+    CHECK(named(s, "leaf").alpha == 1.0f);
+    CHECK(named(s, "veil").alpha_mode == AlphaMode::blend);
+    CHECK(named(s, "veil").alpha == 0.25f);
+    CHECK(named(s, "wall").alpha_mode == AlphaMode::opaque);
+    CHECK(named(s, "wall").alpha_cutoff == 0.5f);
+    check_scene_error_at(material(R"({"type": "diffuse", "alpha_mode": "cutout"})"),
+                         "materials.m.alpha_mode", "\"cutout\"",
+                         "unknown alpha_mode 'cutout' (expected one of: opaque, mask, blend)");
+    check_scene_error_at(material(R"({"type": "diffuse", "opacity": 1.5})"), "materials.m.opacity",
+                         "1.5", "expected a number in [0, 1]");
+    check_scene_error_at(material(R"({"type": "diffuse", "alpha_cutoff": -0.5})"),
+                         "materials.m.alpha_cutoff", "-0.5", "expected a number in [0, 1]");
+}
+
 TEST_CASE("materials: texture names must be defined", "[materials][textures]") {
     check_scene_error_at(material(R"({"type": "diffuse", "base_color_texture": "brick"})"),
                          "materials.m.base_color_texture", "\"brick\"}}}",

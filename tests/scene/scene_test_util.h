@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <cstdint>
 #include <string>
 
 namespace lantern::test {
@@ -60,6 +61,24 @@ inline void check_scene_error_at(const std::string& text, const std::string& pat
         }
     }
     check_scene_error(text, path, line, column, message);
+}
+
+// A binary glTF: the 12-byte header, a JSON chunk and a BIN chunk, each padded to 4 bytes.
+inline std::string make_glb(std::string json, std::string bin) {
+    while (json.size() % 4) json += ' ';
+    while (bin.size() % 4) bin += '\0';
+    std::string out;
+    auto u32 = [&](uint32_t v) {
+        for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
+    };
+    out += "glTF";
+    u32(2);
+    u32(uint32_t(12 + 8 + json.size() + 8 + bin.size()));
+    u32(uint32_t(json.size()));
+    out += "JSON" + json;
+    u32(uint32_t(bin.size()));
+    out += std::string("BIN\0", 4) + bin;
+    return out;
 }
 
 } // namespace lantern::test

@@ -149,6 +149,18 @@ TEST_CASE("Loop subdivision welds seams, keeps materials and interpolates textur
     CHECK(s.uvs[9].y == Approx(0.0f));
     CHECK(s.uvs[10].x == Approx(0.5f));
     CHECK(s.uvs[10].y == Approx(0.5f));
+
+    // Vertex colours and a second uv set go the same way (glTF COLOR_0, TEXCOORD_1), with or
+    // without the first set.
+    m.uvs.clear();
+    m.uvs1 = {{0, 0}, {2, 0}, {0, 2}, {2, 0}, {2, 2}, {0, 2}};
+    m.colors = {{1, 0, 0, 1}, {0, 1, 0, 0}, {0, 0, 1, 1}, {0, 1, 0, 0}, {1, 1, 1, 1}, {0, 0, 1, 1}};
+    s = loop_subdivide(m, 1);
+    CHECK(s.uvs.empty());
+    REQUIRE(s.uvs1.size() == s.positions.size());
+    REQUIRE(s.colors.size() == s.positions.size());
+    CHECK(s.uvs1[9] == glm::vec2(1.0f, 0.0f));
+    CHECK(s.colors[9] == glm::vec4(0.5f, 0.5f, 0.0f, 0.5f)); // between corners 0 and 1
 }
 
 TEST_CASE("two levels of Loop subdivision of the Stanford bunny give about 1.1 M triangles") {

@@ -4,6 +4,7 @@
 #include "render/flat_scene.h"
 #include "scene_test_util.h"
 #include "shared/math/noise.h"
+#include "shared/math/rng.h"
 #include "shared/math/sampling.h"
 #include "shared/math/surface.h"
 
@@ -19,13 +20,17 @@ struct TextureContext {
     const GpuTexture* textures;
     const glm::vec4* texels;
     const GpuTriangleShading* shading;
+    const GpuMaterial* materials;
 
 #include "shared/integrators/texture_eval.h"
 };
 
 TextureContext context(const FlatScene& flat) {
-    return TextureContext{flat.textures.data(), flat.texels.data(), flat.shading.data()};
+    return TextureContext{flat.textures.data(), flat.texels.data(), flat.shading.data(),
+                          flat.materials.data()};
 }
+
+uint32_t bits(float f) { return glm::floatBitsToUint(f); }
 
 void check_near(glm::vec4 a, glm::vec4 b, float margin = 1e-5f) {
     INFO("(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs (" << b.x << ", " << b.y
@@ -86,6 +91,94 @@ TEST_CASE("texture eval: bilinear lookups are exact at texel centres", "[texture
                glm::vec4(0.5f, 5.0f, 0.5f, 1.0f));
     check_near(ctx.eval_texture(0u, glm::vec2(1.0f / 6.0f, 0.5f), glm::vec3(0.0f)),
                glm::vec4(1.5f, 15.0f, 0.5f, 1.0f));
+}
+
+TEST_CASE("texture eval: mip levels keep the mean, and a footprint picks and blends them",
+          "[textures][eval]") {
+    // The 3 x 2 grid: level 1 is 1 x 1 (the whole image's mean; odd widths weighted by
+    // how much of each texel a level texel covers).
+    FlatScene flat = flatten_scene(scene_with({test_image()}));
+    REQUIRE(flat.texels.size() == 6 + 1);
+    check_near(flat.texels[6], glm::vec4(2.5f, 25.0f, 0.5f, 1.0f));
+    // 5 x 3 of distinct values, box-filtered to 2 x 1, then 1 x 1: each level's mean is the
+    // image's.
+    Texture odd;
+    odd.kind = TextureKind::image;
+    odd.width = 5;
+    odd.height = 3;
+    for (int i = 0; i < 15; ++i)
+        odd.texels.push_back(glm::vec4(float(i * i), 1.0f, 0.0f, 1.0f));
+    flat = flatten_scene(scene_with({odd}));
+    REQUIRE(flat.texels.size() == 15 + 2 + 1);
+    double mean = 0.0;
+    for (int i = 0; i < 15; ++i)
+        mean += double(i * i) / 15.0;
+    CHECK(0.5 * (flat.texels[15].x + flat.texels[16].x) == Approx(mean));
+    CHECK(flat.texels[17].x == Approx(mean));
+    // Left half of each row: columns 0, 1 and half of 2.
+    CHECK(flat.texels[15].x == Approx((0 + 1 + 2.0 + 25 + 36 + 24.5 + 100 + 121 + 72) / 7.5));
+
+    // Lookups: a footprint of a texel or less reads level 0; two texels, level 1 at its
+    // texel centres; more than the image, its mean.
+    Texture checks;
+    checks.kind = TextureKind::image;
+    checks.width = checks.height = 4;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            checks.texels.push_back(glm::vec4(float((x + y) % 2), float(x / 2), 0.0f, 1.0f));
+    flat = flatten_scene(scene_with({checks}));
+    TextureContext ctx = context(flat);
+    const GpuTexture& t = flat.textures[0];
+    REQUIRE(((bits(t.color_b.z) >> TEXTURE_SAMPLER_LEVELS_SHIFT) & 31u) == 2u);
+    glm::vec2 centre(0.125f, 0.125f); // texel (0, 0)
+    check_near(ctx.image_sample_filtered(t, centre, 0.0f), glm::vec4(0, 0, 0, 1));
+    check_near(ctx.image_sample_filtered(t, centre, 0.25f), glm::vec4(0, 0, 0, 1));
+    // Level 1 (2 x 2): its texel (0, 0) is the mean of the top-left 2 x 2: x 0.5, y 0.
+    check_near(ctx.image_sample_filtered(t, glm::vec2(0.25f), 0.5f), glm::vec4(0.5f, 0, 0, 1));
+    // Between levels 1 and 2, trilinearly: at lod 1.5, half of level 1 and half of the mean.
+    glm::vec4 l1 = ctx.image_sample_filtered(t, glm::vec2(0.25f), 0.5f);
+    glm::vec4 l2 = ctx.image_sample_filtered(t, glm::vec2(0.25f), 1.0f);
+    check_near(l2, glm::vec4(0.5f, 0.5f, 0, 1));
+    check_near(ctx.image_sample_filtered(t, glm::vec2(0.25f), 0.5f * std::sqrt(2.0f)),
+               0.5f * (l1 + l2), 1e-5f);
+    check_near(ctx.image_sample_filtered(t, glm::vec2(0.7f, 0.1f), 100.0f), glm::vec4(0.5f, 0.5f, 0, 1));
+    // A uv transform that repeats the image 4 times shrinks texels by 4 in uv.
+    Texture tiled = checks;
+    tiled.uv_matrix = glm::mat2(4.0f);
+    flat = flatten_scene(scene_with({tiled}));
+    ctx = context(flat);
+    check_near(ctx.image_sample_filtered(flat.textures[0], glm::vec2(0.0625f), 0.125f),
+               glm::vec4(0.5f, 0, 0, 1));
+    // No mip-maps for the nearest filter, or when turned off.
+    for (bool nearest : {true, false}) {
+        Texture plain = checks;
+        plain.nearest = nearest;
+        plain.mipmaps = !nearest ? false : true;
+        flat = flatten_scene(scene_with({plain}));
+        CHECK(flat.texels.size() == 16);
+        ctx = context(flat);
+        check_near(ctx.image_sample_filtered(flat.textures[0], centre, 100.0f), glm::vec4(0, 0, 0, 1));
+    }
+}
+
+TEST_CASE("texture eval: a ray cone's footprint in uv units", "[textures][eval]") {
+    FlatScene flat = flatten_scene(scene_with({test_image()}));
+    TextureContext ctx = context(flat);
+    // The unit quad has uv area = world area: a cone 0.01 wide head-on covers 0.01 of uv;
+    // at 60 degrees from the normal, twice that (the footprint's long axis).
+    glm::vec3 n(0, 0, 1);
+    glm::vec2 f = ctx.texcoord_footprint(flat.primitives[0], 0u, glm::vec3(0.5f), n,
+                                         glm::vec3(0, 0, -1), 0.01f);
+    CHECK(f.x == Approx(0.01f));
+    CHECK(f.y == Approx(0.01f)); // no second set: the first's
+    glm::vec3 slant(0.0f, std::sin(glm::radians(60.0f)), -0.5f);
+    CHECK(ctx.texcoord_footprint(flat.primitives[0], 0u, glm::vec3(0.5f), n, slant, 0.01f).x ==
+          Approx(0.02f));
+    CHECK(ctx.texcoord_footprint(flat.primitives[0], 0u, glm::vec3(0.5f), n, slant, 0.0f).x == 0.0f);
+    // The sphere of radius 2: uv 1 over 4 pi r^2.
+    glm::vec2 g = ctx.texcoord_footprint(flat.primitives[2], 2u, glm::vec3(5, 2, 0),
+                                         glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), 0.1f);
+    CHECK(g.x == Approx(0.1f / (std::sqrt(4.0f * 3.14159265f) * 2.0f)));
 }
 
 TEST_CASE("texture eval: coordinates repeat, and the seam blends both edges", "[textures][eval]") {
@@ -206,9 +299,13 @@ TEST_CASE("texture eval: shading normals and texture coordinates of hits", "[tex
 
     // Triangle 1 of the first quad is (c0, c2, c3): barycentrics (u, v) weight c2 and c3.
     glm::vec3 n;
-    glm::vec2 uv;
+    glm::vec4 uv;
+    glm::vec4 colour;
     ctx.surface_attributes(flat.primitives[1], 1u, glm::vec3(0.5f, 0.7f, 0.0f), glm::vec3(0, 0, 1),
-                           0.2f, 0.5f, n, uv);
+                           0.2f, 0.5f, n, uv, colour);
+    CHECK(colour == glm::vec4(1.0f)); // no vertex colours: white
+    CHECK(uv.z == uv.x);              // no second set: the first
+    CHECK(uv.w == uv.y);
     CHECK(n == glm::vec3(0, 0, 1)); // no vertex normals: the geometric one
     CHECK(uv.x == Approx(0.2f));    // 0.3·(0,0) + 0.2·(1,1) + 0.5·(0,1)
     CHECK(uv.y == Approx(0.7f));
@@ -218,25 +315,25 @@ TEST_CASE("texture eval: shading normals and texture coordinates of hits", "[tex
                                   glm::vec3(0, 0, -1), 4.0f, 0.25f, 0.25f)
                         .normal;
     check_near(geo, glm::vec3(0, 0, -1));
-    ctx.surface_attributes(flat.primitives[2], 2u, glm::vec3(0.0f), geo, 0.25f, 0.25f, n, uv);
+    ctx.surface_attributes(flat.primitives[2], 2u, glm::vec3(0.0f), geo, 0.25f, 0.25f, n, uv, colour);
     glm::vec3 blend = 0.5f * bent.normals[0] + 0.25f * bent.normals[1] + 0.25f * bent.normals[2];
     // Interpolated, normalized, and turned to the geometric normal's side.
     check_near(n, -glm::normalize(blend));
     // Without texture coordinates, uv are the barycentric weights.
-    CHECK(uv == glm::vec2(0.25f, 0.25f));
+    CHECK(glm::vec2(uv) == glm::vec2(0.25f, 0.25f));
 
     // Spheres: spherical coordinates about the centre, in the environment's convention.
     const GpuPrimitive& ball = flat.primitives[4];
     glm::vec3 c(5, 0, 0);
-    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, 2, 0), glm::vec3(0, 1, 0), 0, 0, n, uv);
+    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, 2, 0), glm::vec3(0, 1, 0), 0, 0, n, uv, colour);
     CHECK(uv.y == Approx(0.0f).margin(1e-6));
     CHECK(n == glm::vec3(0, 1, 0));
-    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, 0, -2), glm::vec3(0, 0, -1), 0, 0, n, uv);
+    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, 0, -2), glm::vec3(0, 0, -1), 0, 0, n, uv, colour);
     CHECK(uv.x == Approx(0.5f));
     CHECK(uv.y == Approx(0.5f));
-    ctx.surface_attributes(ball, 4u, c + glm::vec3(2, 0, 0), glm::vec3(1, 0, 0), 0, 0, n, uv);
+    ctx.surface_attributes(ball, 4u, c + glm::vec3(2, 0, 0), glm::vec3(1, 0, 0), 0, 0, n, uv, colour);
     CHECK(uv.x == Approx(0.75f));
-    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, -2, 0), glm::vec3(0, -1, 0), 0, 0, n, uv);
+    ctx.surface_attributes(ball, 4u, c + glm::vec3(0, -2, 0), glm::vec3(0, -1, 0), 0, 0, n, uv, colour);
     CHECK(uv.y == Approx(1.0f));
 }
 
@@ -255,7 +352,7 @@ TEST_CASE("texture eval: normal maps tilt the normal in the uv frame", "[texture
     GpuMaterial m = flat.materials[0];
     glm::vec3 n(0, 0, 1);
     glm::vec3 p(0.6f, 0.3f, 0.0f);
-    glm::vec2 uv(0.6f, 0.3f);
+    TextureContext::TexCoords uv = ctx.unfiltered_texcoords(glm::vec4(0.6f, 0.3f, 0.6f, 0.3f));
     const GpuPrimitive& tri = flat.primitives[0];
     auto mapped = [&](uint32_t texture, float scale, const GpuPrimitive& prim, uint32_t id,
                       glm::vec3 normal, glm::vec3 at) {
@@ -304,9 +401,9 @@ TEST_CASE("texture eval: resolve_material applies the textures", "[textures][eva
     mat.emission_texture = 0;
     FlatScene flat = flatten_scene(s);
     TextureContext ctx = context(flat);
-    glm::vec2 uv(0.3f);
+    TextureContext::TexCoords uv = ctx.unfiltered_texcoords(glm::vec4(0.3f));
     glm::vec3 p(0.0f);
-    GpuMaterial r = ctx.resolve_material(flat.materials[0], uv, p);
+    GpuMaterial r = ctx.resolve_material(flat.materials[0], uv, glm::vec4(1.0f), p);
     check_near(glm::vec3(r.base_color), glm::vec3(0.4f, 0.2f, 0.4f));
     CHECK(glm::floatBitsToUint(r.base_color.w) == MATERIAL_METAL_ROUGH);
     CHECK(r.params.x == Approx(0.6f * 0.25f)); // roughness × G
@@ -315,7 +412,7 @@ TEST_CASE("texture eval: resolve_material applies the textures", "[textures][eva
     check_near(glm::vec3(r.emission), glm::vec3(1.0f, 0.5f, 2.0f));
     // Without textures it is the material itself.
     TextureContext plain_ctx = context(plain);
-    GpuMaterial same = plain_ctx.resolve_material(plain.materials[0], uv, p);
+    GpuMaterial same = plain_ctx.resolve_material(plain.materials[0], uv, glm::vec4(1.0f), p);
     CHECK(same.base_color == plain.materials[0].base_color);
     CHECK(same.params == plain.materials[0].params);
     CHECK(same.emission == plain.materials[0].emission);

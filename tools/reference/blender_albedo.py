@@ -36,7 +36,10 @@ from reference_exr import render_reference  # noqa: E402
 
 def emission_from_base_colour(material):
     """Replaces each Principled BSDF of `material` by an Emission shader fed by whatever
-    fed its Base Color (or its default value)."""
+    fed its Base Color (or its default value), mixed with a Transparent BSDF by whatever fed
+    its Alpha (the importer's alpha graph: texture alpha x vertex alpha x factor, clipped at
+    the cutoff for MASK), so that what lies behind shows through where alpha < 1, as a
+    first hit that alpha rejects does in Lantern's albedo AOV."""
     if not material.use_nodes:
         return 0
     nodes = material.node_tree.nodes
@@ -52,8 +55,21 @@ def emission_from_base_colour(material):
             links.new(base.links[0].from_socket, emission.inputs["Color"])
         else:
             emission.inputs["Color"].default_value = base.default_value
+        out = emission.outputs["Emission"]
+        alpha = node.inputs["Alpha"]
+        if alpha.is_linked or alpha.default_value < 1.0:
+            mix = nodes.new("ShaderNodeMixShader")
+            if alpha.is_linked:
+                links.new(alpha.links[0].from_socket, mix.inputs["Fac"])
+            else:
+                mix.inputs["Fac"].default_value = alpha.default_value
+            clear = nodes.new("ShaderNodeBsdfTransparent")
+            clear.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+            links.new(clear.outputs["BSDF"], mix.inputs[1])
+            links.new(out, mix.inputs[2])
+            out = mix.outputs["Shader"]
         for link in list(node.outputs["BSDF"].links):
-            links.new(emission.outputs["Emission"], link.to_socket)
+            links.new(out, link.to_socket)
         nodes.remove(node)
         replaced += 1
     return replaced
@@ -79,8 +95,30 @@ def linear_float_images():
             linear = bpy.data.images.new(image.name + " linear", w, h, alpha=True,
                                          float_buffer=True)
             linear.colorspace_settings.name = "Linear Rec.709"
+            # Colour and alpha read and filtered apart, as Lantern does (straight alpha; a
+            # float image would otherwise count as premultiplied, and lose the colour of
+            # texels whose alpha is 0).
+            linear.alpha_mode = "CHANNEL_PACKED"
             linear.pixels = px.ravel().tolist()
             node.image = linear
+
+
+def float_vertex_colours():
+    """The importer stores COLOR_0 as 8-bit sRGB colour attributes, which Cycles may
+    interpolate before decoding (as it filters 8-bit textures); Lantern interpolates the
+    linear values. Each is replaced by a float attribute of the same linear values (the
+    models' colours are exact in 8-bit sRGB, so nothing is lost by the importer's store)."""
+    for mesh in bpy.data.meshes:
+        for attr in list(mesh.color_attributes):
+            if attr.data_type != "BYTE_COLOR":
+                continue
+            name, domain = attr.name, attr.domain
+            values = np.array([c.color for c in attr.data], dtype=np.float32)
+            mesh.color_attributes.remove(attr)
+            new = mesh.color_attributes.new(name, "FLOAT_COLOR", domain)
+            new.data.foreach_set("color", values.ravel())
+            mesh.color_attributes.render_color_index = 0
+            mesh.color_attributes.active_color_index = 0
 
 
 def render_pass(model, size, spp, seed, path):
@@ -90,6 +128,7 @@ def render_pass(model, size, spp, seed, path):
     for material in bpy.data.materials:
         emission_from_base_colour(material)
     linear_float_images()
+    float_vertex_colours()
     cameras = [o for o in scene.objects if o.type == "CAMERA"]
     if not cameras:
         raise SystemExit(f"{model}: the model has no camera")
@@ -105,6 +144,7 @@ def render_pass(model, size, spp, seed, path):
     scene.cycles.use_denoising = False
     scene.cycles.seed = seed
     scene.cycles.max_bounces = 0
+    scene.cycles.transparent_max_bounces = 16  # through cut-outs (not counted as bounces)
     scene.cycles.pixel_filter_type = "BOX"
     scene.cycles.filter_width = 1.0
     scene.render.resolution_x = size

@@ -4,6 +4,8 @@
   textures/tiles.png  64 x 64 sRGB: coloured tiles with thin dark grout and a smooth
                       gradient inside each tile, so both texel edges and bilinear
                       interpolation show
+  textures/cutout.png 8 x 8 sRGB with an alpha channel (0, 0.3, 0.7, 1 by column pairs), for
+                      the alpha-tested glTF models
   textures/small.png  4 x 4 sRGB: sixteen distinct colours, large enough on screen for the
                       samplers' wrap modes, filters and uv transforms to show
   textures/sky.exr    128 x 64 linear HDR environment (Lantern's layout: +Y up, the
@@ -44,6 +46,16 @@ small = np.array([[[230, 40, 40], [40, 200, 60], [40, 60, 230], [240, 220, 40]],
                   [[120, 80, 40], [250, 140, 20], [100, 100, 100], [160, 230, 120]],
                   [[60, 20, 120], [240, 170, 190], [10, 90, 60], [190, 190, 250]]], np.uint8)
 mi.Bitmap(small, mi.Bitmap.PixelFormat.RGB).write(os.path.join(here, "small.png"))
+
+# cutout: 8 x 8 sRGB with straight alpha in column pairs of 0, 0.3, 0.7 and 1 (8-bit 0, 77,
+# 178, 255), over rows of four colours
+cutout = np.zeros((8, 8, 4), np.uint8)
+rows = [[240, 60, 40], [60, 200, 80], [50, 80, 230], [230, 210, 60]]
+for y in range(8):
+    for x in range(8):
+        cutout[y, x, :3] = rows[y // 2]
+        cutout[y, x, 3] = [0, 77, 178, 255][x // 2]
+mi.Bitmap(cutout, mi.Bitmap.PixelFormat.RGBA).write(os.path.join(here, "cutout.png"))
 
 # sky
 w, h = 128, 64

@@ -11,7 +11,7 @@ converted here:
 
   camera      Lantern's vertical field of view 2 atan(1 / plane_distance) -> perspective
               (or thinlens) with fov_axis "y"; look_at(position, position + direction, up)
-  textures    image textures with their wrap mode (one for both axes), filter and uv
+  textures    image textures (without mip-maps) with their wrap mode (one for both axes), filter and uv
               transform (Mitsuba's to_uv)
   film        box pixel filter (Lantern's jittered samples are uniform over the pixel)
   max_depth   Lantern counts bounces (1 = direct light); Mitsuba counts path segments
@@ -222,7 +222,11 @@ class Translator:
         if tex.get("type") != "image":
             refuse(twhere + ".type", "only image textures are translated (Mitsuba's procedural "
                    "textures are not Lantern's)")
-        check_keys(tex, {"type", "file", "srgb", "wrap", "filter", "uv_transform"}, twhere)
+        check_keys(tex, {"type", "file", "srgb", "wrap", "filter", "uv_transform", "mipmaps"},
+                   twhere)
+        if tex.get("mipmaps", True) and tex.get("filter", "linear") != "nearest":
+            refuse(twhere + ".mipmaps", "Mitsuba 3's bitmap has no mip-maps: give the image "
+                   '"mipmaps": false (or the nearest filter)')
         f = self.file(tex["file"])
         srgb = tex.get("srgb", as_colour and not f.lower().endswith(".exr"))
         wrap = tex.get("wrap", "repeat")

@@ -10,10 +10,16 @@ const uint PRIM_TRIANGLE = 0u;
 const uint PRIM_SPHERE = 1u;
 const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/integrators/sphere_trace.h
 
+// A triangle whose material is alpha-tested (glTF alphaMode MASK or BLEND) has this bit set
+// beside its kind in p0.w: the traversals test its alpha (alpha_passes in
+// shared/integrators/texture_eval.h) before they accept a hit.
+const uint PRIM_ALPHA_TESTED = 16u;
+
 // 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
 // object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
-// p0.w = kind (PRIM_*), p1.w = material index, p2.w = global primitive id (the index in
-// the scene's flattened primitive list, the same for every backend), all as uint bits.
+// p0.w = kind (PRIM_*, with PRIM_ALPHA_TESTED), p1.w = material index, p2.w = global
+// primitive id (the index in the scene's flattened primitive list, the same for every
+// backend), all as uint bits.
 struct GpuPrimitive {
     vec4 p0;
     vec4 p1;
@@ -33,7 +39,12 @@ const uint MATERIAL_GOOCH = 5u;       // the notes' warm/cool non-photorealistic
 
 const uint NO_TEXTURE = 0xffffffffu;
 
-// 128 bytes.
+// Alpha modes (GpuMaterial.alpha.z bits), glTF's alphaMode.
+const uint ALPHA_OPAQUE = 0u;
+const uint ALPHA_MASK = 1u;  // a cut-out: surface where alpha >= the cutoff, else nothing
+const uint ALPHA_BLEND = 2u; // stochastic transparency: a hit is kept with probability alpha
+
+// 144 bytes.
 struct GpuMaterial {
     vec4 base_color;     // rgb: albedo / base colour / glass tint; w: type (MATERIAL_*) bits
     vec4 emission;       // rgb: emitted radiance; w: 1 if it emits from both sides, else 0
@@ -46,8 +57,10 @@ struct GpuMaterial {
     vec4 gooch_warm;     // rgb: warm colour; w: beta (DiffuseWarm)
     vec4 textures;       // uint bits: x base colour, y metallic-roughness (glTF: G rough,
                          // B metal), z normal map, w emission; NO_TEXTURE when absent
+    vec4 alpha;          // x: alpha factor (times the base colour texture's and the vertex
+                         // colour's alpha), y: MASK cutoff, z: mode (ALPHA_*) bits; w: unused
 };
-STATIC_ASSERT_SIZE(GpuMaterial, 128);
+STATIC_ASSERT_SIZE(GpuMaterial, 144);
 
 // Texture kinds (GpuTexture.info.x).
 const uint TEXTURE_IMAGE = 0u;   // texels[offset ..] width × height, bilinear, repeat
@@ -56,16 +69,21 @@ const uint TEXTURE_PERLIN = 2u;  // Perlin gradient noise of the world position,
 const uint TEXTURE_WOOD = 3u;    // the notes' wood rings (x² + z² + noise) mod 1
 const uint TEXTURE_CHECKER = 4u; // checkerboard on (u, v)
 
-// Image samplers: wrap modes per axis (bits 0-1 u, 2-3 v) and the filter bit, in
-// GpuTexture.color_b.z (uint bits) of an image.
+// Image samplers: wrap modes per axis (bits 0-1 u, 2-3 v), the filter bit, the uv set bit
+// and the mip level count, in GpuTexture.color_b.z (uint bits) of an image.
 const uint TEXTURE_WRAP_REPEAT = 0u;
 const uint TEXTURE_WRAP_CLAMP = 1u;
 const uint TEXTURE_WRAP_MIRROR = 2u;
 const uint TEXTURE_SAMPLER_NEAREST = 16u;
+const uint TEXTURE_SAMPLER_UV1 = 32u; // read with the second texture coordinates (TEXCOORD_1)
+// Bits 8-12: the number of mip levels after level 0 (shared/integrators/texture_eval.h
+// mip_level gives their sizes and places).
+const uint TEXTURE_SAMPLER_LEVELS_SHIFT = 8u;
 
 // 48 bytes.
 struct GpuTexture {
-    vec4 info;    // uint bits: x kind, y first texel, z width, w height
+    vec4 info;    // uint bits: x kind, y first texel (of level 0; its mip levels follow), z width,
+                  // w height
     vec4 color_a; // procedural: rgb first colour (brick, early wood, noise low), w scale
                   // (frequency). Image: the uv transform's 2x2 matrix, column-major
     vec4 color_b; // procedural: rgb second colour (mortar, late wood, noise high), w parameter
@@ -76,7 +94,15 @@ struct GpuTexture {
 STATIC_ASSERT_SIZE(GpuTexture, 48);
 
 // 64 bytes, one per primitive, indexed by global id: what triangles carry beyond their
-// positions. flags bit 0: has vertex normals; bit 1: has texture coordinates.
+// positions. flags (SHADING_*): bit 0: has vertex normals; bit 1: has texture coordinates;
+// bit 2: has extras, two more records of this array at index flags >> SHADING_EXTRAS_SHIFT
+// (after every primitive's) that hold the vertex colours (RGBA) and second texture
+// coordinates: c0, c1, c2, (u0, v0, u1, v1) of TEXCOORD_1, then (u2, v2, 0, 0) and 12 unused
+// floats. A mesh without colours has white ones; without TEXCOORD_1, its TEXCOORD_0.
+const uint SHADING_NORMALS = 1u;
+const uint SHADING_UVS = 2u;
+const uint SHADING_EXTRAS = 4u;
+const uint SHADING_EXTRAS_SHIFT = 4u;
 struct GpuTriangleShading {
     vec4 n0_u0; // xyz: vertex 0 normal; w: u of vertex 0
     vec4 n1_v0; // xyz: vertex 1 normal; w: v of vertex 0
@@ -177,7 +203,10 @@ struct RayBatchParams {
 };
 STATIC_ASSERT_SIZE(RayBatchParams, 16);
 
-INLINE uint prim_kind(GpuPrimitive p) { return floatBitsToUint(p.p0.w); }
+INLINE uint prim_kind(GpuPrimitive p) { return floatBitsToUint(p.p0.w) & 15u; }
+INLINE bool prim_alpha_tested(GpuPrimitive p) {
+    return (floatBitsToUint(p.p0.w) & PRIM_ALPHA_TESTED) != 0u;
+}
 INLINE uint prim_material(GpuPrimitive p) { return floatBitsToUint(p.p1.w); }
 INLINE uint prim_global_id(GpuPrimitive p) { return floatBitsToUint(p.p2.w); }
 

@@ -31,22 +31,31 @@ struct ShadingPoint {
     GpuMaterial material; // textures applied
 };
 
-INLINE ShadingPoint shading_point(GpuPrimitive prim, SurfacePoint s) {
+// The shading point of a hit that a ray along `dir` made with a ray cone `cone_width` wide
+// there (world units; 0: textures unfiltered).
+INLINE ShadingPoint shading_point_filtered(GpuPrimitive prim, SurfacePoint s, vec3 dir,
+                                           float cone_width) {
     uint id = prim_global_id(prim);
     vec3 ns;
-    vec2 uv;
-    surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uv);
+    TexCoords uvs;
+    vec4 color;
+    surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uvs.uvs, color);
+    uvs.footprint = texcoord_footprint(prim, id, s.position, s.normal, dir, cone_width);
     // An SDF hit names its node's material in v (shared/data/sdf_hit.h).
     uint material = prim_kind(prim) == PRIM_SDF ? uint(s.bary.y) : prim_material(prim);
     GpuMaterial raw = materials[material];
-    ns = apply_normal_map(raw, ns, prim, id, uv, s.position);
+    ns = apply_normal_map(raw, ns, prim, id, uvs, s.position);
     if (dot(ns, s.normal) < 0.0f) ns = -ns;
     ShadingPoint sp;
     sp.position = s.position;
     sp.geo_normal = s.normal;
     sp.normal = ns;
-    sp.material = resolve_material(raw, uv, s.position);
+    sp.material = resolve_material(raw, uvs, color, s.position);
     return sp;
+}
+
+INLINE ShadingPoint shading_point(GpuPrimitive prim, SurfacePoint s) {
+    return shading_point_filtered(prim, s, vec3(0.0f, 0.0f, 1.0f), 0.0f);
 }
 
 // Origin for a ray leaving p towards w: offset to the geometric side w goes to.
@@ -250,6 +259,15 @@ INLINE float ambient_visibility(ShadingPoint sp, vec3 wo, SampleKey key, uint de
     return ambient_occlusion_at(sp.position, sp.geo_normal, sp.normal, wo, key, depth);
 }
 
+// ---- ray cones (texture filtering) ----
+
+// The angle a camera ray's cone spreads by: one pixel of the viewing plane (half-height 1
+// at camera_position.w) seen from the eye. Cones start at width 0 (a pinhole; the lens of
+// depth of field blurs more than a pixel's footprint anyway).
+INLINE float pixel_spread_angle() {
+    return 2.0f / (frame.camera_position.w * float(frame.height));
+}
+
 // ---- path tracing ----
 
 INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
@@ -258,6 +276,11 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
     vec3 throughput = vec3(1.0f);
     float prev_pdf = 0.0f;
     bool prev_delta = true;
+    // The ray cone that filters textures: on the camera ray and after specular bounces
+    // (which keep its spread: flat mirrors); a rough or diffuse bounce integrates over
+    // its lobe anyway, and turns the filtering off (spread < 0).
+    float cone_width = 0.0f;
+    float cone_spread = pixel_spread_angle();
     // Vertex `bounce` scatters for bounce < max_depth. The ray leaving the last one is still
     // traced, for the emission it finds: next-event estimation there is weighted by MIS
     // against exactly that BSDF-sampled ray, and a uniform background is reached by it
@@ -277,7 +300,8 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         }
         GpuPrimitive prim = primitives[prim_index];
         SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-        ShadingPoint sp = shading_point(prim, s);
+        float width = cone_spread >= 0.0f ? cone_width + cone_spread * t : 0.0f;
+        ShadingPoint sp = shading_point_filtered(prim, s, dir, width);
         vec3 wo = -dir;
         if (bounce == 0u) {
             aov.albedo = material_albedo(sp.material);
@@ -307,6 +331,8 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         throughput *= bs.weight;
         prev_pdf = bs.pdf;
         prev_delta = (bs.flags & BSDF_DELTA) != 0u;
+        cone_width = width;
+        if (!prev_delta) cone_spread = -1.0f;
         origin = spawn_origin(sp, bs.wi);
         dir = bs.wi;
         if (bounce >= 3u) {
@@ -327,6 +353,7 @@ struct WhittedRay {
     vec3 dir;
     vec3 weight;
     uint depth;
+    float cone_width; // of its texture-filtering ray cone at the origin (spread: a pixel's)
 };
 
 INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
@@ -337,6 +364,8 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
     stack[0].dir = dir;
     stack[0].weight = vec3(1.0f);
     stack[0].depth = 0u;
+    stack[0].cone_width = 0.0f;
+    float spread = pixel_spread_angle();
     vec3 radiance = vec3(0.0f);
     bool first = true;
     while (sp_count > 0u) {
@@ -353,7 +382,8 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         }
         GpuPrimitive prim = primitives[prim_index];
         SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
-        ShadingPoint sp = shading_point(prim, s);
+        float width = r.cone_width + spread * t;
+        ShadingPoint sp = shading_point_filtered(prim, s, r.dir, width);
         vec3 wo = -r.dir;
         if (first) {
             aov.albedo = material_albedo(sp.material);
@@ -385,6 +415,7 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
                     stack[sp_count].dir = wt;
                     stack[sp_count].weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
                     stack[sp_count].depth = r.depth + 1u;
+                    stack[sp_count].cone_width = width;
                     sp_count += 1u;
                 }
                 tint = vec3(1.0f);
@@ -395,6 +426,7 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
                 stack[sp_count].dir = wr;
                 stack[sp_count].weight = r.weight * tint * fr;
                 stack[sp_count].depth = r.depth + 1u;
+                stack[sp_count].cone_width = width;
                 sp_count += 1u;
             }
             continue;

@@ -4,13 +4,20 @@
 // of a hit, normal mapping, and a material with its textures applied, so that the BSDF code
 // never sees a texture.
 //
-// Included INSIDE a kernel context (like path_integrator.h; no include guard), which must
-// provide the arrays textures[] (GpuTexture), texels[] (vec4) and shading[]
-// (GpuTriangleShading, by global primitive id), and must have included shared/math/noise.h,
-// shared/math/sampling.h and shared/data/scene_data.h before the context. (In GLSL the context is
-// the file itself, so the headers are included here too; their guards keep them single.)
+// Also the alpha test of glTF's alphaMode (alpha_passes), which the traversals call.
+//
+// Included INSIDE a kernel context (like path_integrator.h; no include guard in C++, where
+// each context struct includes it), which must provide the arrays textures[] (GpuTexture),
+// texels[] (vec4), shading[] (GpuTriangleShading, by global primitive id) and materials[],
+// and must have included shared/math/noise.h, shared/math/sampling.h, shared/math/rng.h and
+// shared/data/scene_data.h before the context. (In GLSL the context is the file itself, so
+// the headers are included here too; their guards keep them single, and this file's guard
+// lets both the traversal, for the alpha test, and the kernel include it.)
+#if defined(__cplusplus) || !defined(LANTERN_TEXTURE_EVAL_GLSL)
 #ifndef __cplusplus
+#define LANTERN_TEXTURE_EVAL_GLSL
 #include "shared/math/noise.h"
+#include "shared/math/rng.h"
 #include "shared/math/sampling.h"
 #include "shared/data/scene_data.h"
 #endif
@@ -41,28 +48,37 @@ INLINE float reduce_texture_coordinate(float s, uint mode) {
     return fract(s);
 }
 
-// An image at uv through its sampler: uv mapped by the texture's uv transform, then read
-// bilinearly between texel centres (texel (i, j) centred at ((i + 0.5) / width,
-// (j + 0.5) / height)) or from the nearest texel, the texel indices wrapped per axis.
-INLINE vec4 image_sample(GpuTexture t, vec2 uv) {
+// Width, height and first texel of mip level k of image t. Level 0 is the image; each next
+// level is half the size (rounded down, at least 1) and follows the one before in texels[]
+// (engine/render/flat_scene.cpp builds them, each texel the box-filtered area of the level
+// above it).
+INLINE uvec3 mip_level(GpuTexture t, uint k) {
     uint w = floatBitsToUint(t.info.z);
     uint h = floatBitsToUint(t.info.w);
-    if (w == 0u || h == 0u) return vec4(1.0f);
-    vec2 st = vec2(t.color_a.x * uv.x + t.color_a.z * uv.y + t.color_b.x,
-                   t.color_a.y * uv.x + t.color_a.w * uv.y + t.color_b.y);
-    uint sampler_bits = floatBitsToUint(t.color_b.z);
+    uint first = floatBitsToUint(t.info.y);
+    for (uint i = 0u; i < k; ++i) {
+        first += w * h;
+        w = max(w / 2u, 1u);
+        h = max(h / 2u, 1u);
+    }
+    return uvec3(w, h, first);
+}
+
+// Level `level` at st (already reduced to its wrap mode's period) bilinearly between texel
+// centres (texel (i, j) centred at ((i + 0.5) / width, (j + 0.5) / height)), or from the
+// nearest texel, the texel indices wrapped per axis.
+INLINE vec4 image_level_sample(uvec3 level, vec2 st, uint sampler_bits) {
     uint wrap_u = sampler_bits & 3u;
     uint wrap_v = (sampler_bits >> 2u) & 3u;
-    st = vec2(reduce_texture_coordinate(st.x, wrap_u), reduce_texture_coordinate(st.y, wrap_v));
-    int iw = int(w);
-    int ih = int(h);
+    int iw = int(level.x);
+    int ih = int(level.y);
     if ((sampler_bits & TEXTURE_SAMPLER_NEAREST) != 0u) {
-        uint x = wrap_texel_index(int(floor(st.x * float(w))), iw, wrap_u);
-        uint y = wrap_texel_index(int(floor(st.y * float(h))), ih, wrap_v);
-        return image_texel(t, x, y);
+        uint x = wrap_texel_index(int(floor(st.x * float(level.x))), iw, wrap_u);
+        uint y = wrap_texel_index(int(floor(st.y * float(level.y))), ih, wrap_v);
+        return texels[level.z + y * level.x + x];
     }
-    float x = st.x * float(w) - 0.5f;
-    float y = st.y * float(h) - 0.5f;
+    float x = st.x * float(level.x) - 0.5f;
+    float y = st.y * float(level.y) - 0.5f;
     float fx = floor(x);
     float fy = floor(y);
     float ax = x - fx;
@@ -71,21 +87,54 @@ INLINE vec4 image_sample(GpuTexture t, vec2 uv) {
     uint x1 = wrap_texel_index(int(fx) + 1, iw, wrap_u);
     uint y0 = wrap_texel_index(int(fy), ih, wrap_v);
     uint y1 = wrap_texel_index(int(fy) + 1, ih, wrap_v);
-    vec4 top = mix(image_texel(t, x0, y0), image_texel(t, x1, y0), ax);
-    vec4 bottom = mix(image_texel(t, x0, y1), image_texel(t, x1, y1), ax);
+    vec4 top = mix(texels[level.z + y0 * level.x + x0], texels[level.z + y0 * level.x + x1], ax);
+    vec4 bottom =
+        mix(texels[level.z + y1 * level.x + x0], texels[level.z + y1 * level.x + x1], ax);
     return mix(top, bottom, ay);
 }
 
+// An image at uv through its sampler: uv mapped by the texture's uv transform, wrapped, and
+// read from its mip-maps (the notes' "preventing aliasing in texture reads") for a filter
+// footprint `footprint` wide in uv units: trilinearly, between the two levels whose texels
+// are nearest the footprint's size (level log2(footprint in texels of level 0)). A footprint
+// of 0, an image without mip-maps (they are built for linear filtering only) or one smaller
+// than a texel reads level 0 bilinearly (or its nearest texel).
+INLINE vec4 image_sample_filtered(GpuTexture t, vec2 uv, float footprint) {
+    uint w = floatBitsToUint(t.info.z);
+    uint h = floatBitsToUint(t.info.w);
+    if (w == 0u || h == 0u) return vec4(1.0f);
+    vec2 st = vec2(t.color_a.x * uv.x + t.color_a.z * uv.y + t.color_b.x,
+                   t.color_a.y * uv.x + t.color_a.w * uv.y + t.color_b.y);
+    uint sampler_bits = floatBitsToUint(t.color_b.z);
+    st = vec2(reduce_texture_coordinate(st.x, sampler_bits & 3u),
+              reduce_texture_coordinate(st.y, (sampler_bits >> 2u) & 3u));
+    uint levels = 1u + ((sampler_bits >> TEXTURE_SAMPLER_LEVELS_SHIFT) & 31u);
+    // The footprint in texels of level 0: the transform scales uv areas by |det|.
+    float det = abs(t.color_a.x * t.color_a.w - t.color_a.z * t.color_a.y);
+    float texels_wide = footprint * sqrt(det * float(w) * float(h));
+    if (levels == 1u || !(texels_wide > 1.0f)) return image_level_sample(mip_level(t, 0u), st, sampler_bits);
+    float lod = min(log2(texels_wide), float(levels - 1u));
+    uint k = min(uint(lod), levels - 1u);
+    float frac = lod - float(k);
+    vec4 a = image_level_sample(mip_level(t, k), st, sampler_bits);
+    if (k + 1u >= levels || frac <= 0.0f) return a;
+    return mix(a, image_level_sample(mip_level(t, k + 1u), st, sampler_bits), frac);
+}
+
+// An image at uv through its sampler, unfiltered: its level 0.
+INLINE vec4 image_sample(GpuTexture t, vec2 uv) { return image_sample_filtered(t, uv, 0.0f); }
+
 // Texture `id` at texture coordinates uv and world position p (the volumetric patterns,
-// Perlin noise and wood, read p; the others uv).
-INLINE vec4 eval_texture(uint id, vec2 uv, vec3 p) {
+// Perlin noise and wood, read p; the others uv); images filtered for a footprint that many
+// uv units wide (image_sample_filtered), the patterns unfiltered.
+INLINE vec4 eval_texture_footprint(uint id, vec2 uv, vec3 p, float footprint) {
     GpuTexture t = textures[id];
     uint kind = floatBitsToUint(t.info.x);
     vec3 a = vec3(t.color_a);
     vec3 b = vec3(t.color_b);
     float scale = t.color_a.w;
     float param = t.color_b.w;
-    if (kind == TEXTURE_IMAGE) return image_sample(t, uv);
+    if (kind == TEXTURE_IMAGE) return image_sample_filtered(t, uv, footprint);
     if (kind == TEXTURE_BRICK) return vec4(mix(a, b, brick_mortar(uv, scale, param)), 1.0f);
     if (kind == TEXTURE_CHECKER) return vec4(mix(a, b, checker(uv, scale)), 1.0f);
     if (kind == TEXTURE_PERLIN) {
@@ -96,16 +145,53 @@ INLINE vec4 eval_texture(uint id, vec2 uv, vec3 p) {
     return vec4(1.0f);
 }
 
+INLINE vec4 eval_texture(uint id, vec2 uv, vec3 p) { return eval_texture_footprint(id, uv, p, 0.0f); }
+
+// A hit's texture coordinates: xy TEXCOORD_0, zw TEXCOORD_1, and the width of its filter
+// footprint in the units of each set (0: unfiltered).
+struct TexCoords {
+    vec4 uvs;
+    vec2 footprint;
+};
+
+INLINE TexCoords unfiltered_texcoords(vec4 uvs) {
+    TexCoords c;
+    c.uvs = uvs;
+    c.footprint = vec2(0.0f);
+    return c;
+}
+
+// Texture `id` at a hit's texture coordinates (an image reads the set its sampler names,
+// the patterns the first) and world position p.
+INLINE vec4 eval_texture_at(uint id, TexCoords c, vec3 p) {
+    GpuTexture t = textures[id];
+    bool second = floatBitsToUint(t.info.x) == TEXTURE_IMAGE &&
+                  (floatBitsToUint(t.color_b.z) & TEXTURE_SAMPLER_UV1) != 0u;
+    return second ? eval_texture_footprint(id, vec2(c.uvs.z, c.uvs.w), p, c.footprint.y)
+                  : eval_texture_footprint(id, vec2(c.uvs.x, c.uvs.y), p, c.footprint.x);
+}
+
 // Spherical coordinates of a unit direction from a sphere's centre, in the environment
 // map's convention: u = 0.5 + atan2(d.x, -d.z) / 2π, v = acos(d.y) / π.
 INLINE vec2 sphere_uv(vec3 d) {
     return vec2(0.5f + atan(d.x, -d.z) * (0.5f * INV_PI), acos(clamp(d.y, -1.0f, 1.0f)) * INV_PI);
 }
 
-// The texture coordinates of a triangle's three corners: its mesh's, or (0,0), (1,0),
-// (0,1) when it has none (so uv are then the barycentric weights).
-INLINE void triangle_uvs(GpuTriangleShading s, OUT(vec2) t0, OUT(vec2) t1, OUT(vec2) t2) {
-    if ((floatBitsToUint(s.uv.w) & 2u) != 0u) {
+// The texture coordinates of a triangle's three corners in set 0 (TEXCOORD_0) or 1: its
+// mesh's, or (0,0), (1,0), (0,1) when it has none (so uv are then the barycentric weights).
+// Set 1 of a mesh without TEXCOORD_1 is its set 0.
+INLINE void triangle_uv_set(uint global_id, uint set, OUT(vec2) t0, OUT(vec2) t1,
+                            OUT(vec2) t2) {
+    GpuTriangleShading s = shading[global_id];
+    uint flags = floatBitsToUint(s.uv.w);
+    if (set == 1u && (flags & SHADING_EXTRAS) != 0u) {
+        uint e = flags >> SHADING_EXTRAS_SHIFT;
+        vec4 a = shading[e].uv;
+        vec4 b = shading[e + 1u].n0_u0;
+        t0 = vec2(a.x, a.y);
+        t1 = vec2(a.z, a.w);
+        t2 = vec2(b.x, b.y);
+    } else if ((flags & SHADING_UVS) != 0u) {
         t0 = vec2(s.n0_u0.w, s.n1_v0.w);
         t1 = vec2(s.n2_u1.w, s.uv.x);
         t2 = vec2(s.uv.y, s.uv.z);
@@ -116,6 +202,29 @@ INLINE void triangle_uvs(GpuTriangleShading s, OUT(vec2) t0, OUT(vec2) t1, OUT(v
     }
 }
 
+// A triangle's texture coordinates (xy: set 0, zw: set 1) and vertex colour (white without
+// COLOR_0) at barycentric weights (u, v) of vertices 1 and 2.
+INLINE void triangle_texcoords(uint global_id, float u, float v, OUT(vec4) uvs, OUT(vec4) color) {
+    float w = 1.0f - u - v;
+    vec2 t0;
+    vec2 t1;
+    vec2 t2;
+    triangle_uv_set(global_id, 0u, t0, t1, t2);
+    vec2 uv0 = w * t0 + u * t1 + v * t2;
+    color = vec4(1.0f);
+    uint flags = floatBitsToUint(shading[global_id].uv.w);
+    if ((flags & SHADING_EXTRAS) != 0u) {
+        uint e = flags >> SHADING_EXTRAS_SHIFT;
+        GpuTriangleShading a = shading[e];
+        color = w * a.n0_u0 + u * a.n1_v0 + v * a.n2_u1;
+        triangle_uv_set(global_id, 1u, t0, t1, t2);
+        vec2 uv1 = w * t0 + u * t1 + v * t2;
+        uvs = vec4(uv0.x, uv0.y, uv1.x, uv1.y);
+    } else {
+        uvs = vec4(uv0.x, uv0.y, uv0.x, uv0.y);
+    }
+}
+
 // The centre of a sphere's or an SDF object's spherical texture coordinates: the sphere's
 // centre, the centre of the object's box (an SDF has no parametrisation of its own; a
 // sphere centred in its box gets exactly the analytic sphere's coordinates).
@@ -123,28 +232,27 @@ INLINE vec3 spherical_centre(GpuPrimitive prim) {
     return prim_kind(prim) == PRIM_SDF ? 0.5f * (vec3(prim.p0) + vec3(prim.p1)) : vec3(prim.p0);
 }
 
-// The shading normal and texture coordinates at a hit with barycentric weights (u, v) of
-// vertices 1 and 2 (for spheres and SDF objects u, v are unused). The shading normal is the
-// interpolated vertex normal where the mesh has them, turned to the side of geo_normal;
-// else geo_normal. Spheres and SDF objects get spherical coordinates about
-// spherical_centre.
+// The shading normal, texture coordinates (xy: TEXCOORD_0, zw: TEXCOORD_1) and vertex
+// colour at a hit with barycentric weights (u, v) of vertices 1 and 2 (for spheres and SDF
+// objects u, v are unused). The shading normal is the interpolated vertex normal where the
+// mesh has them, turned to the side of geo_normal; else geo_normal. Spheres and SDF objects
+// get spherical coordinates about spherical_centre in both sets, and white.
 INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position, vec3 geo_normal,
-                               float u, float v, OUT(vec3) shading_normal, OUT(vec2) uv) {
+                               float u, float v, OUT(vec3) shading_normal, OUT(vec4) uvs,
+                               OUT(vec4) color) {
     shading_normal = geo_normal;
     if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
         vec3 d = position - spherical_centre(prim);
         float len = length(d);
-        uv = sphere_uv(len > 0.0f ? d / len : geo_normal);
+        vec2 uv = sphere_uv(len > 0.0f ? d / len : geo_normal);
+        uvs = vec4(uv.x, uv.y, uv.x, uv.y);
+        color = vec4(1.0f);
         return;
     }
+    triangle_texcoords(global_id, u, v, uvs, color);
     GpuTriangleShading s = shading[global_id];
-    float w = 1.0f - u - v;
-    vec2 t0;
-    vec2 t1;
-    vec2 t2;
-    triangle_uvs(s, t0, t1, t2);
-    uv = w * t0 + u * t1 + v * t2;
-    if ((floatBitsToUint(s.uv.w) & 1u) != 0u) {
+    if ((floatBitsToUint(s.uv.w) & SHADING_NORMALS) != 0u) {
+        float w = 1.0f - u - v;
         vec3 n = w * vec3(s.n0_u0) + u * vec3(s.n1_v0) + v * vec3(s.n2_u1);
         float len = length(n);
         // Opposite vertex normals can cancel; the geometric normal is the safe answer.
@@ -152,11 +260,48 @@ INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position,
     }
 }
 
-// dP/du and dP/dv at a point p of a primitive; false where they are undefined (a triangle
-// whose texture coordinates have no area, a sphere's poles). An SDF object's are those of
-// the sphere about its box centre through p (its spherical uv).
-INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(vec3) dpdu,
-                                OUT(vec3) dpdv) {
+// The width, in uv units of each set (x: TEXCOORD_0, y: TEXCOORD_1), of a ray cone `width`
+// wide (world units) where it meets a primitive along dir with geometric normal
+// geo_normal at p: the cone's footprint on the surface (width / |cos|, the long axis of its
+// ellipse, so that isotropic filtering never undersamples; after Akenine-Möller et al.,
+// "Texture level of detail strategies for real-time ray tracing", 2019) times the uv
+// length per world length, sqrt(uv area / world area) of the triangle (for spheres and SDF
+// objects, whose uv covers 1 over 4π r², sqrt(1 / 4π r²)). A width of 0 gives 0.
+INLINE vec2 texcoord_footprint(GpuPrimitive prim, uint global_id, vec3 p, vec3 geo_normal,
+                               vec3 dir, float width) {
+    if (!(width > 0.0f)) return vec2(0.0f);
+    float along = width / max(abs(dot(dir, geo_normal)), 1e-3f);
+    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+        float r = length(p - spherical_centre(prim));
+        float s = r > 0.0f ? along / (sqrt(4.0f * PI) * r) : 0.0f;
+        return vec2(s, s);
+    }
+    float world = length(cross(vec3(prim.p1) - vec3(prim.p0), vec3(prim.p2) - vec3(prim.p0)));
+    if (!(world > 0.0f)) return vec2(0.0f);
+    vec2 out_scale = vec2(0.0f);
+    for (uint set = 0u; set < 2u; ++set) {
+        vec2 t0;
+        vec2 t1;
+        vec2 t2;
+        triangle_uv_set(global_id, set, t0, t1, t2);
+        vec2 d1 = t1 - t0;
+        vec2 d2 = t2 - t0;
+        float uv_area = abs(d1.x * d2.y - d1.y * d2.x);
+        float s = along * sqrt(uv_area / world);
+        if (set == 0u)
+            out_scale.x = s;
+        else
+            out_scale.y = s;
+    }
+    return out_scale;
+}
+
+// dP/du and dP/dv, for the texture coordinates of `set`, at a point p of a primitive; false
+// where they are undefined (a triangle whose texture coordinates have no area, a sphere's
+// poles). An SDF object's are those of the sphere about its box centre through p (its
+// spherical uv).
+INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, uint set, vec3 p,
+                                OUT(vec3) dpdu, OUT(vec3) dpdv) {
     dpdu = vec3(0.0f);
     dpdv = vec3(0.0f);
     if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
@@ -169,7 +314,7 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(v
     vec2 t0;
     vec2 t1;
     vec2 t2;
-    triangle_uvs(shading[global_id], t0, t1, t2);
+    triangle_uv_set(global_id, set, t0, t1, t2);
     vec3 dp1 = vec3(prim.p1) - vec3(prim.p0);
     vec3 dp2 = vec3(prim.p2) - vec3(prim.p0);
     vec2 duv1 = t1 - t0;
@@ -184,20 +329,25 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, vec3 p, OUT(v
 
 // The material's normal map applied to shading_normal: the texel's rgb in [0, 1] is a
 // tangent-space normal 2·rgb − 1, its x and y multiplied by the normal scale (as glTF
-// does). The tangent is dP/du made orthogonal to the normal; the map's +y points towards
-// decreasing v (up in the image, glTF's convention), whatever the handedness of the uvs.
+// does). The tangent is dP/du (of the coordinates the map reads) made orthogonal to the
+// normal; the map's +y points towards decreasing v (up in the image, glTF's convention),
+// whatever the handedness of the uvs.
 INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim, uint global_id,
-                             vec2 uv, vec3 p) {
+                             TexCoords uvs, vec3 p) {
     uint id = floatBitsToUint(m.textures.z);
     if (id == NO_TEXTURE) return shading_normal;
-    vec3 c = vec3(eval_texture(id, uv, p));
+    vec3 c = vec3(eval_texture_at(id, uvs, p));
+    uint set = (floatBitsToUint(textures[id].info.x) == TEXTURE_IMAGE &&
+                (floatBitsToUint(textures[id].color_b.z) & TEXTURE_SAMPLER_UV1) != 0u)
+                   ? 1u
+                   : 0u;
     float scale = m.params2.w;
     vec3 n = shading_normal;
     vec3 dpdu;
     vec3 dpdv;
     vec3 t = vec3(0.0f);
     vec3 b = vec3(0.0f);
-    bool frame = surface_derivatives(prim, global_id, p, dpdu, dpdv);
+    bool frame = surface_derivatives(prim, global_id, set, p, dpdu, dpdv);
     if (frame) {
         t = dpdu - n * dot(n, dpdu);
         float len = length(t);
@@ -217,26 +367,60 @@ INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive pr
     return len > 0.0f ? mapped / len : n;
 }
 
-// The material with its textures applied: base colour × texture rgb; glTF metallic-
-// roughness: roughness × G, metallic × B; emission × emission texture rgb. The normal map
-// is left to apply_normal_map.
-INLINE GpuMaterial resolve_material(GpuMaterial m, vec2 uv, vec3 p) {
+// The material with its textures applied: base colour × texture rgb × vertex colour rgb;
+// glTF metallic-roughness: roughness × G, metallic × B; emission × emission texture rgb.
+// The normal map is left to apply_normal_map.
+INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, vec3 p) {
     GpuMaterial r = m;
+    vec3 base_rgb = vec3(m.base_color) * vec3(color);
     uint base = floatBitsToUint(m.textures.x);
-    if (base != NO_TEXTURE) {
-        vec4 t = eval_texture(base, uv, p);
-        r.base_color = vec4(vec3(m.base_color) * vec3(t), m.base_color.w);
-    }
+    if (base != NO_TEXTURE) base_rgb *= vec3(eval_texture_at(base, uvs, p));
+    r.base_color = vec4(base_rgb.x, base_rgb.y, base_rgb.z, m.base_color.w);
     uint metal_rough = floatBitsToUint(m.textures.y);
     if (metal_rough != NO_TEXTURE) {
-        vec4 t = eval_texture(metal_rough, uv, p);
+        vec4 t = eval_texture_at(metal_rough, uvs, p);
         r.params.x = m.params.x * t.y;
         r.params.y = m.params.y * t.z;
     }
     uint emission = floatBitsToUint(m.textures.w);
     if (emission != NO_TEXTURE) {
-        vec4 t = eval_texture(emission, uv, p);
+        vec4 t = eval_texture_at(emission, uvs, p);
         r.emission = vec4(vec3(m.emission) * vec3(t), m.emission.w);
     }
     return r;
 }
+
+// A material's alpha at a point: its factor × the base colour texture's alpha × the vertex
+// colour's alpha.
+INLINE float surface_alpha(GpuMaterial m, TexCoords uvs, vec4 color, vec3 p) {
+    float a = m.alpha.x * color.w;
+    uint base = floatBitsToUint(m.textures.x);
+    if (base != NO_TEXTURE) a *= eval_texture_at(base, uvs, p).w;
+    return a;
+}
+
+// Whether a ray travelling along dir that meets alpha-tested triangle `prim` at barycentric
+// weights (u, v) hits it. MASK: where alpha >= the cutoff. BLEND: with probability alpha,
+// decided by a hash of the primitive, the hit's place on it and the ray's direction, each
+// quantised to 1/4096 (hashed stochastic transparency): a decision the same wherever the two
+// backends' hits differ only by rounding, and independent between the rays of different
+// samples, which meet the surface at other places or from other directions.
+INLINE bool alpha_passes(GpuPrimitive prim, float u, float v, vec3 dir) {
+    GpuMaterial m = materials[prim_material(prim)];
+    uint mode = floatBitsToUint(m.alpha.z);
+    if (mode == ALPHA_OPAQUE) return true;
+    uint id = prim_global_id(prim);
+    vec4 uvs;
+    vec4 color;
+    triangle_texcoords(id, u, v, uvs, color);
+    vec3 p = (1.0f - u - v) * vec3(prim.p0) + u * vec3(prim.p1) + v * vec3(prim.p2);
+    float a = surface_alpha(m, unfiltered_texcoords(uvs), color, p);
+    if (mode == ALPHA_MASK) return a >= m.alpha.y;
+    uint h = hash_combine(mix_bits(id), uint(clamp(u, 0.0f, 1.0f) * 4096.0f));
+    h = hash_combine(h, uint(clamp(v, 0.0f, 1.0f) * 4096.0f));
+    h = hash_combine(h, uint((clamp(dir.x, -1.0f, 1.0f) + 1.0f) * 2048.0f));
+    h = hash_combine(h, uint((clamp(dir.y, -1.0f, 1.0f) + 1.0f) * 2048.0f));
+    h = hash_combine(h, uint((clamp(dir.z, -1.0f, 1.0f) + 1.0f) * 2048.0f));
+    return bits_to_unit_float(h) < a;
+}
+#endif

@@ -1,0 +1,6 @@
+// What a scene uses that the kernels compile in only when it does: the shipped file, for a
+// scene with none of it. engine/gpu/scene_kernel.cpp compiles a scene's kernels at load time
+// with its own version (scene_features_glsl) where the scene needs one.
+// SCENE_ALPHA_TESTED: some triangle's material has alphaMode MASK or BLEND, so the
+// traversals test alpha (shared/integrators/texture_eval.h alpha_passes).
+#define SCENE_ALPHA_TESTED 0
