@@ -50,6 +50,8 @@ if [ $do_build -eq 1 ]; then
   tools/fuzz-build.sh "$build" fuzz-long "${targets[@]}"
 fi
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+# Leaks inside Debian's Assimp on refused files are not ours (fuzz/lsan.supp says why).
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

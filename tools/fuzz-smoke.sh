@@ -29,6 +29,8 @@ for target in "${targets[@]}"; do
 done
 
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+# Leaks inside Debian's Assimp on refused files are not ours (fuzz/lsan.supp says why).
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 passed=0
 failed=0

@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace lantern {
@@ -37,6 +38,11 @@ shader::GpuMaterial make_material(const Material& m, const Scene& scene) {
                            uint_bits(texture_id(m.normal_texture, scene)),
                            uint_bits(texture_id(m.emission_texture, scene)));
     g.alpha = glm::vec4(m.alpha, m.alpha_cutoff, uint_bits(uint32_t(m.alpha_mode)), 0.0f);
+    glm::vec3 sigma(0.0f);
+    if (m.type == MaterialType::glass && std::isfinite(m.attenuation_distance) &&
+        m.attenuation_distance > 0.0f)
+        sigma = -glm::log(glm::max(m.attenuation_color, glm::vec3(1e-30f))) / m.attenuation_distance;
+    g.volume = glm::vec4(sigma, 0.0f);
     return g;
 }
 

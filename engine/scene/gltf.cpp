@@ -197,7 +197,8 @@ class Importer {
     void check_extensions() const {
         static const std::set<std::string> implemented = {
             "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
-            "KHR_materials_transmission", "KHR_texture_transform"};
+            "KHR_materials_transmission", "KHR_materials_unlit", "KHR_materials_volume",
+            "KHR_texture_transform"};
         auto list = [](const std::set<std::string>& names) {
             std::string out;
             for (const std::string& n : names)
@@ -860,6 +861,38 @@ class Importer {
         // Mostly transmissive materials are glass (tinted by the base colour, as rough as
         // the material says); a little transmission stays a parameter of metal_rough.
         if (m.transmission >= 0.5f) m.type = MaterialType::glass;
+        // KHR_materials_volume: a transmissive object with a thickness has a volume whose
+        // attenuation follows Beer-Lambert (a thickness of 0 is a thin wall: none).
+        auto volume = src.extensions.find("KHR_materials_volume");
+        if (volume != src.extensions.end() && m.type == MaterialType::glass &&
+            extension_number(src, "KHR_materials_volume", "thicknessFactor", 0.0, 0.0, 1e30,
+                             where) > 0.0) {
+            m.attenuation_distance = float(extension_number(
+                src, "KHR_materials_volume", "attenuationDistance",
+                std::numeric_limits<double>::infinity(), 1e-30,
+                std::numeric_limits<double>::infinity(), where));
+            const tinygltf::Value& v = volume->second;
+            if (v.Has("attenuationColor")) {
+                const tinygltf::Value& c = v.Get("attenuationColor");
+                const std::string at = where + ".extensions.KHR_materials_volume.attenuationColor";
+                if (!c.IsArray() || c.ArrayLen() != 3) fail(at, "expected an array of 3 numbers");
+                for (int k = 0; k < 3; ++k) {
+                    double x = c.Get(k).IsNumber() ? c.Get(k).GetNumberAsDouble() : std::nan("");
+                    if (!std::isfinite(x) || x < 0.0 || x > 1.0)
+                        fail(at, "expected numbers in [0, 1]");
+                    m.attenuation_color[k] = float(x);
+                }
+            }
+        }
+        // KHR_materials_unlit: the base colour shown as it is, whatever the light: an
+        // emitter of the base colour (factor x texture) that reflects nothing.
+        if (src.extensions.count("KHR_materials_unlit")) {
+            m.type = MaterialType::diffuse;
+            m.emission = m.albedo;
+            m.emission_texture = m.base_color_texture;
+            m.albedo = glm::vec3(0.0f);
+            m.base_color_texture = no_texture;
+        }
         m.two_sided = src.doubleSided;
         return m;
     }
@@ -868,35 +901,19 @@ class Importer {
     // per position.
     void read_vertex_attributes(const tinygltf::Primitive& prim, const std::string& where,
                                 TriangleMesh& out) const {
-        auto check_count = [&](size_t n, const std::string& at, const char* what) {
-            if (n != out.positions.size())
-                fail(at, std::to_string(n) + " " + what + " for " +
+        auto read = [&](const char* name, auto reader, auto& values, const char* what) {
+            auto it = prim.attributes.find(name);
+            if (it == prim.attributes.end()) return;
+            const std::string at = where + ".attributes." + name;
+            values = (this->*reader)(it->second, at);
+            if (values.size() != out.positions.size())
+                fail(at, std::to_string(values.size()) + " " + what + " for " +
                              std::to_string(out.positions.size()) + " positions");
         };
-        auto normal = prim.attributes.find("NORMAL");
-        if (normal != prim.attributes.end()) {
-            std::string at = where + ".attributes.NORMAL";
-            out.normals = read_normals(normal->second, at);
-            check_count(out.normals.size(), at, "normals");
-        }
-        auto uv = prim.attributes.find("TEXCOORD_0");
-        if (uv != prim.attributes.end()) {
-            std::string at = where + ".attributes.TEXCOORD_0";
-            out.uvs = read_uvs(uv->second, at);
-            check_count(out.uvs.size(), at, "texture coordinates");
-        }
-        auto uv1 = prim.attributes.find("TEXCOORD_1");
-        if (uv1 != prim.attributes.end()) {
-            std::string at = where + ".attributes.TEXCOORD_1";
-            out.uvs1 = read_uvs(uv1->second, at);
-            check_count(out.uvs1.size(), at, "texture coordinates");
-        }
-        auto color = prim.attributes.find("COLOR_0");
-        if (color != prim.attributes.end()) {
-            std::string at = where + ".attributes.COLOR_0";
-            out.colors = read_colors(color->second, at);
-            check_count(out.colors.size(), at, "colours");
-        }
+        read("NORMAL", &Importer::read_normals, out.normals, "normals");
+        read("TEXCOORD_0", &Importer::read_uvs, out.uvs, "texture coordinates");
+        read("TEXCOORD_1", &Importer::read_uvs, out.uvs1, "texture coordinates");
+        read("COLOR_0", &Importer::read_colors, out.colors, "colours");
     }
 
     void add_mesh(size_t mesh_index, const glm::mat4& world) {

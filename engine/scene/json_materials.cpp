@@ -105,11 +105,15 @@ void read_materials(const JsonField& field, Scene& scene) {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
                            "emission_texture", "normal_texture", "normal_scale",
                            "alpha_mode", "opacity", "alpha_cutoff", "roughness",
-                           "ior"});
+                           "ior", "attenuation_color", "attenuation_distance"});
             material.type = MaterialType::glass;
             material.albedo = glm::vec3(1.0f); // clear unless tinted
             material.roughness = 0.0f;         // smooth unless given
             material.transmission = 1.0f;
+            if (auto f = m.find("attenuation_color"))
+                material.attenuation_color = f->as_vec3_range(0.0f, 1.0f);
+            if (auto f = m.find("attenuation_distance"))
+                material.attenuation_distance = f->as_float_min(0.0f, false);
             read_roughness_and_ior(m, material);
         } else if (t == "gooch") {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",

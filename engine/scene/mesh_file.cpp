@@ -11,6 +11,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,6 +27,40 @@ bool finite(const aiVector3D& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// A PLY file's header, checked before Assimp sees it: "ply", then only format, comment,
+// obj_info, element and property lines up to "end_header", within the first 64 KiB. Debian's
+// Assimp (5.2) loops for ever on a header that never ends (found by fuzz_mesh: a 182-byte
+// file); anything else it is left to refuse.
+void check_ply_header(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return; // the importer reports it
+    std::string head(65536, '\0');
+    head.resize(std::fread(head.data(), 1, head.size(), f));
+    std::fclose(f);
+    size_t pos = 0;
+    for (int line = 1;; ++line) {
+        const size_t end = head.find('\n', pos);
+        if (end == std::string::npos)
+            throw InputError(path, "", line, 0,
+                             "the PLY header has no end_header line (within its first 64 KiB)");
+        std::string text = head.substr(pos, end - pos);
+        if (!text.empty() && text.back() == '\r') text.pop_back();
+        const std::string word = text.substr(0, text.find(' '));
+        if (line == 1) {
+            if (text != "ply") throw InputError(path, "", 1, 1, "a PLY file must begin with 'ply'");
+        } else if (word == "end_header") {
+            return;
+        } else if (word != "format" && word != "comment" && word != "obj_info" &&
+                   word != "element" && word != "property") {
+            throw InputError(path, "", line, 1,
+                             "unexpected PLY header line '" + text.substr(0, 40) +
+                                 "' (expected format, comment, obj_info, element, property or "
+                                 "end_header)");
+        }
+        pos = end + 1;
+    }
+}
+
 class MeshImporter {
   public:
     MeshImporter(const std::string& path, std::vector<std::string>* warnings)
@@ -37,6 +72,10 @@ class MeshImporter {
         if (ec || !fs::is_regular_file(path_, ec)) fail("", "cannot open file");
         // Assimp holds the file, its own arrays and ours at once: a few times the file.
         check_memory_budget(uint64_t(size) * 4, "importing the mesh file", path_);
+        std::string ext = fs::path(path_).extension().string();
+        for (char& c : ext)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (ext == ".ply") check_ply_header(path_);
         Assimp::Importer importer;
         // Points and lines are dropped by Assimp's sorter; polygons are left to us.
         importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,11 @@ struct Material {
     float gooch_alpha = 0.3f; // the notes' DiffuseCool: how much albedo the cool colour takes
     float gooch_beta = 0.3f;  // the notes' DiffuseWarm
     float normal_scale = 1.0f;
+    // Glass only: light inside the object is attenuated as exp(-sigma t), with sigma =
+    // -ln(attenuation_color) / attenuation_distance per channel (glTF KHR_materials_volume;
+    // Beer-Lambert). An infinite distance (the default) attenuates nothing.
+    glm::vec3 attenuation_color{1.0f};
+    float attenuation_distance = std::numeric_limits<float>::infinity();
     AlphaMode alpha_mode = AlphaMode::opaque;
     float alpha = 1.0f;        // [0, 1]: glTF baseColorFactor's fourth component
     float alpha_cutoff = 0.5f; // mask only

@@ -8,6 +8,7 @@
 #include "image_fixtures.h"
 #include "scene_test_util.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace lantern;
@@ -169,4 +170,33 @@ TEST_CASE("gltf: broken sparse accessors and alpha modes are InputErrors naming 
     bad_cutoff.alpha = R"("alphaMode": "MASK", "alphaCutoff": -1)";
     check(write_quad("cutoff", bad_cutoff), "materials[0].alphaCutoff",
           "alphaCutoff must be a number >= 0");
+}
+
+TEST_CASE("gltf: KHR_materials_volume attenuates inside thick glass, and KHR_materials_unlit emits "
+          "its base colour", "[gltf]") {
+    QuadModel volume;
+    volume.alpha = R"("extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+        "KHR_materials_volume": {"thicknessFactor": 0.5, "attenuationDistance": 2,
+                                 "attenuationColor": [0.5, 0.25, 1]}})";
+    Material m = import_gltf(write_quad("volume", volume)).materials[0];
+    CHECK(m.type == MaterialType::glass);
+    CHECK(m.attenuation_distance == 2.0f);
+    CHECK(m.attenuation_color == glm::vec3(0.5f, 0.25f, 1.0f));
+    // A thickness of 0 is a thin wall: no volume.
+    QuadModel thin = volume;
+    thin.alpha = R"("extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+        "KHR_materials_volume": {"attenuationDistance": 2, "attenuationColor": [0.5, 0.25, 1]}})";
+    CHECK(std::isinf(import_gltf(write_quad("thin", thin)).materials[0].attenuation_distance));
+    QuadModel bad = volume;
+    bad.alpha = R"("extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+        "KHR_materials_volume": {"thicknessFactor": 1, "attenuationColor": [0.5, 2, 1]}})";
+    InputError e = expect_input_error([&] { import_gltf(write_quad("bad-volume", bad)); });
+    CHECK(e.json_path == "materials[0].extensions.KHR_materials_volume.attenuationColor");
+
+    QuadModel unlit;
+    unlit.alpha = R"("extensions": {"KHR_materials_unlit": {}})";
+    Material u = import_gltf(write_quad("unlit", unlit)).materials[0];
+    CHECK(u.type == MaterialType::diffuse);
+    CHECK(u.albedo == glm::vec3(0.0f));
+    CHECK(u.emission == glm::vec3(1.0f, 0.5f, 0.25f)); // the base colour factor
 }

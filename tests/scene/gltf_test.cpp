@@ -229,11 +229,11 @@ TEST_CASE("gltf: extensions it does not implement get one warning, or an error w
     const std::string path = dir + "/model.gltf";
 
     write_file(path, with(R"("extensionsUsed": ["KHR_materials_sheen", "KHR_lights_punctual",
-                                                 "KHR_materials_unlit"])"));
+                                                 "KHR_materials_clearcoat"])"));
     std::vector<std::string> warnings;
     import_gltf(path, &warnings);
     REQUIRE(warnings.size() == 1);
-    CHECK(warnings[0] == "ignoring extensions KHR_materials_sheen, KHR_materials_unlit (not "
+    CHECK(warnings[0] == "ignoring extensions KHR_materials_clearcoat, KHR_materials_sheen (not "
                          "implemented; the model renders without them)");
 
     warnings.clear();

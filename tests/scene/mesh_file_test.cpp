@@ -309,4 +309,13 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
     CHECK_THAT(error_of("truncated.stl", stl).what(), Catch::Contains("truncated.stl"));
     CHECK_THAT(error_of("garbage.stl", std::string(200, '\x7f')).what(),
                Catch::Contains("garbage.stl"));
+    // A PLY header that never ends made Assimp loop for ever (fuzz_mesh found it; the input
+    // is in fuzz/regressions/mesh/); the header is checked first, naming the line.
+    const std::string hang = test::read_file(test::source_path("fuzz/regressions/mesh/ply-header-without-end.ply"));
+    InputError e = error_of("hang.ply", hang);
+    CHECK(e.line == 8);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("unexpected PLY header line 'facet normal 0 0 1'"));
+    e = error_of("endless.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY header has no end_header line"));
+    CHECK(e.line == 5);
 }

@@ -44,7 +44,7 @@ const uint ALPHA_OPAQUE = 0u;
 const uint ALPHA_MASK = 1u;  // a cut-out: surface where alpha >= the cutoff, else nothing
 const uint ALPHA_BLEND = 2u; // stochastic transparency: a hit is kept with probability alpha
 
-// 144 bytes.
+// 160 bytes.
 struct GpuMaterial {
     vec4 base_color;     // rgb: albedo / base colour / glass tint; w: type (MATERIAL_*) bits
     vec4 emission;       // rgb: emitted radiance; w: 1 if it emits from both sides, else 0
@@ -59,8 +59,10 @@ struct GpuMaterial {
                          // B metal), z normal map, w emission; NO_TEXTURE when absent
     vec4 alpha;          // x: alpha factor (times the base colour texture's and the vertex
                          // colour's alpha), y: MASK cutoff, z: mode (ALPHA_*) bits; w: unused
+    vec4 volume;         // glass: rgb the attenuation coefficient sigma (per unit length)
+                         // inside the object (0: none); w: unused
 };
-STATIC_ASSERT_SIZE(GpuMaterial, 144);
+STATIC_ASSERT_SIZE(GpuMaterial, 160);
 
 // Texture kinds (GpuTexture.info.x).
 const uint TEXTURE_IMAGE = 0u;   // texels[offset ..] width × height, bilinear, repeat

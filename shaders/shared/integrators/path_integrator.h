@@ -281,6 +281,10 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
     // its lobe anyway, and turns the filtering off (spread < 0).
     float cone_width = 0.0f;
     float cone_spread = pixel_spread_angle();
+    // The attenuation coefficient of the medium the ray travels through: a glass object's
+    // volume (KHR_materials_volume) after the path refracted into it, else none (nested
+    // objects are not tracked: leaving one leaves every medium).
+    vec3 sigma = vec3(0.0f);
     // Vertex `bounce` scatters for bounce < max_depth. The ray leaving the last one is still
     // traced, for the emission it finds: next-event estimation there is weighted by MIS
     // against exactly that BSDF-sampled ray, and a uniform background is reached by it
@@ -291,7 +295,14 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         uint prim_index;
         float u;
         float v;
-        if (!trace_counted(bounce == 0u, origin, dir, t, prim_index, u, v, aov)) {
+        bool hit = trace_counted(bounce == 0u, origin, dir, t, prim_index, u, v, aov);
+        if (sigma.x > 0.0f || sigma.y > 0.0f || sigma.z > 0.0f) {
+            // Beer-Lambert along the segment; a ray that leaves a medium it never exits
+            // (an open mesh) travels through it for ever.
+            if (!hit) break;
+            throughput *= exp(-sigma * t);
+        }
+        if (!hit) {
             float w = 1.0f;
             if (!prev_delta && environment_has_map())
                 w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
@@ -333,6 +344,8 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         prev_delta = (bs.flags & BSDF_DELTA) != 0u;
         cone_width = width;
         if (!prev_delta) cone_spread = -1.0f;
+        if ((bs.flags & BSDF_TRANSMISSION) != 0u && material_type(sp.material) == MATERIAL_GLASS)
+            sigma = dot(bs.wi, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
         origin = spawn_origin(sp, bs.wi);
         dir = bs.wi;
         if (bounce >= 3u) {
@@ -354,6 +367,7 @@ struct WhittedRay {
     vec3 weight;
     uint depth;
     float cone_width; // of its texture-filtering ray cone at the origin (spread: a pixel's)
+    vec3 sigma;       // attenuation coefficient of the medium it travels through
 };
 
 INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
@@ -365,6 +379,7 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
     stack[0].weight = vec3(1.0f);
     stack[0].depth = 0u;
     stack[0].cone_width = 0.0f;
+    stack[0].sigma = vec3(0.0f);
     float spread = pixel_spread_angle();
     vec3 radiance = vec3(0.0f);
     bool first = true;
@@ -375,11 +390,14 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         uint prim_index;
         float u;
         float v;
-        if (!trace_counted(first, r.origin, r.dir, t, prim_index, u, v, aov)) {
-            radiance += r.weight * environment_radiance(r.dir);
+        bool hit = trace_counted(first, r.origin, r.dir, t, prim_index, u, v, aov);
+        bool in_medium = r.sigma.x > 0.0f || r.sigma.y > 0.0f || r.sigma.z > 0.0f;
+        if (!hit) {
+            if (!in_medium) radiance += r.weight * environment_radiance(r.dir);
             first = false;
             continue;
         }
+        if (in_medium) r.weight *= exp(-r.sigma * t);
         GpuPrimitive prim = primitives[prim_index];
         SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
         float width = r.cone_width + spread * t;
@@ -416,6 +434,8 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
                     stack[sp_count].weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
                     stack[sp_count].depth = r.depth + 1u;
                     stack[sp_count].cone_width = width;
+                    stack[sp_count].sigma =
+                        dot(wt, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
                     sp_count += 1u;
                 }
                 tint = vec3(1.0f);
@@ -427,6 +447,7 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
                 stack[sp_count].weight = r.weight * tint * fr;
                 stack[sp_count].depth = r.depth + 1u;
                 stack[sp_count].cone_width = width;
+                stack[sp_count].sigma = r.sigma; // reflected: stays on its side
                 sp_count += 1u;
             }
             continue;
