@@ -61,6 +61,12 @@ readme=fuzz/README.md
 today=$(date -u +%Y-%m-%d)
 status=0
 rows=()
+# The inputs a run left that are failures: crashes, leaks, timeouts, out-of-memory. (A
+# "slow-unit" input only ran long, which a machine busy with other work makes happen.)
+failures() {
+  find "$artifacts" -type f \( -name "long-$1-crash-*" -o -name "long-$1-leak-*" \
+    -o -name "long-$1-timeout-*" -o -name "long-$1-oom-*" \) | wc -l
+}
 for target in "${targets[@]}"; do
   corpus="$work/$target"
   tools/fuzz-seeds.sh "$target" "$corpus"
@@ -68,7 +74,7 @@ for target in "${targets[@]}"; do
   log="$work/$target.log"
   dict=()
   case $target in scene_json | gltf | sdf) dict=(-dict=fuzz/scene.dict) ;; esac
-  before=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
+  before=$(failures "$target")
   echo "fuzz-long: fuzz_$target for ${seconds}s from $seeds seeds"
   result=0
   started=$(date +%s)
@@ -76,7 +82,7 @@ for target in "${targets[@]}"; do
     "${dict[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/long-$target-" \
     "$corpus" >"$log" 2>&1 || result=$?
   took=$(($(date +%s) - started))
-  after=$(find "$artifacts" -name "long-$target-*" -type f | wc -l)
+  after=$(failures "$target")
   crashes=$((after - before))
   [ $result -ne 0 ] && [ $crashes -eq 0 ] && crashes=1 # failed without leaving an input
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)

@@ -112,9 +112,9 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
                            "smallest");
     for (const char* key : {"lantern:spp", "lantern:nonfinite"})
         out.meta.strings.erase(key);
-    if (min_spp >= 0) out.meta.ints["lantern:spp"] = min_spp;
-    out.meta.ints["lantern:nonfinite"] = nonfinite;
-    out.meta.ints["lantern:parts"] = int64_t(parts.size());
+    if (min_spp >= 0) out.meta.set_int("lantern:spp", min_spp);
+    out.meta.set_int("lantern:nonfinite", nonfinite);
+    out.meta.set_int("lantern:parts", int64_t(parts.size()));
     return out;
 }
 

@@ -147,11 +147,11 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
     // An int key must not also linger as a string (how values beyond 32 bits are stored).
     for (const char* key : {"lantern:spp", "lantern:nonfinite", "lantern:merged_runs"})
         out.meta.strings.erase(key);
-    out.meta.ints["lantern:spp"] = total;
-    out.meta.ints["lantern:nonfinite"] = nonfinite;
-    out.meta.ints["lantern:merged_runs"] = int64_t(inputs.size());
+    out.meta.set_int("lantern:spp", total);
+    out.meta.set_int("lantern:nonfinite", nonfinite);
+    out.meta.set_int("lantern:merged_runs", int64_t(inputs.size()));
     if (contiguous)
-        out.meta.ints["lantern:sample_offset"] = ranges.front().begin;
+        out.meta.set_int("lantern:sample_offset", ranges.front().begin);
     else
         out.meta.ints.erase("lantern:sample_offset");
     if (!same_seed) {

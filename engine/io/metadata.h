@@ -21,6 +21,19 @@ namespace lantern {
 struct ImageMetadata {
     std::map<std::string, std::string> strings;
     std::map<std::string, int64_t> ints;
+
+    // Set a key, removing it from the other map: a key read from an input file as one type
+    // (an EXR attribute can be either) must not meet the same key written as the other, which
+    // the EXR writer refuses (found by fuzz_exr: an input's string "lantern:parts" beside
+    // the int `assemble` writes).
+    void set_int(const std::string& key, int64_t value) {
+        strings.erase(key);
+        ints[key] = value;
+    }
+    void set_string(const std::string& key, std::string value) {
+        ints.erase(key);
+        strings[key] = std::move(value);
+    }
 };
 
 // The integer under `key`: from `ints`, or from `strings` when the whole string is a

@@ -12,7 +12,7 @@ NonfiniteCounts write_render_files(const RenderFiles& files, Image& beauty,
     for (ImageLayer& layer : layers)
         counts.layers += sanitize_nonfinite(layer.data);
     layers = conventional_layers(std::move(layers));
-    meta.ints["lantern:nonfinite"] = int64_t(counts.total());
+    meta.set_int("lantern:nonfinite", int64_t(counts.total()));
     if (!files.exr.empty()) write_exr(files.exr, beauty, layers, meta, files.placement);
     if (!files.png.empty()) write_png(files.png, beauty, files.png_options);
     return counts;

@@ -2,7 +2,9 @@
 #include "core/error.h"
 #include "core/render.h"
 #include "io/assemble.h"
+#include "io/exr.h"
 #include "io/merge.h"
+#include "support.h"
 
 #include <catch2/catch.hpp>
 
@@ -131,4 +133,30 @@ TEST_CASE("assemble rejects overlaps, gaps (unless allowed) and parts of other f
         assemble_parts({part("a", 4, 2, {0, 0, 4, 1}, 1), part("b", 5, 2, {0, 1, 4, 1}, 1)}, false,
                        w),
         Catch::Contains("5x2 frame"));
+}
+
+TEST_CASE("merge and assemble write their own keys over an input's key of the other type") {
+    // An input whose "lantern:parts" and "lantern:spp" are strings, not the ints the
+    // commands write: the output holds the commands' ints (the writer refused a key in both
+    // maps, and `lantern assemble` aborted; found by fuzz_exr, whose input is
+    // fuzz/regressions/exr/assemble-metadata-key-of-another-type.exr).
+    NamedExr a = render_like("a.exr", 2, 2, 1.0f, 4, 0);
+    a.file.meta.strings["lantern:parts"] = "three";
+    a.file.meta.strings["lantern:merged_runs"] = "x";
+    NamedExr b = render_like("b.exr", 2, 2, 3.0f, 4, 4);
+    std::vector<std::string> warnings;
+    const std::string dir = test::temp_dir("merge-key-types");
+    ExrFile merged = merge_renders({a, b}, warnings);
+    CHECK(merged.meta.ints.at("lantern:merged_runs") == 2);
+    CHECK(merged.meta.strings.count("lantern:merged_runs") == 0);
+    write_exr(dir + "/merged.exr", merged.rgb, merged.layers, merged.meta);
+    ExrFile assembled = assemble_parts({a}, false, warnings);
+    CHECK(assembled.meta.ints.at("lantern:parts") == 1);
+    CHECK(assembled.meta.strings.count("lantern:parts") == 0);
+    write_exr(dir + "/assembled.exr", assembled.rgb, assembled.layers, assembled.meta);
+    // The fuzzer's input itself goes through the same steps.
+    const ExrFile input = read_exr(test::source_path("fuzz/regressions/exr/assemble-metadata-key-of-another-type.exr"));
+    ExrFile alone = assemble_parts({NamedExr{"input.exr", input}}, true, warnings);
+    write_exr(dir + "/alone.exr", alone.rgb, alone.layers, alone.meta);
+    CHECK(read_exr(dir + "/alone.exr").meta.ints.at("lantern:parts") == 1);
 }

@@ -214,14 +214,14 @@ int run_render(const RenderArgs& a) {
     }
 
     ImageMetadata meta;
-    meta.ints["lantern:spp"] = stats.samples_per_pixel;
-    meta.ints["lantern:seed"] = scene.film.seed;
-    meta.ints["lantern:sample_offset"] = options.sample_offset;
-    meta.strings["lantern:scene"] = scene.source;
-    meta.strings["lantern:device"] = device_name;
-    meta.strings["lantern:backend"] = a.backend;
-    meta.strings["lantern:integrator"] = scene.integrator;
-    meta.strings["lantern:stopped"] = stop_reason(stats);
+    meta.set_int("lantern:spp", stats.samples_per_pixel);
+    meta.set_int("lantern:seed", scene.film.seed);
+    meta.set_int("lantern:sample_offset", options.sample_offset);
+    meta.set_string("lantern:scene", scene.source);
+    meta.set_string("lantern:device", device_name);
+    meta.set_string("lantern:backend", a.backend);
+    meta.set_string("lantern:integrator", scene.integrator);
+    meta.set_string("lantern:stopped", stop_reason(stats));
     RenderFiles files;
     files.exr = out.exr;
     files.png = out.png;
