@@ -77,11 +77,12 @@ class MeshImporter {
             c = char(std::tolower(static_cast<unsigned char>(c)));
         if (ext == ".ply") check_ply_header(path_);
         Assimp::Importer importer;
-        // Points and lines are dropped by Assimp's sorter; polygons are left to us.
-        importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                                    aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-        const aiScene* scene = importer.ReadFile(
-            path_, aiProcess_ValidateDataStructure | aiProcess_SortByPType);
+        // No post-processing: Assimp's steps (ValidateDataStructure, SortByPType) read the
+        // vertices that faces name before anything checks the names, and a PLY face naming
+        // a vertex past its element's count ended `lantern render` with a bus error (found by
+        // fuzz_mesh; fuzz/regressions/mesh/). add_mesh checks every index and skips points
+        // and lines itself.
+        const aiScene* scene = importer.ReadFile(path_, 0);
         if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
             const std::string error = importer.GetErrorString();
             // What is left once points and lines are sorted out: nothing.

@@ -315,6 +315,15 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
     InputError e = error_of("hang.ply", hang);
     CHECK(e.line == 8);
     CHECK_THAT(e.what_is_wrong, Catch::Contains("unexpected PLY header line 'facet normal 0 0 1'"));
+    // A face naming a vertex past its element's count ended the process with a bus error in
+    // Assimp's post-processing, which Lantern no longer asks for (fuzz_mesh found it). It
+    // must load, or be an InputError.
+    const std::string past = test::source_path("fuzz/regressions/mesh/ply-face-past-the-vertices.ply");
+    try {
+        load_scene_file(past);
+    } catch (const InputError& err) {
+        CHECK(err.file == past);
+    }
     e = error_of("endless.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
     CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY header has no end_header line"));
     CHECK(e.line == 5);
