@@ -22,11 +22,6 @@
 #include "shared/data/scene_data.h"
 #endif
 
-// Image texel (x, y) of texture t, row 0 at v = 0.
-INLINE vec4 image_texel(GpuTexture t, uint x, uint y) {
-    return texels[floatBitsToUint(t.info.y) + y * floatBitsToUint(t.info.z) + x];
-}
-
 // Texel index i of a row or column of n texels under a wrap mode: repeat (modulo n), clamp
 // (to the edge) or mirror (repeat with every other copy reversed, as GL's mirrored repeat).
 INLINE uint wrap_texel_index(int i, int n, uint mode) {
@@ -163,11 +158,17 @@ INLINE TexCoords unfiltered_texcoords(vec4 uvs) {
 
 // Texture `id` at a hit's texture coordinates (an image reads the set its sampler names,
 // the patterns the first) and world position p.
-INLINE vec4 eval_texture_at(uint id, TexCoords c, vec3 p) {
+// The coordinate set texture `id` reads: 1 for an image whose sampler asks for TEXCOORD_1.
+INLINE uint texture_uv_set(uint id) {
     GpuTexture t = textures[id];
-    bool second = floatBitsToUint(t.info.x) == TEXTURE_IMAGE &&
-                  (floatBitsToUint(t.color_b.z) & TEXTURE_SAMPLER_UV1) != 0u;
-    return second ? eval_texture_footprint(id, vec2(c.uvs.z, c.uvs.w), p, c.footprint.y)
+    return floatBitsToUint(t.info.x) == TEXTURE_IMAGE &&
+                   (floatBitsToUint(t.color_b.z) & TEXTURE_SAMPLER_UV1) != 0u
+               ? 1u
+               : 0u;
+}
+
+INLINE vec4 eval_texture_at(uint id, TexCoords c, vec3 p) {
+    return texture_uv_set(id) == 1u ? eval_texture_footprint(id, vec2(c.uvs.z, c.uvs.w), p, c.footprint.y)
                   : eval_texture_footprint(id, vec2(c.uvs.x, c.uvs.y), p, c.footprint.x);
 }
 
@@ -337,10 +338,7 @@ INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive pr
     uint id = floatBitsToUint(m.textures.z);
     if (id == NO_TEXTURE) return shading_normal;
     vec3 c = vec3(eval_texture_at(id, uvs, p));
-    uint set = (floatBitsToUint(textures[id].info.x) == TEXTURE_IMAGE &&
-                (floatBitsToUint(textures[id].color_b.z) & TEXTURE_SAMPLER_UV1) != 0u)
-                   ? 1u
-                   : 0u;
+    uint set = texture_uv_set(id);
     float scale = m.params2.w;
     vec3 n = shading_normal;
     vec3 dpdu;
