@@ -23,6 +23,7 @@ using namespace shader;
 const unsigned kTriangleGeometry = 0;
 const unsigned kSphereGeometry = 1;
 const unsigned kSdfGeometry = 2;
+const unsigned kInstanceGeometry = 3; // instance k is geometry kInstanceGeometry + k
 
 struct SphereGeometry {
     const shader::GpuPrimitive* spheres; // the FlatScene's sphere primitives
@@ -158,8 +159,11 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
     }
 }
 
-// Global id of hit (geometry, primitive): triangles, then spheres, then SDF objects.
-uint32_t global_id(const FlatScene& flat, unsigned geom, unsigned prim) {
+// Global id of hit (geometry, primitive, instance): triangles, then spheres, then SDF
+// objects; a triangle of an instance's mesh (its scene's only geometry) by its mesh's range.
+uint32_t global_id(const FlatScene& flat, unsigned geom, unsigned prim, unsigned inst) {
+    if (inst != RTC_INVALID_GEOMETRY_ID)
+        return flat.prototypes[flat.instances[inst - kInstanceGeometry].prototype].first + prim;
     if (geom == kTriangleGeometry) return prim;
     if (geom == kSphereGeometry) return flat.triangle_count + prim;
     return flat.triangle_count + flat.sphere_count + prim;
@@ -180,35 +184,30 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
-    if (flat.triangle_count > 0) {
-        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-            3 * size_t(flat.triangle_count)));
-        auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-            flat.triangle_count));
-        for (uint32_t t = 0; t < flat.triangle_count; ++t) {
-            const shader::GpuPrimitive& p = flat.primitives[t];
-            const glm::vec4* v[3] = {&p.p0, &p.p1, &p.p2};
-            for (int k = 0; k < 3; ++k) {
-                vertices[9 * t + 3 * k + 0] = v[k]->x;
-                vertices[9 * t + 3 * k + 1] = v[k]->y;
-                vertices[9 * t + 3 * k + 2] = v[k]->z;
-                indices[3 * t + k] = 3 * t + k;
-            }
-        }
-        if (flat.alpha_tested) {
-            auto* user = new AlphaGeometry{flat.textures.data(), flat.texels.data(),
-                                           flat.shading.data(), flat.materials.data(),
-                                           flat.primitives.data()};
-            alpha_user_ = user;
-            rtcSetGeometryUserData(geom, user);
-            rtcSetGeometryIntersectFilterFunction(geom, alpha_filter);
-            rtcSetGeometryOccludedFilterFunction(geom, alpha_filter);
-        }
+    surface_ = new AlphaGeometry{flat.textures.data(), flat.texels.data(), flat.shading.data(),
+                                 flat.materials.data(), flat.primitives.data()};
+    if (flat.triangle_count > 0) attach_triangles(scene_, 0, flat.triangle_count, kTriangleGeometry);
+    // Instances: each instanced mesh in a scene of its own, placed by instance geometries.
+    for (const FlatPrototype& proto : flat.prototypes) {
+        RTCScene mesh_scene = rtcNewScene(device_);
+        rtcSetSceneFlags(mesh_scene, RTC_SCENE_FLAG_ROBUST);
+        rtcSetSceneBuildQuality(mesh_scene, RTC_BUILD_QUALITY_HIGH);
+        attach_triangles(mesh_scene, proto.first, proto.count, 0);
+        rtcCommitScene(mesh_scene);
+        mesh_scenes_.push_back(mesh_scene);
+    }
+    for (size_t k = 0; k < flat.instances.size(); ++k) {
+        const FlatInstance& instance = flat.instances[k];
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(geom, static_cast<RTCScene>(mesh_scenes_[instance.prototype]));
+        rtcSetGeometryTimeStepCount(geom, 1);
+        float xfm[12];
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r)
+                xfm[3 * c + r] = instance.object_to_world[c][r];
+        rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
         rtcCommitGeometry(geom);
-        rtcAttachGeometryByID(scene_, geom, kTriangleGeometry);
+        rtcAttachGeometryByID(scene_, geom, kInstanceGeometry + unsigned(k));
         rtcReleaseGeometry(geom);
     }
     // Spheres and SDF objects: user geometry whose callbacks run the shared intersection
@@ -250,15 +249,56 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Triangles [first, first + count) of the flattened scene as geometry `id` of `scene`, with
+// the alpha test where the scene has alpha-tested materials.
+void EmbreeScene::attach_triangles(RTCScene scene, uint32_t first, uint32_t count, unsigned id) {
+    const FlatScene& flat = flat_;
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * size_t(count)));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), count));
+    for (uint32_t t = 0; t < count; ++t) {
+        const shader::GpuPrimitive& p = flat.primitives[first + t];
+        const glm::vec4* v[3] = {&p.p0, &p.p1, &p.p2};
+        for (int k = 0; k < 3; ++k) {
+            vertices[9 * size_t(t) + 3 * k + 0] = v[k]->x;
+            vertices[9 * size_t(t) + 3 * k + 1] = v[k]->y;
+            vertices[9 * size_t(t) + 3 * k + 2] = v[k]->z;
+            indices[3 * size_t(t) + k] = 3 * t + k;
+        }
+    }
+    if (flat.alpha_tested) {
+        // (Inside an instance, the filter sees the ray in the mesh's space, as the GPU's
+        // mesh-level walk does.)
+        auto* user = new AlphaGeometry{flat.textures.data(), flat.texels.data(),
+                                       flat.shading.data(), flat.materials.data(),
+                                       flat.primitives.data() + first};
+        alpha_users_.push_back(user);
+        rtcSetGeometryUserData(geom, user);
+        rtcSetGeometryIntersectFilterFunction(geom, alpha_filter);
+        rtcSetGeometryOccludedFilterFunction(geom, alpha_filter);
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(scene, geom, id);
+    rtcReleaseGeometry(geom);
+}
+
 EmbreeScene::~EmbreeScene() { release(); }
 
 void EmbreeScene::release() {
     if (scene_) rtcReleaseScene(scene_);
+    for (void* mesh_scene : mesh_scenes_)
+        rtcReleaseScene(static_cast<RTCScene>(mesh_scene));
+    mesh_scenes_.clear();
     if (device_) rtcReleaseDevice(device_);
     delete static_cast<SphereGeometry*>(sphere_user_);
     delete static_cast<SdfGeometry*>(sdf_user_);
-    delete static_cast<AlphaGeometry*>(alpha_user_);
-    alpha_user_ = nullptr;
+    for (void* user : alpha_users_)
+        delete static_cast<AlphaGeometry*>(user);
+    alpha_users_.clear();
+    delete static_cast<AlphaGeometry*>(surface_);
+    surface_ = nullptr;
     scene_ = nullptr;
     device_ = nullptr;
     sphere_user_ = nullptr;
@@ -267,6 +307,22 @@ void EmbreeScene::release() {
 
 bool EmbreeScene::closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim,
                           float& u, float& v) const {
+    uint32_t instance;
+    return closest_in(o, d, t_max, t, prim, u, v, instance);
+}
+
+bool EmbreeScene::closest_surface(glm::vec3 o, glm::vec3 d, float t_max, float& t,
+                                  shader::GpuPrimitive& prim, float& u, float& v) const {
+    uint32_t id, instance;
+    if (!closest_in(o, d, t_max, t, id, u, v, instance)) return false;
+    prim = flat_.primitives[id];
+    if (instance != shader::INVALID_ID)
+        prim = static_cast<AlphaGeometry*>(surface_)->instance_world_primitive(prim, instance);
+    return true;
+}
+
+bool EmbreeScene::closest_in(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim,
+                             float& u, float& v, uint32_t& instance) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rh{};
@@ -286,7 +342,10 @@ bool EmbreeScene::closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint3
     t = rh.ray.tfar;
     u = rh.hit.u;
     v = rh.hit.v;
-    prim = global_id(flat_, rh.hit.geomID, rh.hit.primID);
+    prim = global_id(flat_, rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
+    instance = rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID
+                   ? shader::INVALID_ID
+                   : flat_.instance_first + (rh.hit.instID[0] - kInstanceGeometry);
     return true;
 }
 
@@ -377,7 +436,7 @@ std::vector<shader::GpuHit> EmbreeScene::trace_stream(const std::vector<shader::
                     h.t = rh.ray.tfar;
                     h.u = rh.hit.u;
                     h.v = rh.hit.v;
-                    h.prim = global_id(flat_, rh.hit.geomID, rh.hit.primID);
+                    h.prim = global_id(flat_, rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]);
                 }
                 hits[begin + k] = h;
             }

@@ -1,7 +1,7 @@
 // The reference's ray queries: the flattened scene in Embree (triangles as Embree
 // triangles, spheres as user geometry calling shared/math/intersect.h, SDF objects as user
-// geometry marched by shared/integrators/sphere_trace.h). Primitive ids are the global ids of
-// FlatScene, like the GPU's.
+// geometry marched by shared/integrators/sphere_trace.h, instances as Embree instances of a
+// scene per instanced mesh). Primitive ids are the global ids of FlatScene, like the GPU's.
 #pragma once
 
 #include "render/flat_scene.h"
@@ -24,6 +24,10 @@ class EmbreeScene {
 
     bool closest(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim, float& u,
                  float& v) const;
+    // The closest hit's primitive in world space (an instance's triangle placed by it), as the
+    // GPU's trace_surface (shaders/common/trace_queries.glsl) gives it.
+    bool closest_surface(glm::vec3 o, glm::vec3 d, float t_max, float& t,
+                         shader::GpuPrimitive& prim, float& u, float& v) const;
     bool occluded(glm::vec3 o, glm::vec3 d, float t_max) const;
     // The same, with SDF objects letting the ray through (their soft shadow is marched).
     bool occluded_surfaces(glm::vec3 o, glm::vec3 d, float t_max) const;
@@ -41,12 +45,18 @@ class EmbreeScene {
 
   private:
     void release();
+    void attach_triangles(RTCScene scene, uint32_t first, uint32_t count, unsigned id);
+    // `instance`: the global id of the instance hit, or INVALID_ID.
+    bool closest_in(glm::vec3 o, glm::vec3 d, float t_max, float& t, uint32_t& prim, float& u,
+                    float& v, uint32_t& instance) const;
     const FlatScene& flat_;
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     void* sphere_user_ = nullptr; // the spheres' user-geometry data
     void* sdf_user_ = nullptr;    // the SDF objects' user-geometry data
-    void* alpha_user_ = nullptr;  // the alpha test's data (alpha-tested triangles)
+    std::vector<void*> alpha_users_; // the alpha test's data, per triangle geometry
+    void* surface_ = nullptr;        // the shared surface code over the scene (instances)
+    std::vector<void*> mesh_scenes_; // an RTCScene per instanced mesh
     double build_ms_ = 0.0;
 };
 

@@ -21,6 +21,10 @@ struct EmbreeQueries {
     bool trace_occluded(glm::vec3 o, glm::vec3 d, float t_max) const {
         return embree->occluded(o, d, t_max);
     }
+    bool trace_surface(glm::vec3 o, glm::vec3 d, float t_max, float& t,
+                       shader::GpuPrimitive& prim, float& u, float& v) const {
+        return embree->closest_surface(o, d, t_max, t, prim, u, v);
+    }
 };
 
 struct SceneContext : EmbreeQueries {

@@ -18,7 +18,7 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene
                            BvhLayout layout)
     : frame_(make_frame_params(scene, flat)) {
     auto t0 = std::chrono::steady_clock::now();
-    Bvh bvh = build_bvh(primitive_bounds(flat.primitives));
+    SceneBvh bvh = build_scene_bvh(flat);
     stats_.build_ms = ms_since(t0);
     upload(ctx, flat, bvh, layout);
 }
@@ -26,21 +26,21 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene
 SceneBuffers::SceneBuffers(vk::Context& ctx, const Scene& scene, const FlatScene& flat,
                            const Bvh& bvh, BvhLayout layout)
     : frame_(make_frame_params(scene, flat)) {
-    upload(ctx, flat, bvh, layout);
+    upload(ctx, flat, scene_bvh_with_top(flat, bvh), layout);
 }
 
-void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh,
+void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const SceneBvh& bvh,
                           BvhLayout layout) {
     auto t0 = std::chrono::steady_clock::now();
     kernel_files_ = scene_kernel_files(flat, false);
-    GpuBvh gpu_bvh = make_gpu_bvh(layout, bvh, flat.primitives);
+    GpuBvh gpu_bvh = make_gpu_scene_bvh(layout, bvh, flat);
     stats_.convert_ms = ms_since(t0);
     stats_.layout = layout;
-    stats_.canonical_nodes = bvh.nodes.size();
+    stats_.canonical_nodes = bvh.node_count();
     stats_.gpu_nodes = gpu_bvh.node_count();
     stats_.node_bytes = gpu_bvh.node_bytes();
-    stats_.depth = bvh.depth;
-    stats_.sah_cost = bvh_sah_cost(bvh);
+    stats_.depth = bvh.depth();
+    stats_.sah_cost = bvh.sah_cost();
 
     if (layout == BvhLayout::bvh2)
         nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");

@@ -5,6 +5,7 @@
 
 #include "bvh/gpu_layout.h"
 #include "render/flat_scene.h"
+#include "bvh/scene_bvh.h"
 #include "vk/shader_compiler.h"
 #include "vk/buffer.h"
 
@@ -41,7 +42,7 @@ class SceneBuffers {
     const std::vector<vk::ShaderFile>& kernel_files() const { return kernel_files_; }
 
   private:
-    void upload(vk::Context& ctx, const FlatScene& flat, const Bvh& bvh, BvhLayout layout);
+    void upload(vk::Context& ctx, const FlatScene& flat, const SceneBvh& bvh, BvhLayout layout);
 
     shader::FrameParams frame_;
     BvhStats stats_;

@@ -13,14 +13,18 @@ namespace lantern::gpu {
 std::string scene_features_glsl(const FlatScene& flat) {
     return "// The features of this scene (engine/gpu/scene_kernel.cpp).\n"
            "#define SCENE_ALPHA_TESTED " +
-           std::string(flat.alpha_tested ? "1" : "0") + "\n";
+           std::string(flat.alpha_tested ? "1" : "0") +
+           "\n"
+           "#define SCENE_INSTANCED " +
+           std::string(flat.instances.empty() ? "0" : "1") + "\n";
 }
 
 std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf) {
     std::vector<vk::ShaderFile> files;
     if (with_sdf && !flat.sdf_objects.empty())
         files.push_back({sdf::kGeneratedInclude, sdf::scene_glsl(flat.sdf_objects)});
-    if (flat.alpha_tested) files.push_back({kSceneFeaturesInclude, scene_features_glsl(flat)});
+    if (flat.alpha_tested || !flat.instances.empty())
+        files.push_back({kSceneFeaturesInclude, scene_features_glsl(flat)});
     return files;
 }
 

@@ -9,7 +9,7 @@ namespace lantern {
 AoSettings resolve_ao_settings(const AoSettings& ao, const FlatScene& flat) {
     AoSettings r = ao;
     if (r.radius <= 0.0f) {
-        const Aabb box = scene_bounds(flat.primitives);
+        const Aabb box = world_bounds(flat);
         float diagonal = box.empty() ? 0.0f : glm::length(box.extent());
         r.radius = diagonal > 0.0f ? 0.1f * diagonal : 1.0f;
     }

@@ -2,6 +2,7 @@
 
 #include "render/ao_settings.h"
 #include "render/environment_cdf.h"
+#include "render/primitive_bounds.h"
 #include "shared/math/camera.h"
 #include "shared/math/surface.h"
 
@@ -16,6 +17,8 @@ namespace lantern {
 using shader::GpuPrimitive;
 
 namespace {
+
+using namespace shader; // for the shared code the contexts include
 
 float uint_bits(uint32_t value) { return glm::uintBitsToFloat(value); }
 
@@ -207,6 +210,36 @@ GpuPrimitive make_sphere(const Sphere& s, uint32_t id) {
     return p;
 }
 
+
+// The shared instance code (shared/integrators/instance.h) over the flattened scene's
+// shading records: places instanced triangles in the world for the emitter list.
+struct InstancePlacement {
+    const shader::GpuTriangleShading* shading;
+#include "shared/integrators/instance.h"
+};
+
+// The three rows of an affine matrix's top 3 x 4 as a shading record (instance.h).
+shader::GpuTriangleShading affine_rows(const glm::dmat4& m, float w_of_uv) {
+    auto row = [&](int i) {
+        return glm::vec4(float(m[0][i]), float(m[1][i]), float(m[2][i]), float(m[3][i]));
+    };
+    return shader::GpuTriangleShading{row(0), row(1), row(2), glm::vec4(w_of_uv, 0.0f, 0.0f, 0.0f)};
+}
+
+GpuPrimitive triangle_of(const TriangleMesh& mesh, size_t t, const Scene& scene, uint32_t id,
+                         bool& alpha_tested) {
+    uint32_t material = mesh.triangle_materials.empty() ? mesh.material : mesh.triangle_materials[t];
+    GpuPrimitive p = make_triangle(mesh.positions[mesh.indices[3 * t]],
+                                   mesh.positions[mesh.indices[3 * t + 1]],
+                                   mesh.positions[mesh.indices[3 * t + 2]], material, id);
+    if (material < scene.materials.size() &&
+        scene.materials[material].alpha_mode != AlphaMode::opaque) {
+        p.p0.w = uint_bits(shader::PRIM_TRIANGLE | shader::PRIM_ALPHA_TESTED);
+        alpha_tested = true;
+    }
+    return p;
+}
+
 } // namespace
 
 FlatScene flatten_scene(const Scene& scene) {
@@ -217,24 +250,39 @@ FlatScene flatten_scene(const Scene& scene) {
     // gets no mip-maps.
     for (size_t i = 0; i < scene.textures.size(); ++i)
         add_texture(scene.textures[i], i != scene.environment.texture, flat);
+    // Instanced meshes with triangles, and the instances that place them.
+    std::vector<uint32_t> prototype_of(scene.meshes.size(), UINT32_MAX);
+    size_t world_triangles = 0, prototype_triangles = 0;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const TriangleMesh& mesh = scene.meshes[m];
+        if (!mesh.instanced) {
+            world_triangles += mesh.triangle_count();
+        } else if (mesh.triangle_count() > 0) {
+            prototype_of[m] = uint32_t(flat.prototypes.size());
+            FlatPrototype proto;
+            proto.count = uint32_t(mesh.triangle_count());
+            for (const glm::vec3& p : mesh.positions)
+                proto.bounds.grow(p);
+            flat.prototypes.push_back(proto);
+            prototype_triangles += mesh.triangle_count();
+        }
+    }
+    for (const MeshInstance& instance : scene.instances)
+        if (instance.mesh < scene.meshes.size() && prototype_of[instance.mesh] != UINT32_MAX)
+            flat.instances.push_back(FlatInstance{prototype_of[instance.mesh], instance.transform});
     // The extras go after every primitive's record, whose count is known now.
-    const size_t primitive_total =
-        size_t(scene.triangle_count()) + scene.spheres.size() + scene.sdf_objects.size();
+    const uint64_t primitive_total = uint64_t(world_triangles) + scene.spheres.size() +
+                                     scene.sdf_objects.size() + flat.instances.size() +
+                                     prototype_triangles;
+    // Placed triangles carry their instance's global id + 1 above PRIM_INSTANCE_SHIFT.
+    if (!flat.instances.empty() && primitive_total >= (uint64_t(1) << (32 - shader::PRIM_INSTANCE_SHIFT)))
+        throw std::length_error("too many primitives in a scene with instances");
     std::vector<shader::GpuTriangleShading> extras;
     for (const TriangleMesh& mesh : scene.meshes) {
+        if (mesh.instanced) continue;
         for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-            uint32_t material =
-                mesh.triangle_materials.empty() ? mesh.material : mesh.triangle_materials[t];
-            GpuPrimitive p = make_triangle(
-                mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
-                mesh.positions[mesh.indices[3 * t + 2]], material,
-                uint32_t(flat.primitives.size()));
-            if (material < scene.materials.size() &&
-                scene.materials[material].alpha_mode != AlphaMode::opaque) {
-                p.p0.w = uint_bits(shader::PRIM_TRIANGLE | shader::PRIM_ALPHA_TESTED);
-                flat.alpha_tested = true;
-            }
-            flat.primitives.push_back(p);
+            flat.primitives.push_back(
+                triangle_of(mesh, t, scene, uint32_t(flat.primitives.size()), flat.alpha_tested));
             flat.shading.push_back(make_shading(mesh, t, extras, uint32_t(primitive_total)));
         }
     }
@@ -260,21 +308,68 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
+
+    // Instances: a box in the world each; their records hold world-to-object, with the index
+    // of an extra record that holds object-to-world (shared/integrators/instance.h).
+    flat.instance_first = uint32_t(flat.primitives.size());
+    for (const FlatInstance& instance : flat.instances) {
+        const FlatPrototype& proto = flat.prototypes[instance.prototype];
+        Aabb box;
+        for (int c = 0; c < 8; ++c) {
+            glm::vec3 corner((c & 1) ? proto.bounds.max.x : proto.bounds.min.x,
+                             (c & 2) ? proto.bounds.max.y : proto.bounds.min.y,
+                             (c & 4) ? proto.bounds.max.z : proto.bounds.min.z);
+            box.grow(glm::vec3(instance.object_to_world * glm::vec4(corner, 1.0f)));
+        }
+        GpuPrimitive p;
+        p.p0 = glm::vec4(0.0f, uint_bits(instance.prototype), 0.0f, uint_bits(shader::PRIM_INSTANCE));
+        p.p1 = glm::vec4(box.min, uint_bits(0u));
+        p.p2 = glm::vec4(box.max, uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+        const glm::dmat4 o2w(instance.object_to_world);
+        const uint32_t o2w_record = uint32_t(primitive_total + extras.size());
+        flat.shading.push_back(affine_rows(glm::inverse(o2w), uint_bits(o2w_record)));
+        extras.push_back(affine_rows(o2w, 0.0f));
+    }
+    // The instanced meshes' triangles, in their own space.
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        if (prototype_of[m] == UINT32_MAX) continue;
+        const TriangleMesh& mesh = scene.meshes[m];
+        flat.prototypes[prototype_of[m]].first = uint32_t(flat.primitives.size());
+        for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+            flat.primitives.push_back(
+                triangle_of(mesh, t, scene, uint32_t(flat.primitives.size()), flat.alpha_tested));
+            flat.shading.push_back(make_shading(mesh, t, extras, uint32_t(primitive_total)));
+        }
+    }
     flat.shading.insert(flat.shading.end(), extras.begin(), extras.end());
 
-    // Emitters are picked in proportion to their power (area × luminance of emission).
+    // Emitters are picked in proportion to their power (area × luminance of emission): the
+    // world's primitives, and every instance's emissive triangles placed in the world.
     double total = 0.0;
     std::vector<double> power;
-    for (const GpuPrimitive& p : flat.primitives) {
+    auto add_emitter = [&](const GpuPrimitive& p) {
         glm::vec3 le = glm::vec3(flat.materials[shader::prim_material(p)].emission);
         float weight = shader::luminance(le) * shader::primitive_area(p);
-        if (!(weight > 0.0f)) continue;
+        if (!(weight > 0.0f)) return;
         shader::GpuEmitter e;
         e.prim = p;
         e.info = glm::vec4(shader::primitive_area(p), 0.0f, 0.0f, 0.0f);
         flat.emitters.push_back(e);
         power.push_back(weight);
         total += weight;
+    };
+    for (uint32_t i = 0; i < flat.instance_first; ++i)
+        add_emitter(flat.primitives[i]);
+    InstancePlacement place{flat.shading.data()};
+    for (size_t k = 0; k < flat.instances.size(); ++k) {
+        const FlatPrototype& proto = flat.prototypes[flat.instances[k].prototype];
+        for (uint32_t i = proto.first; i < proto.first + proto.count; ++i) {
+            const GpuPrimitive& p = flat.primitives[i];
+            if (glm::vec3(flat.materials[shader::prim_material(p)].emission) == glm::vec3(0.0f))
+                continue;
+            add_emitter(place.instance_world_primitive(p, flat.instance_first + uint32_t(k)));
+        }
     }
     double cumulative = 0.0;
     for (size_t i = 0; i < flat.emitters.size(); ++i) {
@@ -291,6 +386,28 @@ FlatScene flatten_scene(const Scene& scene) {
         !scene.textures[env].texels.empty())
         build_environment_cdf(flat, env);
     return flat;
+}
+
+Aabb world_bounds(const FlatScene& flat) {
+    Aabb box;
+    for (uint32_t i = 0; i < flat.world_primitive_count(); ++i)
+        box.grow(primitive_bounds(flat.primitives[i]));
+    return box;
+}
+
+double world_surface_area(const FlatScene& flat) {
+    double area = 0.0;
+    for (uint32_t i = 0; i < flat.instance_first; ++i)
+        area += shader::primitive_area(flat.primitives[i]);
+    std::vector<double> mesh_area(flat.prototypes.size(), 0.0);
+    for (size_t k = 0; k < flat.prototypes.size(); ++k)
+        for (uint32_t i = 0; i < flat.prototypes[k].count; ++i)
+            mesh_area[k] += shader::primitive_area(flat.primitives[flat.prototypes[k].first + i]);
+    for (const FlatInstance& instance : flat.instances)
+        area += mesh_area[instance.prototype] *
+                std::pow(std::abs(double(glm::determinant(glm::mat3(instance.object_to_world)))),
+                         2.0 / 3.0);
+    return area;
 }
 
 shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat) {

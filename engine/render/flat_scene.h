@@ -1,16 +1,31 @@
 // The Scene IR flattened into the arrays both backends trace and shade: one primitive list
-// (all triangles in mesh order, then all spheres, then one box per SDF object, whose trees
-// are kept beside it; a primitive's index here is its global
-// id), the materials, the emitters for next-event estimation and the point lights, in the
+// (all world-space triangles in mesh order, then all spheres, then one box per SDF object,
+// whose trees are kept beside it, then one PRIM_INSTANCE per mesh instance, then the
+// triangles of the instanced meshes in their own space, mesh after mesh; a primitive's index
+// here is its global id), the materials, the emitters for next-event estimation and the point lights, in the
 // GPU's struct layouts (shaders/shared/data/scene_data.h).
 #pragma once
 
+#include "core/aabb.h"
 #include "scene/scene.h"
 #include "shared/data/scene_data.h"
 
 #include <vector>
 
 namespace lantern {
+
+// An instanced mesh's triangles: primitives [first, first + count), in its own space.
+struct FlatPrototype {
+    uint32_t first = 0;
+    uint32_t count = 0;
+    Aabb bounds; // in its own space
+};
+
+// An instance: primitive instance_first + its index, placing prototype `prototype`.
+struct FlatInstance {
+    uint32_t prototype = 0;
+    glm::mat4 object_to_world{1.0f};
+};
 
 struct FlatScene {
     std::vector<shader::GpuPrimitive> primitives;
@@ -25,10 +40,24 @@ struct FlatScene {
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
     bool alpha_tested = false; // some primitive has PRIM_ALPHA_TESTED
+    uint32_t instance_first = 0; // global id of the first PRIM_INSTANCE (after the SDF boxes)
+    std::vector<FlatInstance> instances;
+    std::vector<FlatPrototype> prototypes;
+    // The primitives a one-level BVH holds: all but the instanced meshes' triangles.
+    uint32_t world_primitive_count() const {
+        return instance_first + uint32_t(instances.size());
+    }
     std::vector<SdfObject> sdf_objects; // PRIM_SDF primitive k marches sdf_objects[k]
 };
 
 FlatScene flatten_scene(const Scene& scene);
+
+// The box around everything in the world (instances by their world boxes).
+Aabb world_bounds(const FlatScene& flat);
+
+// Total surface area in the world (an instance's by its mesh's area times its transform's
+// |det|^(2/3), exact for similarities).
+double world_surface_area(const FlatScene& flat);
 
 // The frame parameters of a scene (camera basis, film size, depth, light counts).
 shader::FrameParams make_frame_params(const Scene& scene, const FlatScene& flat);

@@ -119,15 +119,13 @@ glm::vec3 total_photon_power(const std::vector<shader::GpuPhotonLight>& lights) 
 
 glm::vec4 scene_bounding_sphere(const FlatScene& flat) {
     if (flat.primitives.empty()) return glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    const Aabb box = scene_bounds(flat.primitives);
+    const Aabb box = world_bounds(flat);
     return glm::vec4(box.center(), std::max(0.5f * glm::length(box.extent()), 1e-6f));
 }
 
 float initial_photon_radius(const PhotonSettings& settings, const FlatScene& flat) {
     if (settings.radius > 0.0f) return settings.radius;
-    double area = 0.0;
-    for (const auto& p : flat.primitives)
-        area += shader::primitive_area(p);
+    const double area = world_surface_area(flat);
     const double r =
         std::sqrt(50.0 * area / (3.14159265358979 * double(std::max(settings.photons, 1u))));
     const float fallback = 0.01f * scene_bounding_sphere(flat).w;

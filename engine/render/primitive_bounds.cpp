@@ -9,6 +9,10 @@ Aabb primitive_bounds(const shader::GpuPrimitive& p) {
         box.grow(glm::vec3(p.p0));
         box.grow(glm::vec3(p.p1));
         break;
+    case shader::PRIM_INSTANCE: // p1, p2: its world box
+        box.grow(glm::vec3(p.p1));
+        box.grow(glm::vec3(p.p2));
+        break;
     case shader::PRIM_SPHERE: // p0: centre, p1.x: radius
         box.grow(glm::vec3(p.p0) - glm::vec3(p.p1.x));
         box.grow(glm::vec3(p.p0) + glm::vec3(p.p1.x));

@@ -150,6 +150,7 @@ class Importer {
         check_extensions();
         std::vector<int> roots = root_nodes();
         walk(roots);
+        place_meshes();
         if (content_.meshes.empty()) {
             if (skipped_primitives_ > 0)
                 fail("", "no triangles to import (" + std::to_string(skipped_primitives_) +
@@ -186,6 +187,12 @@ class Importer {
     std::map<SamplerKey, uint32_t> texture_map_;
     size_t skipped_primitives_ = 0;
     GltfContent content_;
+    struct Placement {
+        size_t mesh;
+        glm::mat4 world;
+        bool gpu_instanced;
+    };
+    std::vector<Placement> placements_; // the meshes the nodes draw, in walk order
 
     [[noreturn]] void fail(const std::string& where, const std::string& message) const {
         throw InputError(path_, where, 0, 0, message);
@@ -198,7 +205,7 @@ class Importer {
         static const std::set<std::string> implemented = {
             "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
             "KHR_materials_transmission", "KHR_materials_unlit", "KHR_materials_volume",
-            "KHR_texture_transform"};
+            "KHR_texture_transform", "EXT_mesh_gpu_instancing"};
         auto list = [](const std::set<std::string>& names) {
             std::string out;
             for (const std::string& n : names)
@@ -304,13 +311,93 @@ class Importer {
         if (node.mesh >= 0) {
             if (size_t(node.mesh) >= model_.meshes.size())
                 fail(where + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
-            add_mesh(size_t(node.mesh), world);
+            auto gpu = node.extensions.find("EXT_mesh_gpu_instancing");
+            if (gpu != node.extensions.end()) {
+                for (const glm::mat4& m :
+                     gpu_instances(gpu->second, where + ".extensions.EXT_mesh_gpu_instancing"))
+                    placements_.push_back({size_t(node.mesh), world * m, true});
+            } else {
+                placements_.push_back({size_t(node.mesh), world, false});
+            }
         }
         if (node.camera >= 0 && !content_.camera) add_camera(node, where, world);
         auto light = node.extensions.find("KHR_lights_punctual");
         if (light != node.extensions.end() && light->second.IsObject() &&
             light->second.Has("light") && light->second.Get("light").IsInt())
             add_light(light->second.Get("light").GetNumberAsInt(), where, world);
+    }
+
+    // EXT_mesh_gpu_instancing: the node's mesh drawn once per element of its TRANSLATION,
+    // ROTATION and SCALE accessors (each optional, all of one count), in the node's space.
+    std::vector<glm::mat4> gpu_instances(const tinygltf::Value& ext, const std::string& where) const {
+        if (!ext.IsObject() || !ext.Has("attributes") || !ext.Get("attributes").IsObject())
+            fail(where, "expected an object with \"attributes\"");
+        const tinygltf::Value& attributes = ext.Get("attributes");
+        auto accessor = [&](const char* name) -> int {
+            if (!attributes.Has(name)) return -1;
+            if (!attributes.Get(name).IsInt())
+                fail(where + ".attributes." + name, "expected an accessor index");
+            return attributes.Get(name).GetNumberAsInt();
+        };
+        const int t = accessor("TRANSLATION"), r = accessor("ROTATION"), sc = accessor("SCALE");
+        std::vector<glm::vec3> translations, scales;
+        std::vector<glm::vec4> rotations;
+        const std::string at = where + ".attributes.";
+        if (t >= 0) translations = read_vectors<3>(read_numbers(t, at + "TRANSLATION", {{TINYGLTF_TYPE_VEC3, "VEC3"}}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false), at + "TRANSLATION", "translation");
+        if (sc >= 0) scales = read_vectors<3>(read_numbers(sc, at + "SCALE", {{TINYGLTF_TYPE_VEC3, "VEC3"}}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false), at + "SCALE", "scale");
+        if (r >= 0)
+            rotations = read_vectors<4>(
+                read_numbers(r, at + "ROTATION", {{TINYGLTF_TYPE_VEC4, "VEC4"}},
+                             {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                              TINYGLTF_COMPONENT_TYPE_SHORT},
+                             true),
+                at + "ROTATION", "rotation");
+        size_t count = std::max({translations.size(), scales.size(), rotations.size()});
+        for (auto [name, n] : {std::pair<const char*, size_t>{"TRANSLATION", translations.size()},
+                               {"ROTATION", rotations.size()}, {"SCALE", scales.size()}})
+            if (attributes.Has(name) && n != count)
+                fail(at + name, std::to_string(n) + " elements where another attribute has " +
+                                    std::to_string(count));
+        std::vector<glm::mat4> out;
+        out.reserve(count);
+        for (size_t i = 0; i < count; ++i) {
+            glm::vec3 tr = translations.empty() ? glm::vec3(0.0f) : translations[i];
+            glm::vec3 scale = scales.empty() ? glm::vec3(1.0f) : scales[i];
+            glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
+            if (!rotations.empty()) q = glm::quat(rotations[i].w, rotations[i].x, rotations[i].y, rotations[i].z);
+            if (glm::length(q) > 0.0f) q = glm::normalize(q);
+            out.push_back(compose_trs(tr, glm::mat4_cast(q), scale));
+        }
+        return out;
+    }
+
+    // Meshes drawn once are placed in the world as they are read; a mesh that several nodes
+    // draw, or that EXT_mesh_gpu_instancing draws, is read once, in its own space, and
+    // instanced (a mirroring placement gets a world-space copy: scene/transform.h).
+    void place_meshes() {
+        std::vector<size_t> uses(model_.meshes.size(), 0);
+        std::vector<bool> gpu(model_.meshes.size(), false);
+        for (const Placement& p : placements_) {
+            uses[p.mesh] += 1;
+            if (p.gpu_instanced) gpu[p.mesh] = true;
+        }
+        std::vector<std::vector<uint32_t>> read(model_.meshes.size());
+        std::vector<bool> done(model_.meshes.size(), false);
+        for (const Placement& p : placements_) {
+            if (uses[p.mesh] == 1 && !gpu[p.mesh]) {
+                add_mesh(p.mesh, p.world, false);
+                continue;
+            }
+            if (!done[p.mesh]) {
+                size_t first = content_.meshes.size();
+                add_mesh(p.mesh, glm::mat4(1.0f), true);
+                for (size_t k = first; k < content_.meshes.size(); ++k)
+                    read[p.mesh].push_back(uint32_t(k));
+                done[p.mesh] = true;
+            }
+            for (uint32_t k : read[p.mesh])
+                content_.instances.push_back(MeshInstance{k, p.world});
+        }
     }
 
     void add_camera(const tinygltf::Node& node, const std::string& where, const glm::mat4& world) {
@@ -916,7 +1003,9 @@ class Importer {
         read("COLOR_0", &Importer::read_colors, out.colors, "colours");
     }
 
-    void add_mesh(size_t mesh_index, const glm::mat4& world) {
+    // Reads the mesh's triangle primitives, placed by `world`, or in its own space when
+    // `instanced` (for content_.instances to place).
+    void add_mesh(size_t mesh_index, const glm::mat4& world, bool instanced) {
         const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
         for (size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = mesh.primitives[p];
@@ -952,7 +1041,9 @@ class Importer {
                              " vertices");
             }
             read_vertex_attributes(prim, where, out);
-            if (!transform_mesh(out, world)) fail(where, "transformed positions are not finite");
+            out.instanced = instanced;
+            if (!instanced && !transform_mesh(out, world))
+                fail(where, "transformed positions are not finite");
             std::string mesh_name =
                 mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;
             out.name = prefix_ + "/" + mesh_name;

@@ -21,9 +21,13 @@ struct GltfContent {
     // The textures those materials use (their texture indices point here), decoded to
     // linear texels; one per image and use (colour images are sRGB-decoded, data not).
     std::vector<Texture> textures;
-    // One mesh per primitive instance, in the file's world space; `material` indexes
-    // `materials` above.
+    // One mesh per primitive of a mesh drawn once, in the file's world space, and per
+    // primitive of a mesh drawn several times (by several nodes, or EXT_mesh_gpu_instancing),
+    // in its own space (marked instanced); `material` indexes `materials` above.
     std::vector<TriangleMesh> meshes;
+    // Where the instanced meshes are drawn (MeshInstance::mesh indexes `meshes`), in the
+    // file's world space; mirroring placements included (add_instance decides).
+    std::vector<MeshInstance> instances;
     std::vector<PointLight> point_lights;
     // From the first node (depth first, in scene order) with a perspective camera.
     std::optional<Camera> camera;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -35,16 +36,16 @@ class ShapeReader {
             shape.expect_keys({"type", "name", "material", "transform", "center", "radius"});
             read_sphere(shape);
         } else if (t == "quad") {
-            shape.expect_keys({"type", "name", "material", "transform", "corners"});
+            shape.expect_keys({"type", "name", "material", "transform", "instances", "corners"});
             // Texture coordinates span the quad once: (0,0), (1,0), (1,1), (0,1) at its corners.
             add_polygon(shape, shape.get("corners"), 4, {0, 1, 2, 0, 2, 3},
                         {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}});
         } else if (t == "triangle") {
-            shape.expect_keys({"type", "name", "material", "transform", "vertices"});
+            shape.expect_keys({"type", "name", "material", "transform", "instances", "vertices"});
             add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2},
                         {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}});
         } else if (t == "mesh") {
-            shape.expect_keys({"type", "name", "material", "transform", "file"});
+            shape.expect_keys({"type", "name", "material", "transform", "instances", "file"});
             read_mesh(shape);
         } else {
             type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
@@ -110,6 +111,29 @@ class ShapeReader {
         scene_.spheres.push_back(sphere);
     }
 
+    // "instances": an array of transforms, each placing the shape once more (after its own
+    // "transform"); the shape is then stored once and traced through a two-level BVH.
+    std::optional<std::vector<glm::mat4>> read_instances(const JsonField& shape) const {
+        auto f = shape.find("instances");
+        if (!f) return std::nullopt;
+        std::vector<glm::mat4> out;
+        for (size_t i = 0; i < f->size(); ++i)
+            out.push_back(read_transform(f->at(i)));
+        if (out.empty()) f->fail("expected at least one instance");
+        return out;
+    }
+
+    // Adds `mesh` (in its own space) as an instanced mesh placed by each of `placements`.
+    void add_instanced(const JsonField& shape, TriangleMesh mesh,
+                       const std::vector<glm::mat4>& placements) {
+        mesh.instanced = true;
+        const uint32_t index = uint32_t(scene_.meshes.size());
+        scene_.meshes.push_back(std::move(mesh));
+        for (size_t i = 0; i < placements.size(); ++i)
+            if (!add_instance(scene_, index, placements[i]))
+                shape.get("instances").at(i).fail("transformed positions are not finite");
+    }
+
     void add_polygon(const JsonField& shape, const JsonField& points, size_t n,
                      std::vector<uint32_t> indices, std::vector<glm::vec2> uvs) {
         TriangleMesh mesh;
@@ -118,9 +142,16 @@ class ShapeReader {
         mesh.positions = read_points(points, n);
         mesh.indices = std::move(indices);
         mesh.uvs = std::move(uvs);
+        const glm::mat4 m = shape.find("transform") ? read_transform(*shape.find("transform"))
+                                                    : glm::mat4(1.0f);
+        if (auto instances = read_instances(shape)) {
+            for (glm::mat4& placement : *instances)
+                placement = placement * m;
+            add_instanced(shape, std::move(mesh), *instances);
+            return;
+        }
         if (auto f = shape.find("transform")) {
-            if (!transform_mesh(mesh, read_transform(*f)))
-                f->fail("transformed positions are not finite");
+            if (!transform_mesh(mesh, m)) f->fail("transformed positions are not finite");
         }
         scene_.meshes.push_back(std::move(mesh));
     }
@@ -132,6 +163,7 @@ class ShapeReader {
         glm::mat4 m(1.0f);
         auto transform = shape.find("transform");
         if (transform) m = read_transform(*transform);
+        const std::optional<std::vector<glm::mat4>> instances = read_instances(shape);
 
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
@@ -181,7 +213,8 @@ class ShapeReader {
             }
         }
         std::string prefix = shape.find("name") ? shape.find("name")->as_string() + "/" : "";
-        for (const TriangleMesh& source : model.meshes) {
+        for (size_t k = 0; k < model.meshes.size(); ++k) {
+            const TriangleMesh& source = model.meshes[k];
             TriangleMesh mesh = source;
             mesh.name = prefix + source.name;
             if (override_material) {
@@ -192,9 +225,35 @@ class ShapeReader {
                 for (uint32_t& tm : mesh.triangle_materials)
                     tm += offset;
             }
-            if (!transform_mesh(mesh, m) && transform)
-                transform->fail("transformed positions are not finite");
-            scene_.meshes.push_back(std::move(mesh));
+            // Where the model places it (once, in its world, unless the model instances it),
+            // then where the shape does.
+            std::vector<glm::mat4> in_model{glm::mat4(1.0f)};
+            if (source.instanced) {
+                in_model.clear();
+                for (const MeshInstance& instance : model.instances)
+                    if (instance.mesh == k) in_model.push_back(instance.transform);
+            }
+            if (instances) {
+                std::vector<glm::mat4> placements;
+                for (const glm::mat4& placement : *instances)
+                    for (const glm::mat4& local : in_model)
+                        placements.push_back(placement * m * local);
+                add_instanced(shape, std::move(mesh), placements);
+            } else if (source.instanced) {
+                std::vector<glm::mat4> placements;
+                for (const glm::mat4& local : in_model)
+                    placements.push_back(m * local);
+                mesh.instanced = true;
+                const uint32_t index = uint32_t(scene_.meshes.size());
+                scene_.meshes.push_back(std::move(mesh));
+                for (const glm::mat4& placement : placements)
+                    if (!add_instance(scene_, index, placement))
+                        (transform ? *transform : file).fail("transformed positions are not finite");
+            } else {
+                if (!transform_mesh(mesh, m) && transform)
+                    transform->fail("transformed positions are not finite");
+                scene_.meshes.push_back(std::move(mesh));
+            }
         }
     }
 };

@@ -20,10 +20,23 @@ float camera_vfov_degrees(const Camera& camera) {
     return glm::degrees(2.0f * std::atan(1.0f / camera.plane_distance));
 }
 
+namespace {
+
+bool has_instances(const Scene& scene, const TriangleMesh& mesh) {
+    for (const MeshInstance& instance : scene.instances)
+        if (instance.mesh < scene.meshes.size() && &scene.meshes[instance.mesh] == &mesh)
+            return true;
+    return false;
+}
+
+} // namespace
+
 size_t Scene::triangle_count() const {
     size_t n = 0;
     for (const TriangleMesh& mesh : meshes)
-        n += mesh.triangle_count();
+        if (!mesh.instanced) n += mesh.triangle_count();
+    for (const MeshInstance& instance : instances)
+        if (instance.mesh < meshes.size()) n += meshes[instance.mesh].triangle_count();
     return n;
 }
 
@@ -38,6 +51,8 @@ bool Scene::has_emitters() const {
         if (emits(sphere.material)) return true;
     }
     for (const TriangleMesh& mesh : meshes) {
+        // (An instanced mesh that no instance places draws nothing.)
+        if (mesh.instanced && !has_instances(*this, mesh)) continue;
         if (mesh.triangle_materials.empty()) {
             if (mesh.triangle_count() > 0 && emits(mesh.material)) return true;
         } else {

@@ -141,21 +141,34 @@ struct Sphere {
     uint32_t material = 0;
 };
 
-// Triangles in world space (transforms are applied on load). `triangle_materials` is
-// either empty (every triangle uses `material`) or holds one index per triangle.
+// Triangles in world space (transforms are applied on load), or, for a mesh that
+// `instanced` marks, in its own space, drawn only where Scene::instances place it.
+// `triangle_materials` is either empty (every triangle uses `material`) or holds one index
+// per triangle.
 struct TriangleMesh {
     std::string name;
+    bool instanced = false;
     std::vector<glm::vec3> positions;
     std::vector<uint32_t> indices; // three per triangle
     // Optional per-vertex attributes: empty, or one per position. Normals are unit, in
     // world space.
-    std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> normals; // (in the mesh's own space when instanced)
     std::vector<glm::vec2> uvs;
     std::vector<glm::vec2> uvs1;   // a second set (glTF TEXCOORD_1), for textures that ask
     std::vector<glm::vec4> colors; // linear RGBA (glTF COLOR_0): multiplies the base colour
     uint32_t material = 0;
     std::vector<uint32_t> triangle_materials;
     size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// One placement of an instanced mesh (Scene::meshes[mesh], whose `instanced` is set):
+// `transform` takes its positions to world space. Traced through a two-level BVH, so a mesh
+// placed 10^4 times is stored once (docs/architecture.md, "Instances"). The transform's
+// linear part has a positive determinant: mirroring placements are stored as world-space
+// copies instead (add_instance in scene/transform.h decides).
+struct MeshInstance {
+    uint32_t mesh = 0;
+    glm::mat4 transform{1.0f};
 };
 
 enum class LightType : uint32_t { point = 0, spot = 1, directional = 2 };
@@ -249,10 +262,13 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Sphere> spheres;
     std::vector<TriangleMesh> meshes;
+    std::vector<MeshInstance> instances;
     std::vector<PointLight> point_lights;
     std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
     SdfRenderSettings sdf_render;
 
+    // Triangles drawn: those of the world-space meshes, and each instanced mesh's once per
+    // instance.
     size_t triangle_count() const;
     // Any emissive material in use, punctual light, background or environment.
     bool has_emitters() const;

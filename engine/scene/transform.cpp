@@ -1,7 +1,11 @@
 #include "scene/transform.h"
 
+#include "core/error.h"
+#include "core/memory_budget.h"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace lantern {
@@ -73,6 +77,57 @@ bool transform_mesh(TriangleMesh& mesh, const glm::mat4& m) {
             std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
     }
     return finite;
+}
+
+bool add_instance(Scene& scene, uint32_t mesh, const glm::mat4& m) {
+    const TriangleMesh& source = scene.meshes.at(mesh);
+    const bool affine = m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f && m[3][3] == 1.0f;
+    if (!affine || !(glm::determinant(glm::mat3(m)) > 0.0f)) {
+        TriangleMesh copy = source;
+        copy.instanced = false;
+        if (!transform_mesh(copy, m)) return false;
+        scene.meshes.push_back(std::move(copy));
+        return true;
+    }
+    // An affine map of the box's corners bounds the images of the points inside it.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& p : source.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    for (int c = 0; c < 8 && !source.positions.empty(); ++c) {
+        glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+        glm::vec3 p(m * glm::vec4(corner, 1.0f));
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    }
+    scene.instances.push_back(MeshInstance{mesh, m});
+    return true;
+}
+
+void expand_instances(Scene& scene) {
+    if (scene.instances.empty()) return;
+    uint64_t bytes = 0;
+    for (const MeshInstance& instance : scene.instances) {
+        const TriangleMesh& mesh = scene.meshes.at(instance.mesh);
+        bytes += mesh.positions.size() * (sizeof(glm::vec3) * 2 + sizeof(glm::vec2) * 2 +
+                                          sizeof(glm::vec4)) +
+                 mesh.indices.size() * sizeof(uint32_t);
+    }
+    check_memory_budget(bytes, "expanding the instances into world-space meshes", scene.source);
+    std::vector<TriangleMesh> meshes;
+    for (const MeshInstance& instance : scene.instances) {
+        TriangleMesh copy = scene.meshes[instance.mesh];
+        copy.instanced = false;
+        transform_mesh(copy, instance.transform);
+        meshes.push_back(std::move(copy));
+    }
+    std::vector<TriangleMesh> kept;
+    for (TriangleMesh& mesh : scene.meshes)
+        if (!mesh.instanced) kept.push_back(std::move(mesh));
+    kept.insert(kept.end(), std::make_move_iterator(meshes.begin()),
+                std::make_move_iterator(meshes.end()));
+    scene.meshes = std::move(kept);
+    scene.instances.clear();
 }
 
 } // namespace lantern

@@ -25,4 +25,16 @@ bool is_similarity(const glm::mat4& m, float* scale);
 // Returns false when a transformed position is not finite.
 bool transform_mesh(TriangleMesh& mesh, const glm::mat4& m);
 
+// Places scene.meshes[mesh] (marked instanced) by `m`: a MeshInstance, or, where m mirrors or
+// flattens (determinant <= 0; a two-level BVH would turn its faces inside out) or is not
+// affine, a world-space copy made by transform_mesh. Returns false (adding nothing) when the
+// placed positions would not be finite.
+bool add_instance(Scene& scene, uint32_t mesh, const glm::mat4& m);
+
+// Replaces every instance by a world-space copy of its mesh and drops the instanced meshes:
+// the flattened scene (for integrators that need every triangle in the world, like
+// radiosity, and for comparisons). Throws InputError when the copies would exceed the memory
+// budget (core/memory_budget.h).
+void expand_instances(Scene& scene);
+
 } // namespace lantern

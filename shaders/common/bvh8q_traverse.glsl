@@ -205,120 +205,70 @@ INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 
 #define BVH8Q_DECLARE(i) uint sb##i = 0u; uint sm##i = 0u;
 #define BVH8Q_SHIFT(c, i, j) sb##i = c ? sb##j : sb##i; sm##i = c ? sm##j : sm##i;
 
-// Returns whether anything was hit in (0, t_max); `prim_index` indexes `primitives`.
-INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(float) t,
-                           OUT(uint) prim_index, OUT(float) u, OUT(float) v) {
-    uvec2 bases = bvh8q_bases();
-    vec3 inv_dir = safe_inverse(dir);
-    Bvh8qShear shear = bvh8q_shear(dir);
-    // Slot s is met at octant position s ^ inv_oct; position 7 (met first) is slot o, the
-    // slot of the ray's octant o (bit k set when the direction's component k is negative).
-    uint inv_oct = (dir.x >= 0.0f ? 1u : 0u) | (dir.y >= 0.0f ? 2u : 0u) |
-                   (dir.z >= 0.0f ? 4u : 0u);
-    BVH8Q_DECLARE(0) BVH8Q_DECLARE(1) BVH8Q_DECLARE(2) BVH8Q_DECLARE(3)
-    BVH8Q_DECLARE(4) BVH8Q_DECLARE(5) BVH8Q_DECLARE(6) BVH8Q_DECLARE(7)
-    uint spill_base[BVH_STACK_SIZE];
-    uint spill_bits[BVH_STACK_SIZE];
-    uint depth = 0u; // entries on the whole stack (registers, then spilled)
-    // The root as the only pending child of a virtual group: position 7, slot 7 ^ inv_oct,
-    // and an inner-slot mask with no bit below that slot, so its index is base + 0.
-    uint group_base = 0u;
-    uint group_bits = (1u << 31u) | (1u << (7u ^ inv_oct));
-    // The primitive group being tested, and the next one (a visit may run one group ahead).
-    uint prim_base = 0u;
-    uint prim_bits = 0u;
-    uint next_base = 0u;
-    uint next_bits = 0u;
-    t = t_max;
-    prim_index = INVALID_ID;
-    u = 0.0f;
-    v = 0.0f;
-    while (true) {
-        bool pop = (group_bits & 0xff000000u) == 0u && depth > 0u;
-        group_base = pop ? sb0 : group_base;
-        group_bits = pop ? sm0 : group_bits;
-        BVH8Q_SHIFT(pop, 0, 1) BVH8Q_SHIFT(pop, 1, 2) BVH8Q_SHIFT(pop, 2, 3)
-        BVH8Q_SHIFT(pop, 3, 4) BVH8Q_SHIFT(pop, 4, 5) BVH8Q_SHIFT(pop, 5, 6)
-        BVH8Q_SHIFT(pop, 6, 7)
-        if (pop && depth > BVH8Q_REGS) {
-            sb7 = spill_base[depth - BVH8Q_REGS - 1u];
-            sm7 = spill_bits[depth - BVH8Q_REGS - 1u];
-        }
-        depth = pop ? depth - 1u : depth;
+#if SCENE_INSTANCED
+// Instances (two-level BVH, docs/architecture.md "Instances"): an instance's leaf holds the
+// root of its mesh's BVH in p0.x; the walk goes on below it with the ray in the mesh's space
+// (shared/integrators/instance.h), whose triangles the mesh level tests.
+INLINE bool bvh8q_test_mesh(uvec2 bases, uint index, Bvh8qShear shear, vec3 origin, vec3 dir,
+                            float t_max, bool any_hit, OUT(float) t, OUT(float) u, OUT(float) v,
+                            OUT(uint) hit_index, OUT(uint) hit_instance) {
+    hit_index = index;
+    hit_instance = INVALID_ID;
+    GpuPrimitive p = bvh8q_load_prim(bases, index);
+    bool hit = bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
+#if SCENE_ALPHA_TESTED
+    if (hit && prim_alpha_tested(p)) hit = alpha_passes(p, u, v, dir);
+#endif
+    return hit;
+}
+#define BVH8Q_WALK bvh8q_walk_mesh
+#define BVH8Q_TEST bvh8q_test_mesh
+#include "common/bvh8q_walk.glsl"
+#undef BVH8Q_WALK
+#undef BVH8Q_TEST
+#endif
 
-        // Visit the next child of the node group, unless two primitive groups are pending.
-        bool visit = next_bits == 0u && (group_bits & 0xff000000u) != 0u;
-        // (Masked so that the shifts stay defined when there is nothing to visit.)
-        uint pos = uint(findMSB(group_bits)) & 31u;
-        uint rest = group_bits & ~(1u << pos);
-        uint slot = ((pos - WIDE_INNER_BIT) ^ inv_oct) & 7u;
-        uint child = group_base + uint(bitCount(rest & ((1u << slot) - 1u) & 0xffu));
-        bool push = visit && (rest & 0xff000000u) != 0u;
-        if (push && depth >= BVH8Q_REGS) {
-            spill_base[depth - BVH8Q_REGS] = sb7;
-            spill_bits[depth - BVH8Q_REGS] = sm7;
-        }
-        BVH8Q_SHIFT(push, 7, 6) BVH8Q_SHIFT(push, 6, 5) BVH8Q_SHIFT(push, 5, 4)
-        BVH8Q_SHIFT(push, 4, 3) BVH8Q_SHIFT(push, 3, 2) BVH8Q_SHIFT(push, 2, 1)
-        BVH8Q_SHIFT(push, 1, 0)
-        sb0 = push ? group_base : sb0;
-        sm0 = push ? rest : sm0;
-        depth = push ? depth + 1u : depth;
-        if (visit) {
-            GpuWideNode n = bvh8q_load_node(bases, child);
-            uint hits = bvh8q_intersect_node(n, origin, inv_dir, inv_oct, t);
-            group_base = n.index.x;
-            group_bits = (hits & 0xff000000u) | (floatBitsToUint(n.origin_exp.w) >> 24u);
-            bool first = prim_bits == 0u;
-            prim_base = first ? n.index.y : prim_base;
-            prim_bits = first ? hits & 0x00ffffffu : prim_bits;
-            next_base = first ? next_base : n.index.y;
-            next_bits = first ? next_bits : hits & 0x00ffffffu;
-        }
-
-        // Test the next pending primitive.
-        bool advance = prim_bits == 0u;
-        prim_base = advance ? next_base : prim_base;
-        prim_bits = advance ? next_bits : prim_bits;
-        next_bits = advance ? 0u : next_bits;
-        if (prim_bits != 0u) {
-            uint k = uint(findLSB(prim_bits));
-            prim_bits &= prim_bits - 1u;
-            float ti;
-            float ui;
-            float vi;
-            if (bvh8q_primitive(bvh8q_load_prim(bases, prim_base + k), shear, origin, dir, t, ti,
-                                ui, vi)) {
-                t = ti;
-                u = ui;
-                v = vi;
-                prim_index = prim_base + k;
-                if (any_hit) return true;
-            }
-        }
-        // Checked at the end, so that a ray never spends a pass finding out it is done (a
-        // ray that misses the root takes one pass, not two).
-        if ((group_bits & 0xff000000u) == 0u && depth == 0u && prim_bits == 0u && next_bits == 0u)
-            break;
+INLINE bool bvh8q_test_scene(uvec2 bases, uint index, Bvh8qShear shear, vec3 origin, vec3 dir,
+                             float t_max, bool any_hit, OUT(float) t, OUT(float) u, OUT(float) v,
+                             OUT(uint) hit_index, OUT(uint) hit_instance) {
+    hit_index = index;
+    hit_instance = INVALID_ID;
+    GpuPrimitive p = bvh8q_load_prim(bases, index);
+#if SCENE_INSTANCED
+    if (prim_kind(p) == PRIM_INSTANCE) {
+        uint gid = prim_global_id(p);
+        uint mesh_instance;
+        bool hit = bvh8q_walk_mesh(bases, floatBitsToUint(p.p0.x), instance_to_object(gid, origin),
+                                   instance_vector_to_object(gid, dir), t_max, any_hit, t,
+                                   hit_index, u, v, mesh_instance);
+        hit_instance = gid;
+        return hit;
     }
-    return prim_index != INVALID_ID;
+#endif
+    return bvh8q_primitive(p, shear, origin, dir, t_max, t, u, v);
+}
+#define BVH8Q_WALK bvh8q_walk_scene
+#define BVH8Q_TEST bvh8q_test_scene
+#include "common/bvh8q_walk.glsl"
+#undef BVH8Q_WALK
+#undef BVH8Q_TEST
+
+// Returns whether anything was hit in (0, t_max); `prim_index` indexes `primitives`, and
+// `instance` is the global id of the instance hit (INVALID_ID: none).
+INLINE bool bvh8q_traverse(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(float) t,
+                           OUT(uint) prim_index, OUT(float) u, OUT(float) v, OUT(uint) instance) {
+    return bvh8q_walk_scene(bvh8q_bases(), 0u, origin, dir, t_max, any_hit, t, prim_index, u, v,
+                            instance);
 }
 
 // Both modes in one call (what kernels/trace_rays_body.glsl uses).
 INLINE bool bvh_trace(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(float) t,
-                      OUT(uint) prim_index, OUT(float) u, OUT(float) v) {
-    return bvh8q_traverse(origin, dir, t_max, any_hit, t, prim_index, u, v);
+                      OUT(uint) prim_index, OUT(float) u, OUT(float) v, OUT(uint) instance) {
+    return bvh8q_traverse(origin, dir, t_max, any_hit, t, prim_index, u, v, instance);
 }
 
-INLINE bool trace_closest(vec3 origin, vec3 dir, float t_max, OUT(float) t, OUT(uint) prim_index,
-                          OUT(float) u, OUT(float) v) {
-    return bvh8q_traverse(origin, dir, t_max, false, t, prim_index, u, v);
+INLINE GpuPrimitive bvh_primitive(uint prim_index) {
+    return bvh8q_load_prim(bvh8q_bases(), prim_index);
 }
 
-INLINE bool trace_occluded(vec3 origin, vec3 dir, float t_max) {
-    float t;
-    uint prim_index;
-    float u;
-    float v;
-    return bvh8q_traverse(origin, dir, t_max, true, t, prim_index, u, v);
-}
+#include "common/trace_queries.glsl"

@@ -3,11 +3,12 @@
 // The scene's SDF functions (engine/sdf; the shipped file has none) come first: the
 // traversals march SDF objects with shared/integrators/sphere_trace.h.
 // The scene's features (shaders/generated/scene_features.glsl: none in the shipped file)
-// decide what the traversal tests: with alpha-tested triangles, their alpha (texture_eval.h).
+// decide what the traversal tests: with alpha-tested triangles, their alpha (texture_eval.h);
+// with instances, the BVHs of their meshes below the scene's (shared/integrators/instance.h).
 #include "shared/data/bvh_node.h"
 #include "generated/sdf_scene.glsl"
 #include "generated/scene_features.glsl"
-#if SCENE_ALPHA_TESTED
+#if SCENE_ALPHA_TESTED || SCENE_INSTANCED
 #include "shared/integrators/texture_eval.h"
 #endif
 #if SDF_OBJECT_COUNT > 0

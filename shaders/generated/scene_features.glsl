@@ -3,4 +3,7 @@
 // with its own version (scene_features_glsl) where the scene needs one.
 // SCENE_ALPHA_TESTED: some triangle's material has alphaMode MASK or BLEND, so the
 // traversals test alpha (shared/integrators/texture_eval.h alpha_passes).
+// SCENE_INSTANCED: the scene has instances of meshes (Scene::instances), so the traversals
+// walk two levels (shared/integrators/instance.h).
 #define SCENE_ALPHA_TESTED 0
+#define SCENE_INSTANCED 0

@@ -31,7 +31,8 @@ void main() {
     uint prim_index;
     float u;
     float v;
-    bool found = bvh_trace(origin, dir, t_max, batch.any_hit != 0u, t, prim_index, u, v);
+    uint instance; // (an instance's triangle reports its mesh's global id)
+    bool found = bvh_trace(origin, dir, t_max, batch.any_hit != 0u, t, prim_index, u, v, instance);
     if (found && batch.any_hit == 0u) {
         hit.t = t;
         hit.prim = prim_global_id(primitives[prim_index]);

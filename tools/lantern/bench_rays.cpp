@@ -14,7 +14,7 @@ namespace lantern::cli {
 namespace {
 
 glm::vec3 scene_centre(const FlatScene& flat, float& radius) {
-    const Aabb box = scene_bounds(flat.primitives);
+    const Aabb box = world_bounds(flat);
     if (box.empty()) {
         radius = 1.0f;
         return glm::vec3(0.0f);

@@ -9,14 +9,21 @@ SHARED_BEGIN
 const uint PRIM_TRIANGLE = 0u;
 const uint PRIM_SPHERE = 1u;
 const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/integrators/sphere_trace.h
+const uint PRIM_INSTANCE = 3u; // an instance of a mesh (shared/integrators/instance.h)
 
 // A triangle whose material is alpha-tested (glTF alphaMode MASK or BLEND) has this bit set
 // beside its kind in p0.w: the traversals test its alpha (alpha_passes in
 // shared/integrators/texture_eval.h) before they accept a hit.
 const uint PRIM_ALPHA_TESTED = 16u;
+// A triangle of an instanced mesh placed in the world for shading (trace_surface) has its
+// instance's global id + 1 in the bits of p0.w from here up (0: not placed by an instance).
+const uint PRIM_INSTANCE_SHIFT = 5u;
 
 // 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
 // object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
+// Instance: p1.xyz, p2.xyz = its world box, p0.x = the root node of its mesh's BVH in the
+// layout's nodes (uint bits; set by the layout), p0.y = its mesh's index among the instanced
+// meshes (bits), p1.w = 0; its shading record holds its transforms (instance.h).
 // p0.w = kind (PRIM_*, with PRIM_ALPHA_TESTED), p1.w = material index, p2.w = global
 // primitive id (the index in the scene's flattened primitive list, the same for every
 // backend), all as uint bits.
@@ -206,6 +213,8 @@ struct RayBatchParams {
 STATIC_ASSERT_SIZE(RayBatchParams, 16);
 
 INLINE uint prim_kind(GpuPrimitive p) { return floatBitsToUint(p.p0.w) & 15u; }
+// The global id + 1 of the instance that placed a triangle in the world; 0: none.
+INLINE uint prim_instance(GpuPrimitive p) { return floatBitsToUint(p.p0.w) >> PRIM_INSTANCE_SHIFT; }
 INLINE bool prim_alpha_tested(GpuPrimitive p) {
     return (floatBitsToUint(p.p0.w) & PRIM_ALPHA_TESTED) != 0u;
 }

@@ -13,11 +13,10 @@ INLINE GpuGBufferTexel gbuffer_texel(uint x, uint y) {
     g.normal = vec4(0.0f, 0.0f, 0.0f, uintBitsToFloat(INVALID_ID));
     g.albedo = vec4(0.0f);
     float t;
-    uint prim_index;
+    GpuPrimitive prim;
     float u;
     float v;
-    if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) return g;
-    GpuPrimitive prim = primitives[prim_index];
+    if (!trace_surface(origin, dir, FLOAT_MAX, t, prim, u, v)) return g;
     SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
     ShadingPoint sp = shading_point(prim, s);
     vec3 n = dot(sp.normal, dir) <= 0.0f ? sp.normal : -sp.normal;

@@ -7,8 +7,9 @@
 // Included INSIDE a kernel context, which must provide before the include:
 //   FrameParams frame; arrays primitives[], materials[], emitters[], point_lights[],
 //   textures[], texels[], shading[], env_cdf[];
-//   bool trace_closest(vec3 o, vec3 d, float t_max, OUT(float) t, OUT(uint) prim_index,
-//                      OUT(float) u, OUT(float) v);
+//   bool trace_surface(vec3 o, vec3 d, float t_max, OUT(float) t, OUT(GpuPrimitive) prim,
+//                      OUT(float) u, OUT(float) v) (the closest hit's primitive in world
+//                      space: common/trace_queries.glsl);
 //   bool trace_occluded(vec3 o, vec3 d, float t_max);
 //   and, before this file, shared/integrators/texture_eval.h and shared/integrators/environment.h (also
 //   context-included).
@@ -132,11 +133,10 @@ INLINE uint pick_emitter(float u) {
 // The first surface along a ray and its shading point; false on a miss.
 INLINE bool trace_shaded(vec3 origin, vec3 dir, OUT(SurfacePoint) s, OUT(ShadingPoint) sp) {
     float t;
-    uint prim_index;
+    GpuPrimitive prim;
     float u;
     float v;
-    if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) return false;
-    GpuPrimitive prim = primitives[prim_index];
+    if (!trace_surface(origin, dir, FLOAT_MAX, t, prim, u, v)) return false;
     s = surface_point(prim, origin, dir, t, u, v);
     sp = shading_point(prim, s);
     return true;
@@ -235,12 +235,13 @@ INLINE void clear_aov(OUT(FirstHit) a) {
 // A ray's closest hit; for the camera ray (`camera`), its sphere-tracing steps go into
 // the AOV. One call site of the traversal per integrator loop: a second copy of it, inlined,
 // slows the triangle-only kernel on lavapipe.
-INLINE bool trace_counted(bool camera, vec3 origin, vec3 dir, OUT(float) t, OUT(uint) prim_index,
-                          OUT(float) u, OUT(float) v, INOUT(FirstHit) aov) {
+INLINE bool trace_counted(bool camera, vec3 origin, vec3 dir, OUT(float) t,
+                          OUT(GpuPrimitive) prim, OUT(float) u, OUT(float) v,
+                          INOUT(FirstHit) aov) {
 #ifdef SDF_CONTEXT
     if (camera) sdf_steps_reset();
 #endif
-    bool hit = trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v);
+    bool hit = trace_surface(origin, dir, FLOAT_MAX, t, prim, u, v);
 #ifdef SDF_CONTEXT
     if (camera) aov.steps = float(sdf_steps_read());
 #endif
@@ -292,10 +293,10 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
     // highlight's direct light at max_depth 1; found against Mitsuba 3, tests/reference/).
     for (uint bounce = 0u; bounce <= frame.max_depth; ++bounce) {
         float t;
-        uint prim_index;
+        GpuPrimitive prim;
         float u;
         float v;
-        bool hit = trace_counted(bounce == 0u, origin, dir, t, prim_index, u, v, aov);
+        bool hit = trace_counted(bounce == 0u, origin, dir, t, prim, u, v, aov);
         if (sigma.x > 0.0f || sigma.y > 0.0f || sigma.z > 0.0f) {
             // Beer-Lambert along the segment; a ray that leaves a medium it never exits
             // (an open mesh) travels through it for ever.
@@ -309,7 +310,6 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
             radiance += throughput * environment_radiance(dir) * w;
             break;
         }
-        GpuPrimitive prim = primitives[prim_index];
         SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
         float width = cone_spread >= 0.0f ? cone_width + cone_spread * t : 0.0f;
         ShadingPoint sp = shading_point_filtered(prim, s, dir, width);
@@ -387,10 +387,10 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         sp_count -= 1u;
         WhittedRay r = stack[sp_count];
         float t;
-        uint prim_index;
+        GpuPrimitive prim;
         float u;
         float v;
-        bool hit = trace_counted(first, r.origin, r.dir, t, prim_index, u, v, aov);
+        bool hit = trace_counted(first, r.origin, r.dir, t, prim, u, v, aov);
         bool in_medium = r.sigma.x > 0.0f || r.sigma.y > 0.0f || r.sigma.z > 0.0f;
         if (!hit) {
             if (!in_medium) radiance += r.weight * environment_radiance(r.dir);
@@ -398,7 +398,6 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
             continue;
         }
         if (in_medium) r.weight *= exp(-r.sigma * t);
-        GpuPrimitive prim = primitives[prim_index];
         SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
         float width = r.cone_width + spread * t;
         ShadingPoint sp = shading_point_filtered(prim, s, r.dir, width);
@@ -478,10 +477,10 @@ INLINE vec3 steps_color(float steps) {
 INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
     clear_aov(aov);
     float t;
-    uint prim_index;
+    GpuPrimitive prim;
     float u;
     float v;
-    if (trace_counted(true, origin, dir, t, prim_index, u, v, aov)) aov.depth = t;
+    if (trace_counted(true, origin, dir, t, prim, u, v, aov)) aov.depth = t;
     return steps_color(aov.steps);
 }
 #endif

@@ -141,11 +141,10 @@ INLINE void trace_photon(PhotonParams params, uint photon_index, uint seed) {
     bool diffuse_before = false; // a diffuse (or glossy) bounce came before: global map
     for (uint bounce = 0u; bounce < params.max_bounces; ++bounce) {
         float t;
-        uint prim_index;
+        GpuPrimitive prim;
         float u;
         float v;
-        if (!trace_closest(ph.origin, ph.dir, FLOAT_MAX, t, prim_index, u, v)) return;
-        GpuPrimitive prim = primitives[prim_index];
+        if (!trace_surface(ph.origin, ph.dir, FLOAT_MAX, t, prim, u, v)) return;
         SurfacePoint s = surface_point(prim, ph.origin, ph.dir, t, u, v);
         ShadingPoint sp = shading_point(prim, s);
         vec3 wo = -ph.dir;

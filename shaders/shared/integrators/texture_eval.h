@@ -22,6 +22,8 @@
 #include "shared/data/scene_data.h"
 #endif
 
+#include "shared/integrators/instance.h" // (context-included with this file)
+
 // Texel index i of a row or column of n texels under a wrap mode: repeat (modulo n), clamp
 // (to the edge) or mirror (repeat with every other copy reversed, as GL's mirrored repeat).
 INLINE uint wrap_texel_index(int i, int n, uint mode) {
@@ -255,6 +257,7 @@ INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position,
     if ((floatBitsToUint(s.uv.w) & SHADING_NORMALS) != 0u) {
         float w = 1.0f - u - v;
         vec3 n = w * vec3(s.n0_u0) + u * vec3(s.n1_v0) + v * vec3(s.n2_u1);
+        if (prim_instance(prim) != 0u) n = instance_normal_to_world(prim_instance(prim) - 1u, n);
         float len = length(n);
         // Opposite vertex normals can cancel; the geometric normal is the safe answer.
         if (len > 1e-6f) shading_normal = dot(n, geo_normal) < 0.0f ? -n / len : n / len;

@@ -40,9 +40,10 @@ INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t
     return s;
 }
 
-// SDF objects have no area here: they are never emitters for next-event estimation.
+// SDF objects and instances (whose triangles are placed as emitters of their own) have no
+// area here: they are never emitters for next-event estimation.
 INLINE float primitive_area(GpuPrimitive p) {
-    if (prim_kind(p) == PRIM_SDF) return 0.0f;
+    if (prim_kind(p) == PRIM_SDF || prim_kind(p) == PRIM_INSTANCE) return 0.0f;
     if (prim_kind(p) == PRIM_SPHERE) return 4.0f * PI * p.p1.x * p.p1.x;
     return 0.5f * length(cross(vec3(p.p1) - vec3(p.p0), vec3(p.p2) - vec3(p.p0)));
 }
