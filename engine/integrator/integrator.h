@@ -89,6 +89,11 @@ void check_integrator_name(const std::string& name, const std::string& file = ""
 // The scene's integrator name checked, with its place in the scene file.
 void check_scene_integrator(const Scene& scene);
 
+// What the scene's integrator needs changed before the scene is prepared: radiosity cuts its
+// patches from world-space triangles, so its instances become world-space copies
+// (expand_instances; InputError beyond the memory budget). The others take scenes as they are.
+void adapt_scene_to_integrator(Scene& scene);
+
 // The integrator `name` over `scene`, on the scene's backend. InputError for an unknown
 // name, or for a scene the integrator cannot render (SDF objects in radiosity, none in
 // sdf-steps, bad photon settings).

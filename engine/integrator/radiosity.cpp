@@ -1,5 +1,6 @@
 // The notes' radiosity (engine/radiosity) over the form factors and display of each backend.
 #include "core/error.h"
+#include <stdexcept>
 #include "cpu/radiosity.h"
 #include "gpu/radiosity.h"
 #include "integrator/twin.h"
@@ -12,6 +13,8 @@ std::unique_ptr<Integrator> make_radiosity(const PreparedScene& scene) {
         throw InputError(scene.scene().source, "sdf", 0, 0,
                          "the radiosity integrator does not render SDF objects (path, whitted, "
                          "photon, ao, ssao and sdf-steps do)");
+    if (!scene.scene().instances.empty())
+        throw std::logic_error("radiosity over instances: adapt_scene_to_integrator expands them");
     return make_twin<gpu::Radiosity, cpu::Radiosity>(scene, render_beauty);
 }
 

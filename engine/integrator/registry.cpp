@@ -3,6 +3,7 @@
 // file in this folder (a factory over its two backend twins) and its tests.
 #include "core/error.h"
 #include "integrator/twin.h"
+#include "scene/transform.h"
 
 #include <functional>
 
@@ -88,9 +89,18 @@ std::unique_ptr<Integrator> make_integrator(const std::string& name, const Prepa
     return find(name, s.source, place, "integrator").make(scene);
 }
 
+void adapt_scene_to_integrator(Scene& scene) {
+    if (scene.integrator == "radiosity") expand_instances(scene);
+}
+
 RenderOutput render_scene(const Scene& scene, Backend backend, vk::Context* ctx,
                           const RenderOptions& options) {
     check_scene_integrator(scene);
+    if (scene.integrator == "radiosity" && !scene.instances.empty()) {
+        Scene adapted = scene;
+        adapt_scene_to_integrator(adapted);
+        return render_scene(adapted, backend, ctx, options);
+    }
     PreparedScene prepared(scene, backend, ctx);
     return make_integrator(scene.integrator, prepared)->render(options);
 }

@@ -9,6 +9,7 @@
 #include "integrator/integrator.h"
 #include "io/render_files.h"
 #include "scene/loader.h"
+#include "scene/transform.h"
 #include "vk/context.h"
 
 #include <atomic>
@@ -175,6 +176,8 @@ int run_render(const RenderArgs& a) {
     Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
     apply_overrides(a, scene);
     check_scene_integrator(scene);
+    if (a.flatten_instances) expand_instances(scene);
+    adapt_scene_to_integrator(scene);
     const uint32_t w = scene.film.width, h = scene.film.height;
     if (w == 0 || h == 0 || scene.film.spp == 0)
         throw InputError("the film needs a resolution and a sample count of at least 1");
@@ -385,6 +388,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "auto (a bar when stderr is a terminal), bar, lines (one per pass) or none")
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     r->add_flag("--no-png", a.no_png, "Write only the EXR");
+    r->add_flag("--flatten-instances", a.flatten_instances,
+                "Store every instance as a world-space copy of its mesh instead of tracing a "
+                "two-level BVH (for comparisons; the memory budget still applies)");
     r->add_flag("--validate", a.validate,
                 "Enable the Khronos validation layer (also LANTERN_VALIDATION=1); any message "
                 "makes the exit code 1");

@@ -34,6 +34,7 @@ struct RenderArgs {
     std::string tonemap = "clamp";
     std::string progress = "auto";
     bool no_png = false;
+    bool flatten_instances = false;
     bool validate = false;
     bool quiet = false;
 };
