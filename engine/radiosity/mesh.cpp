@@ -108,6 +108,9 @@ void balance(PatchMesh& mesh) {
             bool finer = false;
             for (int k = 0; k < 3 && !finer; ++k) {
                 glm::vec3 a = n.v[k], b = n.v[(k + 1) % 3];
+                // An edge shorter than the quantum has its quarter points on its corners:
+                // it would ask for splits down to kMaxLevel (4^16 nodes from one sliver).
+                if (key_of(a, mesh.quantum, surface) == key_of(b, mesh.quantum, surface)) continue;
                 glm::vec3 m = midpoint(a, b);
                 finer = corners.count(key_of(midpoint(a, m), mesh.quantum, surface)) ||
                         corners.count(key_of(midpoint(m, b), mesh.quantum, surface));

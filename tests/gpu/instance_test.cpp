@@ -180,3 +180,30 @@ TEST_CASE("instances: path tracing agrees with Embree and with the flattened sce
     CHECK_BACKENDS_AGREE(cpu, cpu_flat, 2e-5, 1e-4);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("instances: radiosity, ambient occlusion and photon mapping render instanced scenes") {
+    Scene scene = instanced_spheres(20);
+    scene.radiosity.patch_size = 1.0f;
+    scene.radiosity.adaptive = false;
+    scene.photon.photons = 4000;
+    Scene flat_scene = scene;
+    expand_instances(flat_scene);
+    // Radiosity expands the instances itself (adapt_scene_to_integrator): the same patches,
+    // the same image.
+    scene.integrator = flat_scene.integrator = "radiosity";
+    for (Backend b : {Backend::gpu, Backend::embree})
+        CHECK_BACKENDS_AGREE(test::render_image(b, scene, 1), test::render_image(b, flat_scene, 1),
+                             1e-12, 1e-9);
+    // Ambient occlusion: the occlusion rays of the flattened scene. (Its automatic radius
+    // comes from the world's box, which an instance's box, turned, makes larger: set here.)
+    scene.integrator = flat_scene.integrator = "ao";
+    scene.ao.radius = flat_scene.ao.radius = 0.8f;
+    Image ao = test::render_image(Backend::gpu, scene, 2);
+    CHECK_BACKENDS_AGREE(ao, test::render_image(Backend::embree, scene, 2));
+    CHECK_BACKENDS_AGREE(ao, test::render_image(Backend::gpu, flat_scene, 2), 1e-5, 2e-4);
+    // Photon mapping: photon paths amplify any rounding, so only the backends are compared.
+    scene.integrator = "photon";
+    CHECK_BACKENDS_AGREE(test::render_image(Backend::gpu, scene, 1),
+                         test::render_image(Backend::embree, scene, 1));
+    CHECK_NO_VALIDATION_MESSAGES();
+}

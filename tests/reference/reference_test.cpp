@@ -361,3 +361,6 @@ TEST_CASE("reference: a glTF alphaMode MASK cut-out in front of another quad, as
 TEST_CASE("reference: a glTF alphaMode BLEND quad (texture, factor and vertex alpha), as Blender shows it") {
     check_gltf_albedo("alpha-blend");
 }
+TEST_CASE("reference: a glTF mesh drawn by three nodes and one by EXT_mesh_gpu_instancing, as Blender shows them") {
+    check_gltf_albedo("instanced");
+}

@@ -17,6 +17,8 @@ stores them so).
                        in front of an opaque textured quad
   alpha-blend.gltf     alphaMode BLEND: an alpha factor of 0.8 times vertex alphas, in front
                        of an opaque quad
+  instanced.gltf       a mesh drawn by three nodes, and one drawn five times by
+                       EXT_mesh_gpu_instancing
 
 Check them with the Khronos validator (npm install gltf-validator), through
 tools/reference/validate_gltf.js (tests/reference/README.md). Needs only the Python
@@ -58,9 +60,11 @@ def quads(centres, half, uv_lo, uv_hi, z=0.0):
     return pos, uv, idx
 
 
-def model(name, meshes, materials, textures, samplers=None, extensions_used=None):
+def model(name, meshes, materials, textures, samplers=None, extensions_used=None, nodes_fn=None):
     """meshes: list of (positions, uvs, indices, material index[, extra attributes]), one
-    node each; the extras map "COLOR_0" to RGBA tuples and "TEXCOORD_1" to uv pairs."""
+    node each; the extras map "COLOR_0" to RGBA tuples and "TEXCOORD_1" to uv pairs.
+    nodes_fn(add_floats), when given, returns the mesh nodes instead (add_floats(values,
+    type) stores float vectors in an accessor and returns its index)."""
     blob = b""
     views, accessors, gl_meshes, nodes = [], [], [], []
     for mesh in meshes:
@@ -95,11 +99,25 @@ def model(name, meshes, materials, textures, samplers=None, extensions_used=None
         gl_meshes.append({"primitives": [{"attributes": attributes, "indices": a + 2,
                                           "material": mat}]})
         nodes.append({"mesh": len(gl_meshes) - 1})
+    if nodes_fn:
+        def add_floats(values, gl_type):
+            nonlocal blob
+            while len(blob) % 4:
+                blob += b"\0"
+            n = len(values[0])
+            data = b"".join(struct.pack("<%df" % n, *v) for v in values)
+            views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data)})
+            blob += data
+            accessors.append({"bufferView": len(views) - 1, "componentType": 5126,
+                              "count": len(values), "type": gl_type})
+            return len(accessors) - 1
+        nodes = nodes_fn(add_floats)
     nodes.append({"camera": 0, "translation": [0, 0, 4]})
     doc = {
         "asset": {"version": "2.0", "generator": "Lantern tools/reference/make_gltf_models.py"},
         "scene": 0,
-        "scenes": [{"nodes": list(range(len(nodes)))}],
+        "scenes": [{"nodes": [k for k in range(len(nodes))
+                              if not any(k in n.get("children", []) for n in nodes)]}],
         "nodes": nodes,
         "cameras": [{"type": "perspective",
                      "perspective": {"yfov": 0.6, "aspectRatio": 1.0, "znear": 0.01}}],
@@ -184,3 +202,27 @@ fade = [(1.0, 1.0, 1.0, k / 255.0) for k in [255, 128, 64, 255]]  # 8-bit alpha 
 model("alpha-blend", [front + (0, {"COLOR_0": fade}), back + (1,)],
       [matte(1, [1.0, 1.0, 1.0, 0.8], alpha={"alphaMode": "BLEND"}), matte(0)],
       [{"source": 1}, {"source": 0}])
+# Instances: one textured quad drawn by three nodes (moved, turned, stretched), and a
+# factor-times-texture quad drawn five times by one node's EXT_mesh_gpu_instancing (its
+# translations, rotations about z and scales; at different depths, not overlapping in one
+# plane), inside a turned parent node.
+def instanced_nodes(add_floats):
+    import math
+    def about_z(a):
+        return [0.0, 0.0, math.sin(a / 2), math.cos(a / 2)]
+    tr = add_floats([(-0.6 + 0.3 * k, -0.55 + 0.05 * k, 0.04 * k) for k in range(5)], "VEC3")
+    rot = add_floats([tuple(about_z(0.35 * k)) for k in range(5)], "VEC4")
+    sc = add_floats([(0.8 + 0.1 * k, 1.2 - 0.1 * k, 1.0) for k in range(5)], "VEC3")
+    return [
+        {"mesh": 0, "translation": [-0.55, 0.45, 0.0]},
+        {"mesh": 0, "translation": [0.1, 0.5, 0.1], "rotation": about_z(0.6)},
+        {"mesh": 0, "translation": [0.65, 0.35, -0.1], "scale": [0.7, 1.3, 1.0]},
+        {"children": [4], "rotation": about_z(-0.15)},
+        {"mesh": 1, "extensions": {"EXT_mesh_gpu_instancing": {
+            "attributes": {"TRANSLATION": tr, "ROTATION": rot, "SCALE": sc}}}},
+    ]
+
+
+model("instanced", [quads([(0, 0)], 0.25, 0.0, 1.0) + (0,), quads([(0, 0)], 0.11, 0.0, 1.0) + (1,)],
+      [matte(0), matte(0, [0.9, 0.55, 0.3, 1.0])], [{"source": 0}],
+      extensions_used=["EXT_mesh_gpu_instancing"], nodes_fn=instanced_nodes)
