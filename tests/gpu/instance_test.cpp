@@ -6,6 +6,7 @@
 #include "support.h"
 
 #include "../bvh/random_scene.h"
+#include "../scene/scene_test_util.h"
 
 #include "cpu/embree_scene.h"
 #include "gpu/ray_tracer.h"
@@ -205,5 +206,44 @@ TEST_CASE("instances: radiosity, ambient occlusion and photon mapping render ins
     scene.integrator = "photon";
     CHECK_BACKENDS_AGREE(test::render_image(Backend::gpu, scene, 1),
                          test::render_image(Backend::embree, scene, 1));
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("instances: 10^4 Stanford bunnies fit as instances and render; flattened, the memory budget refuses them") {
+    std::string path = test::shared_data_path("meshes/bunny.ply");
+    SKIP_WITHOUT(path);
+    Scene scene = load_model_scene(path);
+    REQUIRE(scene.meshes.size() == 1);
+    const size_t bunny = scene.meshes[0].triangle_count();
+    scene.meshes[0].instanced = true;
+    bool placed = true;
+    for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 100; ++j)
+            placed = placed &&
+                     add_instance(scene, 0,
+                                  placement({0.2f * i - 10.0f, 0.0f, 0.2f * j - 10.0f},
+                                            37.0f * (i + j), {0, 1, 0},
+                                            glm::vec3(0.8f + 0.004f * ((i * 7 + j) % 100))));
+    REQUIRE(placed);
+    scene.camera = camera_look_at({0.0f, 6.0f, -14.0f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0}, 50.0f);
+    scene.film.width = 64;
+    scene.film.height = 36;
+    scene.max_depth = 2;
+    CHECK(scene.triangle_count() == 10000 * bunny);
+    FlatScene flat = flatten_scene(scene);
+    // One record per instance beside one copy of the mesh (the README's promise).
+    CHECK(flat.primitives.size() == 10000 + bunny);
+    CHECK(flat.shading.size() == 2 * 10000 + bunny);
+    Image cpu = test::render_image(Backend::embree, scene, 1);
+    Image gpu = test::render_image(Backend::gpu, scene, 1);
+    // Bunnies a pixel or two across: Embree maps the ray into each instance with its own
+    // rounding, which decides a grazing ray or two differently (of 2304).
+    CHECK_BACKENDS_AGREE(gpu, cpu, 5e-5, 2e-4);
+    double sum = 0.0;
+    for (float x : cpu.rgb)
+        sum += x;
+    CHECK(sum > 0.0);
+    InputError e = test::expect_input_error([&] { expand_instances(scene); });
+    CHECK_THAT(e.what(), Catch::Contains("memory budget"));
     CHECK_NO_VALIDATION_MESSAGES();
 }
