@@ -346,6 +346,7 @@ def exr_seeds():
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 UBYTE, USHORT, UINT32, F32 = 5121, 5123, 5125, 5126
+SHORT = 5122
 
 
 class Builder:
@@ -588,6 +589,22 @@ def gltf_seeds():
                    [{"children": [1], "translation": [0, 0, -1]}, {"mesh": 0}, camera_node()])
     del doc["scene"], doc["scenes"]
     seeds["gltf-no-scenes.gltf"] = as_gltf_embedded(doc, b)
+
+    # Instances: a mesh two nodes share (one mirrored), and EXT_mesh_gpu_instancing with
+    # float translations and scales and normalized short rotations.
+    b = Builder()
+    prim = quad(b)
+    tr = b.floats([0, 0, 0, 1, 0, 0, 2, 0.5, 0], "VEC3", 3)
+    sc = b.floats([1, 1, 1, 0.5, 2, 1, 1, 1, 1], "VEC3", 3)
+    rot = b.accessor(b.view(struct.pack("<12h", 0, 0, 0, 32767, 0, 0, 23170, 23170,
+                                        0, 23170, 0, 23170)), SHORT, 3, "VEC4", normalized=True)
+    nodes = [{"mesh": 0, "translation": [0, 0, -1]}, {"mesh": 0, "scale": [-1, 1, 1]},
+             {"mesh": 0, "extensions": {"EXT_mesh_gpu_instancing": {
+                 "attributes": {"TRANSLATION": tr, "ROTATION": rot, "SCALE": sc}}}},
+             camera_node()]
+    doc = gltf_doc(b, [{"primitives": [prim]}], nodes,
+                   {"extensionsUsed": ["EXT_mesh_gpu_instancing"]})
+    seeds["gltf-instances.gltf"] = as_gltf_embedded(doc, b)
     return seeds
 
 

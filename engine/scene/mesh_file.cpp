@@ -12,10 +12,13 @@
 #include <assimp/scene.h>
 
 #include <cctype>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -27,39 +30,259 @@ bool finite(const aiVector3D& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// A PLY file's header, checked before Assimp sees it: "ply", then only format, comment,
-// obj_info, element and property lines up to "end_header", within the first 64 KiB. Debian's
-// Assimp (5.2) loops for ever on a header that never ends (found by fuzz_mesh: a 182-byte
-// file); anything else it is left to refuse.
-void check_ply_header(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return; // the importer reports it
-    std::string head(65536, '\0');
-    head.resize(std::fread(head.data(), 1, head.size(), f));
-    std::fclose(f);
-    size_t pos = 0;
-    for (int line = 1;; ++line) {
-        const size_t end = head.find('\n', pos);
-        if (end == std::string::npos)
-            throw InputError(path, "", line, 0,
-                             "the PLY header has no end_header line (within its first 64 KiB)");
-        std::string text = head.substr(pos, end - pos);
-        if (!text.empty() && text.back() == '\r') text.pop_back();
-        const std::string word = text.substr(0, text.find(' '));
-        if (line == 1) {
-            if (text != "ply") throw InputError(path, "", 1, 1, "a PLY file must begin with 'ply'");
-        } else if (word == "end_header") {
-            return;
-        } else if (word != "format" && word != "comment" && word != "obj_info" &&
-                   word != "element" && word != "property") {
-            throw InputError(path, "", line, 1,
-                             "unexpected PLY header line '" + text.substr(0, 40) +
-                                 "' (expected format, comment, obj_info, element, property or "
-                                 "end_header)");
+// A PLY file checked before Assimp sees it. The header: "ply", then only format, comment,
+// obj_info, element and property lines up to "end_header", within the first 64 KiB (Debian's
+// Assimp 5.2 loops for ever on a header that never ends: found by fuzz_mesh, a 182-byte
+// file). The body: every element row there (a file that declares 10^9 vertices in 2 KB is
+// refused here), and every index of a face's vertex list below the vertex count (Assimp's
+// PLY reader copies the vertices that faces name without checking the names). ASCII and
+// both binary byte orders; what Assimp refuses anyway is left to it.
+class PlyCheck {
+  public:
+    explicit PlyCheck(const std::string& path) : path_(path) {}
+
+    void run() {
+        std::FILE* f = std::fopen(path_.c_str(), "rb");
+        if (!f) return; // the importer reports it
+        std::string head(65536, '\0');
+        head.resize(std::fread(head.data(), 1, head.size(), f));
+        size_t pos = 0;
+        int line = 1;
+        for (;; ++line) {
+            const size_t end = head.find('\n', pos);
+            if (end == std::string::npos) {
+                std::fclose(f);
+                throw InputError(path_, "", line, 0,
+                                 "the PLY header has no end_header line (within its first 64 KiB)");
+            }
+            std::string text = head.substr(pos, end - pos);
+            if (!text.empty() && text.back() == '\r') text.pop_back();
+            pos = end + 1;
+            const std::string word = text.substr(0, text.find(' '));
+            if (line == 1) {
+                if (text != "ply") fail(1, "a PLY file must begin with 'ply'");
+            } else if (word == "end_header") {
+                break;
+            } else if (word == "format" || word == "element" || word == "property") {
+                header_line(text, line);
+            } else if (word != "comment" && word != "obj_info") {
+                fail(line, "unexpected PLY header line '" + text.substr(0, 40) +
+                               "' (expected format, comment, obj_info, element, property or "
+                               "end_header)");
+            }
         }
-        pos = end + 1;
+        // The body: the rest of the file.
+        std::string body = head.substr(pos);
+        char buffer[65536];
+        for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;)
+            body.append(buffer, n);
+        std::fclose(f);
+        if (format_.empty()) return; // Assimp refuses a file without a format
+        body_line_ = line + 1;
+        if (format_ == "ascii")
+            check_ascii(body);
+        else if (format_ == "binary_little_endian" || format_ == "binary_big_endian")
+            check_binary(body, format_ == "binary_big_endian");
     }
-}
+
+  private:
+    struct Property {
+        std::string name;
+        int size = 0;       // bytes of a scalar, or of a list's items
+        int count_size = 0; // > 0: a list, whose length has this many bytes
+        bool is_float = false;
+        bool is_signed = false;
+    };
+    struct Element {
+        std::string name;
+        uint64_t count = 0;
+        std::vector<Property> properties;
+    };
+
+    [[noreturn]] void fail(int line, const std::string& message) const {
+        throw InputError(path_, "", line, 0, message);
+    }
+
+    static bool type_of(const std::string& t, Property& p, bool count) {
+        static const std::map<std::string, std::pair<int, int>> types = {
+            // bytes, kind (0 unsigned, 1 signed, 2 float)
+            {"char", {1, 1}},   {"int8", {1, 1}},     {"uchar", {1, 0}},  {"uint8", {1, 0}},
+            {"short", {2, 1}},  {"int16", {2, 1}},    {"ushort", {2, 0}}, {"uint16", {2, 0}},
+            {"int", {4, 1}},    {"int32", {4, 1}},    {"uint", {4, 0}},   {"uint32", {4, 0}},
+            {"float", {4, 2}},  {"float32", {4, 2}},  {"double", {8, 2}}, {"float64", {8, 2}}};
+        auto it = types.find(t);
+        if (it == types.end()) return false;
+        if (count) {
+            p.count_size = it->second.first;
+        } else {
+            p.size = it->second.first;
+            p.is_float = it->second.second == 2;
+            p.is_signed = it->second.second == 1;
+        }
+        return true;
+    }
+
+    void header_line(const std::string& text, int line) {
+        std::vector<std::string> w;
+        for (size_t i = 0; i < text.size();) {
+            size_t j = text.find(' ', i);
+            if (j == std::string::npos) j = text.size();
+            if (j > i) w.push_back(text.substr(i, j - i));
+            i = j + 1;
+        }
+        if (w[0] == "format") {
+            if (w.size() >= 2) format_ = w[1];
+        } else if (w[0] == "element") {
+            if (w.size() != 3) fail(line, "expected 'element NAME COUNT'");
+            Element e;
+            e.name = w[1];
+            char* end = nullptr;
+            e.count = std::strtoull(w[2].c_str(), &end, 10);
+            if (w[2].empty() || *end != '\0' || w[2][0] == '-')
+                fail(line, "element '" + w[1] + "' has no count");
+            elements_.push_back(e);
+        } else { // property
+            if (elements_.empty()) fail(line, "a property before any element");
+            Property p;
+            bool ok = w.size() == 3 ? type_of(w[1], p, false)
+                      : w.size() == 5 && w[1] == "list"
+                          ? type_of(w[2], p, true) && type_of(w[3], p, false) && !p.is_float
+                          : false;
+            if (!ok) fail(line, "unknown PLY property '" + text.substr(0, 60) + "'");
+            p.name = w.back();
+            if (p.count_size > 0 && p.is_float) fail(line, "a list's length must be an integer");
+            elements_.back().properties.push_back(p);
+        }
+    }
+
+    uint64_t vertex_count() const {
+        for (const Element& e : elements_)
+            if (e.name == "vertex") return e.count;
+        return 0;
+    }
+
+    static bool is_index_list(const Element& e, const Property& p) {
+        return e.name == "face" && p.count_size > 0 &&
+               (p.name == "vertex_indices" || p.name == "vertex_index");
+    }
+
+    void check_index(double index, const Element& e, uint64_t row, int line) const {
+        if (!(index >= 0.0) || index >= double(vertex_count()))
+            fail(line, "PLY " + e.name + " " + std::to_string(row) + " names vertex " +
+                           std::to_string(int64_t(index)) + ", but there are " +
+                           std::to_string(vertex_count()) + " vertices");
+    }
+
+    // One row a line, as Assimp reads them, with exactly the values its properties need.
+    void check_ascii(const std::string& body) const {
+        size_t pos = 0;
+        int line = body_line_ - 1;
+        for (const Element& e : elements_)
+            for (uint64_t row = 0; row < e.count; ++row) {
+                std::vector<std::string> values;
+                while (values.empty()) { // (blank lines hold no row)
+                    if (pos >= body.size())
+                        fail(line, "the PLY body ends in " + e.name + " " + std::to_string(row) +
+                                       " of the " + std::to_string(e.count) +
+                                       " its header declares");
+                    size_t end = body.find('\n', pos);
+                    if (end == std::string::npos) end = body.size();
+                    ++line;
+                    for (size_t i = pos; i < end;) {
+                        while (i < end && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+                        size_t j = i;
+                        while (j < end && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
+                        if (j > i) values.push_back(body.substr(i, j - i));
+                        i = j;
+                    }
+                    pos = end + 1;
+                }
+                size_t k = 0;
+                auto next = [&]() -> const std::string& {
+                    if (k >= values.size())
+                        fail(line, "PLY " + e.name + " " + std::to_string(row) + " has " +
+                                       std::to_string(values.size()) +
+                                       " values, fewer than its properties need");
+                    return values[k++];
+                };
+                for (const Property& p : e.properties) {
+                    if (p.count_size == 0) {
+                        next();
+                        continue;
+                    }
+                    const double n = std::strtod(next().c_str(), nullptr);
+                    if (!(n >= 0.0) || n > double(values.size()))
+                        fail(line, "PLY " + e.name + " " + std::to_string(row) +
+                                       " has a list of " + next_count(n) + " items in a line of " +
+                                       std::to_string(values.size()) + " values");
+                    for (int64_t i = 0; i < int64_t(n); ++i) {
+                        const double v = std::strtod(next().c_str(), nullptr);
+                        if (is_index_list(e, p)) check_index(v, e, row, line);
+                    }
+                }
+                if (k != values.size())
+                    fail(line, "PLY " + e.name + " " + std::to_string(row) + " has " +
+                                   std::to_string(values.size()) + " values where its properties need " +
+                                   std::to_string(k));
+            }
+    }
+
+    static std::string next_count(double n) {
+        return std::isfinite(n) ? std::to_string(int64_t(n)) : std::string("non-finite");
+    }
+
+    void check_binary(const std::string& body, bool big_endian) const {
+        size_t pos = 0;
+        auto read = [&](const Element& e, uint64_t row, int size, bool is_float,
+                        bool is_signed) -> double {
+            if (body.size() - pos < size_t(size))
+                throw InputError(path_, "", 0, 0,
+                                 "the PLY body ends in " + e.name + " " + std::to_string(row) +
+                                     " of the " + std::to_string(e.count) +
+                                     " its header declares (at byte " + std::to_string(pos) + " of the body)");
+            unsigned char b[8];
+            for (int k = 0; k < size; ++k)
+                b[k] = static_cast<unsigned char>(body[pos + size_t(big_endian ? size - 1 - k : k)]);
+            pos += size_t(size);
+            uint64_t u = 0;
+            for (int k = size - 1; k >= 0; --k)
+                u = (u << 8) | b[k];
+            if (is_float) {
+                if (size == 4) {
+                    float x;
+                    uint32_t v = uint32_t(u);
+                    std::memcpy(&x, &v, 4);
+                    return x;
+                }
+                double x;
+                std::memcpy(&x, &u, 8);
+                return x;
+            }
+            if (is_signed && size < 8 && (u >> (8 * size - 1)) != 0) return double(int64_t(u) - (int64_t(1) << (8 * size)));
+            return double(u);
+        };
+        for (const Element& e : elements_)
+            for (uint64_t row = 0; row < e.count; ++row)
+                for (const Property& p : e.properties) {
+                    if (p.count_size == 0) {
+                        read(e, row, p.size, p.is_float, p.is_signed);
+                        continue;
+                    }
+                    const double n = read(e, row, p.count_size, false, false);
+                    for (int64_t k = 0; k < int64_t(n); ++k) {
+                        const double index = read(e, row, p.size, p.is_float, p.is_signed);
+                        if (is_index_list(e, p)) check_index(index, e, row, 0);
+                    }
+                }
+    }
+
+    const std::string& path_;
+    std::string format_;
+    std::vector<Element> elements_;
+    int body_line_ = 0;
+};
+
+void check_ply(const std::string& path) { PlyCheck(path).run(); }
 
 class MeshImporter {
   public:
@@ -75,7 +298,7 @@ class MeshImporter {
         std::string ext = fs::path(path_).extension().string();
         for (char& c : ext)
             c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (ext == ".ply") check_ply_header(path_);
+        if (ext == ".ply") check_ply(path_);
         Assimp::Importer importer;
         // No post-processing: Assimp's steps (ValidateDataStructure, SortByPType) read the
         // vertices that faces name before anything checks the names, and a PLY face naming

@@ -310,11 +310,12 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
     CHECK_THAT(error_of("garbage.stl", std::string(200, '\x7f')).what(),
                Catch::Contains("garbage.stl"));
     // A PLY header that never ends made Assimp loop for ever (fuzz_mesh found it; the input
-    // is in fuzz/regressions/mesh/); the header is checked first, naming the line.
+    // is in fuzz/regressions/mesh/); the header is checked first, naming the line (its first
+    // fault is a property line of no known type).
     const std::string hang = test::read_file(test::source_path("fuzz/regressions/mesh/ply-header-without-end.ply"));
     InputError e = error_of("hang.ply", hang);
-    CHECK(e.line == 8);
-    CHECK_THAT(e.what_is_wrong, Catch::Contains("unexpected PLY header line 'facet normal 0 0 1'"));
+    CHECK(e.line == 7);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("unknown PLY property 'property float nsolid tri'"));
     // A face naming a vertex past its element's count ended the process with a bus error in
     // Assimp's post-processing, which Lantern no longer asks for (fuzz_mesh found it). It
     // must load, or be an InputError.
@@ -327,4 +328,71 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
     e = error_of("endless.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
     CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY header has no end_header line"));
     CHECK(e.line == 5);
+}
+
+TEST_CASE("mesh files: a PLY body is checked before Assimp reads it (rows, lists, vertex names)") {
+    using lantern::test::expect_input_error;
+    const std::string dir = test::temp_dir("ply-body");
+    auto error_of = [&](const std::string& name, const std::string& bytes) {
+        test::write_file(dir + "/" + name, bytes);
+        return expect_input_error([&] { load_scene_file(dir + "/" + name); });
+    };
+    const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\nend_header\n";
+    const std::string verts = "0 0 0\n1 0 0\n0 1 0\n";
+    // A face naming a vertex past the three there are.
+    InputError e = error_of("past.ply", head + verts + "3 0 1 3\n");
+    CHECK(e.line == 13);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("PLY face 0 names vertex 3, but there are 3 vertices"));
+    e = error_of("negative.ply", head + verts + "3 0 -1 2\n");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("names vertex -1"));
+    // Rows one a line, with the values their properties need.
+    e = error_of("short.ply", head + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n");
+    CHECK(e.line == 11);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("fewer than its properties need"));
+    e = error_of("long.ply", head + verts + "3 0 1 2 7\n");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("5 values where its properties need 4"));
+    e = error_of("missing.ply", head + verts);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY body ends in face 0 of the 1"));
+    // The regression fuzz_mesh found: more vertex rows than declared, read as faces.
+    e = error_of("regression.ply", test::read_file(test::source_path(
+                                       "fuzz/regressions/mesh/ply-face-past-the-vertices.ply")));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("PLY face 0"));
+    // Binary, both byte orders: a name past the vertices, and a body cut short.
+    auto binary = [&](bool big, uint32_t name) {
+        std::string b = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                        " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                        "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+        auto put32 = [&](uint32_t v) {
+            for (int k = 0; k < 4; ++k)
+                b.push_back(char(big ? (v >> (24 - 8 * k)) & 0xff : (v >> (8 * k)) & 0xff));
+        };
+        const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        for (float f : xyz) {
+            uint32_t u;
+            std::memcpy(&u, &f, 4);
+            put32(u);
+        }
+        b.push_back(char(3));
+        put32(0);
+        put32(1);
+        put32(name);
+        return b;
+    };
+    for (bool big : {false, true}) {
+        INFO((big ? "big" : "little") << " endian");
+        CHECK(load_scene_file((test::write_file(dir + "/ok.ply", binary(big, 2)), dir + "/ok.ply"))
+                  .triangle_count() == 1);
+        e = error_of("bin-past.ply", binary(big, 7));
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("PLY face 0 names vertex 7"));
+        std::string cut = binary(big, 2);
+        cut.resize(cut.size() - 2);
+        e = error_of("bin-cut.ply", cut);
+        CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY body ends in face 0"));
+    }
+    // 10^9 vertices declared in a few bytes: refused at once.
+    e = error_of("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                             "property float x\nend_header\n\x01\x02\x03\x04");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY body ends in vertex 1 of the 1000000000"));
 }

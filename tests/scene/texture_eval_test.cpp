@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include <glm/gtc/constants.hpp>
+
 using namespace lantern;
 using namespace lantern::shader;
 
@@ -381,6 +383,36 @@ TEST_CASE("texture eval: normal maps tilt the normal in the uv frame", "[texture
     // At a pole there is no uv frame; the tilt keeps its size in some tangent direction.
     glm::vec3 pole = mapped(3u, 1.0f, ball, 2u, glm::vec3(0, 1, 0), glm::vec3(5, 2, 0));
     CHECK(glm::dot(pole, glm::vec3(0, 1, 0)) == Approx(1.0f / std::sqrt(1.25f)));
+}
+
+TEST_CASE("texture eval: a normal map's tangent frame turns with its uv transform", "[textures][eval]") {
+    // The map tilts towards its image's +u; turned a quarter (u' = v, v' = -u:
+    // KHR_texture_transform rotation pi/2), +u' runs along the quad's +v, here +y. Scaled,
+    // the axes keep their directions.
+    Texture tilt;
+    tilt.kind = TextureKind::image;
+    tilt.width = tilt.height = 1;
+    tilt.texels = {glm::vec4(1.0f, 0.5f, 0.5f, 1.0f)};
+    Texture turned = tilt, stretched = tilt, turned_up = tilt;
+    uv_transform_from_trs(glm::vec2(0.3f, 0.1f), glm::half_pi<float>(), glm::vec2(1.0f), turned);
+    uv_transform_from_trs(glm::vec2(0.0f), 0.0f, glm::vec2(3.0f, 0.5f), stretched);
+    turned_up.texels = {glm::vec4(0.5f, 1.0f, 0.5f, 1.0f)};
+    uv_transform_from_trs(glm::vec2(0.0f), glm::half_pi<float>(), glm::vec2(1.0f), turned_up);
+    Scene s = scene_with({tilt, turned, stretched, turned_up});
+    FlatScene flat = flatten_scene(s);
+    TextureContext ctx = context(flat);
+    const glm::vec3 n(0, 0, 1), p(0.6f, 0.3f, 0.0f);
+    TextureContext::TexCoords uv = ctx.unfiltered_texcoords(glm::vec4(0.6f, 0.3f, 0.6f, 0.3f));
+    auto mapped = [&](uint32_t texture) {
+        GpuMaterial with = flat.materials[0];
+        with.textures.z = glm::uintBitsToFloat(texture);
+        return ctx.apply_normal_map(with, n, flat.primitives[0], 0u, uv, p);
+    };
+    check_near(mapped(0u), glm::vec3(1, 0, 0));
+    check_near(mapped(1u), glm::vec3(0, 1, 0));
+    check_near(mapped(2u), glm::vec3(1, 0, 0));
+    // The map's +y (up the image, decreasing v') turned: -v' = u, here +x.
+    check_near(mapped(3u), glm::vec3(1, 0, 0));
 }
 
 TEST_CASE("texture eval: resolve_material applies the textures", "[textures][eval]") {

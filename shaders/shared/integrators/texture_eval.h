@@ -333,9 +333,10 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, uint set, vec
 
 // The material's normal map applied to shading_normal: the texel's rgb in [0, 1] is a
 // tangent-space normal 2·rgb − 1, its x and y multiplied by the normal scale (as glTF
-// does). The tangent is dP/du (of the coordinates the map reads) made orthogonal to the
-// normal; the map's +y points towards decreasing v (up in the image, glTF's convention),
-// whatever the handedness of the uvs.
+// does). The tangent is dP/du (of the coordinates the map reads, after its uv transform, so
+// that a rotated map tilts along the image's turned axes) made orthogonal to the normal; the
+// map's +y points towards decreasing v (up in the image, glTF's convention), whatever the
+// handedness of the uvs.
 INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim, uint global_id,
                              TexCoords uvs, vec3 p) {
     uint id = floatBitsToUint(m.textures.z);
@@ -349,6 +350,18 @@ INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive pr
     vec3 t = vec3(0.0f);
     vec3 b = vec3(0.0f);
     bool frame = surface_derivatives(prim, global_id, set, p, dpdu, dpdv);
+    // An image read through a uv transform (KHR_texture_transform) tilts along the image's
+    // axes: the derivatives by the transformed coordinates, dP/duv' = dP/duv · M^-1.
+    if (frame && floatBitsToUint(textures[id].info.x) == TEXTURE_IMAGE) {
+        vec4 mt = textures[id].color_a; // M column-major: (m00, m10, m01, m11)
+        float det = mt.x * mt.w - mt.z * mt.y;
+        if (abs(det) > 1e-12f) {
+            vec3 du = (mt.w * dpdu - mt.y * dpdv) / det;
+            vec3 dv = (mt.x * dpdv - mt.z * dpdu) / det;
+            dpdu = du;
+            dpdv = dv;
+        }
+    }
     if (frame) {
         t = dpdu - n * dot(n, dpdu);
         float len = length(t);
