@@ -209,7 +209,7 @@ TEST_CASE("instances: radiosity, ambient occlusion and photon mapping render ins
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
-TEST_CASE("instances: 10^4 Stanford bunnies fit as instances and render; flattened, the memory budget refuses them") {
+TEST_CASE("instances: 10^4 Stanford bunnies fit as instances and render, and flattened the memory budget refuses them") {
     std::string path = test::shared_data_path("meshes/bunny.ply");
     SKIP_WITHOUT(path);
     Scene scene = load_model_scene(path);
