@@ -11,19 +11,21 @@
 namespace lantern::gpu {
 
 std::string scene_features_glsl(const FlatScene& flat) {
+    auto flag = [](bool on) { return std::string(on ? "1" : "0"); };
     return "// The features of this scene (engine/gpu/scene_kernel.cpp).\n"
-           "#define SCENE_ALPHA_TESTED " +
-           std::string(flat.alpha_tested ? "1" : "0") +
-           "\n"
-           "#define SCENE_INSTANCED " +
-           std::string(flat.instances.empty() ? "0" : "1") + "\n";
+           "#ifndef LANTERN_SCENE_FEATURES\n"
+           "#define LANTERN_SCENE_FEATURES\n"
+           "#define SCENE_ALPHA_TESTED " + flag(flat.alpha_tested) + "\n"
+           "#define SCENE_INSTANCED " + flag(!flat.instances.empty()) + "\n"
+           "#define SCENE_LAYERED_MATERIALS " + flag(flat.layered_materials) + "\n"
+           "#endif\n";
 }
 
 std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf) {
     std::vector<vk::ShaderFile> files;
     if (with_sdf && !flat.sdf_objects.empty())
         files.push_back({sdf::kGeneratedInclude, sdf::scene_glsl(flat.sdf_objects)});
-    if (flat.alpha_tested || !flat.instances.empty())
+    if (flat.alpha_tested || !flat.instances.empty() || flat.layered_materials)
         files.push_back({kSceneFeaturesInclude, scene_features_glsl(flat)});
     return files;
 }

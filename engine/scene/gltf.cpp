@@ -205,7 +205,8 @@ class Importer {
         static const std::set<std::string> implemented = {
             "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
             "KHR_materials_transmission", "KHR_materials_unlit", "KHR_materials_volume",
-            "KHR_texture_transform", "EXT_mesh_gpu_instancing"};
+            "KHR_texture_transform", "EXT_mesh_gpu_instancing", "KHR_materials_clearcoat",
+            "KHR_materials_specular", "KHR_materials_sheen"};
         auto list = [](const std::set<std::string>& names) {
             std::string out;
             for (const std::string& n : names)
@@ -757,6 +758,57 @@ class Importer {
         return x;
     }
 
+    // An RGB factor of a material extension, each component in [0, max].
+    glm::vec3 extension_color(const tinygltf::Material& src, const char* extension, const char* key,
+                              glm::vec3 fallback, double max, const std::string& where) const {
+        auto ext = src.extensions.find(extension);
+        if (ext == src.extensions.end() || !ext->second.IsObject() || !ext->second.Has(key))
+            return fallback;
+        const tinygltf::Value& c = ext->second.Get(key);
+        const std::string at = where + ".extensions." + extension + "." + key;
+        if (!c.IsArray() || c.ArrayLen() != 3) fail(at, "expected an array of 3 numbers");
+        glm::vec3 out;
+        for (int k = 0; k < 3; ++k) {
+            double x = c.Get(k).IsNumber() ? c.Get(k).GetNumberAsDouble() : std::nan("");
+            if (!std::isfinite(x) || x < 0.0 || x > max)
+                fail(at, "expected numbers in [0, " + std::to_string(max) + "]");
+            out[k] = float(x);
+        }
+        return out;
+    }
+
+    // KHR_materials_specular, _clearcoat and _sheen: their factors (metal_rough's layers,
+    // shared/math/bsdf.h). Their textures are not read: one warning names them.
+    void read_layers(const tinygltf::Material& src, const std::string& where, Material& m) const {
+        m.specular = float(extension_number(src, "KHR_materials_specular", "specularFactor", 1.0,
+                                            0.0, 1.0, where));
+        m.specular_color = extension_color(src, "KHR_materials_specular", "specularColorFactor",
+                                           glm::vec3(1.0f), 1e30, where);
+        m.clearcoat = float(extension_number(src, "KHR_materials_clearcoat", "clearcoatFactor",
+                                             0.0, 0.0, 1.0, where));
+        m.clearcoat_roughness = float(extension_number(
+            src, "KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0, 0.0, 1.0, where));
+        m.sheen_color = extension_color(src, "KHR_materials_sheen", "sheenColorFactor",
+                                        glm::vec3(0.0f), 1.0, where);
+        m.sheen_roughness = float(extension_number(src, "KHR_materials_sheen",
+                                                   "sheenRoughnessFactor", 0.0, 0.0, 1.0, where));
+        std::string textures;
+        for (const auto& [ext, keys] :
+             {std::pair<const char*, std::vector<const char*>>{
+                  "KHR_materials_clearcoat",
+                  {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
+              {"KHR_materials_specular", {"specularTexture", "specularColorTexture"}},
+              {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}}}) {
+            auto e = src.extensions.find(ext);
+            if (e == src.extensions.end() || !e->second.IsObject()) continue;
+            for (const char* key : keys)
+                if (e->second.Has(key)) textures += std::string(textures.empty() ? "" : ", ") + key;
+        }
+        if (!textures.empty())
+            warn_(where + ": ignoring " + textures + " (the extensions' factors are used; their "
+                  "textures are not implemented)");
+    }
+
     // The sampler of texture `index` (repeat, bilinear and mip-mapped when it has none):
     // glTF's wrapS and wrapT, magFilter nearest or linear, and whether minFilter asks for
     // mip-maps.
@@ -943,6 +995,7 @@ class Importer {
             ior = std::clamp(ior, 1.0, 4.0);
         }
         m.ior = float(ior);
+        read_layers(src, where, m);
         m.transmission = float(extension_number(src, "KHR_materials_transmission",
                                                 "transmissionFactor", 0.0, 0.0, 1.0, where));
         // Mostly transmissive materials are glass (tinted by the base colour, as rough as

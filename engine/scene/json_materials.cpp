@@ -86,9 +86,22 @@ void read_materials(const JsonField& field, Scene& scene) {
             m.expect_keys({"type", "albedo", "emission", "two_sided", "base_color_texture",
                            "emission_texture", "normal_texture", "normal_scale",
                            "alpha_mode", "opacity", "alpha_cutoff", "roughness",
-                           "metallic", "ior", "transmission", "anisotropy", "metal_rough_texture"});
+                           "metallic", "ior", "transmission", "anisotropy", "metal_rough_texture",
+                           "specular", "specular_color", "clearcoat", "clearcoat_roughness",
+                           "sheen_color", "sheen_roughness"});
             material.type = MaterialType::metal_rough;
             read_roughness_and_ior(m, material);
+            // glTF's KHR_materials_specular, _clearcoat and _sheen (shared/math/bsdf.h).
+            if (auto f = m.find("specular")) material.specular = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("specular_color"))
+                material.specular_color = f->as_vec3_range(0.0f, 1e30f);
+            if (auto f = m.find("clearcoat")) material.clearcoat = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("clearcoat_roughness"))
+                material.clearcoat_roughness = f->as_float_range(0.0f, 1.0f);
+            if (auto f = m.find("sheen_color"))
+                material.sheen_color = f->as_vec3_range(0.0f, 1.0f);
+            if (auto f = m.find("sheen_roughness"))
+                material.sheen_roughness = f->as_float_range(0.0f, 1.0f);
             if (auto f = m.find("metallic")) material.metallic = f->as_float_range(0.0f, 1.0f);
             if (auto f = m.find("transmission"))
                 material.transmission = f->as_float_range(0.0f, 1.0f);

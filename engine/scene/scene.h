@@ -73,7 +73,17 @@ struct Material {
                                // or the bitangent (< 0)
     float phong_exponent = 32.0f;
     float phong_ks = 0.5f; // weight of the Phong lobe
+    // Phong's specular colour; metal_rough: glTF KHR_materials_specular's specularColorFactor
+    // (the dielectric F0 is ((ior - 1) / (ior + 1))^2 times it, at most 1).
     glm::vec3 specular_color{1.0f};
+    // metal_rough only: KHR_materials_specular's specularFactor (the dielectric specular
+    // reflection's strength), KHR_materials_clearcoat (a GGX coat of F0 0.04 over the rest)
+    // and KHR_materials_sheen (the Charlie sheen lobe over the base).
+    float specular = 1.0f;
+    float clearcoat = 0.0f;
+    float clearcoat_roughness = 0.0f;
+    glm::vec3 sheen_color{0.0f};
+    float sheen_roughness = 0.0f;
     glm::vec3 gooch_cool{0.0f, 0.0f, 0.6f};
     glm::vec3 gooch_warm{0.6f, 0.0f, 0.0f};
     float gooch_alpha = 0.3f; // the notes' DiffuseCool: how much albedo the cool colour takes

@@ -24,6 +24,28 @@ GpuMaterial make_material(uint type, vec3 base, float roughness, float metallic 
     m.gooch_cool = vec4(0.0f, 0.0f, 0.6f, 0.3f);
     m.gooch_warm = vec4(0.6f, 0.0f, 0.0f, 0.3f);
     m.textures = vec4(uintBitsToFloat(NO_TEXTURE));
+    m.alpha = vec4(1.0f, 0.5f, 0.0f, 0.0f);
+    m.volume = vec4(0.0f);
+    m.coat = vec4(0.0f);
+    m.sheen = vec4(0.0f);
+    return m;
+}
+
+// metal_rough with glTF's layers: a clearcoat, a sheen, KHR_materials_specular.
+GpuMaterial coated(float coat, float coat_roughness) {
+    GpuMaterial m = make_material(MATERIAL_METAL_ROUGH, vec3(0.6f, 0.3f, 0.2f), 0.6f);
+    m.coat = vec4(coat, coat_roughness, 0.0f, 0.0f);
+    return m;
+}
+GpuMaterial sheened(vec3 colour, float roughness) {
+    GpuMaterial m = make_material(MATERIAL_METAL_ROUGH, vec3(0.3f, 0.3f, 0.6f), 0.7f);
+    m.sheen = vec4(colour, roughness);
+    return m;
+}
+GpuMaterial specular(float factor, vec3 colour, float ior) {
+    GpuMaterial m = make_material(MATERIAL_METAL_ROUGH, vec3(0.5f), 0.3f);
+    m.specular_color = vec4(colour, factor);
+    m.params.z = ior;
     return m;
 }
 
@@ -40,6 +62,15 @@ std::vector<Case> cases() {
         {"metal_rough metal", make_material(MATERIAL_METAL_ROUGH, vec3(0.95f, 0.7f, 0.3f), 0.3f, 1.0f)},
         {"metal_rough anisotropic", make_material(MATERIAL_METAL_ROUGH, vec3(0.9f), 0.5f, 1.0f, 0.8f)},
         {"rough glass", make_material(MATERIAL_GLASS, vec3(1.0f), 0.4f)},
+        {"metal_rough clearcoat", coated(1.0f, 0.3f)}, // (sharper lobes outrun the bins)
+        {"metal_rough sheen", sheened(vec3(0.9f, 0.7f, 0.5f), 0.4f)},
+        {"metal_rough specular", specular(0.6f, vec3(1.0f, 0.6f, 0.4f), 1.8f)},
+        {"metal_rough every layer", [] {
+             GpuMaterial m = sheened(vec3(0.5f), 0.8f);
+             m.coat = vec4(0.7f, 0.3f, 0.0f, 0.0f);
+             m.specular_color = vec4(0.8f, 1.0f, 0.9f, 0.8f);
+             return m;
+         }()},
     };
 }
 
@@ -220,4 +251,71 @@ TEST_CASE("Gooch shading goes from cool to warm with the light") {
     CHECK(lit.x > unlit.x);  // warm = red
     CHECK(unlit.z > lit.z);  // cool = blue
     CHECK(unlit.z == Approx(std::min(0.6f + 0.3f * 0.5f, 1.0f)).margin(1e-3));
+}
+
+// Directional albedo by quadrature over the hemisphere (midpoint, fine in theta).
+double quadrature_albedo(const GpuMaterial& m, vec3 wo) {
+    const int nt = 1200, np = 400;
+    double sum = 0.0;
+    for (int i = 0; i < nt; ++i) {
+        double th = 0.5 * PI * (i + 0.5) / nt;
+        for (int j = 0; j < np; ++j) {
+            double ph = TWO_PI * (j + 0.5) / np;
+            vec3 wi(float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)), float(std::cos(th)));
+            sum += bsdf_eval(m, vec3(0.0f, 0.0f, 1.0f), wo, wi).y * std::sin(th);
+        }
+    }
+    return sum * (0.5 * PI / nt) * (TWO_PI / np);
+}
+
+TEST_CASE("glTF layers: a clearcoat over black reflects as a bare dielectric of its roughness") {
+    // Over a black, specular-free base only the coat reflects: GGX with Schlick's F0 0.04
+    // (ior 1.5), which is what a bare dielectric metal_rough of the coat's roughness is.
+    for (float r : {0.15f, 0.4f}) {
+        GpuMaterial coat = coated(1.0f, r);
+        coat.base_color = vec4(vec3(0.0f), coat.base_color.w);
+        coat.specular_color = vec4(1.0f, 1.0f, 1.0f, 0.0f);
+        GpuMaterial bare = make_material(MATERIAL_METAL_ROUGH, vec3(0.0f), r);
+        for (float theta : {0.0f, 60.0f}) {
+            INFO("roughness " << r << " at " << theta << " degrees");
+            const double e = quadrature_albedo(bare, incident(theta));
+            CHECK(quadrature_albedo(coat, incident(theta)) == Approx(e).epsilon(1e-4));
+            coat.coat.x = 0.5f; // half a coat reflects half as much
+            CHECK(quadrature_albedo(coat, incident(theta)) == Approx(0.5 * e).epsilon(1e-4));
+            coat.coat.x = 1.0f;
+            // (and about Schlick's 0.04 at normal incidence)
+            if (theta == 0.0f && r < 0.2f) CHECK(e == Approx(0.04).epsilon(0.02));
+        }
+    }
+}
+
+TEST_CASE("glTF layers: the sheen's albedo table is the sheen lobe's directional albedo") {
+    for (float r : {0.2f, 0.4667f, 0.8f, 1.0f})
+        for (float mu : {0.2f, 0.4667f, 0.8667f, 1.0f}) {
+            GpuMaterial m = sheened(vec3(1.0f), r);
+            m.base_color = vec4(vec3(0.0f), m.base_color.w);
+            m.specular_color = vec4(1.0f, 1.0f, 1.0f, 0.0f);
+            vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+            // (What is under the sheen is black: this is the lobe alone.)
+            double e = quadrature_albedo(m, wo);
+            INFO("roughness " << r << ", cos " << mu << ": quadrature " << e << ", table "
+                              << sheen_albedo(mu, r));
+            CHECK(sheen_albedo(mu, r) == Approx(e).epsilon(0.03).margin(0.002));
+        }
+}
+
+TEST_CASE("glTF layers: KHR_materials_specular scales and tints the dielectric reflection") {
+    // A black dielectric at normal incidence reflects its F0 (less a little shadowing):
+    // ((ior - 1) / (ior + 1))^2 x colour x factor, what green has here, against glTF's
+    // default 0.04 (ior 1.5) measured the same way.
+    auto black = [](GpuMaterial m) {
+        m.base_color = vec4(vec3(0.0f), m.base_color.w);
+        m.params.x = 0.2f;
+        return m;
+    };
+    const double plain = quadrature_albedo(black(specular(1.0f, vec3(1.0f), 1.5f)), incident(0.0f));
+    CHECK(plain == Approx(0.04).epsilon(0.02));
+    const double tinted =
+        quadrature_albedo(black(specular(0.5f, vec3(1.0f, 2.0f, 0.5f), 2.0f)), incident(0.0f));
+    CHECK(tinted / plain == Approx((2.0 / 9.0 * 0.5) / 0.04).epsilon(0.01));
 }

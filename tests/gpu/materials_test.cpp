@@ -153,3 +153,27 @@ TEST_CASE("a sky with a sun: GPU agrees with Embree, and NEE finds the sun") {
     CHECK(brightest > 2.0f);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("glTF's clearcoat, sheen and specular layers: GPU agrees with Embree, and they show") {
+    // The layers compile into the kernels of the scenes that have them
+    // (SCENE_LAYERED_MATERIALS); Embree always evaluates them.
+    std::string text = kMixedScene;
+    const std::string gold = R"("gold": { "type": "metal_rough", "albedo": [1.0, 0.78, 0.34], "metallic": 1, "roughness": 0.3 })";
+    const std::string layered = R"("gold": { "type": "metal_rough", "albedo": [0.6, 0.1, 0.1], "roughness": 0.5, "clearcoat": 1, "clearcoat_roughness": 0.05, "sheen_color": [0.3, 0.9, 0.3], "sheen_roughness": 0.5, "specular": 0.5, "specular_color": [1, 0.5, 0.5] })";
+    REQUIRE(text.find(gold) != std::string::npos);
+    text.replace(text.find(gold), gold.size(), layered);
+    Scene scene = load_scene_json(text, "layered", ".");
+    Image gpu = test::render_image(Backend::gpu, scene, 16);
+    Image cpu = test::render_image(Backend::embree, scene, 16);
+    CHECK_BACKENDS_AGREE(gpu, cpu);
+    // Without its layers the sphere looks different.
+    for (Material& m : scene.materials)
+        if (m.clearcoat > 0.0f) {
+            m.clearcoat = 0.0f;
+            m.sheen_color = glm::vec3(0.0f);
+        }
+    const double difference = test::backends_agree(cpu, test::render_image(Backend::embree, scene, 16)).relative_mse;
+    INFO("relative MSE against the bare sphere: " << difference);
+    CHECK(difference > 1e-3);
+    CHECK_NO_VALIDATION_MESSAGES();
+}

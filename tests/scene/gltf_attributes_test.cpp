@@ -200,3 +200,36 @@ TEST_CASE("gltf: KHR_materials_volume attenuates inside thick glass, and KHR_mat
     CHECK(u.albedo == glm::vec3(0.0f));
     CHECK(u.emission == glm::vec3(1.0f, 0.5f, 0.25f)); // the base colour factor
 }
+
+TEST_CASE("gltf: KHR_materials_clearcoat, _sheen and _specular factors are read, their textures warned about",
+          "[gltf]") {
+    QuadModel layered;
+    layered.alpha = R"("extensions": {
+        "KHR_materials_clearcoat": {"clearcoatFactor": 0.8, "clearcoatRoughnessFactor": 0.2,
+                                    "clearcoatTexture": {"index": 0}},
+        "KHR_materials_sheen": {"sheenColorFactor": [0.9, 0.5, 0.1], "sheenRoughnessFactor": 0.6},
+        "KHR_materials_specular": {"specularFactor": 0.4, "specularColorFactor": [1, 2, 0.5]}})";
+    std::vector<std::string> warnings;
+    Material m = import_gltf(write_quad("layered", layered), &warnings).materials[0];
+    CHECK(m.type == MaterialType::metal_rough);
+    CHECK(m.clearcoat == 0.8f);
+    CHECK(m.clearcoat_roughness == 0.2f);
+    CHECK(m.sheen_color == glm::vec3(0.9f, 0.5f, 0.1f));
+    CHECK(m.sheen_roughness == 0.6f);
+    CHECK(m.specular == 0.4f);
+    CHECK(m.specular_color == glm::vec3(1.0f, 2.0f, 0.5f));
+    bool warned = false;
+    for (const std::string& w : warnings)
+        warned = warned || w.find("clearcoatTexture") != std::string::npos;
+    CHECK(warned);
+    // Defaults: no coat, no sheen, glTF's specular of 1 and white.
+    Material d = import_gltf(write_quad("plain")).materials[0];
+    CHECK(d.clearcoat == 0.0f);
+    CHECK(d.sheen_color == glm::vec3(0.0f));
+    CHECK(d.specular == 1.0f);
+    CHECK(d.specular_color == glm::vec3(1.0f));
+    QuadModel bad = layered;
+    bad.alpha = R"("extensions": {"KHR_materials_sheen": {"sheenColorFactor": [0.9, 1.5, 0.1]}})";
+    InputError e = expect_input_error([&] { import_gltf(write_quad("bad-sheen", bad)); });
+    CHECK(e.json_path == "materials[0].extensions.KHR_materials_sheen.sheenColorFactor");
+}

@@ -51,7 +51,7 @@ const uint ALPHA_OPAQUE = 0u;
 const uint ALPHA_MASK = 1u;  // a cut-out: surface where alpha >= the cutoff, else nothing
 const uint ALPHA_BLEND = 2u; // stochastic transparency: a hit is kept with probability alpha
 
-// 160 bytes.
+// 192 bytes.
 struct GpuMaterial {
     vec4 base_color;     // rgb: albedo / base colour / glass tint; w: type (MATERIAL_*) bits
     vec4 emission;       // rgb: emitted radiance; w: 1 if it emits from both sides, else 0
@@ -59,7 +59,8 @@ struct GpuMaterial {
                          // w: transmission (0..1, glTF KHR_materials_transmission)
     vec4 params2;        // x: anisotropy (-1..1), y: Phong exponent n, z: Phong ks weight,
                          // w: normal-map scale
-    vec4 specular_color; // rgb: Phong specular colour; w: unused
+    vec4 specular_color; // rgb: Phong specular colour, or metal_rough's KHR_materials_specular
+                         // colour; w: metal_rough's specular factor
     vec4 gooch_cool;     // rgb: cool colour; w: alpha (DiffuseCool)
     vec4 gooch_warm;     // rgb: warm colour; w: beta (DiffuseWarm)
     vec4 textures;       // uint bits: x base colour, y metallic-roughness (glTF: G rough,
@@ -68,8 +69,10 @@ struct GpuMaterial {
                          // colour's alpha), y: MASK cutoff, z: mode (ALPHA_*) bits; w: unused
     vec4 volume;         // glass: rgb the attenuation coefficient sigma (per unit length)
                          // inside the object (0: none); w: unused
+    vec4 coat;           // metal_rough: x clearcoat factor, y clearcoat roughness; zw: unused
+    vec4 sheen;          // metal_rough: rgb sheen colour, w sheen roughness
 };
-STATIC_ASSERT_SIZE(GpuMaterial, 160);
+STATIC_ASSERT_SIZE(GpuMaterial, 192);
 
 // Texture kinds (GpuTexture.info.x).
 const uint TEXTURE_IMAGE = 0u;   // texels[offset ..] width × height, bilinear, repeat

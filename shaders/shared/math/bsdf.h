@@ -11,6 +11,20 @@
 #include "shared/math/sampling.h"
 #include "shared/data/scene_data.h"
 
+// LANTERN_LAYERED_MATERIALS: metal_rough's clearcoat and sheen layers. C++ always has them;
+// a GPU kernel for a scene with such materials is compiled with SCENE_LAYERED_MATERIALS
+// (shaders/generated/scene_features.glsl), and the others leave them out: on lavapipe every
+// branch costs every lane. With both layers at 0 the two compute the same numbers.
+#ifdef __cplusplus
+#define LANTERN_LAYERED_MATERIALS 1
+#else
+#include "generated/scene_features.glsl"
+#define LANTERN_LAYERED_MATERIALS SCENE_LAYERED_MATERIALS
+#endif
+#if LANTERN_LAYERED_MATERIALS
+#include "shared/math/sheen_albedo.h"
+#endif
+
 SHARED_BEGIN
 
 const uint BSDF_DELTA = 1u;        // a Dirac distribution: not for next-event estimation
@@ -90,33 +104,44 @@ INLINE vec3 phong_sample_direction(GpuMaterial m, vec3 lo, vec3 u) {
     return sample_cosine_hemisphere(vec2(u.x, u.y));
 }
 
-// ---- glTF metallic-roughness: GGX specular (Schlick F0 = mix(0.04, base, metallic)) over
-// a Lambertian base weighted by 1 - F(cos θo): what the specular layer reflects towards wo
-// the base does not get, which keeps the directional albedo at most 1 at grazing angles
-// (glTF's 1 - F(v·h) does not: it measured 1.19 at 85°) ----
+// ---- glTF metallic-roughness: GGX specular (Schlick) over a Lambertian base weighted by
+// 1 - F(cos θo): what the specular layer reflects towards wo the base does not get, which
+// keeps the directional albedo at most 1 at grazing angles (glTF's 1 - F(v·h) does not: it
+// measured 1.19 at 85°). F mixes the metal's (F0 = base colour) and the dielectric's by
+// metallic; the dielectric's F0 is ((ior - 1) / (ior + 1))² × KHR_materials_specular's
+// colour (at most 1), its F0 and F90 scaled by the specular factor (0.04 and 1 by default).
+// With layers (below): KHR_materials_sheen's sheen over that, and KHR_materials_clearcoat's
+// coat over both. ----
 
-INLINE vec3 metal_rough_f0(GpuMaterial m) { return mix(vec3(0.04f), vec3(m.base_color), m.params.y); }
+INLINE vec3 metal_rough_dielectric_f0(GpuMaterial m) {
+    float r = (m.params.z - 1.0f) / (m.params.z + 1.0f);
+    return min(vec3(r * r) * vec3(m.specular_color), vec3(1.0f));
+}
+
+INLINE vec3 metal_rough_fresnel(GpuMaterial m, float cos_theta) {
+    vec3 dielectric = m.specular_color.w * fresnel_schlick(metal_rough_dielectric_f0(m), cos_theta);
+    return mix(dielectric, fresnel_schlick(vec3(m.base_color), cos_theta), m.params.y);
+}
 
 INLINE float metal_rough_specular_probability(GpuMaterial m, vec3 lo) {
-    float s = luminance(fresnel_schlick(metal_rough_f0(m), lo.z));
+    float s = luminance(metal_rough_fresnel(m, lo.z));
     float d = luminance(vec3(m.base_color)) * (1.0f - m.params.y) * (1.0f - s);
     if (d <= 0.0f) return 1.0f;
+    if (s <= 0.0f) return 0.0f;
     return clamp(s / (s + d), 0.1f, 0.9f);
 }
 
-INLINE vec3 metal_rough_eval(GpuMaterial m, vec3 lo, vec3 li) {
-    if (li.z <= 0.0f || lo.z <= 0.0f) return vec3(0.0f);
+INLINE vec3 metal_rough_base_eval(GpuMaterial m, vec3 lo, vec3 li) {
     vec2 alpha = ggx_alpha(m.params.x, m.params2.x);
     vec3 h = normalize(lo + li);
-    vec3 f = fresnel_schlick(metal_rough_f0(m), dot(lo, h));
+    vec3 f = metal_rough_fresnel(m, dot(lo, h));
     vec3 spec = f * (ggx_d(h, alpha) * ggx_g2(lo, li, alpha) / (4.0f * lo.z * li.z));
-    vec3 diff = (vec3(1.0f) - fresnel_schlick(metal_rough_f0(m), lo.z)) * vec3(m.base_color) *
+    vec3 diff = (vec3(1.0f) - metal_rough_fresnel(m, lo.z)) * vec3(m.base_color) *
                 ((1.0f - m.params.y) * INV_PI);
-    return (spec + diff) * li.z;
+    return spec + diff;
 }
 
-INLINE float metal_rough_pdf(GpuMaterial m, vec3 lo, vec3 li) {
-    if (li.z <= 0.0f || lo.z <= 0.0f) return 0.0f;
+INLINE float metal_rough_base_pdf(GpuMaterial m, vec3 lo, vec3 li) {
     vec2 alpha = ggx_alpha(m.params.x, m.params2.x);
     vec3 h = normalize(lo + li);
     float ps = metal_rough_specular_probability(m, lo);
@@ -124,12 +149,114 @@ INLINE float metal_rough_pdf(GpuMaterial m, vec3 lo, vec3 li) {
     return ps * spec + (1.0f - ps) * li.z * INV_PI;
 }
 
-INLINE vec3 metal_rough_sample_direction(GpuMaterial m, vec3 lo, vec3 u) {
+INLINE vec3 metal_rough_base_sample(GpuMaterial m, vec3 lo, vec3 u) {
     if (u.z < metal_rough_specular_probability(m, lo)) {
         vec3 h = ggx_sample_visible(lo, ggx_alpha(m.params.x, m.params2.x), vec2(u.x, u.y));
         return reflect_direction(lo, h);
     }
     return sample_cosine_hemisphere(vec2(u.x, u.y));
+}
+
+#if LANTERN_LAYERED_MATERIALS
+// ---- the layers: KHR_materials_clearcoat's coat (GGX, isotropic, F0 0.04 = ior 1.5) over
+// KHR_materials_sheen's sheen (the Charlie distribution of Estevez and Kulla 2017 with
+// Ashikhmin's visibility, as the extension defines it) over the base. What the coat does
+// not reflect passes it twice, 1 - cc F(cos θ) each way; the sheen scales what is under it
+// by min(1 - max(sheen) E(cos θo), 1 - max(sheen) E(cos θi)), E its directional albedo
+// (shared/math/sheen_albedo.h), as the extension does. ----
+
+INLINE float coat_fresnel(float cos_theta) { return fresnel_schlick(vec3(0.04f), cos_theta).x; }
+
+INLINE float sheen_alpha(GpuMaterial m) {
+    float r = max(m.sheen.w, 0.07f);
+    return r * r;
+}
+
+INLINE float sheen_albedo(float mu, float roughness) {
+    float n = float(SHEEN_TABLE_N - 1u);
+    float x = clamp(mu, 0.0f, 1.0f) * n;
+    float y = clamp(roughness, 0.0f, 1.0f) * n;
+    uint x0 = min(uint(x), SHEEN_TABLE_N - 2u);
+    uint y0 = min(uint(y), SHEEN_TABLE_N - 2u);
+    float fx = x - float(x0);
+    float fy = y - float(y0);
+    uint i = y0 * SHEEN_TABLE_N + x0;
+    float a = mix(SHEEN_ALBEDO_TABLE[i], SHEEN_ALBEDO_TABLE[i + 1u], fx);
+    float b = mix(SHEEN_ALBEDO_TABLE[i + SHEEN_TABLE_N], SHEEN_ALBEDO_TABLE[i + SHEEN_TABLE_N + 1u], fx);
+    return mix(a, b, fy);
+}
+
+INLINE float sheen_max(GpuMaterial m) { return max(max(m.sheen.x, m.sheen.y), m.sheen.z); }
+
+// The sheen lobe (without cos θi).
+INLINE vec3 sheen_eval(GpuMaterial m, vec3 lo, vec3 li) {
+    float alpha = sheen_alpha(m);
+    vec3 h = normalize(lo + li);
+    float sin2 = max(0.0f, 1.0f - h.z * h.z);
+    float d = (2.0f + 1.0f / alpha) * pow(sin2, 0.5f / alpha) * (0.5f * INV_PI);
+    float v = 1.0f / (4.0f * (li.z + lo.z - li.z * lo.z));
+    return vec3(m.sheen) * (d * v);
+}
+
+INLINE float sheen_scale(GpuMaterial m, vec3 lo, vec3 li) {
+    float s = sheen_max(m);
+    return max(0.0f, min(1.0f - s * sheen_albedo(lo.z, m.sheen.w), 1.0f - s * sheen_albedo(li.z, m.sheen.w)));
+}
+
+INLINE float coat_eval(GpuMaterial m, vec3 lo, vec3 li) {
+    vec2 alpha = ggx_alpha(m.coat.y, 0.0f);
+    vec3 h = normalize(lo + li);
+    return m.coat.x * coat_fresnel(dot(lo, h)) * ggx_d(h, alpha) * ggx_g2(lo, li, alpha) /
+           (4.0f * lo.z * li.z);
+}
+
+INLINE float coat_pdf(GpuMaterial m, vec3 lo, vec3 li) {
+    vec2 alpha = ggx_alpha(m.coat.y, 0.0f);
+    vec3 h = normalize(lo + li);
+    return ggx_visible_pdf(lo, h, alpha) / (4.0f * dot(lo, h));
+}
+
+// Lobe choice: the coat, the sheen (cosine-distributed), else the base.
+INLINE float coat_probability(GpuMaterial m) { return 0.3f * clamp(m.coat.x, 0.0f, 1.0f); }
+INLINE float sheen_probability(GpuMaterial m) {
+    return 0.3f * clamp(sheen_max(m), 0.0f, 1.0f) * (1.0f - coat_probability(m));
+}
+#endif
+
+INLINE vec3 metal_rough_eval(GpuMaterial m, vec3 lo, vec3 li) {
+    if (li.z <= 0.0f || lo.z <= 0.0f) return vec3(0.0f);
+    vec3 f = metal_rough_base_eval(m, lo, li);
+#if LANTERN_LAYERED_MATERIALS
+    f = sheen_eval(m, lo, li) + sheen_scale(m, lo, li) * f;
+    f = vec3(coat_eval(m, lo, li)) +
+        ((1.0f - m.coat.x * coat_fresnel(lo.z)) * (1.0f - m.coat.x * coat_fresnel(li.z))) * f;
+#endif
+    return f * li.z;
+}
+
+INLINE float metal_rough_pdf(GpuMaterial m, vec3 lo, vec3 li) {
+    if (li.z <= 0.0f || lo.z <= 0.0f) return 0.0f;
+    float pdf = metal_rough_base_pdf(m, lo, li);
+#if LANTERN_LAYERED_MATERIALS
+    float pc = coat_probability(m);
+    float ps = sheen_probability(m);
+    pdf = pc * coat_pdf(m, lo, li) + ps * li.z * INV_PI + (1.0f - pc - ps) * pdf;
+#endif
+    return pdf;
+}
+
+INLINE vec3 metal_rough_sample_direction(GpuMaterial m, vec3 lo, vec3 u) {
+#if LANTERN_LAYERED_MATERIALS
+    float pc = coat_probability(m);
+    float ps = sheen_probability(m);
+    if (u.z < pc) {
+        vec3 h = ggx_sample_visible(lo, ggx_alpha(m.coat.y, 0.0f), vec2(u.x, u.y));
+        return reflect_direction(lo, h);
+    }
+    if (u.z < pc + ps) return sample_cosine_hemisphere(vec2(u.x, u.y));
+    u.z = (u.z - pc - ps) / (1.0f - pc - ps);
+#endif
+    return metal_rough_base_sample(m, lo, u);
 }
 
 // ---- rough dielectric (Walter et al. 2007), in the local frame, either side ----
