@@ -289,7 +289,8 @@ TEST_CASE("glTF layers: a clearcoat over black reflects as a bare dielectric of 
     }
 }
 
-TEST_CASE("glTF layers: the sheen's albedo table is the sheen lobe's directional albedo") {
+TEST_CASE("glTF layers: the sheen's albedo fit is the sheen lobe's directional albedo") {
+    // (tools/tables/make_sheen_albedo.py fits log E per roughness row; it says 0.0205 at worst.)
     for (float r : {0.2f, 0.4667f, 0.8f, 1.0f})
         for (float mu : {0.2f, 0.4667f, 0.8667f, 1.0f}) {
             GpuMaterial m = sheened(vec3(1.0f), r);
@@ -300,7 +301,7 @@ TEST_CASE("glTF layers: the sheen's albedo table is the sheen lobe's directional
             double e = quadrature_albedo(m, wo);
             INFO("roughness " << r << ", cos " << mu << ": quadrature " << e << ", table "
                               << sheen_albedo(mu, r));
-            CHECK(sheen_albedo(mu, r) == Approx(e).epsilon(0.03).margin(0.002));
+            CHECK(sheen_albedo(mu, r) == Approx(e).margin(0.025));
         }
 }
 

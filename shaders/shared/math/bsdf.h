@@ -163,7 +163,7 @@ INLINE vec3 metal_rough_base_sample(GpuMaterial m, vec3 lo, vec3 u) {
 // Ashikhmin's visibility, as the extension defines it) over the base. What the coat does
 // not reflect passes it twice, 1 - cc F(cos θ) each way; the sheen scales what is under it
 // by min(1 - max(sheen) E(cos θo), 1 - max(sheen) E(cos θi)), E its directional albedo
-// (shared/math/sheen_albedo.h), as the extension does. ----
+// (shared/math/sheen_albedo.h: a fit of its quadrature), as the extension does. ----
 
 INLINE float coat_fresnel(float cos_theta) { return fresnel_schlick(vec3(0.04f), cos_theta).x; }
 
@@ -172,18 +172,16 @@ INLINE float sheen_alpha(GpuMaterial m) {
     return r * r;
 }
 
+INLINE float sheen_albedo_at(uint row, float mu) {
+    vec4 c = sheen_albedo_row(row);
+    return exp(c.x + mu * (c.y + mu * (c.z + mu * c.w)));
+}
+
 INLINE float sheen_albedo(float mu, float roughness) {
-    float n = float(SHEEN_TABLE_N - 1u);
-    float x = clamp(mu, 0.0f, 1.0f) * n;
-    float y = clamp(roughness, 0.0f, 1.0f) * n;
-    uint x0 = min(uint(x), SHEEN_TABLE_N - 2u);
+    float y = clamp(roughness, 0.0f, 1.0f) * float(SHEEN_TABLE_N - 1u);
     uint y0 = min(uint(y), SHEEN_TABLE_N - 2u);
-    float fx = x - float(x0);
-    float fy = y - float(y0);
-    uint i = y0 * SHEEN_TABLE_N + x0;
-    float a = mix(SHEEN_ALBEDO_TABLE[i], SHEEN_ALBEDO_TABLE[i + 1u], fx);
-    float b = mix(SHEEN_ALBEDO_TABLE[i + SHEEN_TABLE_N], SHEEN_ALBEDO_TABLE[i + SHEEN_TABLE_N + 1u], fx);
-    return mix(a, b, fy);
+    float m = clamp(mu, 0.0f, 1.0f);
+    return mix(sheen_albedo_at(y0, m), sheen_albedo_at(y0 + 1u, m), y - float(y0));
 }
 
 INLINE float sheen_max(GpuMaterial m) { return max(max(m.sheen.x, m.sheen.y), m.sheen.z); }
