@@ -228,13 +228,13 @@ TEST_CASE("gltf: extensions it does not implement get one warning, or an error w
     };
     const std::string path = dir + "/model.gltf";
 
-    write_file(path, with(R"("extensionsUsed": ["KHR_materials_sheen", "KHR_lights_punctual",
-                                                 "KHR_materials_clearcoat"])"));
+    write_file(path, with(R"("extensionsUsed": ["KHR_materials_iridescence", "KHR_lights_punctual",
+                                                 "KHR_materials_dispersion", "KHR_materials_sheen"])"));
     std::vector<std::string> warnings;
     import_gltf(path, &warnings);
     REQUIRE(warnings.size() == 1);
-    CHECK(warnings[0] == "ignoring extensions KHR_materials_clearcoat, KHR_materials_sheen (not "
-                         "implemented; the model renders without them)");
+    CHECK(warnings[0] == "ignoring extensions KHR_materials_dispersion, KHR_materials_iridescence "
+                         "(not implemented; the model renders without them)");
 
     warnings.clear();
     write_file(path, with(R"("extensionsUsed": ["KHR_lights_punctual", "KHR_materials_ior",
