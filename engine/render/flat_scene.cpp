@@ -34,7 +34,15 @@ shader::GpuMaterial make_material(const Material& m, const Scene& scene) {
     g.params = glm::vec4(m.roughness, m.metallic, m.ior, m.transmission);
     g.params2 = glm::vec4(m.anisotropy, m.phong_exponent, m.phong_ks, m.normal_scale);
     g.specular_color = glm::vec4(m.specular_color, m.specular);
-    g.coat = glm::vec4(m.clearcoat, m.clearcoat_roughness, 0.0f, 0.0f);
+    g.coat = glm::vec4(m.clearcoat, m.clearcoat_roughness, m.clearcoat_normal_scale, 0.0f);
+    g.layer_textures = glm::vec4(uint_bits(texture_id(m.clearcoat_texture, scene)),
+                                 uint_bits(texture_id(m.clearcoat_roughness_texture, scene)),
+                                 uint_bits(texture_id(m.clearcoat_normal_texture, scene)),
+                                 uint_bits(texture_id(m.specular_texture, scene)));
+    g.layer_textures2 = glm::vec4(uint_bits(texture_id(m.specular_color_texture, scene)),
+                                  uint_bits(texture_id(m.sheen_color_texture, scene)),
+                                  uint_bits(texture_id(m.sheen_roughness_texture, scene)), 0.0f);
+    g.coat_normal = glm::vec4(0.0f);
     g.sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
     g.gooch_cool = glm::vec4(m.gooch_cool, m.gooch_alpha);
     g.gooch_warm = glm::vec4(m.gooch_warm, m.gooch_beta);
@@ -248,9 +256,7 @@ FlatScene flatten_scene(const Scene& scene) {
     FlatScene flat;
     for (const Material& m : scene.materials) {
         flat.materials.push_back(make_material(m, scene));
-        if (m.type == MaterialType::metal_rough &&
-            (m.clearcoat > 0.0f || glm::vec3(m.sheen_color) != glm::vec3(0.0f)))
-            flat.layered_materials = true;
+        if (m.has_layers()) flat.layered_materials = true;
     }
     // The environment map is looked up by direction, never minified through a cone: it
     // gets no mip-maps.

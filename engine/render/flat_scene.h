@@ -40,7 +40,7 @@ struct FlatScene {
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
     bool alpha_tested = false; // some primitive has PRIM_ALPHA_TESTED
-    bool layered_materials = false; // some metal_rough material has a clearcoat or a sheen
+    bool layered_materials = false; // some metal_rough material has layers (Material::has_layers)
     uint32_t instance_first = 0; // global id of the first PRIM_INSTANCE (after the SDF boxes)
     std::vector<FlatInstance> instances;
     std::vector<FlatPrototype> prototypes;

@@ -777,9 +777,50 @@ class Importer {
         return out;
     }
 
-    // KHR_materials_specular, _clearcoat and _sheen: their factors (metal_rough's layers,
-    // shared/math/bsdf.h). Their textures are not read: one warning names them.
-    void read_layers(const tinygltf::Material& src, const std::string& where, Material& m) const {
+    // A textureInfo inside material extension `extension` (its index, texCoord, own
+    // extensions such as KHR_texture_transform, and a normal map's `scale`): the Scene
+    // texture, or no_texture when the extension or the key is absent.
+    uint32_t extension_texture(const tinygltf::Material& src, const char* extension,
+                               const char* key, bool srgb, const std::string& where,
+                               float* scale = nullptr) {
+        auto ext = src.extensions.find(extension);
+        if (ext == src.extensions.end() || !ext->second.IsObject() || !ext->second.Has(key))
+            return no_texture;
+        const std::string at = where + ".extensions." + extension + "." + key;
+        const tinygltf::Value& info = ext->second.Get(key);
+        if (!info.IsObject()) fail(at, "expected a textureInfo object");
+        auto integer = [&](const char* name, int fallback) {
+            if (!info.Has(name)) return fallback;
+            const tinygltf::Value& v = info.Get(name);
+            if (!v.IsInt() || v.GetNumberAsInt() < 0)
+                fail(at + "." + name, "expected an index >= 0");
+            return v.GetNumberAsInt();
+        };
+        if (!info.Has("index")) fail(at, "the textureInfo has no index");
+        int index = integer("index", -1);
+        int tex_coord = integer("texCoord", 0);
+        tinygltf::ExtensionMap extensions;
+        if (info.Has("extensions")) {
+            const tinygltf::Value& e = info.Get("extensions");
+            if (!e.IsObject()) fail(at + ".extensions", "expected an object");
+            for (const std::string& name : e.Keys()) extensions.emplace(name, e.Get(name));
+        }
+        if (scale) {
+            *scale = 1.0f;
+            if (info.Has("scale")) {
+                const tinygltf::Value& v = info.Get("scale");
+                double x = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+                if (!std::isfinite(x) || std::abs(x) > 1e30)
+                    fail(at + ".scale", "expected a finite number");
+                *scale = float(x);
+            }
+        }
+        return texture(index, tex_coord, extensions, srgb, at);
+    }
+
+    // KHR_materials_specular, _clearcoat and _sheen: their factors and textures (metal_rough's
+    // layers, shared/math/bsdf.h).
+    void read_layers(const tinygltf::Material& src, const std::string& where, Material& m) {
         m.specular = float(extension_number(src, "KHR_materials_specular", "specularFactor", 1.0,
                                             0.0, 1.0, where));
         m.specular_color = extension_color(src, "KHR_materials_specular", "specularColorFactor",
@@ -792,21 +833,21 @@ class Importer {
                                         glm::vec3(0.0f), 1.0, where);
         m.sheen_roughness = float(extension_number(src, "KHR_materials_sheen",
                                                    "sheenRoughnessFactor", 0.0, 0.0, 1.0, where));
-        std::string textures;
-        for (const auto& [ext, keys] :
-             {std::pair<const char*, std::vector<const char*>>{
-                  "KHR_materials_clearcoat",
-                  {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
-              {"KHR_materials_specular", {"specularTexture", "specularColorTexture"}},
-              {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}}}) {
-            auto e = src.extensions.find(ext);
-            if (e == src.extensions.end() || !e->second.IsObject()) continue;
-            for (const char* key : keys)
-                if (e->second.Has(key)) textures += std::string(textures.empty() ? "" : ", ") + key;
-        }
-        if (!textures.empty())
-            warn_(where + ": ignoring " + textures + " (the extensions' factors are used; their "
-                  "textures are not implemented)");
+        m.specular_texture =
+            extension_texture(src, "KHR_materials_specular", "specularTexture", false, where);
+        m.specular_color_texture = extension_texture(src, "KHR_materials_specular",
+                                                     "specularColorTexture", true, where);
+        m.clearcoat_texture =
+            extension_texture(src, "KHR_materials_clearcoat", "clearcoatTexture", false, where);
+        m.clearcoat_roughness_texture = extension_texture(
+            src, "KHR_materials_clearcoat", "clearcoatRoughnessTexture", false, where);
+        m.clearcoat_normal_texture =
+            extension_texture(src, "KHR_materials_clearcoat", "clearcoatNormalTexture", false,
+                              where, &m.clearcoat_normal_scale);
+        m.sheen_color_texture =
+            extension_texture(src, "KHR_materials_sheen", "sheenColorTexture", true, where);
+        m.sheen_roughness_texture =
+            extension_texture(src, "KHR_materials_sheen", "sheenRoughnessTexture", false, where);
     }
 
     // The sampler of texture `index` (repeat, bilinear and mip-mapped when it has none):
@@ -1001,6 +1042,13 @@ class Importer {
         // Mostly transmissive materials are glass (tinted by the base colour, as rough as
         // the material says); a little transmission stays a parameter of metal_rough.
         if (m.transmission >= 0.5f) m.type = MaterialType::glass;
+        auto transmission = src.extensions.find("KHR_materials_transmission");
+        if (transmission != src.extensions.end() && transmission->second.IsObject() &&
+            transmission->second.Has("transmissionTexture"))
+            warn_(where + ": ignoring transmissionTexture (a material is glass or not by its "
+                  "transmissionFactor)");
+        // (KHR_materials_volume's thickness, factor or texture, stands in for the distance
+        // a rasteriser cannot trace; a ray tracer measures it, so only thickness > 0 is read.)
         // KHR_materials_volume: a transmissive object with a thickness has a volume whose
         // attenuation follows Beer-Lambert (a thickness of 0 is a thin wall: none).
         auto volume = src.extensions.find("KHR_materials_volume");

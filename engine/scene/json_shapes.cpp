@@ -201,10 +201,8 @@ class ShapeReader {
                 scene_.textures.insert(scene_.textures.end(), model.textures.begin(),
                                        model.textures.end());
                 for (Material m : model.materials) {
-                    for (uint32_t* t : {&m.base_color_texture, &m.metal_rough_texture,
-                                        &m.normal_texture, &m.emission_texture}) {
+                    for (uint32_t* t : m.texture_slots())
                         if (*t != no_texture) *t += texture_offset;
-                    }
                     scene_.materials.push_back(m);
                 }
                 model_material_offsets_.emplace(key, offset);

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -102,6 +103,37 @@ struct Material {
     uint32_t metal_rough_texture = no_texture; // glTF layout: G × roughness, B × metallic
     uint32_t normal_texture = no_texture;      // tangent-space normal map
     uint32_t emission_texture = no_texture;    // multiplies emission (rgb)
+    // metal_rough's layers (glTF KHR_materials_clearcoat, _specular, _sheen): each multiplies
+    // its factor by the channel the extension names. Colour textures (specular and sheen
+    // colour) are sRGB-decoded; the others are data.
+    uint32_t clearcoat_texture = no_texture;           // R × clearcoat
+    uint32_t clearcoat_roughness_texture = no_texture; // G × clearcoat_roughness
+    // The coat's own tangent-space normal map, over the interpolated normal (the base's
+    // normal map does not tilt the coat); without one the coat follows the interpolated
+    // normal.
+    uint32_t clearcoat_normal_texture = no_texture;
+    float clearcoat_normal_scale = 1.0f;
+    uint32_t specular_texture = no_texture;        // A × specular
+    uint32_t specular_color_texture = no_texture;  // rgb × specular_color
+    uint32_t sheen_color_texture = no_texture;     // rgb × sheen_color
+    uint32_t sheen_roughness_texture = no_texture; // A × sheen_roughness
+
+    // Every texture slot, for code that renumbers or visits them all.
+    std::array<uint32_t*, 11> texture_slots() {
+        return {&base_color_texture,       &metal_rough_texture,
+                &normal_texture,           &emission_texture,
+                &clearcoat_texture,        &clearcoat_roughness_texture,
+                &clearcoat_normal_texture, &specular_texture,
+                &specular_color_texture,   &sheen_color_texture,
+                &sheen_roughness_texture};
+    }
+    // Whether a metal_rough material needs the layers' code: a coat, a sheen, or a texture
+    // on one of them or on the specular factors.
+    bool has_layers() const {
+        return type == MaterialType::metal_rough &&
+               (clearcoat > 0.0f || sheen_color != glm::vec3(0.0f) ||
+                specular_texture != no_texture || specular_color_texture != no_texture);
+    }
 };
 
 enum class TextureKind : uint32_t { image = 0, brick = 1, perlin = 2, wood = 3, checker = 4 };

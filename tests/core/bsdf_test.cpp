@@ -28,6 +28,9 @@ GpuMaterial make_material(uint type, vec3 base, float roughness, float metallic 
     m.volume = vec4(0.0f);
     m.coat = vec4(0.0f);
     m.sheen = vec4(0.0f);
+    m.layer_textures = vec4(uintBitsToFloat(NO_TEXTURE));
+    m.layer_textures2 = vec4(uintBitsToFloat(NO_TEXTURE));
+    m.coat_normal = vec4(0.0f);
     return m;
 }
 
@@ -35,6 +38,14 @@ GpuMaterial make_material(uint type, vec3 base, float roughness, float metallic 
 GpuMaterial coated(float coat, float coat_roughness) {
     GpuMaterial m = make_material(MATERIAL_METAL_ROUGH, vec3(0.6f, 0.3f, 0.2f), 0.6f);
     m.coat = vec4(coat, coat_roughness, 0.0f, 0.0f);
+    return m;
+}
+// A coat on a normal of its own (KHR_materials_clearcoat's clearcoatNormalTexture), tilted
+// from the shading normal (0, 0, 1).
+const vec3 kCoatNormal = normalize(vec3(0.35f, -0.2f, 1.0f));
+GpuMaterial tilted_coat(float coat, float coat_roughness) {
+    GpuMaterial m = coated(coat, coat_roughness);
+    m.coat_normal = vec4(kCoatNormal, 1.0f);
     return m;
 }
 GpuMaterial sheened(vec3 colour, float roughness) {
@@ -63,6 +74,7 @@ std::vector<Case> cases() {
         {"metal_rough anisotropic", make_material(MATERIAL_METAL_ROUGH, vec3(0.9f), 0.5f, 1.0f, 0.8f)},
         {"rough glass", make_material(MATERIAL_GLASS, vec3(1.0f), 0.4f)},
         {"metal_rough clearcoat", coated(1.0f, 0.3f)}, // (sharper lobes outrun the bins)
+        {"metal_rough clearcoat on its own normal", tilted_coat(1.0f, 0.3f)},
         {"metal_rough sheen", sheened(vec3(0.9f, 0.7f, 0.5f), 0.4f)},
         {"metal_rough specular", specular(0.6f, vec3(1.0f, 0.6f, 0.4f), 1.8f)},
         {"metal_rough every layer", [] {
@@ -287,6 +299,36 @@ TEST_CASE("glTF layers: a clearcoat over black reflects as a bare dielectric of 
             if (theta == 0.0f && r < 0.2f) CHECK(e == Approx(0.04).epsilon(0.02));
         }
     }
+}
+
+TEST_CASE("glTF layers: a coat on its own normal reflects as the coat turned to that normal") {
+    // Over a black, specular-free base only the coat reflects, so the material with the coat
+    // tilted to kCoatNormal (and the shading normal +z) is the plain coat whose shading
+    // normal is kCoatNormal.
+    GpuMaterial own = tilted_coat(1.0f, 0.3f);
+    own.base_color = vec4(vec3(0.0f), own.base_color.w);
+    own.specular_color = vec4(1.0f, 1.0f, 1.0f, 0.0f);
+    GpuMaterial plain = own;
+    plain.coat_normal = vec4(0.0f);
+    const vec3 n(0.0f, 0.0f, 1.0f);
+    int compared = 0;
+    for (float to : {5.0f, 40.0f, 70.0f})
+        for (float ti : {10.0f, 35.0f, 60.0f})
+            for (float phi : {0.0f, 110.0f, 200.0f, 290.0f}) {
+                vec3 wo = incident(to, 30.0f);
+                vec3 wi = incident(ti, phi);
+                if (dot(wo, kCoatNormal) <= 0.0f || dot(wi, kCoatNormal) <= 0.0f) continue;
+                vec3 turned = bsdf_eval(plain, kCoatNormal, wo, wi);
+                INFO(to << "° to " << ti << "° at " << phi << "°");
+                CHECK(bsdf_eval(own, n, wo, wi).y == Approx(turned.y).epsilon(1e-5).margin(1e-9));
+                ++compared;
+            }
+    CHECK(compared > 20);
+    // ...and unlike the coat on the shading normal.
+    vec3 wo = incident(40.0f, 30.0f);
+    vec3 wi = incident(40.0f, 210.0f);
+    CHECK(std::abs(bsdf_eval(own, n, wo, wi).y - bsdf_eval(plain, n, wo, wi).y) >
+          0.2f * bsdf_eval(plain, n, wo, wi).y);
 }
 
 TEST_CASE("glTF layers: the sheen's albedo fit is the sheen lobe's directional albedo") {

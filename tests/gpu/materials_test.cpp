@@ -177,3 +177,83 @@ TEST_CASE("glTF's clearcoat, sheen and specular layers: GPU agrees with Embree, 
     CHECK(difference > 1e-3);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("The layers' textures: GPU agrees with Embree, a constant texture is its factor, the coat has its own normal") {
+    // glTF's clearcoat, clearcoat roughness, specular, specular colour, sheen colour and
+    // sheen roughness textures multiply their factors by the channels the extensions name
+    // (R, G, A, rgb, rgb, A); the coat's normal map tilts the coat alone.
+    std::string text = kMixedScene;
+    const std::string gold = R"("gold": { "type": "metal_rough", "albedo": [1.0, 0.78, 0.34], "metallic": 1, "roughness": 0.3 })";
+    const std::string layered = R"("gold": { "type": "metal_rough", "albedo": [0.6, 0.1, 0.1], "roughness": 0.5, "clearcoat": 1, "clearcoat_roughness": 0.2, "sheen_color": [0.3, 0.9, 0.3], "sheen_roughness": 0.5, "specular": 0.5, "specular_color": [1, 0.5, 0.5] })";
+    const std::string textures = R"("textures": {)";
+    REQUIRE(text.find(gold) != std::string::npos);
+    text.replace(text.find(gold), gold.size(), layered);
+    text.replace(text.find(textures), textures.size(), R"("textures": {
+      "stripes": { "type": "checker", "color_a": [0.9, 0.3, 0.6], "color_b": [0.2, 0.8, 0.1], "scale": 4 },
+      "tint": { "type": "checker", "color_a": [0.4, 0.9, 0.1], "color_b": [0.4, 0.9, 0.1] },
+      "tilt": { "type": "checker", "color_a": [0.8, 0.5, 0.85], "color_b": [0.3, 0.65, 0.85], "scale": 4 },)");
+    const Scene scene = load_scene_json(text, "layer-textures", ".");
+    auto texture = [&](const std::string& name) {
+        for (size_t i = 0; i < scene.textures.size(); ++i)
+            if (scene.textures[i].name == name) return uint32_t(i);
+        FAIL("no texture " << name);
+        return no_texture;
+    };
+    auto coated = [](Scene& s) -> Material& {
+        for (Material& m : s.materials)
+            if (m.clearcoat > 0.0f) return m;
+        throw std::logic_error("no coated material");
+    };
+    auto textured = [&](uint32_t t) {
+        Scene s = scene;
+        Material& m = coated(s);
+        for (uint32_t* slot : {&m.clearcoat_texture, &m.clearcoat_roughness_texture,
+                               &m.specular_texture, &m.specular_color_texture,
+                               &m.sheen_color_texture, &m.sheen_roughness_texture})
+            *slot = t;
+        return s;
+    };
+
+    // Every slot textured, the coat on its own normal map: the backends agree.
+    Scene all = textured(texture("stripes"));
+    coated(all).clearcoat_normal_texture = texture("tilt");
+    Image gpu = test::render_image(Backend::gpu, all, 16);
+    Image cpu = test::render_image(Backend::embree, all, 16);
+    CHECK_BACKENDS_AGREE(gpu, cpu);
+
+    // A constant texture is its factor times the channel: the same image, sample for sample.
+    Scene scaled = scene;
+    Material& m = coated(scaled);
+    const glm::vec3 tint(0.4f, 0.9f, 0.1f); // alpha 1
+    m.clearcoat *= tint.r;
+    m.clearcoat_roughness *= tint.g;
+    m.specular_color *= tint;
+    m.sheen_color *= tint;
+    const Image tinted = test::render_image(Backend::embree, textured(texture("tint")), 16);
+    const Image expected = test::render_image(Backend::embree, scaled, 16);
+    const double same = test::backends_agree(tinted, expected).relative_mse;
+    INFO("relative MSE of the tinted layers against the scaled factors: " << same);
+    CHECK(same < 1e-12);
+    const double untinted =
+        test::backends_agree(expected, test::render_image(Backend::embree, scene, 16)).relative_mse;
+    INFO("relative MSE of the scaled factors against the plain ones: " << untinted);
+    CHECK(untinted > 1e-4);
+
+    // The coat's normal map changes the coat; the base's normal map does not tilt it.
+    Scene own = scene;
+    coated(own).clearcoat_normal_texture = texture("tilt");
+    Scene base_map = scene;
+    coated(base_map).normal_texture = texture("tilt");
+    Scene both = base_map;
+    coated(both).clearcoat_normal_texture = texture("tilt");
+    const Image plain = test::render_image(Backend::embree, scene, 16);
+    const double coat_tilt =
+        test::backends_agree(test::render_image(Backend::embree, own, 16), plain).relative_mse;
+    const double base_only = test::backends_agree(test::render_image(Backend::embree, both, 16),
+                                                  test::render_image(Backend::embree, base_map, 16))
+                                 .relative_mse;
+    INFO("the coat's map alone: " << coat_tilt << "; the coat's map over the base's: " << base_only);
+    CHECK(coat_tilt > 1e-4);
+    CHECK(base_only > 1e-4);
+    CHECK_NO_VALIDATION_MESSAGES();
+}

@@ -201,12 +201,10 @@ TEST_CASE("gltf: KHR_materials_volume attenuates inside thick glass, and KHR_mat
     CHECK(u.emission == glm::vec3(1.0f, 0.5f, 0.25f)); // the base colour factor
 }
 
-TEST_CASE("gltf: KHR_materials_clearcoat, _sheen and _specular factors are read, their textures warned about",
-          "[gltf]") {
+TEST_CASE("gltf: KHR_materials_clearcoat, _sheen and _specular factors are read", "[gltf]") {
     QuadModel layered;
     layered.alpha = R"("extensions": {
-        "KHR_materials_clearcoat": {"clearcoatFactor": 0.8, "clearcoatRoughnessFactor": 0.2,
-                                    "clearcoatTexture": {"index": 0}},
+        "KHR_materials_clearcoat": {"clearcoatFactor": 0.8, "clearcoatRoughnessFactor": 0.2},
         "KHR_materials_sheen": {"sheenColorFactor": [0.9, 0.5, 0.1], "sheenRoughnessFactor": 0.6},
         "KHR_materials_specular": {"specularFactor": 0.4, "specularColorFactor": [1, 2, 0.5]}})";
     std::vector<std::string> warnings;
@@ -218,10 +216,8 @@ TEST_CASE("gltf: KHR_materials_clearcoat, _sheen and _specular factors are read,
     CHECK(m.sheen_roughness == 0.6f);
     CHECK(m.specular == 0.4f);
     CHECK(m.specular_color == glm::vec3(1.0f, 2.0f, 0.5f));
-    bool warned = false;
-    for (const std::string& w : warnings)
-        warned = warned || w.find("clearcoatTexture") != std::string::npos;
-    CHECK(warned);
+    CHECK(warnings.empty());
+    CHECK(m.clearcoat_texture == no_texture); // (textures: gltf_texture_test.cpp)
     // Defaults: no coat, no sheen, glTF's specular of 1 and white.
     Material d = import_gltf(write_quad("plain")).materials[0];
     CHECK(d.clearcoat == 0.0f);

@@ -356,3 +356,106 @@ TEST_CASE("gltf: normals and texture coordinates are bounds-checked", "[gltf][er
     CHECK(e.json_path == "meshes[0].primitives[0].attributes.TEXCOORD_0");
     CHECK_THAT(e.what_is_wrong, Catch::Contains("to have type VEC2"));
 }
+
+namespace {
+
+// The model with KHR_materials_clearcoat, _specular and _sheen textures on "painted"
+// (`layers` replaces the extensions' members).
+std::string layered_model(const std::string& dir, const std::string& layers) {
+    std::string text = model_json(Model{});
+    const std::string anchor = R"("KHR_materials_ior": {"ior": 1.7},)";
+    REQUIRE(text.find(anchor) != std::string::npos);
+    text.insert(text.find(anchor) + anchor.size(), layers);
+    std::string path = dir + "/layered.gltf";
+    write_file(path, text);
+    return path;
+}
+
+const char* kLayerTextures = R"(
+    "KHR_materials_clearcoat": {"clearcoatFactor": 1, "clearcoatTexture": {"index": 0},
+                                "clearcoatRoughnessTexture": {"index": 0},
+                                "clearcoatNormalTexture": {"index": 1, "scale": 0.25}},
+    "KHR_materials_specular": {"specularTexture": {"index": 0},
+                               "specularColorTexture": {"index": 0}},
+    "KHR_materials_sheen": {"sheenColorFactor": [1, 1, 1], "sheenColorTexture": {"index": 0},
+                            "sheenRoughnessTexture": {"index": 0, "extensions": {
+                                "KHR_texture_transform": {"offset": [0.5, 0]}}}},)";
+
+} // namespace
+
+TEST_CASE("gltf: the clearcoat, specular and sheen textures are read, colours as sRGB",
+          "[gltf]") {
+    std::string dir = temp_dir("gltf-layer-textures");
+    std::vector<std::string> warnings;
+    GltfContent c = import_gltf(layered_model(dir, kLayerTextures), &warnings);
+    CHECK(warnings.empty());
+    const Material& m = c.materials[c.meshes[0].material];
+    REQUIRE(m.clearcoat_texture < c.textures.size());
+    // Image 0 as data (clearcoat R, roughness G, specular A) and as colour (specular and
+    // sheen rgb): the same two textures the base colour and metal-rough maps made.
+    CHECK(m.clearcoat_texture == m.metal_rough_texture);
+    CHECK(m.clearcoat_roughness_texture == m.metal_rough_texture);
+    CHECK(m.specular_texture == m.metal_rough_texture);
+    CHECK(m.specular_color_texture == m.base_color_texture);
+    CHECK(m.sheen_color_texture == m.base_color_texture);
+    CHECK(c.textures[m.specular_color_texture].srgb_decoded);
+    CHECK_FALSE(c.textures[m.clearcoat_texture].srgb_decoded);
+    CHECK(m.clearcoat_normal_texture == m.normal_texture);
+    CHECK(m.clearcoat_normal_scale == 0.25f);
+    // The sheen roughness reads its image through its own transform.
+    REQUIRE(m.sheen_roughness_texture < c.textures.size());
+    CHECK(c.textures[m.sheen_roughness_texture].uv_offset == glm::vec2(0.5f, 0.0f));
+    CHECK_FALSE(c.textures[m.sheen_roughness_texture].srgb_decoded);
+    CHECK(m.has_layers());
+
+    // Inside a JSON scene the slots move with the model's textures.
+    std::string scene = dir + "/scene.json";
+    write_file(scene, R"({"textures": {"bricks": {"type": "brick"}},
+        "shapes": [{"type": "mesh", "file": "layered.gltf"}],
+        "lights": [{"type": "point", "position": [0, 5, 0]}]})");
+    Scene s = load_scene_file(scene);
+    const Material& placed = s.materials[s.meshes[0].material];
+    CHECK(placed.clearcoat_texture == m.clearcoat_texture + 1);
+    CHECK(placed.sheen_roughness_texture == m.sheen_roughness_texture + 1);
+    CHECK(placed.clearcoat_normal_texture == m.clearcoat_normal_texture + 1);
+}
+
+TEST_CASE("gltf: broken layer textures name their place, and transmissionTexture is warned about",
+          "[gltf][errors]") {
+    std::string dir = temp_dir("gltf-layer-texture-errors");
+    struct Case {
+        const char* layers;
+        const char* path;
+        const char* message;
+    };
+    const Case cases[] = {
+        {R"("KHR_materials_clearcoat": {"clearcoatTexture": {"index": 7}},)",
+         "materials[0].extensions.KHR_materials_clearcoat.clearcoatTexture.index", "does not exist"},
+        {R"("KHR_materials_sheen": {"sheenColorTexture": 3},)",
+         "materials[0].extensions.KHR_materials_sheen.sheenColorTexture", "textureInfo"},
+        {R"("KHR_materials_specular": {"specularTexture": {"texCoord": 0}},)",
+         "materials[0].extensions.KHR_materials_specular.specularTexture", "no index"},
+        {R"("KHR_materials_clearcoat": {"clearcoatNormalTexture": {"index": 1, "scale": "x"}},)",
+         "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture.scale", "finite"},
+        {R"("KHR_materials_specular": {"specularColorTexture": {"index": -1}},)",
+         "materials[0].extensions.KHR_materials_specular.specularColorTexture.index", "index >= 0"},
+    };
+    for (const Case& k : cases) {
+        INFO(k.layers);
+        InputError e = expect_input_error([&] { import_gltf(layered_model(dir, k.layers)); });
+        CHECK(e.json_path == k.path);
+        CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains(k.message));
+    }
+    std::string text = model_json(Model{});
+    const std::string plain = R"({"transmissionFactor": 0.2})";
+    REQUIRE(text.find(plain) != std::string::npos);
+    text.replace(text.find(plain), plain.size(),
+                 R"({"transmissionFactor": 0.2, "transmissionTexture": {"index": 0}})");
+    write_file(dir + "/transmission.gltf", text);
+    std::vector<std::string> warnings;
+    import_gltf(dir + "/transmission.gltf", &warnings);
+    bool warned = false;
+    for (const std::string& w : warnings)
+        warned = warned || w.find("transmissionTexture") != std::string::npos;
+    CHECK(warned);
+}

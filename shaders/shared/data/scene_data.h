@@ -51,7 +51,7 @@ const uint ALPHA_OPAQUE = 0u;
 const uint ALPHA_MASK = 1u;  // a cut-out: surface where alpha >= the cutoff, else nothing
 const uint ALPHA_BLEND = 2u; // stochastic transparency: a hit is kept with probability alpha
 
-// 192 bytes.
+// 240 bytes.
 struct GpuMaterial {
     vec4 base_color;     // rgb: albedo / base colour / glass tint; w: type (MATERIAL_*) bits
     vec4 emission;       // rgb: emitted radiance; w: 1 if it emits from both sides, else 0
@@ -69,10 +69,17 @@ struct GpuMaterial {
                          // colour's alpha), y: MASK cutoff, z: mode (ALPHA_*) bits; w: unused
     vec4 volume;         // glass: rgb the attenuation coefficient sigma (per unit length)
                          // inside the object (0: none); w: unused
-    vec4 coat;           // metal_rough: x clearcoat factor, y clearcoat roughness; zw: unused
+    vec4 coat;           // metal_rough: x clearcoat factor, y clearcoat roughness, z the coat
+                         // normal map's scale; w: unused
     vec4 sheen;          // metal_rough: rgb sheen colour, w sheen roughness
+    vec4 layer_textures; // uint bits, metal_rough: x clearcoat (R), y clearcoat roughness (G),
+                         // z the coat's normal map, w specular factor (A); NO_TEXTURE when absent
+    vec4 layer_textures2; // uint bits, metal_rough: x specular colour (rgb), y sheen colour
+                          // (rgb), z sheen roughness (A); w: unused
+    vec4 coat_normal;    // zero as stored. The shading point's material (path_integrator.h)
+                         // holds the coat's world-space shading normal in xyz, with w 1.
 };
-STATIC_ASSERT_SIZE(GpuMaterial, 192);
+STATIC_ASSERT_SIZE(GpuMaterial, 240);
 
 // Texture kinds (GpuTexture.info.x).
 const uint TEXTURE_IMAGE = 0u;   // texels[offset ..] width × height, bilinear, repeat

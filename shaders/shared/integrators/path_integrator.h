@@ -45,13 +45,34 @@ INLINE ShadingPoint shading_point_filtered(GpuPrimitive prim, SurfacePoint s, ve
     // An SDF hit names its node's material in v (shared/data/sdf_hit.h).
     uint material = prim_kind(prim) == PRIM_SDF ? uint(s.bary.y) : prim_material(prim);
     GpuMaterial raw = materials[material];
-    ns = apply_normal_map(raw, ns, prim, id, uvs, s.position);
-    if (dot(ns, s.normal) < 0.0f) ns = -ns;
     ShadingPoint sp;
     sp.position = s.position;
     sp.geo_normal = s.normal;
-    sp.normal = ns;
     sp.material = resolve_material(raw, uvs, color, s.position);
+#if LANTERN_LAYERED_MATERIALS
+    // The base's normal map, then (with a coat) the coat's over the interpolated normal: one
+    // call site in a loop, as resolve_material's layer textures.
+    uint maps = sp.material.coat.x > 0.0f ? 2u : 1u;
+#else
+    uint maps = 1u;
+#endif
+    vec3 interpolated = ns;
+    for (uint k = 0u; k < maps; ++k) {
+        uint map = floatBitsToUint(raw.textures.z);
+        float scale = raw.params2.w;
+#if LANTERN_LAYERED_MATERIALS
+        if (k == 1u) {
+            map = coat_normal_texture(raw);
+            scale = raw.coat.z;
+        }
+#endif
+        vec3 mapped = apply_normal_texture(map, scale, interpolated, prim, id, uvs, s.position);
+        if (dot(mapped, s.normal) < 0.0f) mapped = -mapped;
+        if (k == 0u) sp.normal = mapped;
+#if LANTERN_LAYERED_MATERIALS
+        else sp.material.coat_normal = vec4(mapped.x, mapped.y, mapped.z, 1.0f);
+#endif
+    }
     return sp;
 }
 

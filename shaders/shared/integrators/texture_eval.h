@@ -23,6 +23,7 @@
 #endif
 
 #include "shared/integrators/instance.h" // (context-included with this file)
+#include "shared/data/layered_materials.h"
 
 // Texel index i of a row or column of n texels under a wrap mode: repeat (modulo n), clamp
 // (to the edge) or mirror (repeat with every other copy reversed, as GL's mirrored repeat).
@@ -331,19 +332,16 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, uint set, vec
     return true;
 }
 
-// The material's normal map applied to shading_normal: the texel's rgb in [0, 1] is a
-// tangent-space normal 2·rgb − 1, its x and y multiplied by the normal scale (as glTF
-// does). The tangent is dP/du (of the coordinates the map reads, after its uv transform, so
+// Normal map `id` (NO_TEXTURE: none) applied to shading_normal: the texel's rgb in [0, 1] is
+// a tangent-space normal 2·rgb − 1, its x and y multiplied by `scale` (as glTF does). The tangent is dP/du (of the coordinates the map reads, after its uv transform, so
 // that a rotated map tilts along the image's turned axes) made orthogonal to the normal; the
 // map's +y points towards decreasing v (up in the image, glTF's convention), whatever the
 // handedness of the uvs.
-INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim, uint global_id,
-                             TexCoords uvs, vec3 p) {
-    uint id = floatBitsToUint(m.textures.z);
+INLINE vec3 apply_normal_texture(uint id, float scale, vec3 shading_normal, GpuPrimitive prim,
+                                 uint global_id, TexCoords uvs, vec3 p) {
     if (id == NO_TEXTURE) return shading_normal;
     vec3 c = vec3(eval_texture_at(id, uvs, p));
     uint set = texture_uv_set(id);
-    float scale = m.params2.w;
     vec3 n = shading_normal;
     vec3 dpdu;
     vec3 dpdv;
@@ -381,9 +379,35 @@ INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive pr
     return len > 0.0f ? mapped / len : n;
 }
 
+// The material's normal map (its scale in params2.w).
+INLINE vec3 apply_normal_map(GpuMaterial m, vec3 shading_normal, GpuPrimitive prim, uint global_id,
+                             TexCoords uvs, vec3 p) {
+    return apply_normal_texture(floatBitsToUint(m.textures.z), m.params2.w, shading_normal, prim,
+                                global_id, uvs, p);
+}
+
+#if LANTERN_LAYERED_MATERIALS
+// The coat's normal map (KHR_materials_clearcoat's clearcoatNormalTexture; its scale in
+// coat.z).
+INLINE uint coat_normal_texture(GpuMaterial m) { return floatBitsToUint(m.layer_textures.z); }
+
+// The layers' six factor textures, k = 0..5: clearcoat, clearcoat roughness, specular,
+// specular colour, sheen colour, sheen roughness.
+INLINE uint layer_texture(GpuMaterial m, uint k) {
+    if (k == 0u) return floatBitsToUint(m.layer_textures.x);
+    if (k == 1u) return floatBitsToUint(m.layer_textures.y);
+    if (k == 2u) return floatBitsToUint(m.layer_textures.w);
+    if (k == 3u) return floatBitsToUint(m.layer_textures2.x);
+    if (k == 4u) return floatBitsToUint(m.layer_textures2.y);
+    return floatBitsToUint(m.layer_textures2.z);
+}
+#endif
+
 // The material with its textures applied: base colour × texture rgb × vertex colour rgb;
-// glTF metallic-roughness: roughness × G, metallic × B; emission × emission texture rgb.
-// The normal map is left to apply_normal_map.
+// glTF metallic-roughness: roughness × G, metallic × B; emission × emission texture rgb;
+// with layers, each layer's factors × their textures' channels (Material in
+// engine/scene/scene.h names them). The normal maps are left to apply_normal_texture
+// (shading_point_filtered applies the base's and the coat's).
 INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, vec3 p) {
     GpuMaterial r = m;
     vec3 base_rgb = vec3(m.base_color) * vec3(color);
@@ -401,6 +425,29 @@ INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, ve
         vec4 t = eval_texture_at(emission, uvs, p);
         r.emission = vec4(vec3(m.emission) * vec3(t), m.emission.w);
     }
+#if LANTERN_LAYERED_MATERIALS
+    // One lookup for all six, in a loop: lavapipe's compile time grows with every inlined
+    // copy of the texture code (six copies took its compiler minutes).
+    for (uint k = 0u; k < 6u; ++k) {
+        uint id = layer_texture(m, k);
+        if (id == NO_TEXTURE) continue;
+        vec4 t = eval_texture_at(id, uvs, p);
+        if (k == 0u) {
+            r.coat.x *= t.x;
+        } else if (k == 1u) {
+            r.coat.y *= t.y;
+        } else if (k == 2u) {
+            r.specular_color.w *= t.w;
+        } else if (k == 3u) {
+            r.specular_color = vec4(r.specular_color.x * t.x, r.specular_color.y * t.y,
+                                    r.specular_color.z * t.z, r.specular_color.w);
+        } else if (k == 4u) {
+            r.sheen = vec4(r.sheen.x * t.x, r.sheen.y * t.y, r.sheen.z * t.z, r.sheen.w);
+        } else {
+            r.sheen.w *= t.w;
+        }
+    }
+#endif
     return r;
 }
 

@@ -11,16 +11,7 @@
 #include "shared/math/sampling.h"
 #include "shared/data/scene_data.h"
 
-// LANTERN_LAYERED_MATERIALS: metal_rough's clearcoat and sheen layers. C++ always has them;
-// a GPU kernel for a scene with such materials is compiled with SCENE_LAYERED_MATERIALS
-// (shaders/generated/scene_features.glsl), and the others leave them out: on lavapipe every
-// branch costs every lane. With both layers at 0 the two compute the same numbers.
-#ifdef __cplusplus
-#define LANTERN_LAYERED_MATERIALS 1
-#else
-#include "generated/scene_features.glsl"
-#define LANTERN_LAYERED_MATERIALS SCENE_LAYERED_MATERIALS
-#endif
+#include "shared/data/layered_materials.h"
 #if LANTERN_LAYERED_MATERIALS
 #include "shared/math/sheen_albedo.h"
 #endif
@@ -201,7 +192,9 @@ INLINE float sheen_scale(GpuMaterial m, vec3 lo, vec3 li) {
     return max(0.0f, min(1.0f - s * sheen_albedo(lo.z, m.sheen.w), 1.0f - s * sheen_albedo(li.z, m.sheen.w)));
 }
 
+// The coat's lobe (without cos θi), in its own frame; zero below its horizon.
 INLINE float coat_eval(GpuMaterial m, vec3 lo, vec3 li) {
+    if (lo.z <= 0.0f || li.z <= 0.0f) return 0.0f;
     vec2 alpha = ggx_alpha(m.coat.y, 0.0f);
     vec3 h = normalize(lo + li);
     return m.coat.x * coat_fresnel(dot(lo, h)) * ggx_d(h, alpha) * ggx_g2(lo, li, alpha) /
@@ -209,9 +202,15 @@ INLINE float coat_eval(GpuMaterial m, vec3 lo, vec3 li) {
 }
 
 INLINE float coat_pdf(GpuMaterial m, vec3 lo, vec3 li) {
+    if (lo.z <= 0.0f || li.z <= 0.0f) return 0.0f;
     vec2 alpha = ggx_alpha(m.coat.y, 0.0f);
     vec3 h = normalize(lo + li);
     return ggx_visible_pdf(lo, h, alpha) / (4.0f * dot(lo, h));
+}
+
+// What passes the coat one way at cos θ (its own frame): 1 - cc F(cos θ).
+INLINE float coat_transmittance(GpuMaterial m, float cos_theta) {
+    return 1.0f - m.coat.x * coat_fresnel(clamp(cos_theta, 0.0f, 1.0f));
 }
 
 // Lobe choice: the coat, the sheen (cosine-distributed), else the base.
@@ -221,35 +220,56 @@ INLINE float sheen_probability(GpuMaterial m) {
 }
 #endif
 
-INLINE vec3 metal_rough_eval(GpuMaterial m, vec3 lo, vec3 li) {
+// The coat's frame: from the shading point's coat normal (GpuMaterial.coat_normal, turned
+// by `side` as the caller turned n), or the base's frame f when it has none.
+INLINE ShadingFrame coat_frame(GpuMaterial m, ShadingFrame f, float side) {
+#if LANTERN_LAYERED_MATERIALS
+    if (m.coat_normal.w > 0.0f) return make_shading_frame(side * vec3(m.coat_normal));
+#endif
+    return f;
+}
+
+// lo, li: wo and wi in the base's frame; co, ci: in the coat's (the same without a coat
+// normal of its own).
+INLINE vec3 metal_rough_eval(GpuMaterial m, vec3 lo, vec3 li, vec3 co, vec3 ci) {
     if (li.z <= 0.0f || lo.z <= 0.0f) return vec3(0.0f);
     vec3 f = metal_rough_base_eval(m, lo, li);
 #if LANTERN_LAYERED_MATERIALS
     f = sheen_eval(m, lo, li) + sheen_scale(m, lo, li) * f;
-    f = vec3(coat_eval(m, lo, li)) +
-        ((1.0f - m.coat.x * coat_fresnel(lo.z)) * (1.0f - m.coat.x * coat_fresnel(li.z))) * f;
-#endif
+    return vec3(coat_eval(m, co, ci) * max(ci.z, 0.0f)) +
+           (coat_transmittance(m, co.z) * coat_transmittance(m, ci.z) * li.z) * f;
+#else
     return f * li.z;
+#endif
 }
 
-INLINE float metal_rough_pdf(GpuMaterial m, vec3 lo, vec3 li) {
+INLINE float metal_rough_pdf(GpuMaterial m, vec3 lo, vec3 li, vec3 co, vec3 ci) {
     if (li.z <= 0.0f || lo.z <= 0.0f) return 0.0f;
     float pdf = metal_rough_base_pdf(m, lo, li);
 #if LANTERN_LAYERED_MATERIALS
     float pc = coat_probability(m);
     float ps = sheen_probability(m);
-    pdf = pc * coat_pdf(m, lo, li) + ps * li.z * INV_PI + (1.0f - pc - ps) * pdf;
+    pdf = pc * coat_pdf(m, co, ci) + ps * li.z * INV_PI + (1.0f - pc - ps) * pdf;
 #endif
     return pdf;
 }
 
-INLINE vec3 metal_rough_sample_direction(GpuMaterial m, vec3 lo, vec3 u) {
+// wi in the base's frame f; the coat's lobe is sampled in its frame fc.
+INLINE vec3 metal_rough_sample_direction(GpuMaterial m, ShadingFrame f, ShadingFrame fc, vec3 wo,
+                                         vec3 lo, vec3 u) {
 #if LANTERN_LAYERED_MATERIALS
     float pc = coat_probability(m);
     float ps = sheen_probability(m);
     if (u.z < pc) {
-        vec3 h = ggx_sample_visible(lo, ggx_alpha(m.coat.y, 0.0f), vec2(u.x, u.y));
-        return reflect_direction(lo, h);
+        bool own = m.coat_normal.w > 0.0f;
+        vec3 co = own ? frame_local(fc, wo) : lo;
+        if (co.z <= 0.0f) return vec3(0.0f, 0.0f, -1.0f); // absorbed: its pdf is 0
+        vec3 h = ggx_sample_visible(co, ggx_alpha(m.coat.y, 0.0f), vec2(u.x, u.y));
+        vec3 ci = reflect_direction(co, h);
+        // Below the coat's horizon the lobe has no density (coat_pdf): absorbed, as it is
+        // below the base's when the two frames are one.
+        if (ci.z <= 0.0f) return vec3(0.0f, 0.0f, -1.0f);
+        return own ? frame_local(f, frame_world(fc, ci)) : ci;
     }
     if (u.z < pc + ps) return sample_cosine_hemisphere(vec2(u.x, u.y));
     u.z = (u.z - pc - ps) / (1.0f - pc - ps);
@@ -317,15 +337,24 @@ INLINE bool rough_glass_sample_direction(GpuMaterial m, vec3 lo, vec3 u, OUT(vec
 
 // ---- the interface ----
 
+// -1 where a reflective material turns n towards wo, else 1.
+INLINE float bsdf_side(uint type, vec3 n, vec3 wo) {
+    return type != MATERIAL_GLASS && dot(n, wo) < 0.0f ? -1.0f : 1.0f;
+}
+
 INLINE vec3 bsdf_eval(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     uint type = material_type(m);
     if (material_is_delta(m) || type == MATERIAL_GOOCH) return vec3(0.0f);
-    if (type != MATERIAL_GLASS && dot(n, wo) < 0.0f) n = -n;
+    float side = bsdf_side(type, n, wo);
+    n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
     vec3 li = frame_local(f, wi);
     if (type == MATERIAL_PHONG) return phong_eval(m, lo, li);
-    if (type == MATERIAL_METAL_ROUGH) return metal_rough_eval(m, lo, li);
+    if (type == MATERIAL_METAL_ROUGH) {
+        ShadingFrame fc = coat_frame(m, f, side);
+        return metal_rough_eval(m, lo, li, frame_local(fc, wo), frame_local(fc, wi));
+    }
     if (type == MATERIAL_GLASS) return rough_glass_eval(m, lo, li);
     if (li.z <= 0.0f || lo.z <= 0.0f) return vec3(0.0f);
     return vec3(m.base_color) * (INV_PI * li.z);
@@ -334,12 +363,16 @@ INLINE vec3 bsdf_eval(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
 INLINE float bsdf_pdf(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     uint type = material_type(m);
     if (material_is_delta(m) || type == MATERIAL_GOOCH) return 0.0f;
-    if (type != MATERIAL_GLASS && dot(n, wo) < 0.0f) n = -n;
+    float side = bsdf_side(type, n, wo);
+    n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
     vec3 li = frame_local(f, wi);
     if (type == MATERIAL_PHONG) return phong_pdf(m, lo, li);
-    if (type == MATERIAL_METAL_ROUGH) return metal_rough_pdf(m, lo, li);
+    if (type == MATERIAL_METAL_ROUGH) {
+        ShadingFrame fc = coat_frame(m, f, side);
+        return metal_rough_pdf(m, lo, li, frame_local(fc, wo), frame_local(fc, wi));
+    }
     if (type == MATERIAL_GLASS) return rough_glass_pdf(m, lo, li);
     if (li.z <= 0.0f || lo.z <= 0.0f) return 0.0f;
     return li.z * INV_PI;
@@ -354,7 +387,8 @@ INLINE bool bsdf_sample(GpuMaterial m, vec3 n, vec3 wo, vec3 u, OUT(BsdfSample) 
     s.weight = vec3(0.0f);
     s.wi = vec3(0.0f);
     if (type == MATERIAL_GOOCH) return false;
-    if (type != MATERIAL_GLASS && dot(n, wo) < 0.0f) n = -n;
+    float side = bsdf_side(type, n, wo);
+    n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
     if (type == MATERIAL_MIRROR) {
@@ -389,7 +423,7 @@ INLINE bool bsdf_sample(GpuMaterial m, vec3 n, vec3 wo, vec3 u, OUT(BsdfSample) 
     } else if (type == MATERIAL_PHONG) {
         li = phong_sample_direction(m, lo, u);
     } else if (type == MATERIAL_METAL_ROUGH) {
-        li = metal_rough_sample_direction(m, lo, u);
+        li = metal_rough_sample_direction(m, f, coat_frame(m, f, side), wo, lo, u);
     } else {
         li = sample_cosine_hemisphere(vec2(u.x, u.y));
     }
