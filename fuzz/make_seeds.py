@@ -605,6 +605,36 @@ def gltf_seeds():
     doc = gltf_doc(b, [{"primitives": [prim]}], nodes,
                    {"extensionsUsed": ["EXT_mesh_gpu_instancing"]})
     seeds["gltf-instances.gltf"] = as_gltf_embedded(doc, b)
+
+    # GLB: the clearcoat, specular and sheen layers with every one of their textures (the
+    # PNG in a bufferView), one of them through KHR_texture_transform on TEXCOORD_1.
+    b = Builder()
+    prim = quad(b)
+    prim["attributes"]["TEXCOORD_1"] = prim["attributes"]["TEXCOORD_0"]
+    image_view = b.view(texture_png)
+    layers = ["KHR_materials_clearcoat", "KHR_materials_specular", "KHR_materials_sheen",
+              "KHR_texture_transform"]
+    doc = gltf_doc(b, [{"primitives": [prim]}], [{"mesh": 0}, camera_node()], {
+        "extensionsUsed": layers,
+        "images": [{"bufferView": image_view, "mimeType": "image/png"}],
+        "textures": [{"source": 0}],
+        "materials": [{"name": "layered", "normalTexture": {"index": 0},
+                       "extensions": {
+            "KHR_materials_clearcoat": {
+                "clearcoatFactor": 1, "clearcoatRoughnessFactor": 0.3,
+                "clearcoatTexture": {"index": 0},
+                "clearcoatRoughnessTexture": {"index": 0, "texCoord": 1},
+                "clearcoatNormalTexture": {"index": 0, "scale": 0.5}},
+            "KHR_materials_specular": {
+                "specularFactor": 0.5, "specularColorFactor": [1, 0.8, 0.6],
+                "specularTexture": {"index": 0}, "specularColorTexture": {"index": 0}},
+            "KHR_materials_sheen": {
+                "sheenColorFactor": [0.5, 0.9, 0.5], "sheenRoughnessFactor": 0.4,
+                "sheenColorTexture": {"index": 0},
+                "sheenRoughnessTexture": {"index": 0, "extensions": {"KHR_texture_transform": {
+                    "offset": [0.5, 0], "rotation": 0.3, "scale": [2, 2], "texCoord": 1}}}}}}]})
+    doc["buffers"][0]["byteLength"] = len(b.data)
+    seeds["glb-layer-textures.glb"] = as_glb(doc, b.data)
     return seeds
 
 
