@@ -8,6 +8,7 @@ packages=(
   libembree-dev libtbb-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libassimp-dev
   libopenexr-dev catch2 libcli11-dev libgsl-dev
   clang libfuzzer-14-dev libclang-rt-14-dev
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do

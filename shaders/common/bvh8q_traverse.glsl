@@ -178,6 +178,17 @@ INLINE bool bvh8q_triangle(Bvh8qShear r, vec3 origin, vec3 v0, vec3 v1, vec3 v2,
 
 // A kernel for scenes without spheres defines BVH8Q_TRIANGLES_ONLY: lavapipe would run the
 // sphere test (a square root and a division) for every primitive otherwise.
+// Triangle p, and its alpha test where the scene has cut-outs (a kernel compiled with
+// SCENE_ALPHA_TESTED; the others pay nothing). Both BVH levels test triangles with it.
+INLINE bool bvh8q_triangle_hit(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 dir,
+                               float t_max, OUT(float) t, OUT(float) u, OUT(float) v) {
+    bool hit = bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
+#if SCENE_ALPHA_TESTED
+    if (hit && prim_alpha_tested(p)) hit = alpha_passes(p, u, v, dir);
+#endif
+    return hit;
+}
+
 INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 dir, float t_max,
                             OUT(float) t, OUT(float) u, OUT(float) v) {
 #ifndef BVH8Q_TRIANGLES_ONLY
@@ -192,12 +203,7 @@ INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 
 #endif
     if (prim_kind(p) != PRIM_TRIANGLE) return false; // SDF objects without their functions
 #endif
-    bool hit = bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
-#if SCENE_ALPHA_TESTED
-    // (A scene with cut-outs gets a kernel compiled with this; the others pay nothing.)
-    if (hit && prim_alpha_tested(p)) hit = alpha_passes(p, u, v, dir);
-#endif
-    return hit;
+    return bvh8q_triangle_hit(p, shear, origin, dir, t_max, t, u, v);
 }
 
 // Register stack of node groups: entry 0 is the top; `push` and `pop` shift all entries.
@@ -214,12 +220,7 @@ INLINE bool bvh8q_test_mesh(uvec2 bases, uint index, Bvh8qShear shear, vec3 orig
                             OUT(uint) hit_index, OUT(uint) hit_instance) {
     hit_index = index;
     hit_instance = INVALID_ID;
-    GpuPrimitive p = bvh8q_load_prim(bases, index);
-    bool hit = bvh8q_triangle(shear, origin, vec3(p.p0), vec3(p.p1), vec3(p.p2), t_max, t, u, v);
-#if SCENE_ALPHA_TESTED
-    if (hit && prim_alpha_tested(p)) hit = alpha_passes(p, u, v, dir);
-#endif
-    return hit;
+    return bvh8q_triangle_hit(bvh8q_load_prim(bases, index), shear, origin, dir, t_max, t, u, v);
 }
 #define BVH8Q_WALK bvh8q_walk_mesh
 #define BVH8Q_TEST bvh8q_test_mesh

@@ -422,6 +422,8 @@ int run_selected(CLI::App& app, const CliArgs& args) {
     if (app.got_subcommand("assemble"))
         return report_errors([&] { return run_assemble(args.assemble); });
     if (app.got_subcommand("diff")) return report_errors([&] { return run_diff(args.diff); });
+    if (app.got_subcommand("farm"))
+        return report_errors([&] { return run_farm(*app.get_subcommand("farm"), args.farm); });
     if (app.got_subcommand("bench"))
         return report_errors([&] {
             const BenchArgs& bench_args = args.bench;

@@ -74,8 +74,28 @@ struct DiffArgs {
     double max_rel_mse = -1.0;  // < 0: no threshold
 };
 
+// `lantern farm submit|wait|status|resume` (farm.cpp).
+struct FarmArgs {
+    std::string scene;
+    std::string output;
+    uint32_t spp = 0; // 0 → the scene's
+    uint32_t tiles = 1;
+    uint32_t passes = 1;
+    std::string resolution;
+    int64_t seed = -1;
+    std::string backend = "gpu";
+    std::string partition;
+    uint32_t time_limit = 0; // minutes; 0 → the partition's
+    uint32_t gpus_per_task = 0;
+    uint32_t retries = 2;
+    bool dry_run = false;
+    std::string target; // wait, status, resume: the farm folder or a job id
+    bool quiet = false;
+};
+
 struct CliArgs {
     RenderArgs render;
+    FarmArgs farm;
     BenchArgs bench;
     MergeArgs merge;
     AssembleArgs assemble;
@@ -95,10 +115,12 @@ void add_devices_command(CLI::App& app);
 void add_merge_command(CLI::App& app, MergeArgs& args);       // merge.cpp
 void add_assemble_command(CLI::App& app, AssembleArgs& args); // assemble.cpp
 void add_diff_command(CLI::App& app, DiffArgs& args);         // diff.cpp
+void add_farm_command(CLI::App& app, FarmArgs& args);         // farm.cpp
 
 int run_merge(const MergeArgs& args);
 int run_assemble(const AssembleArgs& args);
 int run_diff(const DiffArgs& args);
+int run_farm(CLI::App& farm, const FarmArgs& args);
 
 // Runs `f`, turning InputError into exit code 2 and DeviceError or anything else into 1,
 // each with its message on stderr.

@@ -1,5 +1,5 @@
-// lantern: the command-line renderer. Subcommands: render, merge, assemble, diff, devices,
-// bench.
+// lantern: the command-line renderer. Subcommands: render, merge, assemble, diff, farm,
+// devices, bench.
 #include "commands.h"
 
 #include <CLI/CLI.hpp>
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     lantern::cli::add_merge_command(app, args.merge);
     lantern::cli::add_assemble_command(app, args.assemble);
     lantern::cli::add_diff_command(app, args.diff);
+    lantern::cli::add_farm_command(app, args.farm);
     lantern::cli::add_bench_command(app, args.bench);
     lantern::cli::add_devices_command(app);
     try {

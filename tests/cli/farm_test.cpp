@@ -1,0 +1,220 @@
+// `lantern farm` on a real Slurm: each test starts its own one-node cluster
+// (tools/slurm-local.sh, in a folder of its own), renders through `farm submit` and `farm
+// wait`, and stops the cluster, leaving no daemon behind. Skipped where Slurm is not
+// installed (tools/setup.sh installs it).
+#include "cli_support.h"
+#include "support.h"
+
+#include "io/exr.h"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace lantern;
+using test::quoted;
+using test::run_lantern;
+using test::RunResult;
+
+namespace {
+
+bool slurm_installed() {
+    return std::system("command -v sbatch >/dev/null 2>&1 && { command -v slurmctld || test -x "
+                       "/usr/sbin/slurmctld; } >/dev/null 2>&1") == 0;
+}
+
+// A shell command's output and exit code.
+RunResult shell(const std::string& command) {
+    RunResult r;
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    REQUIRE(pipe);
+    char buffer[4096];
+    size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+    int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+// A one-node cluster for one test, stopped (and checked gone) when the test ends.
+class LocalCluster {
+  public:
+    explicit LocalCluster(const fs::path& dir) : dir_(dir) {
+        RunResult r = run("up");
+        INFO(r.output);
+        REQUIRE(r.exit_code == 0);
+        up_ = true;
+    }
+    ~LocalCluster() {
+        if (up_) down();
+    }
+    // What lantern needs in front of it to find the cluster.
+    std::string env() const { return "SLURM_CONF=" + quoted(dir_ / "slurm.conf"); }
+    void down() {
+        RunResult r = run("down");
+        up_ = false;
+        INFO(r.output);
+        CHECK(r.exit_code == 0);
+        // No daemon of this cluster is left (their command lines name its folder).
+        RunResult left = shell("pgrep -f " + quoted(dir_.string()));
+        INFO(left.output);
+        CHECK(left.exit_code == 1);
+    }
+
+  private:
+    RunResult run(const std::string& what) {
+        return shell("LANTERN_SLURM_DIR=" + quoted(dir_) + " " +
+                     quoted(test::source_path("tools/slurm-local.sh")) + " " + what);
+    }
+    fs::path dir_;
+    bool up_ = false;
+};
+
+const std::string kScene = test::source_path("scenes/cornell-box.json");
+
+ExrFile render_reference(const fs::path& out, const std::string& args) {
+    RunResult r = run_lantern("render " + quoted(kScene) + " " + args + " -q --no-png -o " +
+                              quoted(out));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    return read_exr(out.string());
+}
+
+RunResult farm(const std::string& args, const LocalCluster& cluster, const std::string& env = "") {
+    return run_lantern("farm " + args, cluster.env() + (env.empty() ? "" : " " + env));
+}
+
+double worst_relative(const ExrFile& a, const ExrFile& b) {
+    REQUIRE(a.rgb.rgb.size() == b.rgb.rgb.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < a.rgb.rgb.size(); ++i)
+        worst = std::max(worst, std::abs(double(a.rgb.rgb[i]) - b.rgb.rgb[i]) /
+                                    std::max(1e-3, std::abs(double(b.rgb.rgb[i]))));
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, passes merge into it") {
+    if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
+    fs::path dir = test::temp_dir("cli-farm");
+    LocalCluster cluster(dir / "slurm");
+    const std::string common = "--res 32x24 --spp 4 --seed 3 --backend embree";
+    ExrFile reference = render_reference(dir / "reference.exr", common);
+
+    // 4 tiles of 4 spp: the same pixels, bit for bit.
+    RunResult s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "tiles.exr") + " " +
+                           common + " --tiles 4",
+                       cluster);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    RunResult w = farm("wait -q " + quoted(dir / "tiles.farm"), cluster);
+    INFO(w.output);
+    REQUIRE(w.exit_code == 0);
+    ExrFile tiles = read_exr((dir / "tiles.exr").string());
+    CHECK(tiles.rgb.rgb == reference.rgb.rgb);
+    CHECK(find_int(tiles.meta, "lantern:spp") == 4);
+
+    // 4 tiles x 2 passes of 2 spp: lantern merge's sums, to float rounding.
+    s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "pieces.exr") + " " + common +
+                 " --tiles 4 --passes 2",
+             cluster);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    w = farm("wait " + quoted(dir / "pieces.farm"), cluster);
+    INFO(w.output);
+    REQUIRE(w.exit_code == 0);
+    CHECK(w.output.find("8/8 done") != std::string::npos);
+    ExrFile pieces = read_exr((dir / "pieces.exr").string());
+    CHECK(find_int(pieces.meta, "lantern:spp") == 4);
+    CHECK(worst_relative(pieces, reference) < 1e-5);
+    // status reads the finished farm from its folder.
+    RunResult st = farm("status " + quoted(dir / "pieces.farm"), cluster);
+    INFO(st.output);
+    CHECK(st.exit_code == 0);
+    CHECK(st.output.find("8/8 done, 0 running, 0 pending, 0 failed") != std::string::npos);
+    // resume finds nothing to do.
+    RunResult again = farm("resume " + quoted(dir / "pieces.farm"), cluster);
+    INFO(again.output);
+    CHECK(again.exit_code == 0);
+    CHECK(again.output.find("is complete") != std::string::npos);
+}
+
+TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks are named") {
+    if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
+    fs::path dir = test::temp_dir("cli-farm-faults");
+    LocalCluster cluster(dir / "slurm");
+
+    // A render of a few seconds per tile; tile 1's render is killed (SIGKILL) once it runs.
+    const std::string slow = "--res 64x48 --spp 256 --seed 1 --backend embree";
+    RunResult s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "killed.exr") + " " +
+                           slow + " --tiles 2 --retries 1",
+                       cluster);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    bool killed = false;
+    for (int i = 0; i < 600 && !killed; ++i) {
+        killed = shell("pkill -KILL -f " + quoted("render .*--tile 1/2 .*" + (dir / "killed.farm").string())).exit_code == 0;
+        if (!killed) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    REQUIRE(killed);
+    RunResult w = farm("wait -q " + quoted(dir / "killed.farm"), cluster);
+    INFO(w.output);
+    REQUIRE(w.exit_code == 0);
+    // Two attempts of the first tile: the killed one (exit 137) and the one that rendered it.
+    std::string attempts = test::read_file(dir / "killed.farm" / "status" / "t1-p0");
+    INFO(attempts);
+    CHECK(attempts.rfind("137 ", 0) == 0);
+    CHECK(std::count(attempts.begin(), attempts.end(), '\n') == 2);
+    ExrFile reference = render_reference(dir / "reference.exr", slow);
+    CHECK(read_exr((dir / "killed.exr").string()).rgb.rgb == reference.rgb.rgb);
+
+    // A task that fails every time (the GPU driver's injected device loss) uses its retries,
+    // then `wait` names it and exits 1.
+    s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "lost.exr") +
+                 " --res 16x16 --spp 2 --backend gpu --retries 1",
+             cluster, "LANTERN_INJECT_FAULT=device-lost");
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    w = farm("wait -q " + quoted(dir / "lost.farm"), cluster);
+    INFO(w.output);
+    CHECK(w.exit_code == 1);
+    CHECK(w.output.find("failed: t1-p0 (exit 1 after 2 attempts)") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "lost.exr"));
+}
+
+TEST_CASE("cli: farm: bad input is refused before anything is submitted") {
+    if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
+    fs::path dir = test::temp_dir("cli-farm-bad");
+    const std::string out = " -o " + quoted(dir / "out.exr") + " --res 8x8 --spp 2";
+    auto refused = [&](const RunResult& r, const std::string& message) {
+        INFO(r.output);
+        CHECK(r.exit_code == 2);
+        CHECK(r.output.find(message) != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "out.farm"));
+    };
+    {
+        LocalCluster cluster(dir / "slurm");
+        refused(farm("submit " + quoted(kScene) + out + " --partition nowhere", cluster),
+                "--partition 'nowhere': the cluster has no such partition (it has lantern)");
+        refused(farm("submit " + quoted(dir / "missing.json") + out, cluster), "missing.json");
+        refused(farm("submit " + quoted(kScene) + out + " --passes 3", cluster),
+                "must be a multiple of --passes 3");
+        refused(farm("submit " + quoted(kScene) + out, cluster, "PATH=/nonexistent"),
+                "sbatch is not on PATH");
+        cluster.down();
+        // The controller is gone now.
+        refused(farm("submit " + quoted(kScene) + out, cluster),
+                "cannot reach the Slurm controller");
+    }
+    RunResult dry = run_lantern("farm submit " + quoted(kScene) + out + " --tiles 2 --dry-run");
+    INFO(dry.output);
+    CHECK(dry.exit_code == 0);
+    CHECK(dry.output.find("--tile $tile/2") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out.farm"));
+}
