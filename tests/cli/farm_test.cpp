@@ -9,19 +9,23 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
 
+#include <signal.h>
+
 namespace fs = std::filesystem;
 using namespace lantern;
-using test::quoted;
 using test::run_lantern;
 using test::RunResult;
 
 namespace {
+
+std::string sq(const fs::path& p) { return test::quoted(p); }
 
 bool slurm_installed() {
     return std::system("command -v sbatch >/dev/null 2>&1 && { command -v slurmctld || test -x "
@@ -41,6 +45,33 @@ RunResult shell(const std::string& command) {
     return r;
 }
 
+// The processes running one of `programs` whose command line has every one of `texts`:
+// pid and command line.
+std::vector<std::pair<pid_t, std::string>> processes(const std::vector<std::string>& programs,
+                                                     const std::vector<std::string>& texts) {
+    std::vector<std::pair<pid_t, std::string>> found;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string pid = e.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::string cmdline = test::read_file(e.path() / "cmdline");
+        std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+        const std::string name = fs::path(cmdline.substr(0, cmdline.find(' '))).filename().string();
+        bool all = std::find(programs.begin(), programs.end(), name) != programs.end();
+        for (const std::string& t : texts) all = all && cmdline.find(t) != std::string::npos;
+        if (all) found.emplace_back(pid_t(std::stol(pid)), cmdline);
+    }
+    return found;
+}
+
+// The munge and Slurm daemons whose command line mentions `text`, one per line.
+std::string daemons_naming(const std::string& text) {
+    std::string out;
+    for (const auto& [pid, cmdline] :
+         processes({"munged", "slurmctld", "slurmd", "slurmstepd"}, {text}))
+        out += std::to_string(pid) + ": " + cmdline + "\n";
+    return out;
+}
+
 // A one-node cluster for one test, stopped (and checked gone) when the test ends.
 class LocalCluster {
   public:
@@ -54,22 +85,22 @@ class LocalCluster {
         if (up_) down();
     }
     // What lantern needs in front of it to find the cluster.
-    std::string env() const { return "SLURM_CONF=" + quoted(dir_ / "slurm.conf"); }
+    std::string env() const { return "SLURM_CONF=" + sq(dir_ / "slurm.conf"); }
     void down() {
         RunResult r = run("down");
         up_ = false;
         INFO(r.output);
         CHECK(r.exit_code == 0);
         // No daemon of this cluster is left (their command lines name its folder).
-        RunResult left = shell("pgrep -f " + quoted(dir_.string()));
-        INFO(left.output);
-        CHECK(left.exit_code == 1);
+        std::string left = daemons_naming(dir_.string());
+        INFO(left);
+        CHECK(left.empty());
     }
 
   private:
     RunResult run(const std::string& what) {
-        return shell("LANTERN_SLURM_DIR=" + quoted(dir_) + " " +
-                     quoted(test::source_path("tools/slurm-local.sh")) + " " + what);
+        return shell("LANTERN_SLURM_DIR=" + sq(dir_) + " " +
+                     sq(test::source_path("tools/slurm-local.sh")) + " " + what);
     }
     fs::path dir_;
     bool up_ = false;
@@ -78,8 +109,8 @@ class LocalCluster {
 const std::string kScene = test::source_path("scenes/cornell-box.json");
 
 ExrFile render_reference(const fs::path& out, const std::string& args) {
-    RunResult r = run_lantern("render " + quoted(kScene) + " " + args + " -q --no-png -o " +
-                              quoted(out));
+    RunResult r = run_lantern("render " + sq(kScene) + " " + args + " -q --no-png -o " +
+                              sq(out));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     return read_exr(out.string());
@@ -108,12 +139,12 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     ExrFile reference = render_reference(dir / "reference.exr", common);
 
     // 4 tiles of 4 spp: the same pixels, bit for bit.
-    RunResult s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "tiles.exr") + " " +
+    RunResult s = farm("submit " + sq(kScene) + " -o " + sq(dir / "tiles.exr") + " " +
                            common + " --tiles 4",
                        cluster);
     INFO(s.output);
     REQUIRE(s.exit_code == 0);
-    RunResult w = farm("wait -q " + quoted(dir / "tiles.farm"), cluster);
+    RunResult w = farm("wait -q " + sq(dir / "tiles.farm"), cluster);
     INFO(w.output);
     REQUIRE(w.exit_code == 0);
     ExrFile tiles = read_exr((dir / "tiles.exr").string());
@@ -121,12 +152,12 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     CHECK(find_int(tiles.meta, "lantern:spp") == 4);
 
     // 4 tiles x 2 passes of 2 spp: lantern merge's sums, to float rounding.
-    s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "pieces.exr") + " " + common +
+    s = farm("submit " + sq(kScene) + " -o " + sq(dir / "pieces.exr") + " " + common +
                  " --tiles 4 --passes 2",
              cluster);
     INFO(s.output);
     REQUIRE(s.exit_code == 0);
-    w = farm("wait " + quoted(dir / "pieces.farm"), cluster);
+    w = farm("wait " + sq(dir / "pieces.farm"), cluster);
     INFO(w.output);
     REQUIRE(w.exit_code == 0);
     CHECK(w.output.find("8/8 done") != std::string::npos);
@@ -134,12 +165,12 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     CHECK(find_int(pieces.meta, "lantern:spp") == 4);
     CHECK(worst_relative(pieces, reference) < 1e-5);
     // status reads the finished farm from its folder.
-    RunResult st = farm("status " + quoted(dir / "pieces.farm"), cluster);
+    RunResult st = farm("status " + sq(dir / "pieces.farm"), cluster);
     INFO(st.output);
     CHECK(st.exit_code == 0);
     CHECK(st.output.find("8/8 done, 0 running, 0 pending, 0 failed") != std::string::npos);
     // resume finds nothing to do.
-    RunResult again = farm("resume " + quoted(dir / "pieces.farm"), cluster);
+    RunResult again = farm("resume " + sq(dir / "pieces.farm"), cluster);
     INFO(again.output);
     CHECK(again.exit_code == 0);
     CHECK(again.output.find("is complete") != std::string::npos);
@@ -152,18 +183,20 @@ TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks ar
 
     // A render of a few seconds per tile; tile 1's render is killed (SIGKILL) once it runs.
     const std::string slow = "--res 64x48 --spp 256 --seed 1 --backend embree";
-    RunResult s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "killed.exr") + " " +
+    RunResult s = farm("submit " + sq(kScene) + " -o " + sq(dir / "killed.exr") + " " +
                            slow + " --tiles 2 --retries 1",
                        cluster);
     INFO(s.output);
     REQUIRE(s.exit_code == 0);
     bool killed = false;
-    for (int i = 0; i < 600 && !killed; ++i) {
-        killed = shell("pkill -KILL -f " + quoted("render .*--tile 1/2 .*" + (dir / "killed.farm").string())).exit_code == 0;
-        if (!killed) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int i = 0; i < 3000 && !killed; ++i) {
+        for (const auto& [pid, cmdline] :
+             processes({"lantern"}, {"render", "--tile 1/2", (dir / "killed.farm").string()}))
+            killed = kill(pid, SIGKILL) == 0 || killed;
+        if (!killed) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     REQUIRE(killed);
-    RunResult w = farm("wait -q " + quoted(dir / "killed.farm"), cluster);
+    RunResult w = farm("wait -q " + sq(dir / "killed.farm"), cluster);
     INFO(w.output);
     REQUIRE(w.exit_code == 0);
     // Two attempts of the first tile: the killed one (exit 137) and the one that rendered it.
@@ -176,12 +209,12 @@ TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks ar
 
     // A task that fails every time (the GPU driver's injected device loss) uses its retries,
     // then `wait` names it and exits 1.
-    s = farm("submit " + quoted(kScene) + " -o " + quoted(dir / "lost.exr") +
+    s = farm("submit " + sq(kScene) + " -o " + sq(dir / "lost.exr") +
                  " --res 16x16 --spp 2 --backend gpu --retries 1",
              cluster, "LANTERN_INJECT_FAULT=device-lost");
     INFO(s.output);
     REQUIRE(s.exit_code == 0);
-    w = farm("wait -q " + quoted(dir / "lost.farm"), cluster);
+    w = farm("wait -q " + sq(dir / "lost.farm"), cluster);
     INFO(w.output);
     CHECK(w.exit_code == 1);
     CHECK(w.output.find("failed: t1-p0 (exit 1 after 2 attempts)") != std::string::npos);
@@ -191,7 +224,7 @@ TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks ar
 TEST_CASE("cli: farm: bad input is refused before anything is submitted") {
     if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
     fs::path dir = test::temp_dir("cli-farm-bad");
-    const std::string out = " -o " + quoted(dir / "out.exr") + " --res 8x8 --spp 2";
+    const std::string out = " -o " + sq(dir / "out.exr") + " --res 8x8 --spp 2";
     auto refused = [&](const RunResult& r, const std::string& message) {
         INFO(r.output);
         CHECK(r.exit_code == 2);
@@ -200,19 +233,19 @@ TEST_CASE("cli: farm: bad input is refused before anything is submitted") {
     };
     {
         LocalCluster cluster(dir / "slurm");
-        refused(farm("submit " + quoted(kScene) + out + " --partition nowhere", cluster),
+        refused(farm("submit " + sq(kScene) + out + " --partition nowhere", cluster),
                 "--partition 'nowhere': the cluster has no such partition (it has lantern)");
-        refused(farm("submit " + quoted(dir / "missing.json") + out, cluster), "missing.json");
-        refused(farm("submit " + quoted(kScene) + out + " --passes 3", cluster),
+        refused(farm("submit " + sq(dir / "missing.json") + out, cluster), "missing.json");
+        refused(farm("submit " + sq(kScene) + out + " --passes 3", cluster),
                 "must be a multiple of --passes 3");
-        refused(farm("submit " + quoted(kScene) + out, cluster, "PATH=/nonexistent"),
+        refused(farm("submit " + sq(kScene) + out, cluster, "PATH=/nonexistent"),
                 "sbatch is not on PATH");
         cluster.down();
         // The controller is gone now.
-        refused(farm("submit " + quoted(kScene) + out, cluster),
+        refused(farm("submit " + sq(kScene) + out, cluster),
                 "cannot reach the Slurm controller");
     }
-    RunResult dry = run_lantern("farm submit " + quoted(kScene) + out + " --tiles 2 --dry-run");
+    RunResult dry = run_lantern("farm submit " + sq(kScene) + out + " --tiles 2 --dry-run");
     INFO(dry.output);
     CHECK(dry.exit_code == 0);
     CHECK(dry.output.find("--tile $tile/2") != std::string::npos);
