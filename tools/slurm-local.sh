@@ -72,6 +72,8 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# Start jobs as soon as they are submitted or others end (a one-node cluster for short tasks).
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0,default_queue_depth=1000
 JobCompType=jobcomp/none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
