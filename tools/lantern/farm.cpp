@@ -634,8 +634,8 @@ void add_farm_command(CLI::App& app, FarmArgs& a) {
     submit->add_option("--spp", a.spp, "Samples per pixel in all [default: the scene's]");
     submit->add_option("--tiles", a.tiles, "Bands of rows, one task each [default: 1]");
     submit->add_option("--passes", a.passes,
-                       "Sample passes per tile, one task each, merged exactly by sample "
-                       "count; must divide --spp [default: 1]");
+                       "Sample passes per tile, one task each, merged by sample count (one "
+                       "render's image up to float rounding); must divide --spp [default: 1]");
     submit->add_option("--res", a.resolution, "Resolution WIDTHxHEIGHT [default: the scene's]");
     submit->add_option("--seed", a.seed, "Random seed [default: the scene's]");
     submit->add_option("--backend", a.backend, "gpu or embree, as for render [default: gpu]");
