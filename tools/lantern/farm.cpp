@@ -281,24 +281,29 @@ std::string array_list(const std::vector<uint32_t>& ids) {
     return s;
 }
 
+// The job id `sbatch --parsable` printed ("ID" or "ID;CLUSTER"), or "" when it failed.
+std::string submitted_id(const Captured& c) {
+    std::string out = trim(c.output);
+    if (c.exit_code != 0 || !std::regex_match(out, std::regex(R"(\d+(;\S+)?)"))) return "";
+    return out.substr(0, out.find(';'));
+}
+
 // Submits the array of `ids` and the merge job after it; returns their ids.
 std::pair<std::string, std::string> submit_jobs(const Plan& p, const fs::path& dir,
                                                 const std::vector<uint32_t>& ids) {
     std::string array = "sbatch" + sbatch_common(p, dir) + " --array=" + array_list(ids);
     if (p.gpus_per_task > 0) array += " --gres=gpu:" + std::to_string(p.gpus_per_task);
     Captured a = capture(array + " " + sh_quote((dir / "task.sh").string()));
-    std::string array_id = trim(a.output);
-    if (a.exit_code != 0 || !std::regex_match(array_id, std::regex(R"(\d+(;\S+)?)")))
-        throw DeviceError("sbatch refused the array: " + trim(a.output));
-    array_id = array_id.substr(0, array_id.find(';'));
+    const std::string array_id = submitted_id(a);
+    if (array_id.empty()) throw DeviceError("sbatch refused the array: " + trim(a.output));
     Captured m = capture("sbatch" + sbatch_common(p, dir) + " --dependency=afterok:" + array_id +
                          " --kill-on-invalid-dep=yes " + sh_quote((dir / "merge.sh").string()));
-    std::string merge_id = trim(m.output);
-    if (m.exit_code != 0 || !std::regex_match(merge_id, std::regex(R"(\d+(;\S+)?)"))) {
+    const std::string merge_id = submitted_id(m);
+    if (merge_id.empty()) {
         capture("scancel " + array_id);
         throw DeviceError("sbatch refused the merge job: " + trim(m.output));
     }
-    return {array_id, merge_id.substr(0, merge_id.find(';'))};
+    return {array_id, merge_id};
 }
 
 // Checks that Slurm can take jobs, and that `partition` (when given) exists, before
