@@ -44,6 +44,10 @@ struct RenderOptions {
     // one pass always runs. Without samples_per_pass, passes then start at one sample and
     // grow to a fraction of the time left (up to the planned size), so the stop is close.
     double time_limit_s = 0.0;
+    // The most pixels a GPU integrator keeps on the device at once (0: as many as the
+    // device allows); a window beyond it renders in bands (engine/gpu/accumulation_image.h)
+    // to the same pixels.
+    uint64_t band_pixels = 0;
     ProgressFn progress;                       // may be empty
     const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
 };

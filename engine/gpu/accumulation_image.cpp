@@ -2,34 +2,84 @@
 
 #include "film/accumulation.h"
 
+#include <algorithm>
+
 namespace lantern::gpu {
 
-vk::Buffer make_accumulation(vk::Context& ctx, uint32_t width, uint32_t height,
-                             uint32_t vec4s_per_pixel, const char* what) {
-    vk::Buffer buffer(ctx, VkDeviceSize(width) * height * vec4s_per_pixel * sizeof(glm::vec4),
-                      what);
-    buffer.fill_zero();
-    return buffer;
+shader::AccumWindow accum_window(const PixelRect& band) {
+    return shader::AccumWindow{band.x, band.y, band.width, band.height};
 }
 
-std::vector<glm::vec4> download_window_rows(const vk::Buffer& accum, uint32_t frame_width,
-                                            const PixelRect& window, uint32_t vec4s_per_pixel) {
-    std::vector<glm::vec4> rows(size_t(frame_width) * window.height * vec4s_per_pixel);
-    if (!rows.empty())
-        accum.download(rows.data(), rows.size() * sizeof(glm::vec4),
-                       VkDeviceSize(window.y) * frame_width * vec4s_per_pixel *
-                           sizeof(glm::vec4));
-    return rows;
+std::vector<PixelRect> bands_of(const PixelRect& window, uint64_t max_pixels) {
+    if (window.pixel_count() == 0) return {window};
+    const uint32_t rows = uint32_t(std::clamp<uint64_t>(max_pixels / window.width, 1,
+                                                        window.height));
+    std::vector<PixelRect> bands;
+    for (uint32_t y = 0; y < window.height; y += rows)
+        bands.push_back({window.x, window.y + y, window.width, std::min(rows, window.height - y)});
+    return bands;
 }
 
-Image window_mean(const std::vector<glm::vec4>& rows, uint32_t frame_width,
-                  const PixelRect& window) {
+uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>& vec4s_per_pixel) {
+    const uint64_t range = ctx.properties().limits.maxStorageBufferRange;
+    VkDeviceSize heap = 0;
+    const VkPhysicalDeviceMemoryProperties& mem = ctx.memory_properties();
+    for (uint32_t i = 0; i < mem.memoryHeapCount; ++i)
+        if (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+            heap = std::max(heap, mem.memoryHeaps[i].size);
+    uint64_t total_bytes = 0, pixels = UINT64_MAX;
+    for (uint32_t n : vec4s_per_pixel) {
+        const uint64_t bytes = uint64_t(n) * sizeof(glm::vec4);
+        pixels = std::min(pixels, range / bytes);
+        total_bytes += bytes;
+    }
+    if (heap > 0 && total_bytes > 0) pixels = std::min<uint64_t>(pixels, heap / 4 / total_bytes);
+    return std::max<uint64_t>(pixels, 1);
+}
+
+WindowAccumulation::WindowAccumulation(vk::Context& ctx, const PixelRect& window,
+                                       std::vector<uint32_t> vec4s_per_pixel,
+                                       uint64_t max_band_pixels)
+    : ctx_(ctx), window_(window), vec4s_(std::move(vec4s_per_pixel)) {
+    uint64_t limit = device_band_pixels(ctx, vec4s_);
+    if (max_band_pixels > 0) limit = std::min(limit, max_band_pixels);
+    bands_ = bands_of(window, limit);
+    uint64_t band_pixels = 0;
+    for (const PixelRect& b : bands_) band_pixels = std::max(band_pixels, b.pixel_count());
+    static const char* const kNames[] = {"the accumulation image", "the AOV accumulation"};
+    for (size_t i = 0; i < vec4s_.size(); ++i) {
+        images_.emplace_back(ctx, VkDeviceSize(band_pixels) * vec4s_[i] * sizeof(glm::vec4),
+                             kNames[std::min<size_t>(i, 1)]);
+        images_.back().fill_zero();
+        if (banded()) host_.emplace_back(window.pixel_count() * vec4s_[i], glm::vec4(0.0f));
+    }
+}
+
+void WindowAccumulation::begin_band(size_t) {
+    if (!banded()) return;
+    for (vk::Buffer& b : images_) b.fill_zero();
+}
+
+void WindowAccumulation::end_band(size_t band) {
+    if (!banded()) return;
+    const PixelRect& b = bands_[band];
+    const size_t first_row = b.y - window_.y;
+    for (size_t i = 0; i < images_.size(); ++i) {
+        const size_t n = b.pixel_count() * vec4s_[i];
+        std::vector<glm::vec4> pass = images_[i].download_vector<glm::vec4>(n);
+        glm::vec4* dst = host_[i].data() + first_row * window_.width * vec4s_[i];
+        for (size_t k = 0; k < n; ++k) dst[k] += pass[k];
+    }
+}
+
+std::vector<glm::vec4> WindowAccumulation::sums(size_t i) const {
+    if (banded()) return host_[i];
+    return images_[i].download_vector<glm::vec4>(window_.pixel_count() * vec4s_[i]);
+}
+
+Image window_mean(const std::vector<glm::vec4>& sums, const PixelRect& window) {
     if (window.pixel_count() == 0) return make_image(window.width, window.height);
-    return image_from_sums(rows.data() + window.x, frame_width, window.width, window.height);
-}
-
-Image window_mean(const vk::Buffer& accum, uint32_t frame_width, const PixelRect& window) {
-    return window_mean(download_window_rows(accum, frame_width, window), frame_width, window);
+    return image_from_sums(sums.data(), window.width, window.width, window.height);
 }
 
 } // namespace lantern::gpu

@@ -1,11 +1,21 @@
-// The frame-sized accumulation images of the kernels that add samples per pixel (rgb = sum
-// of radiance, w = number of samples): allocation, and the read-back of a crop window. The
-// kernels address them by frame pixel, so they span the whole frame even for a crop; only
-// the window's rows are read back.
+// The accumulation images of the kernels that add samples per pixel (rgb = sum of
+// radiance, w = number of samples; the path tracer's AOV sums). They hold the window
+// rendered, not the frame: a crop or a tile allocates only its own pixels.
+//
+// A window whose images do not fit the device (one image beyond maxStorageBufferRange, or
+// all of them beyond a quarter of the largest device-local heap) is split into bands of
+// whole rows, and the device keeps one band's images. Each pass then renders the bands in
+// turn: the band's images are zeroed, the kernels add the pass's samples, and the host adds
+// what they hold to its copy of the window. Float addition is correctly rounded on the
+// host and in Vulkan's SPIR-V alike, and a pass adds its samples to zero first, so a
+// banded window's sums equal, bit for bit, those of a window kept whole on the device.
+// So any resolution renders on any device (lavapipe's storage buffers stop at 128 MiB, a
+// 3840×2160 frame's AOV image is 253 MiB).
 #pragma once
 
 #include "core/render.h"
 #include "io/image.h"
+#include "shared/data/accum_window.h"
 #include "vk/buffer.h"
 
 #include <glm/vec4.hpp>
@@ -14,18 +24,48 @@
 
 namespace lantern::gpu {
 
-// A zeroed buffer of `vec4s_per_pixel` vec4s for every pixel of a width × height frame.
-vk::Buffer make_accumulation(vk::Context& ctx, uint32_t width, uint32_t height,
-                             uint32_t vec4s_per_pixel, const char* what);
+class WindowAccumulation {
+  public:
+    // One image per entry of `vec4s_per_pixel`. `max_band_pixels` caps the pixels of a
+    // band below what the device allows (0: the device's limits alone).
+    WindowAccumulation(vk::Context& ctx, const PixelRect& window,
+                       std::vector<uint32_t> vec4s_per_pixel, uint64_t max_band_pixels = 0);
 
-// The whole frame rows that `window` covers (frame_width × window.height pixels).
-std::vector<glm::vec4> download_window_rows(const vk::Buffer& accum, uint32_t frame_width,
-                                            const PixelRect& window,
-                                            uint32_t vec4s_per_pixel = 1);
+    const PixelRect& window() const { return window_; }
+    const std::vector<PixelRect>& bands() const { return bands_; }
+    bool banded() const { return bands_.size() > 1; }
+    // The device image `i`, holding the pixels of the current band.
+    const vk::Buffer& image(size_t i) const { return images_[i]; }
 
-// The window's mean image (black pixels where no sample landed).
-Image window_mean(const std::vector<glm::vec4>& rows, uint32_t frame_width,
-                  const PixelRect& window);
-Image window_mean(const vk::Buffer& accum, uint32_t frame_width, const PixelRect& window);
+    // Around each submission that adds samples to `band`: zero the device images before,
+    // and add them to the host's window after (both only when banded).
+    void begin_band(size_t band);
+    void end_band(size_t band);
+
+    // Image `i`'s sums over the window, row by row, window.width pixels a row and
+    // vec4s_per_pixel vec4s a pixel.
+    std::vector<glm::vec4> sums(size_t i) const;
+
+  private:
+    vk::Context& ctx_;
+    PixelRect window_;
+    std::vector<uint32_t> vec4s_;
+    std::vector<PixelRect> bands_;
+    std::vector<vk::Buffer> images_;
+    std::vector<std::vector<glm::vec4>> host_; // banded only
+};
+
+// The push-constant form of a band.
+shader::AccumWindow accum_window(const PixelRect& band);
+
+// The rows of `window` split into bands of at most `max_pixels` pixels (at least one row
+// each); one band when it fits.
+std::vector<PixelRect> bands_of(const PixelRect& window, uint64_t max_pixels);
+
+// The most pixels a band of images of `vec4s_per_pixel` may have on this device.
+uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>& vec4s_per_pixel);
+
+// The window's mean image from its sums (black pixels where no sample landed).
+Image window_mean(const std::vector<glm::vec4>& sums, const PixelRect& window);
 
 } // namespace lantern::gpu

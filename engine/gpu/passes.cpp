@@ -5,20 +5,20 @@
 
 namespace lantern::gpu {
 
-void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
-                    uint32_t frame_height, const PixelRect& window,
-                    const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,
-                    RenderStats& stats, const std::string& what_lowers_it) {
+namespace {
+
+// run_passes where pass `index` is `submit(begin, count, timer)`, and a DeviceError in it
+// names the pass.
+void run_timed_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                      uint32_t frame_height, const PixelRect& window,
+                      const std::function<void(uint32_t, uint32_t, vk::GpuTimer&)>& submit,
+                      RenderStats& stats, const std::string& what_lowers_it) {
     const size_t dispatches = tiles_of(window).size();
     vk::GpuTimer timer(ctx);
     run_passes(options, frame_width, frame_height,
                [&](uint32_t begin, uint32_t count, uint32_t index) {
         try {
-            ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-                timer.record_begin(cmd);
-                record(cmd, begin, count);
-                timer.record_end(cmd);
-            });
+            submit(begin, count, timer);
         } catch (const DeviceError& e) {
             // Say what was running: the sizes are what a user can change to get past it.
             throw DeviceError(std::string(e.what()) + "; during pass " + std::to_string(index + 1) +
@@ -30,8 +30,44 @@ void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t fra
                               " pixels x " + std::to_string(count) + " samples; " +
                               what_lowers_it + ")");
         }
-        stats.device_ms += timer.elapsed_ms();
     }, stats);
+}
+
+} // namespace
+
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, const PixelRect& window,
+                    const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,
+                    RenderStats& stats, const std::string& what_lowers_it) {
+    run_timed_passes(ctx, options, frame_width, frame_height, window,
+                     [&](uint32_t begin, uint32_t count, vk::GpuTimer& timer) {
+        ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.record_begin(cmd);
+            record(cmd, begin, count);
+            timer.record_end(cmd);
+        });
+        stats.device_ms += timer.elapsed_ms();
+    }, stats, what_lowers_it);
+}
+
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, WindowAccumulation& accumulation,
+                    const std::function<void(VkCommandBuffer, const PixelRect&, uint32_t,
+                                             uint32_t)>& record,
+                    RenderStats& stats, const std::string& what_lowers_it) {
+    run_timed_passes(ctx, options, frame_width, frame_height, accumulation.window(),
+                     [&](uint32_t begin, uint32_t count, vk::GpuTimer& timer) {
+        for (size_t b = 0; b < accumulation.bands().size(); ++b) {
+            accumulation.begin_band(b);
+            ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+                timer.record_begin(cmd);
+                record(cmd, accumulation.bands()[b], begin, count);
+                timer.record_end(cmd);
+            });
+            stats.device_ms += timer.elapsed_ms();
+            accumulation.end_band(b);
+        }
+    }, stats, what_lowers_it);
 }
 
 } // namespace lantern::gpu

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "gpu/accumulation_image.h"
 #include "vk/pipeline.h"
 
 #include <functional>
@@ -35,6 +36,17 @@ void record_tiles(VkCommandBuffer cmd, const vk::ComputePipeline& pipeline, cons
 void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
                     uint32_t frame_height, const PixelRect& window,
                     const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,
+                    RenderStats& stats,
+                    const std::string& what_lowers_it = "--samples-per-pass lowers the work per "
+                                                        "dispatch");
+
+// The same for kernels that add to a WindowAccumulation: each pass is one submission per
+// band of it (one when the window fits the device), of what `record(cmd, band,
+// sample_begin, sample_count)` records over that band.
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, WindowAccumulation& accumulation,
+                    const std::function<void(VkCommandBuffer, const PixelRect&, uint32_t,
+                                             uint32_t)>& record,
                     RenderStats& stats,
                     const std::string& what_lowers_it = "--samples-per-pass lowers the work per "
                                                         "dispatch");

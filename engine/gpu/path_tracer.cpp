@@ -35,38 +35,27 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
     vk::Context& ctx = scene_.ctx();
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
-    vk::Buffer accum = make_accumulation(ctx, w, h, 1, "the accumulation image");
-    vk::Buffer aov = make_accumulation(ctx, w, h, 2, "the AOV accumulation");
+    WindowAccumulation accumulation(ctx, window, {1, 2}, options.band_pixels);
     auto bindings = scene_.buffers().bindings();
     bindings[BINDING_FRAME] = &frame_buffer_;
-    bindings.push_back(&accum);
-    bindings.push_back(&aov);
+    bindings.push_back(&accumulation.image(0));
+    bindings.push_back(&accumulation.image(1));
     pipeline_->bind(bindings);
 
     RenderStats local;
     local.window = window;
-    run_gpu_passes(ctx, options, w, h, window, [&](VkCommandBuffer cmd, uint32_t begin,
-                                                   uint32_t count) {
-        record_tiles(cmd, *pipeline_, window, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y,
-                     shader::PassParams{0, 0, begin, count});
+    run_gpu_passes(ctx, options, w, h, accumulation, [&](VkCommandBuffer cmd,
+                                                         const PixelRect& band, uint32_t begin,
+                                                         uint32_t count) {
+        record_tiles(cmd, *pipeline_, band, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y,
+                     shader::PassParams{0, 0, begin, count, accum_window(band)});
     }, local);
 
-    const std::vector<glm::vec4> sums = download_window_rows(accum, w, window);
-    Image image = window_mean(sums, w, window);
-    if (window.pixel_count() > 0) {
-        if (aovs) {
-            const std::vector<glm::vec4> rows = download_window_rows(aov, w, window, 2);
-            std::vector<glm::vec4> crop_sums, crop_aovs;
-            for (uint32_t y = 0; y < window.height; ++y)
-                for (uint32_t x = 0; x < window.width; ++x) {
-                    size_t i = size_t(y) * w + window.x + x;
-                    crop_sums.push_back(sums[i]);
-                    crop_aovs.push_back(rows[2 * i]);
-                    crop_aovs.push_back(rows[2 * i + 1]);
-                }
-            *aovs = first_hit_aov_layers(crop_sums, crop_aovs, !scene_.flat().sdf_objects.empty());
-        }
-    }
+    const std::vector<glm::vec4> sums = accumulation.sums(0);
+    Image image = window_mean(sums, window);
+    if (aovs && window.pixel_count() > 0)
+        *aovs = first_hit_aov_layers(sums, accumulation.sums(1),
+                                     !scene_.flat().sdf_objects.empty());
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

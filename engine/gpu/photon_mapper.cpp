@@ -243,10 +243,10 @@ void PhotonMapper::build_maps(float radius, PhotonStats& stats) {
     }
 }
 
-void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
+void PhotonMapper::gather(WindowAccumulation& accumulation, uint32_t sample, float radius,
                           PhotonStats& stats) {
     auto bindings = scene_.buffers().bindings();
-    bindings.push_back(&accum);
+    bindings.push_back(&accumulation.image(0));
     for (int m = 0; m < 2; ++m) {
         bindings.push_back(&maps_[m]->photons);
         bindings.push_back(&maps_[m]->cells);
@@ -263,13 +263,19 @@ void PhotonMapper::gather(const PixelRect& window, uint32_t sample, float radius
     g.caustic_table_size = maps_[1]->table_size;
     g.global_count = stored_[0];
     g.caustic_count = stored_[1];
-    ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-        timer.record_begin(cmd);
-        record_tiles(cmd, *gather_, window, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y, g);
-        timer.record_end(cmd);
-    });
-    stats.gather_ms += timer.elapsed_ms();
-    stats.gather_queries += window.pixel_count();
+    for (size_t b = 0; b < accumulation.bands().size(); ++b) {
+        const PixelRect& band = accumulation.bands()[b];
+        g.accum = accum_window(band);
+        accumulation.begin_band(b);
+        ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.record_begin(cmd);
+            record_tiles(cmd, *gather_, band, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y, g);
+            timer.record_end(cmd);
+        });
+        stats.gather_ms += timer.elapsed_ms();
+        accumulation.end_band(b);
+    }
+    stats.gather_queries += accumulation.window().pixel_count();
 }
 
 Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
@@ -278,7 +284,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     const shader::FrameParams& frame = scene_.frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
+    WindowAccumulation accumulation(ctx_, window, {1}, options.band_pixels);
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
     RenderStats local;
@@ -292,7 +298,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
                     const float radius = progressive_radius(setup_.radius0, settings_.alpha, s);
                     trace_pass(s, ps);
                     build_maps(radius, ps);
-                    gather(window, s, radius, accum, ps);
+                    gather(accumulation, s, radius, ps);
                 }
             } catch (const DeviceError& e) {
                 throw DeviceError(
@@ -305,7 +311,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         },
         local);
     local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
-    Image image = window_mean(accum, w, window);
+    Image image = window_mean(accumulation.sums(0), window);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     if (photon_stats) *photon_stats = ps;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "gpu/accumulation_image.h"
 #include "gpu/prepared_scene.h"
 #include "io/image.h"
 #include "render/photon_setup.h"
@@ -36,7 +37,7 @@ class PhotonMapper {
     void trace_pass(uint32_t pass, PhotonStats& stats);
     void build_map(DeviceMap& map, uint32_t count, float cell_size, VkCommandBuffer cmd);
     void build_maps(float radius, PhotonStats& stats);
-    void gather(const PixelRect& window, uint32_t sample, float radius, vk::Buffer& accum,
+    void gather(WindowAccumulation& accumulation, uint32_t sample, float radius,
                 PhotonStats& stats);
 
     const PreparedScene& scene_;

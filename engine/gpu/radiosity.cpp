@@ -47,10 +47,11 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     const shader::FrameParams& frame = scene_.frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    vk::Buffer accum = make_accumulation(ctx_, w, h, 1, "the accumulation image");
+    WindowAccumulation accumulation(ctx_, window, {1}, options.band_pixels);
     auto bindings = scene_.buffers().bindings();
-    for (const vk::Buffer* b :
-         {&unused, &unused, &unused, &nodes, &roots, &shading, &vertices, &accum})
+    for (const vk::Buffer* b : std::initializer_list<const vk::Buffer*>{
+             &unused, &unused, &unused, &nodes, &roots, &shading, &vertices,
+             &accumulation.image(0)})
         bindings.push_back(b);
     display_->bind(bindings);
 
@@ -58,13 +59,15 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
         scene_.scene().radiosity.final_gather ? shader::DISPLAY_FINAL_GATHER : shader::DISPLAY_GOURAUD;
     RenderStats local;
     local.window = window;
-    run_gpu_passes(ctx_, options, w, h, window, [&](VkCommandBuffer cmd, uint32_t begin,
-                                                    uint32_t count) {
-        record_tiles(cmd, *display_, window, RAD_DISPLAY_GROUP_X, RAD_DISPLAY_GROUP_Y,
-                     shader::RadiosityDisplayParams{0, 0, begin, count, mode, 0, 0, 0});
+    run_gpu_passes(ctx_, options, w, h, accumulation, [&](VkCommandBuffer cmd,
+                                                          const PixelRect& band, uint32_t begin,
+                                                          uint32_t count) {
+        record_tiles(cmd, *display_, band, RAD_DISPLAY_GROUP_X, RAD_DISPLAY_GROUP_Y,
+                     shader::RadiosityDisplayParams{0, 0, begin, count, mode, 0, 0, 0,
+                                                    accum_window(band)});
     }, local);
 
-    Image image = window_mean(accum, w, window);
+    Image image = window_mean(accumulation.sums(0), window);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

@@ -47,6 +47,7 @@ class Context {
     VkPhysicalDevice physical_device() const { return physical_; }
     VkQueue queue() const { return queue_; }
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
     const DeviceInfo& info() const { return info_; }
     bool validation_enabled() const { return validation_; }
 

@@ -3,7 +3,8 @@
 // sphere-tracing steps; normal, depth).
 // Inputs: the scene buffers (BVH, primitives, materials, emitters, punctual lights,
 // textures, triangle shading, environment tables, frame parameters). Parameters (push
-// constants): the tile origin and the sample range. One invocation per pixel; the
+// constants): the tile origin, the sample range, and the rectangle the accumulation
+// buffers hold. One invocation per pixel; the
 // integrator (path tracing or Whitted, by frame.integrator) is shared/integrators/path_integrator.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -32,12 +33,12 @@ layout(push_constant) uniform PushConstants { PassParams pass; };
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
-    if (x >= frame.width || y >= frame.height) return;
+    if (x >= frame.width || y >= frame.height || !accum_contains(pass.accum, x, y)) return;
     vec3 radiance;
     vec4 albedo_steps;
     vec4 normal_depth;
     pixel_samples(x, y, pass.sample_begin, pass.sample_count, radiance, albedo_steps, normal_depth);
-    uint pixel = y * frame.width + x;
+    uint pixel = accum_index(pass.accum, x, y);
     accum[pixel] += vec4(radiance, float(pass.sample_count));
     aov[2u * pixel] += albedo_steps;
     aov[2u * pixel + 1u] += normal_depth;

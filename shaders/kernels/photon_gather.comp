@@ -3,7 +3,7 @@
 // accumulation buffer (rgb = radiance sum, w = samples).
 // Inputs: the scene buffers; for each map its photons, table offsets and cell-ordered
 // indices. Parameters (GatherParams): tile, sample index, radius, cell size, table sizes,
-// map sizes, final-gather rays. One invocation per pixel.
+// map sizes, final-gather rays, the rectangle the accumulation buffer holds. One invocation per pixel.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
@@ -56,7 +56,7 @@ GpuPhoton photon_at(uint map, uint i) {
 void main() {
     uint x = gl_GlobalInvocationID.x + gather.tile_x;
     uint y = gl_GlobalInvocationID.y + gather.tile_y;
-    if (x >= frame.width || y >= frame.height) return;
+    if (x >= frame.width || y >= frame.height || !accum_contains(gather.accum, x, y)) return;
     PhotonLookup global_map;
     global_map.radius = gather.radius;
     global_map.cell_size = gather.cell_size;
@@ -69,5 +69,5 @@ void main() {
     vec3 dir;
     SampleKey key = pixel_sample_ray(frame, x, y, gather.sample_index, origin, dir);
     vec3 c = photon_radiance(origin, dir, key, gather.final_gather, global_map, caustic_map);
-    accum[y * frame.width + x] += vec4(finite_or_black(c), 1.0f);
+    accum[accum_index(gather.accum, x, y)] += vec4(finite_or_black(c), 1.0f);
 }

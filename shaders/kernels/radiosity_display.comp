@@ -3,7 +3,7 @@
 // to the accumulation buffer (rgb = sum of radiance, w = number of samples).
 // Inputs: the scene buffers, the patch trees, each element's shading vertices and the
 // vertex radiances. Parameters (push constants): the tile origin, the sample range, the
-// mode. One invocation per pixel; the display is shaders/shared/integrators/radiosity_display.h.
+// mode, the rectangle the accumulation buffer holds. One invocation per pixel; the display is shaders/shared/integrators/radiosity_display.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
@@ -32,8 +32,8 @@ layout(push_constant) uniform PushConstants { RadiosityDisplayParams pass; };
 void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
-    if (x >= frame.width || y >= frame.height) return;
+    if (x >= frame.width || y >= frame.height || !accum_contains(pass.accum, x, y)) return;
     vec3 sum = radiosity_pixel_sum(x, y, pass.sample_begin, pass.sample_count, pass.mode);
-    uint pixel = y * frame.width + x;
+    uint pixel = accum_index(pass.accum, x, y);
     accum[pixel] += vec4(sum, float(pass.sample_count));
 }

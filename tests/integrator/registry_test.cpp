@@ -72,6 +72,28 @@ TEST_CASE("registry: every integrator renders a crop on both backends, and they 
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
+TEST_CASE("registry: a window the GPU renders in bands equals one it keeps whole, bit for bit") {
+    // Bands are what lets any resolution render on any device (gpu/accumulation_image.h):
+    // the device holds one band's sums per pass and the host adds them up.
+    for (const IntegratorInfo& info : integrators()) {
+        INFO("integrator " << info.name);
+        const Scene scene = scene_for(info.name, 24);
+        PreparedScene prepared(scene, Backend::gpu, test::context_for(Backend::gpu));
+        RenderOptions whole;
+        whole.spp = 3;
+        whole.samples_per_pass = 1; // three passes: the host adds up each band three times
+        whole.crop = PixelRect{5, 3, 11, 7};
+        RenderOptions banded = whole;
+        banded.band_pixels = 2 * 11; // bands of two rows, the last of one
+        const RenderOutput a = make_integrator(info.name, prepared)->render(whole);
+        const RenderOutput b = make_integrator(info.name, prepared)->render(banded);
+        CHECK(a.beauty.rgb == b.beauty.rgb);
+        REQUIRE(a.layers.size() == b.layers.size());
+        for (size_t i = 0; i < a.layers.size(); ++i) CHECK(a.layers[i].data == b.layers[i].data);
+    }
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
 TEST_CASE("registry: one prepared scene serves several integrators as separate ones would") {
     const Backend backend = test::each_backend();
     Scene scene = scene_for("path", 16);

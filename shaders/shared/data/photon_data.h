@@ -3,6 +3,7 @@
 #ifndef LANTERN_SHARED_PHOTON_DATA_H
 #define LANTERN_SHARED_PHOTON_DATA_H
 #include "shared/math/prelude.h"
+#include "shared/data/accum_window.h"
 
 SHARED_BEGIN
 
@@ -72,7 +73,7 @@ struct ScanParams {
 };
 STATIC_ASSERT_SIZE(ScanParams, 16);
 
-// 48 bytes of push constants for a tile of the gather.
+// 64 bytes of push constants for a tile of the gather.
 struct GatherParams {
     uint tile_x;
     uint tile_y;
@@ -86,8 +87,9 @@ struct GatherParams {
     uint caustic_count;
     uint pad0;
     uint pad1;
+    AccumWindow accum; // the pixels of the accumulation buffer
 };
-STATIC_ASSERT_SIZE(GatherParams, 48);
+STATIC_ASSERT_SIZE(GatherParams, 64);
 
 SHARED_END
 #endif

@@ -7,6 +7,7 @@
 #ifndef LANTERN_SHARED_RADIOSITY_DATA_H
 #define LANTERN_SHARED_RADIOSITY_DATA_H
 #include "shared/math/prelude.h"
+#include "shared/data/accum_window.h"
 
 SHARED_BEGIN
 
@@ -88,7 +89,8 @@ STATIC_ASSERT_SIZE(HemicubeParams, 16);
 const uint DISPLAY_GOURAUD = 0u;
 const uint DISPLAY_FINAL_GATHER = 1u;
 
-// 32 bytes of push constants of the display: a tile, a range of samples, the mode.
+// 48 bytes of push constants of the display: a tile, a range of samples, the mode, the
+// pixels of the accumulation buffer.
 struct RadiosityDisplayParams {
     uint tile_x;
     uint tile_y;
@@ -98,8 +100,9 @@ struct RadiosityDisplayParams {
     uint pad0;
     uint pad1;
     uint pad2;
+    AccumWindow accum;
 };
-STATIC_ASSERT_SIZE(RadiosityDisplayParams, 32);
+STATIC_ASSERT_SIZE(RadiosityDisplayParams, 48);
 
 SHARED_END
 #endif

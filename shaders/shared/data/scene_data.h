@@ -3,6 +3,7 @@
 #ifndef LANTERN_SHARED_SCENE_DATA_H
 #define LANTERN_SHARED_SCENE_DATA_H
 #include "shared/math/prelude.h"
+#include "shared/data/accum_window.h"
 
 SHARED_BEGIN
 
@@ -186,15 +187,16 @@ struct FrameParams {
 };
 STATIC_ASSERT_SIZE(FrameParams, 160);
 
-// 16 bytes of push constants per dispatch of the path tracer: a tile of the image and a
-// range of sample indices.
+// 32 bytes of push constants per dispatch of the path tracer: a tile of the image, a range
+// of sample indices, and the pixels its accumulation buffers hold.
 struct PassParams {
     uint tile_x;
     uint tile_y;
     uint sample_begin;
     uint sample_count;
+    AccumWindow accum;
 };
-STATIC_ASSERT_SIZE(PassParams, 16);
+STATIC_ASSERT_SIZE(PassParams, 32);
 
 // 32 bytes. A ray of a batch (ray-query kernels, tests, benchmark). Directions are unit.
 struct GpuRay {
