@@ -59,6 +59,10 @@ ExrFile assemble_parts(const std::vector<NamedExr>& parts, bool allow_gaps,
             fail(part, "belongs to a " + std::to_string(pw) + "x" + std::to_string(ph) +
                            " frame but " + first.path + " to a " + std::to_string(fw) + "x" +
                            std::to_string(fh) + " one");
+        if (frame_text(f.meta) != frame_text(first.file.meta))
+            fail(part, "is " + frame_text(f.meta) + " of an animation but " + first.path +
+                           " is " + frame_text(first.file.meta) +
+                           "; only parts of one frame assemble");
         if (f.placement.x < 0 || f.placement.y < 0 || int64_t(f.placement.x) + f.rgb.width > fw ||
             int64_t(f.placement.y) + f.rgb.height > fh)
             fail(part, "its pixels reach outside the frame");

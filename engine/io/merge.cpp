@@ -75,6 +75,9 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
         if (!same_layout(f, first.file))
             fail(in, "has the channels " + layer_text(f.layers) + " but " + first.path + " has " +
                          layer_text(first.file.layers));
+        if (frame_text(f.meta) != frame_text(first.file.meta))
+            fail(in, "is " + frame_text(f.meta) + " of an animation but " + first.path + " is " +
+                         frame_text(first.file.meta) + "; only renders of one frame merge");
         for (const char* key : {"lantern:scene", "lantern:integrator"})
             if (text_of(f, key) != text_of(first.file, key))
                 warnings.push_back(in.path + ": " + key + " is '" + text_of(f, key) + "' but " +

@@ -16,4 +16,9 @@ std::optional<int64_t> find_int(const ImageMetadata& meta, const std::string& ke
     return value;
 }
 
+std::string frame_text(const ImageMetadata& meta) {
+    const std::optional<int64_t> frame = find_int(meta, "lantern:frame");
+    return frame ? "frame " + std::to_string(*frame) : "no frame";
+}
+
 } // namespace lantern

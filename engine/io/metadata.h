@@ -7,7 +7,7 @@
 //     attribute), otherwise a StringAttribute holding the decimal value. Reading puts
 //     IntAttributes into `ints` and StringAttributes into `strings`, so use find_int()
 //     to get an integer back whichever way it was stored.
-// Keys used by Lantern: "lantern:spp", "lantern:seed" (ints); "lantern:scene",
+// Keys used by Lantern: "lantern:spp", "lantern:seed", "lantern:frame" (ints); "lantern:scene",
 // "lantern:device", "lantern:backend", "lantern:integrator" (strings).
 #pragma once
 
@@ -39,5 +39,9 @@ struct ImageMetadata {
 // The integer under `key`: from `ints`, or from `strings` when the whole string is a
 // decimal integer (how values outside 32 bits come back from an EXR).
 std::optional<int64_t> find_int(const ImageMetadata& meta, const std::string& key);
+
+// "frame 12" or "no frame" (lantern:frame, which `lantern render --frame` records): merge and
+// assemble refuse parts of different frames.
+std::string frame_text(const ImageMetadata& meta);
 
 } // namespace lantern

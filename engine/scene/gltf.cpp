@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/memory_budget.h"
+#include "scene/camera_animation.h"
 #include "scene/file.h"
 #include "scene/image_texture.h"
 #include "scene/transform.h"
@@ -150,6 +151,7 @@ class Importer {
         check_extensions();
         std::vector<int> roots = root_nodes();
         walk(roots);
+        read_camera_animation();
         place_meshes();
         if (content_.meshes.empty()) {
             if (skipped_primitives_ > 0)
@@ -193,6 +195,9 @@ class Importer {
         bool gpu_instanced;
     };
     std::vector<Placement> placements_; // the meshes the nodes draw, in walk order
+    std::vector<int> parent_;           // each node's parent (-1: a root), set by walk
+    int camera_node_ = -1;              // the node of content_.camera
+    double camera_yfov_ = 0.0;
 
     [[noreturn]] void fail(const std::string& where, const std::string& message) const {
         throw InputError(path_, where, 0, 0, message);
@@ -260,25 +265,35 @@ class Importer {
                 m[i / 4][i % 4] = float(node.matrix[size_t(i)]);
             return m;
         }
-        glm::vec3 t(0.0f), s(1.0f);
-        glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
+        const Trs trs = node_trs(node, where);
+        return compose_trs(trs.t, glm::mat4_cast(trs.q), trs.s);
+    }
+
+    struct Trs {
+        glm::vec3 t{0.0f};
+        glm::quat q{1.0f, 0.0f, 0.0f, 0.0f};
+        glm::vec3 s{1.0f};
+    };
+    // The translation, rotation and scale of a node without a matrix (finite, checked).
+    Trs node_trs(const tinygltf::Node& node, const std::string& where) const {
+        Trs trs;
         if (!node.translation.empty()) {
             if (node.translation.size() != 3) fail(where + ".translation", "expected 3 numbers");
-            t = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+            trs.t = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
         }
         if (!node.rotation.empty()) {
             if (node.rotation.size() != 4) fail(where + ".rotation", "expected 4 numbers");
             // glTF stores x, y, z, w; GLM's constructor takes w first.
-            q = glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
-                          float(node.rotation[2]));
+            glm::quat q(float(node.rotation[3]), float(node.rotation[0]),
+                        float(node.rotation[1]), float(node.rotation[2]));
             if (!(glm::length(q) > 0.0f)) fail(where + ".rotation", "quaternion is zero");
-            q = glm::normalize(q);
+            trs.q = glm::normalize(q);
         }
         if (!node.scale.empty()) {
             if (node.scale.size() != 3) fail(where + ".scale", "expected 3 numbers");
-            s = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
+            trs.s = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
         }
-        return compose_trs(t, glm::mat4_cast(q), s);
+        return trs;
     }
 
     // Depth first with an explicit stack: node chains in a file can be deeper than our
@@ -286,11 +301,12 @@ class Importer {
     // also rules out cycles and exponential re-instancing.
     void walk(const std::vector<int>& roots) {
         std::vector<bool> visited(model_.nodes.size(), false);
-        std::vector<std::pair<int, glm::mat4>> stack;
+        parent_.assign(model_.nodes.size(), -1);
+        std::vector<std::tuple<int, glm::mat4, int>> stack;
         for (auto it = roots.rbegin(); it != roots.rend(); ++it)
-            stack.emplace_back(*it, glm::mat4(1.0f));
+            stack.emplace_back(*it, glm::mat4(1.0f), -1);
         while (!stack.empty()) {
-            auto [index, parent] = stack.back();
+            auto [index, parent, parent_index] = stack.back();
             stack.pop_back();
             std::string where = "nodes[" + std::to_string(index) + "]";
             if (index < 0 || size_t(index) >= model_.nodes.size())
@@ -300,11 +316,14 @@ class Importer {
                 fail(where, "node " + std::to_string(index) +
                                 " is reached twice (nodes must form a tree, without cycles)");
             visited[size_t(index)] = true;
+            parent_[size_t(index)] = parent_index;
             const tinygltf::Node& node = model_.nodes[size_t(index)];
             glm::mat4 world = parent * local_matrix(node, where);
+            const bool had_camera = content_.camera.has_value();
             visit(node, where, world);
+            if (!had_camera && content_.camera) camera_node_ = index;
             for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
-                stack.emplace_back(*it, world);
+                stack.emplace_back(*it, world, index);
         }
     }
 
@@ -412,24 +431,169 @@ class Importer {
                   " with a vertical field of view outside (0, pi)");
             return;
         }
-        Camera c;
-        glm::mat3 basis(world);
-        // glTF cameras look down their local -Z with +Y up.
-        glm::vec3 direction = basis * glm::vec3(0.0f, 0.0f, -1.0f);
-        glm::vec3 up = basis * glm::vec3(0.0f, 1.0f, 0.0f);
-        if (!(glm::length(direction) > 0.0f) || !(glm::length(glm::cross(direction, up)) > 0.0f)) {
+        std::optional<Camera> c = camera_from(world, yfov);
+        if (!c) {
             warn_("ignoring camera " + std::to_string(node.camera) +
                   " with a degenerate transform");
             return;
         }
+        camera_yfov_ = yfov;
+        content_.camera = *c;
+        double aspect = camera.perspective.aspectRatio;
+        content_.camera_aspect_ratio =
+            (aspect > 0.0 && std::isfinite(aspect)) ? float(aspect) : 0.0f;
+    }
+
+    // The camera a glTF camera node with world matrix `world` sees (glTF cameras look down
+    // their local -Z with +Y up); none when the transform is degenerate.
+    static std::optional<Camera> camera_from(const glm::mat4& world, double yfov) {
+        glm::mat3 basis(world);
+        glm::vec3 direction = basis * glm::vec3(0.0f, 0.0f, -1.0f);
+        glm::vec3 up = basis * glm::vec3(0.0f, 1.0f, 0.0f);
+        if (!(glm::length(direction) > 0.0f) || !(glm::length(glm::cross(direction, up)) > 0.0f))
+            return std::nullopt;
+        Camera c;
         c.position = glm::vec3(world[3]);
         c.direction = glm::normalize(direction);
         c.up = glm::normalize(up);
         c.plane_distance = float(1.0 / std::tan(yfov * 0.5));
-        content_.camera = c;
-        double aspect = camera.perspective.aspectRatio;
-        content_.camera_aspect_ratio =
-            (aspect > 0.0 && std::isfinite(aspect)) ? float(aspect) : 0.0f;
+        return c;
+    }
+
+    // The first animation whose channels move the camera's node or one of its ancestors
+    // (translation, rotation, scale), sampled at every frame of its length at
+    // CameraAnimation::fps (scene/camera_animation.h interpolates).
+    void read_camera_animation() {
+        if (camera_node_ < 0) return;
+        std::vector<int> chain; // root first
+        for (int n = camera_node_; n >= 0; n = parent_[size_t(n)]) chain.insert(chain.begin(), n);
+        auto trs_path = [](const std::string& p) {
+            return p == "translation" ? 0 : p == "rotation" ? 1 : p == "scale" ? 2 : -1;
+        };
+        auto moves_camera = [&](const tinygltf::AnimationChannel& ch) {
+            return trs_path(ch.target_path) >= 0 &&
+                   std::find(chain.begin(), chain.end(), ch.target_node) != chain.end();
+        };
+        int chosen = -1;
+        for (size_t a = 0; a < model_.animations.size(); ++a) {
+            const auto& channels = model_.animations[a].channels;
+            if (std::any_of(channels.begin(), channels.end(), moves_camera)) {
+                if (chosen < 0) {
+                    chosen = int(a);
+                } else {
+                    warn_("animation " + std::to_string(a) + " also moves the camera; using " +
+                          "animation " + std::to_string(chosen) + " only");
+                    break;
+                }
+            }
+        }
+        if (chosen < 0) return;
+        const tinygltf::Animation& anim = model_.animations[size_t(chosen)];
+        const std::string at = "animations[" + std::to_string(chosen) + "]";
+        std::map<int, std::array<std::optional<KeyTrack>, 3>> tracks;
+        float duration = 0.0f;
+        for (size_t c = 0; c < anim.channels.size(); ++c) {
+            const tinygltf::AnimationChannel& ch = anim.channels[c];
+            if (!moves_camera(ch)) continue;
+            const std::string where = at + ".channels[" + std::to_string(c) + "]";
+            if (!model_.nodes[size_t(ch.target_node)].matrix.empty())
+                fail(where + ".target.node",
+                     "node " + std::to_string(ch.target_node) +
+                         " is animated but has a matrix (glTF animates translation, rotation "
+                         "and scale)");
+            if (ch.sampler < 0 || size_t(ch.sampler) >= anim.samplers.size())
+                fail(where + ".sampler", "sampler " + std::to_string(ch.sampler) +
+                                             " does not exist");
+            KeyTrack track = read_track(anim.samplers[size_t(ch.sampler)],
+                                        at + ".samplers[" + std::to_string(ch.sampler) + "]",
+                                        trs_path(ch.target_path));
+            duration = std::max(duration, track.times.back());
+            tracks[ch.target_node][size_t(trs_path(ch.target_path))] = std::move(track);
+        }
+        CameraAnimation out;
+        const double frames = std::ceil(double(duration) * out.fps - 1e-3) + 1.0;
+        if (!(frames <= double(kMaxAnimationFrames)))
+            fail(at, "the animation lasts " + std::to_string(duration) + " s, more than " +
+                         std::to_string(kMaxAnimationFrames) + " frames at " +
+                         std::to_string(int(out.fps)) + " fps");
+        for (uint32_t f = 0; f < uint32_t(frames); ++f) {
+            const float t = float(f) / out.fps;
+            glm::mat4 world(1.0f);
+            for (int n : chain) {
+                const tinygltf::Node& node = model_.nodes[size_t(n)];
+                const std::string where = "nodes[" + std::to_string(n) + "]";
+                auto it = tracks.find(n);
+                if (it == tracks.end()) {
+                    world = world * local_matrix(node, where);
+                    continue;
+                }
+                Trs trs = node_trs(node, where);
+                const auto& [tt, tr, ts] = it->second;
+                if (tt) trs.t = glm::vec3(sample_track(*tt, t));
+                if (tr) {
+                    const glm::vec4 q = sample_track(*tr, t);
+                    trs.q = glm::quat(q.w, q.x, q.y, q.z);
+                }
+                if (ts) trs.s = glm::vec3(sample_track(*ts, t));
+                world = world * compose_trs(trs.t, glm::mat4_cast(trs.q), trs.s);
+            }
+            std::optional<Camera> camera = camera_from(world, camera_yfov_);
+            if (!camera)
+                fail(at, "at frame " + std::to_string(f) + " (" + std::to_string(t) +
+                             " s) the camera's transform is degenerate");
+            out.cameras.push_back(*camera);
+        }
+        content_.camera_animation = std::move(out);
+    }
+
+    // A sampler's keys: times (SCALAR float, finite, strictly increasing) and values (VEC3
+    // float for translation and scale; VEC4 float or normalized integers for rotation), three
+    // values per key for CUBICSPLINE.
+    KeyTrack read_track(const tinygltf::AnimationSampler& sampler, const std::string& where,
+                        int path) const {
+        KeyTrack track;
+        track.rotation = path == 1;
+        if (sampler.interpolation == "STEP")
+            track.interpolation = KeyInterpolation::step;
+        else if (sampler.interpolation == "CUBICSPLINE")
+            track.interpolation = KeyInterpolation::cubic_spline;
+        else if (sampler.interpolation != "LINEAR" && !sampler.interpolation.empty())
+            fail(where + ".interpolation", "unknown interpolation '" + sampler.interpolation +
+                                               "' (expected LINEAR, STEP or CUBICSPLINE)");
+        const std::vector<glm::vec<1, float>> times = read_vectors<1>(
+            read_numbers(sampler.input, where + ".input", {{TINYGLTF_TYPE_SCALAR, "SCALAR"}},
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT}, false),
+            where + ".input", "key time");
+        if (times.empty()) fail(where + ".input", "the sampler has no keys");
+        for (size_t i = 0; i < times.size(); ++i) {
+            if (i > 0 && !(times[i].x > times[i - 1].x))
+                fail(where + ".input", "key time " + std::to_string(i) + " (" +
+                                           std::to_string(times[i].x) +
+                                           " s) is not after the one before");
+            track.times.push_back(times[i].x);
+        }
+        if (track.rotation) {
+            for (const glm::vec4& q : read_vectors<4>(
+                     read_numbers(sampler.output, where + ".output", {{TINYGLTF_TYPE_VEC4, "VEC4"}},
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                   TINYGLTF_COMPONENT_TYPE_SHORT},
+                                  true),
+                     where + ".output", "rotation"))
+                track.values.push_back(q);
+        } else {
+            for (const glm::vec3& v : read_vectors<3>(
+                     read_numbers(sampler.output, where + ".output", {{TINYGLTF_TYPE_VEC3, "VEC3"}},
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT}, false),
+                     where + ".output", path == 0 ? "translation" : "scale"))
+                track.values.push_back(glm::vec4(v, 0.0f));
+        }
+        const size_t expected =
+            track.times.size() * (track.interpolation == KeyInterpolation::cubic_spline ? 3 : 1);
+        if (track.values.size() != expected)
+            fail(where + ".output", std::to_string(track.values.size()) + " values for " +
+                                        std::to_string(track.times.size()) + " keys (expected " +
+                                        std::to_string(expected) + ")");
+        return track;
     }
 
     void add_light(int index, const std::string& where, const glm::mat4& world) {

@@ -1,9 +1,9 @@
 // glTF 2.0 import (.gltf with embedded or external buffers, and .glb): triangles with
 // their normals and first texture coordinates, metallic-roughness materials with their
 // textures (KHR_materials_transmission, _ior and _emissive_strength too), the first
-// perspective camera and KHR_lights_punctual lights. Animation, skins and morph targets are
-// not needed by our renderers and are ignored. Broken files throw InputError; nothing in a
-// file can make us read out of range.
+// perspective camera (and its animation) and KHR_lights_punctual lights. Other animation,
+// skins and morph targets are not needed by our renderers and are ignored. Broken files
+// throw InputError; nothing in a file can make us read out of range.
 #pragma once
 
 #include "scene/scene.h"
@@ -32,6 +32,9 @@ struct GltfContent {
     // From the first node (depth first, in scene order) with a perspective camera.
     std::optional<Camera> camera;
     float camera_aspect_ratio = 0.0f; // that camera's aspectRatio; 0 when it has none
+    // That camera along the first animation that moves its node or an ancestor; empty
+    // when none does.
+    CameraAnimation camera_animation;
 };
 
 // Imports the default scene (else scene 0, else every root node). Warnings (skipped

@@ -1,5 +1,7 @@
 #include "scene/json_scene.h"
 
+#include "scene/camera_animation.h"
+
 #include <cmath>
 
 namespace lantern::scene_json {
@@ -20,6 +22,10 @@ glm::vec3 read_nonzero_vec3(const JsonField& field) {
 Camera read_camera(const JsonField& field) {
     field.expect_keys({"position", "direction", "look_at", "up", "plane_distance", "fov",
                        "aperture_radius", "focus_distance"});
+    return read_camera_fields(field);
+}
+
+Camera read_camera_fields(const JsonField& field) {
     if (field.has("direction") && field.has("look_at"))
         field.fail_at_key("look_at", "'look_at' cannot be combined with 'direction' (give one)");
     if (field.has("plane_distance") && field.has("fov"))
@@ -67,6 +73,52 @@ Camera read_camera(const JsonField& field) {
     camera.focus_distance = default_focus;
     if (auto f = field.find("focus_distance")) camera.focus_distance = f->as_float_min(0.0f, false);
     return camera;
+}
+
+// "camera_path": {"interpolation": "overhauser" | "linear", "keys": [{"frame": N, <camera>},
+// ...]}: frames strictly increasing, every frame between the first and the last key sampled
+// (scene/camera_animation.h).
+CameraAnimation read_camera_path(const JsonField& field) {
+    field.expect_keys({"interpolation", "keys"});
+    PathInterpolation interpolation = PathInterpolation::overhauser;
+    if (auto f = field.find("interpolation")) {
+        const std::string& name = f->as_string();
+        if (name == "linear")
+            interpolation = PathInterpolation::linear;
+        else if (name != "overhauser")
+            f->fail("unknown interpolation '" + name + "' (expected overhauser or linear)");
+    }
+    const JsonField list = field.get("keys");
+    list.require_array();
+    if (list.size() == 0) list.fail("expected at least one key");
+    std::vector<CameraKey> keys;
+    for (size_t i = 0; i < list.size(); ++i) {
+        const JsonField key = list.at(i);
+        key.expect_keys({"frame", "position", "direction", "look_at", "up", "plane_distance",
+                         "fov", "aperture_radius", "focus_distance"});
+        CameraKey k;
+        const JsonField frame = key.get("frame");
+        k.frame = uint32_t(frame.as_integer(0, kMaxAnimationFrames - 1));
+        if (!keys.empty() && k.frame <= keys.back().frame)
+            frame.fail("frame " + std::to_string(k.frame) +
+                       " must come after the previous key's frame " +
+                       std::to_string(keys.back().frame));
+        if (!keys.empty() && k.frame - keys.front().frame >= kMaxAnimationFrames)
+            frame.fail("the path would span more than " + std::to_string(kMaxAnimationFrames) +
+                       " frames");
+        k.camera = read_camera_fields(key);
+        if (auto t = key.find("look_at")) k.target = t->as_vec3();
+        keys.push_back(k);
+    }
+    CameraAnimation anim = sample_camera_path(keys, interpolation);
+    for (size_t i = 0; i < anim.cameras.size(); ++i) {
+        const Camera& c = anim.cameras[i];
+        if (!(glm::length(c.direction) > 0.5f) ||
+            glm::length(glm::cross(c.direction, c.up)) < 1e-6f)
+            list.fail("at frame " + std::to_string(anim.first_frame + i) +
+                      " the path's viewing direction vanishes or is parallel to up");
+    }
+    return anim;
 }
 
 } // namespace lantern::scene_json

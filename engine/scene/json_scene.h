@@ -25,6 +25,9 @@ struct PendingImage {
 };
 
 Camera read_camera(const JsonField& field);
+// A camera's fields without the check for unknown keys (for camera_path keys).
+Camera read_camera_fields(const JsonField& field);
+CameraAnimation read_camera_path(const JsonField& field);
 Film read_film(const JsonField& field);
 void read_integrator(const JsonField& field, Scene& scene);
 // Appends the named textures in document order; image files are only checked to exist,

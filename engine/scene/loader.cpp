@@ -31,7 +31,7 @@ Scene load_scene_json(const std::string& text, const std::string& source,
                       const std::string& base_dir) {
     JsonValue document = parse_json(text, source);
     JsonField root = JsonField::root(document, source);
-    root.expect_keys({"description", "camera", "film", "integrator", "background",
+    root.expect_keys({"description", "camera", "camera_path", "film", "integrator", "background",
                       "environment", "textures", "materials", "shapes", "lights", "sdf"});
     if (root.has("background") && root.has("environment"))
         root.fail_at_key("environment",
@@ -40,7 +40,14 @@ Scene load_scene_json(const std::string& text, const std::string& source,
     Scene scene;
     scene.source = source;
     if (auto f = root.find("description")) f->as_string();
+    if (root.has("camera") && root.has("camera_path"))
+        root.fail_at_key("camera_path",
+                         "'camera_path' cannot be combined with 'camera' (give one)");
     if (auto f = root.find("camera")) scene.camera = scene_json::read_camera(*f);
+    if (auto f = root.find("camera_path")) {
+        scene.camera_animation = scene_json::read_camera_path(*f);
+        scene.camera = scene.camera_animation.cameras.front();
+    }
     if (auto f = root.find("film")) scene.film = scene_json::read_film(*f);
     if (auto f = root.find("integrator")) scene_json::read_integrator(*f, scene);
     if (auto f = root.find("background")) scene.background = f->as_color();

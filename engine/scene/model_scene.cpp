@@ -73,6 +73,7 @@ Scene load_model_scene(const std::string& path, std::vector<std::string>* warnin
     scene.point_lights = std::move(content.point_lights);
     if (content.camera) {
         scene.camera = *content.camera;
+        scene.camera_animation = std::move(content.camera_animation);
         if (content.camera_aspect_ratio > 0.0f) {
             // Keep the default height and let the file's aspect ratio choose the width.
             float width = std::round(float(scene.film.height) * content.camera_aspect_ratio);

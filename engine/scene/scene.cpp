@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include "core/error.h"
+
 #include <cmath>
 
 namespace lantern {
@@ -14,6 +16,21 @@ Camera camera_look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float vfov_
     // Looking at something usually means wanting it sharp once a lens is added.
     camera.focus_distance = glm::length(target - eye);
     return camera;
+}
+
+void select_frame(Scene& scene, uint64_t frame) {
+    const CameraAnimation& anim = scene.camera_animation;
+    if (anim.empty())
+        throw InputError(scene.source, "", 0, 0,
+                         "frame " + std::to_string(frame) +
+                             " asked for, but the scene's camera is not animated (give it a "
+                             "camera_path, or animate a glTF model's camera)");
+    if (frame < anim.first_frame || frame > anim.last_frame())
+        throw InputError(scene.source, "", 0, 0,
+                         "frame " + std::to_string(frame) + " is outside the camera animation, "
+                         "which has frames " + std::to_string(anim.first_frame) + " to " +
+                             std::to_string(anim.last_frame()));
+    scene.camera = anim.at(uint32_t(frame));
 }
 
 float camera_vfov_degrees(const Camera& camera) {

@@ -27,6 +27,26 @@ struct Camera {
     float focus_distance = 1.0f;
 };
 
+// The camera of every frame of an animation, sampled when the scene is loaded (a JSON
+// scene's camera_path, a glTF animation of the camera node: scene/camera_animation.h), so
+// that both backends and every farm task see the same camera for a frame number.
+// The most frames an animation may have (a glTF clip or a camera_path's span): an hour at
+// 24 fps and then some, and a bounded allocation whatever a file declares.
+constexpr uint32_t kMaxAnimationFrames = 100000;
+
+struct CameraAnimation {
+    uint32_t first_frame = 0;
+    std::vector<Camera> cameras; // cameras[i] is frame first_frame + i
+    float fps = 24.0f;           // frames per second (a glTF animation's clock)
+
+    bool empty() const { return cameras.empty(); }
+    uint32_t last_frame() const { return first_frame + uint32_t(cameras.size()) - 1; }
+    bool has_frame(uint32_t frame) const {
+        return !empty() && frame >= first_frame && frame <= last_frame();
+    }
+    const Camera& at(uint32_t frame) const { return cameras[frame - first_frame]; }
+};
+
 // Builds the notes' camera from look-at form; vertical field of view in degrees.
 Camera camera_look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float vfov_degrees);
 float camera_vfov_degrees(const Camera& camera);
@@ -288,6 +308,7 @@ struct SourcePlace {
 struct Scene {
     std::string source; // file it came from, for messages
     Camera camera;
+    CameraAnimation camera_animation; // empty for a still camera
     Film film;
     // The integrator's name; engine/integrator's registry knows which names exist and checks
     // it (naming integrator_place when the name came from the scene file).
@@ -315,5 +336,9 @@ struct Scene {
     // Any emissive material in use, punctual light, background or environment.
     bool has_emitters() const;
 };
+
+// Points scene.camera at frame `frame` of its animation; an InputError naming the scene file
+// when it has no animation or the frame lies outside it.
+void select_frame(Scene& scene, uint64_t frame);
 
 } // namespace lantern

@@ -174,6 +174,7 @@ int run_render(const RenderArgs& a) {
     OutputPaths out = output_paths(a);
 
     Scene scene = a.scene.empty() ? builtin_cornell_box() : load_scene_file(a.scene);
+    if (a.frame >= 0) select_frame(scene, uint64_t(a.frame));
     apply_overrides(a, scene);
     check_scene_integrator(scene);
     if (a.flatten_instances) expand_instances(scene);
@@ -225,6 +226,7 @@ int run_render(const RenderArgs& a) {
     meta.set_string("lantern:backend", a.backend);
     meta.set_string("lantern:integrator", scene.integrator);
     meta.set_string("lantern:stopped", stop_reason(stats));
+    if (a.frame >= 0) meta.set_int("lantern:frame", a.frame);
     RenderFiles files;
     files.exr = out.exr;
     files.png = out.png;
@@ -333,6 +335,11 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("--seed-offset", a.seed_offset,
                   "Index of the first sample: runs of N spp at offsets 0, N, 2N... are parts of "
                   "one run, and `lantern merge` joins them exactly [default: 0]");
+    r->add_option("--frame", a.frame,
+                  "Render frame N of the scene's camera animation (a JSON camera_path, or a glTF "
+                  "animation of the camera at 24 fps); the EXR records it as lantern:frame "
+                  "[default: the still camera]")
+        ->check(CLI::Range(int64_t(0), int64_t(kMaxAnimationFrames) * 2));
     r->add_option("--crop", a.crop,
                   "Render only the rectangle X,Y,WIDTH,HEIGHT of the frame (pixels from the top "
                   "left); the EXR keeps its place in the frame for `lantern assemble`");

@@ -15,6 +15,7 @@ struct RenderArgs {
     uint32_t spp = 0;    // 0 → the scene's
     int64_t seed = -1;   // <0 → the scene's
     uint32_t seed_offset = 0;
+    int64_t frame = -1;       // <0 → the scene's still camera
     std::string time_limit;   // seconds; "" → none
     std::string crop;        // "X,Y,W,H"
     std::string tile;        // "I/N"
