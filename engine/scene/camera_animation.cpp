@@ -88,8 +88,13 @@ CameraAnimation sample_camera_path(const std::vector<CameraKey>& keys,
             break;
         }
         while (i + 2 < keys.size() && frame > keys[i + 1].frame) ++i;
-        const float f = float(frame);
         const CameraKey &b = keys[i], &c = keys[i + 1];
+        // A key's frame is its camera exactly, as the same camera given as a still one.
+        if (frame == b.frame || frame == c.frame) {
+            anim.cameras.push_back(frame == b.frame ? b.camera : c.camera);
+            continue;
+        }
+        const float f = float(frame);
         const float u = (f - float(b.frame)) / float(c.frame - b.frame);
         Camera cam;
         cam.position = curve(i, f, [](const CameraKey& k) { return k.camera.position; });
@@ -99,9 +104,8 @@ CameraAnimation sample_camera_path(const std::vector<CameraKey>& keys,
         else
             cam.direction = curve(i, f, [](const CameraKey& k) { return k.camera.direction; });
         cam.up = curve(i, f, [](const CameraKey& k) { return k.camera.up; });
-        const float len = glm::length(cam.direction), up_len = glm::length(cam.up);
-        if (len > 0.0f) cam.direction /= len;
-        if (up_len > 0.0f) cam.up /= up_len;
+        if (glm::length(cam.direction) > 0.0f) cam.direction = glm::normalize(cam.direction);
+        if (glm::length(cam.up) > 0.0f) cam.up = glm::normalize(cam.up);
         cam.plane_distance = glm::mix(b.camera.plane_distance, c.camera.plane_distance, u);
         cam.aperture_radius = glm::mix(b.camera.aperture_radius, c.camera.aperture_radius, u);
         cam.focus_distance = glm::mix(b.camera.focus_distance, c.camera.focus_distance, u);

@@ -47,9 +47,10 @@ struct CameraKey {
 enum class PathInterpolation { linear, overhauser };
 
 // A camera for every frame from the first key's to the last's. Keys have strictly
-// increasing frames. Positions (and look_at targets when every key has one, else the
-// viewing directions) and up vectors follow the curve; directions and up are renormalised;
-// plane distance, aperture and focus distance are interpolated linearly.
+// increasing frames; a key's frame is that key's camera exactly. Between keys, positions
+// (and look_at targets when every key has one, else the viewing directions) and up vectors
+// follow the curve; directions and up are renormalised; plane distance, aperture and focus
+// distance are interpolated linearly.
 CameraAnimation sample_camera_path(const std::vector<CameraKey>& keys,
                                    PathInterpolation interpolation);
 
