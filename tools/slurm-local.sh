@@ -12,6 +12,11 @@
 #   status  say whether they run (exit 0 when the node is up)
 #   env     print `export SLURM_CONF=...`, for eval: clients (sbatch, squeue, lantern farm)
 #           find the cluster through it
+#
+# LANTERN_SLURM_GPUS=N gives the node N stand-in GPUs (gres "gpu", as root only: each is a
+# character device like /dev/null in the folder), so that `lantern farm --gpus-per-task`
+# can be tried where there is no GPU: Slurm hands them out and sets CUDA_VISIBLE_DEVICES as
+# it would for real ones.
 set -euo pipefail
 
 dir=${LANTERN_SLURM_DIR:-/tmp/lantern-slurm-$(id -u)}
@@ -46,7 +51,16 @@ write_config() {
     head -c 1024 /dev/urandom >"$dir/munge/munge.key"
     chmod 400 "$dir/munge/munge.key"
   fi
-  local cpus mem user
+  local cpus mem user gres="" gpus=${LANTERN_SLURM_GPUS:-0}
+  rm -f "$dir/gres.conf"
+  if [ "$gpus" -gt 0 ]; then
+    [ "$(id -u)" -eq 0 ] || die "LANTERN_SLURM_GPUS needs root (its stand-in GPUs are device files)"
+    for i in $(seq 0 $((gpus - 1))); do
+      [ -c "$dir/gpu$i" ] || mknod "$dir/gpu$i" c 1 3
+    done
+    echo "NodeName=$node Name=gpu File=$dir/gpu[0-$((gpus - 1))]" >"$dir/gres.conf"
+    gres="Gres=gpu:$gpus"
+  fi
   cpus=$(nproc)
   mem=$(awk '/MemTotal/ { print int($2 / 1024 * 0.9) }' /proc/meminfo)
   user=$(id -un)
@@ -83,7 +97,8 @@ SlurmdParameters=config_overrides
 # Requeued tasks may start again at once.
 MinJobAge=30
 KillWait=5
-NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
+GresTypes=gpu
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem $gres State=UNKNOWN
 PartitionName=lantern Nodes=$node Default=YES MaxTime=INFINITE State=UP OverSubscribe=NO
 EOF
 }

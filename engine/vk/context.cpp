@@ -4,6 +4,7 @@
 #include "vk/check.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cstring>
 
@@ -133,11 +134,70 @@ std::string device_list_text(const std::vector<DeviceInfo>& infos) {
     return s.empty() ? "none" : s;
 }
 
+bool has_device_extension(VkPhysicalDevice pd, const char* name) {
+    uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> list(n);
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, list.data());
+    for (const auto& e : list)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
+// The GPUs (every device with a compute queue but lavapipe-like CPU devices), ordered by
+// PCI address where the driver tells it (VK_EXT_pci_bus_info), which is the order of
+// nvidia-smi's indices and of the indices Slurm puts in CUDA_VISIBLE_DEVICES; devices that
+// do not tell come after, in the loader's order.
+std::vector<uint32_t> gpus_by_pci_address(const std::vector<DeviceInfo>& infos,
+                                          const std::vector<VkPhysicalDevice>& pds) {
+    struct Gpu {
+        uint32_t index;
+        bool known;
+        std::array<uint32_t, 4> address;
+    };
+    std::vector<Gpu> gpus;
+    for (const auto& d : infos) {
+        if (!d.has_compute || d.type == "cpu") continue;
+        Gpu g{d.index, false, {0, 0, 0, 0}};
+        if (has_device_extension(pds[d.index], VK_EXT_PCI_BUS_INFO_EXTENSION_NAME)) {
+            VkPhysicalDevicePCIBusInfoPropertiesEXT pci{
+                VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PCI_BUS_INFO_PROPERTIES_EXT};
+            VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+            props.pNext = &pci;
+            vkGetPhysicalDeviceProperties2(pds[d.index], &props);
+            g.known = true;
+            g.address = {pci.pciDomain, pci.pciBus, pci.pciDevice, pci.pciFunction};
+        }
+        gpus.push_back(g);
+    }
+    std::stable_sort(gpus.begin(), gpus.end(), [](const Gpu& a, const Gpu& b) {
+        if (a.known != b.known) return a.known;
+        return a.known && a.address < b.address;
+    });
+    std::vector<uint32_t> out;
+    for (const Gpu& g : gpus) out.push_back(g.index);
+    return out;
+}
+
 uint32_t choose_device(const std::vector<DeviceInfo>& infos, const std::vector<VkPhysicalDevice>& pds,
                        std::string choice) {
     if (choice.empty()) {
         const char* env = std::getenv("LANTERN_DEVICE");
         if (env) choice = env;
+    }
+    if (choice.rfind("gpu:", 0) == 0) {
+        const std::string k = choice.substr(4);
+        if (k.empty() || k.size() > 6 || !std::all_of(k.begin(), k.end(), ::isdigit))
+            throw InputError("device '" + choice + "': expected gpu:K, K a GPU's number");
+        const std::vector<uint32_t> gpus = gpus_by_pci_address(infos, pds);
+        const size_t i = std::stoul(k);
+        if (i >= gpus.size())
+            throw InputError("device '" + choice + "' (from --device or LANTERN_DEVICE): " +
+                             (gpus.empty() ? std::string("there is no GPU")
+                                           : "there are " + std::to_string(gpus.size()) +
+                                                 " GPUs") +
+                             " among the Vulkan devices (" + device_list_text(infos) + ")");
+        return gpus[i];
     }
     if (!choice.empty()) {
         bool numeric = std::all_of(choice.begin(), choice.end(), ::isdigit);

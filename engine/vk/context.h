@@ -27,7 +27,9 @@ enum class InjectedFault { none, device_lost, out_of_device_memory };
 
 struct ContextOptions {
     // "" → $LANTERN_DEVICE → the best device (discrete > integrated > virtual > CPU).
-    // A number picks by index (as listed by `lantern devices`), text by name substring.
+    // A number picks by index (as listed by `lantern devices`), "gpu:K" the K-th GPU by
+    // PCI address (CPU devices aside; the numbering of nvidia-smi and of the
+    // CUDA_VISIBLE_DEVICES Slurm sets), other text by name substring.
     std::string device;
     // Enable the validation layer. Also enabled by LANTERN_VALIDATION=1.
     bool validation = false;

@@ -14,9 +14,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include <signal.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace lantern;
@@ -75,7 +77,8 @@ std::string daemons_naming(const std::string& text) {
 // A one-node cluster for one test, stopped (and checked gone) when the test ends.
 class LocalCluster {
   public:
-    explicit LocalCluster(const fs::path& dir) : dir_(dir) {
+    // `gpus` stand-in GPUs (tools/slurm-local.sh's LANTERN_SLURM_GPUS; root only).
+    explicit LocalCluster(const fs::path& dir, int gpus = 0) : dir_(dir), gpus_(gpus) {
         RunResult r = run("up");
         INFO(r.output);
         REQUIRE(r.exit_code == 0);
@@ -99,10 +102,12 @@ class LocalCluster {
 
   private:
     RunResult run(const std::string& what) {
-        return shell("LANTERN_SLURM_DIR=" + sq(dir_) + " " +
+        return shell("LANTERN_SLURM_GPUS=" + std::to_string(gpus_) + " LANTERN_SLURM_DIR=" +
+                     sq(dir_) + " " +
                      sq(test::source_path("tools/slurm-local.sh")) + " " + what);
     }
     fs::path dir_;
+    int gpus_ = 0;
     bool up_ = false;
 };
 
@@ -221,6 +226,76 @@ TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks ar
     CHECK_FALSE(fs::exists(dir / "lost.exr"));
 }
 
+TEST_CASE("cli: farm: two frames of a camera animation equal the frames rendered one by one") {
+    if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
+    fs::path dir = test::temp_dir("cli-farm-frames");
+    LocalCluster cluster(dir / "slurm");
+    const std::string fly = test::source_path("scenes/cornell-box-flythrough.json");
+    const std::string common = " --res 24x16 --spp 2 --backend embree";
+    RunResult s = farm("submit " + sq(fly) + " -o " + sq(dir / "shot.exr") + common +
+                           " --frames 12-13 --tiles 2",
+                       cluster);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    CHECK(s.output.find("4 tasks: 2 frames x 2 tiles x 1 passes") != std::string::npos);
+    RunResult w = farm("wait -q " + sq(dir / "shot.farm"), cluster);
+    INFO(w.output);
+    REQUIRE(w.exit_code == 0);
+    for (int frame : {12, 13}) {
+        INFO("frame " << frame);
+        const fs::path one = dir / ("one" + std::to_string(frame) + ".exr");
+        RunResult r = run_lantern("render " + sq(fly) + common + " --frame " +
+                                  std::to_string(frame) + " -q --no-png -o " + sq(one));
+        INFO(r.output);
+        REQUIRE(r.exit_code == 0);
+        const ExrFile farmed = read_exr((dir / ("shot.00" + std::to_string(frame) + ".exr")).string());
+        CHECK(farmed.rgb.rgb == read_exr(one.string()).rgb.rgb);
+        CHECK(find_int(farmed.meta, "lantern:frame") == frame);
+    }
+    CHECK(read_exr((dir / "shot.0012.exr").string()).rgb.rgb !=
+          read_exr((dir / "shot.0013.exr").string()).rgb.rgb);
+    CHECK_FALSE(fs::exists(dir / "shot.exr"));
+}
+
+TEST_CASE("cli: farm: --gpus-per-task gives concurrent tasks different GPUs, which they render on") {
+    if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
+    if (geteuid() != 0) LANTERN_SKIP("stand-in GPUs for Slurm need root");
+    fs::path dir = test::temp_dir("cli-farm-gpus");
+    LocalCluster cluster(dir / "slurm", 2);
+    // Two tiles that each hold their GPU for a while, so that they overlap.
+    RunResult s = farm("submit " + sq(kScene) + " -o " + sq(dir / "gpus.exr") +
+                           " --res 32x32 --spp 2 --backend gpu --tiles 2 --gpus-per-task 1 "
+                           "--retries 0",
+                       cluster);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    RunResult w = farm("wait -q " + sq(dir / "gpus.farm"), cluster);
+    INFO(w.output);
+    // Each task renders on the GPU Slurm gave it: gpu:K, K from CUDA_VISIBLE_DEVICES.
+    std::set<std::string> given;
+    std::string logs;
+    for (const auto& e : fs::directory_iterator(dir / "gpus.farm" / "logs")) {
+        const std::string log = test::read_file(e.path());
+        logs += log;
+        for (const char* k : {"gpu:0", "gpu:1"})
+            if (log.find("on Slurm's GPU " + std::string(k) + " (of ") != std::string::npos)
+                given.insert(k);
+    }
+    INFO(logs);
+    CHECK(given == std::set<std::string>{"gpu:0", "gpu:1"});
+    // Slurm's GPUs here stand in for real ones: where Vulkan sees no GPU (lavapipe is a CPU
+    // device), gpu:K is refused with a message, and the farm names the failed pieces.
+    bool vulkan_gpu = false;
+    for (const auto& d : test::parse_device_list(run_lantern("devices").output))
+        vulkan_gpu = vulkan_gpu || d.name.find("llvmpipe") == std::string::npos;
+    if (!vulkan_gpu) {
+        CHECK(w.exit_code == 1);
+        CHECK(logs.find("device 'gpu:0' (from --device or LANTERN_DEVICE): there is no GPU "
+                        "among the Vulkan devices") != std::string::npos);
+        CHECK(w.output.find("failed: t1-p0") != std::string::npos);
+    }
+}
+
 TEST_CASE("cli: farm: bad input is refused before anything is submitted") {
     if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
     fs::path dir = test::temp_dir("cli-farm-bad");
@@ -245,6 +320,15 @@ TEST_CASE("cli: farm: bad input is refused before anything is submitted") {
         refused(farm("submit " + sq(kScene) + out, cluster),
                 "cannot reach the Slurm controller");
     }
+    // Frames need an animated camera, and must lie in its animation.
+    const std::string fly = test::source_path("scenes/cornell-box-flythrough.json");
+    auto refused_here = [&](const std::string& args, const std::string& message) {
+        RunResult r = run_lantern("farm submit " + args + out + " --dry-run");
+        refused(r, message);
+    };
+    refused_here(sq(kScene) + " --frames 0-1", "the scene's camera is not animated");
+    refused_here(sq(fly) + " --frames 40-60", "frame 60 is outside the camera animation");
+    refused_here(sq(fly) + " --frames 5-2", "the last frame comes before the first");
     RunResult dry = run_lantern("farm submit " + sq(kScene) + out + " --tiles 2 --dry-run");
     INFO(dry.output);
     CHECK(dry.exit_code == 0);

@@ -1,6 +1,7 @@
 #include "gpu_support.h"
 
 #include "core/error.h"
+#include "support.h"
 #include "vk/buffer.h"
 
 #include <cstdlib>
@@ -40,4 +41,32 @@ TEST_CASE("an unknown --device is a clear input error") {
     o.device = "0";
     vk::Context by_index(o);
     CHECK(by_index.info().index == 0);
+}
+
+TEST_CASE("a --device gpu:K past the last GPU says how many there are") {
+    std::vector<uint32_t> gpus;
+    for (const vk::DeviceInfo& d : vk::Context::list_devices())
+        if (d.has_compute && d.type != "cpu") gpus.push_back(d.index);
+    vk::ContextOptions o;
+    o.device = "gpu:" + std::to_string(gpus.size()); // one past the last GPU
+    try {
+        vk::Context ctx(o);
+        FAIL("expected an error");
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Catch::Contains(gpus.empty() ? "there is no GPU among the Vulkan devices"
+                                                          : "GPUs among the Vulkan devices"));
+    }
+    o.device = "gpu:x";
+    CHECK_THROWS_AS(vk::Context(o), InputError);
+}
+
+TEST_CASE("a --device gpu:0 is a GPU, not the CPU device") {
+    bool any = false;
+    for (const vk::DeviceInfo& d : vk::Context::list_devices())
+        any = any || (d.has_compute && d.type != "cpu");
+    if (!any) LANTERN_SKIP("no GPU here (lavapipe is a CPU device)");
+    vk::ContextOptions o;
+    o.device = "gpu:0";
+    vk::Context first(o);
+    CHECK(first.info().type != "cpu");
 }

@@ -82,6 +82,7 @@ struct FarmArgs {
     uint32_t spp = 0; // 0 → the scene's
     uint32_t tiles = 1;
     uint32_t passes = 1;
+    std::string frames; // "A-B" or "N"; "" → the still camera
     std::string resolution;
     int64_t seed = -1;
     std::string backend = "gpu";

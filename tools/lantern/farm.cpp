@@ -1,13 +1,16 @@
-// `lantern farm`: one frame rendered on a Slurm cluster as a job array of (tile, pass)
-// pieces — `lantern render --tile i/T --spp N/P --seed-offset k·N/P` each — and one job,
-// dependent on the array (afterok), that merges each tile's passes and assembles the tiles.
+// `lantern farm`: a frame, or frames of a camera animation, rendered on a Slurm cluster as
+// a job array of (frame, tile, pass) pieces — `lantern render [--frame f] --tile i/T --spp
+// N/P --seed-offset k·N/P` each — and one job, dependent on the array (afterok), that
+// merges each tile's passes and assembles each frame's tiles.
 // Slurm does the scheduling; this file writes the batch scripts, submits them with sbatch,
 // and reads the farm's state back from its folder and squeue. The farm folder, beside the
 // output (OUT.farm/ for OUT.exr), holds:
 //   farm.json      what was asked, and the job ids
 //   task.sh        the array's script; merge.sh, the final job's
-//   parts/         t<i>-p<k>.exr, each renamed into place when its render succeeded
-//   status/        t<i>-p<k>: one line per attempt, "exit start end restarts"; merge: its exit
+//   parts/         [f<frame>-]t<i>-p<k>.exr, each renamed into place when its render succeeded
+//   status/        the same names: one line per attempt, "exit start end restarts"; merge:
+//                  its exit
+// Frames A-B write OUT.<frame, 4 digits>.exr beside OUT (OUT.exr names the farm folder).
 //   logs/          Slurm's output of every task
 // A task whose part exists does nothing, so `lantern farm resume` submits only what is
 // missing. A failed task asks Slurm to requeue it (scontrol requeue) while it has retries
@@ -111,9 +114,6 @@ fs::path farm_folder_for(const std::string& output) {
     return dir;
 }
 
-std::string piece_name(uint32_t tile, uint32_t pass) {
-    return "t" + std::to_string(tile) + "-p" + std::to_string(pass);
-}
 
 // What `farm submit` asked, as farm.json keeps it.
 struct Plan {
@@ -131,9 +131,50 @@ struct Plan {
     uint32_t retries = 0;
     std::string lantern;
     uint64_t pixels = 0; // of the frame
+    int64_t first_frame = -1, last_frame = -1; // -1: the still camera, one frame
     std::vector<std::string> jobs; // array jobs, then merge jobs, as submitted
-    uint32_t pieces() const { return tiles * passes; }
+    bool animated() const { return first_frame >= 0; }
+    uint32_t frames() const { return animated() ? uint32_t(last_frame - first_frame + 1) : 1; }
+    uint32_t pieces() const { return frames() * tiles * passes; }
 };
+
+// Piece `id` of the array: frame first + id / (T·P), then tile and pass within it.
+std::string piece_name(const Plan& p, uint32_t id) {
+    const uint32_t per_frame = p.tiles * p.passes, rest = id % per_frame;
+    const std::string piece =
+        "t" + std::to_string(rest / p.passes + 1) + "-p" + std::to_string(rest % p.passes);
+    if (!p.animated()) return piece;
+    return "f" + std::to_string(p.first_frame + id / per_frame) + "-" + piece;
+}
+
+// OUT.exr for a still frame; OUT.0012.exr for frame 12.
+std::string frame_output(const std::string& output, int64_t frame) {
+    if (frame < 0) return output;
+    char digits[32];
+    std::snprintf(digits, sizeof digits, ".%04lld.exr", static_cast<long long>(frame));
+    return output.substr(0, output.size() - 4) + digits;
+}
+
+std::vector<std::string> outputs_of(const Plan& p) {
+    std::vector<std::string> out;
+    for (uint32_t f = 0; f < p.frames(); ++f)
+        out.push_back(frame_output(p.output, p.animated() ? p.first_frame + f : -1));
+    return out;
+}
+
+bool all_written(const Plan& p) {
+    for (const std::string& o : outputs_of(p))
+        if (!fs::exists(o)) return false;
+    return true;
+}
+
+// "OUT.exr", or "OUT.0012.exr to OUT.0013.exr (2 frames)".
+std::string outputs_text(const Plan& p) {
+    const std::vector<std::string> o = outputs_of(p);
+    if (o.size() == 1) return o[0];
+    return o.front() + " to " + fs::path(o.back()).filename().string() + " (" +
+           std::to_string(o.size()) + " frames)";
+}
 
 json to_json(const Plan& p) {
     return json{{"scene", p.scene},         {"output", p.output},
@@ -143,6 +184,7 @@ json to_json(const Plan& p) {
                 {"partition", p.partition}, {"time_limit_minutes", p.time_limit},
                 {"gpus_per_task", p.gpus_per_task}, {"retries", p.retries},
                 {"lantern", p.lantern},     {"pixels", p.pixels},
+                {"first_frame", p.first_frame}, {"last_frame", p.last_frame},
                 {"jobs", p.jobs}};
 }
 
@@ -168,15 +210,19 @@ Plan read_plan(const fs::path& dir) {
         p.retries = j.at("retries");
         p.lantern = j.at("lantern");
         p.pixels = j.at("pixels");
+        p.first_frame = j.at("first_frame");
+        p.last_frame = j.at("last_frame");
         p.jobs = j.at("jobs").get<std::vector<std::string>>();
-        if (p.tiles == 0 || p.passes == 0) throw std::runtime_error("no pieces");
+        if (p.tiles == 0 || p.passes == 0 || p.last_frame < p.first_frame)
+            throw std::runtime_error("no pieces");
         return p;
     } catch (const std::exception& e) {
         throw InputError(file.string() + ": not a farm description (" + e.what() + ")");
     }
 }
 
-// The array task's script: piece SLURM_ARRAY_TASK_ID = (tile - 1) · P + pass.
+// The array task's script: piece SLURM_ARRAY_TASK_ID = (frame - first) · T · P +
+// (tile - 1) · P + pass.
 std::string task_script(const Plan& p, const fs::path& dir) {
     const uint32_t per_pass = p.spp / p.passes;
     std::string render = sh_quote(p.lantern) + " render " + sh_quote(p.scene) +
@@ -186,7 +232,8 @@ std::string task_script(const Plan& p, const fs::path& dir) {
     if (p.seed >= 0) render += " --seed " + std::to_string(p.seed);
     std::ostringstream s;
     s << "#!/bin/bash\n"
-      << "# Written by `lantern farm submit`: one (tile, pass) piece of " << p.output << ".\n"
+      << "# Written by `lantern farm submit`: one (frame, tile, pass) piece of "
+      << outputs_text(p) << ".\n"
       << "#SBATCH --job-name=lantern-farm\n"
       << "#SBATCH --output=" << (dir / "logs" / "task-%A_%a.txt").string() << "\n"
       << "#SBATCH --requeue\n"
@@ -196,9 +243,16 @@ std::string task_script(const Plan& p, const fs::path& dir) {
       << "passes=" << p.passes << "\n"
       << "retries=" << p.retries << "\n"
       << "id=${SLURM_ARRAY_TASK_ID:?not a Slurm array task}\n"
-      << "tile=$(( id / passes + 1 ))\n"
-      << "pass=$(( id % passes ))\n"
-      << "piece=t$tile-p$pass\n"
+      << "per_frame=" << p.tiles * p.passes << "\n"
+      << "rest=$(( id % per_frame ))\n"
+      << "tile=$(( rest / passes + 1 ))\n"
+      << "pass=$(( rest % passes ))\n";
+    if (p.animated())
+        s << "frame=$(( " << p.first_frame << " + id / per_frame ))\n"
+          << "piece=f$frame-t$tile-p$pass\n";
+    else
+        s << "piece=t$tile-p$pass\n";
+    s
       << "part=\"$dir/parts/$piece.exr\"\n"
       << "if [ -f \"$part\" ]; then echo \"lantern farm: $piece is rendered already\"; exit 0; fi\n"
       << "tmp=\"$dir/parts/.$piece.$SLURM_JOB_ID.exr\"\n"
@@ -216,9 +270,22 @@ std::string task_script(const Plan& p, const fs::path& dir) {
       << "  echo \"124 $start $(date +%s.%N) $restarts\" >> \"$dir/status/$piece\"\n"
       << "  rm -f \"$tmp\"; requeue \"the time limit\"; exit 124\n"
       << "}\n"
-      << "trap on_time_limit USR1\n"
+      << "trap on_time_limit USR1\n";
+    if (p.gpus_per_task > 0)
+        // Slurm names the task's GPUs in CUDA_VISIBLE_DEVICES (GPU_DEVICE_ORDINAL, or
+        // ROCR_VISIBLE_DEVICES on AMD): indices of the GPUs by PCI address, relative to the
+        // allocation when cgroups hide the others from the task, which is what gpu:K counts.
+        s << "gpus=${CUDA_VISIBLE_DEVICES:-${GPU_DEVICE_ORDINAL:-${ROCR_VISIBLE_DEVICES:-}}}\n"
+          << "if [[ \"$gpus\" =~ ^[0-9]+ ]]; then\n"
+          << "  export LANTERN_DEVICE=gpu:${BASH_REMATCH[0]}\n"
+          << "  echo \"lantern farm: $piece on Slurm's GPU $LANTERN_DEVICE (of $gpus)\"\n"
+          << "else\n"
+          << "  echo \"lantern farm: $piece: Slurm named no GPU index ('$gpus'); the default "
+             "device renders it\"\n"
+          << "fi\n";
+    s
       << "start=$(date +%s.%N)\n"
-      << render << " --tile $tile/" << p.tiles << " --seed-offset $(( pass * " << per_pass
+      << render << (p.animated() ? " --frame $frame" : "") << " --tile $tile/" << p.tiles << " --seed-offset $(( pass * " << per_pass
       << " )) -o \"$tmp\" &\n"
       << "child=$!\n"
       << "wait \"$child\"\n"
@@ -231,38 +298,48 @@ std::string task_script(const Plan& p, const fs::path& dir) {
     return s.str();
 }
 
-// The final job: merge each tile's passes, assemble the tiles, move the frame into place.
+// The final job: for each frame, merge each tile's passes, assemble the tiles, move the
+// frame into place.
 std::string merge_script(const Plan& p, const fs::path& dir) {
     const std::string lantern = sh_quote(p.lantern);
     std::ostringstream s;
     s << "#!/bin/bash\n"
       << "# Written by `lantern farm submit`: merges the passes and assembles the tiles of "
-      << p.output << ".\n"
+      << outputs_text(p) << ".\n"
       << "#SBATCH --job-name=lantern-merge\n"
       << "#SBATCH --output=" << (dir / "logs" / "merge-%j.txt").string() << "\n"
       << "set -euo pipefail\n"
       << "dir=" << sh_quote(dir.string()) << "\n"
-      << "out=" << sh_quote(p.output) << "\n"
       << "trap 'echo $? > \"$dir/status/merge\"' EXIT\n"
-      << "mkdir -p \"$dir/merged\"\n"
-      << "tiles=()\n"
-      << "for tile in $(seq 1 " << p.tiles << "); do\n"
-      << "  parts=()\n"
-      << "  for pass in $(seq 0 " << (p.passes - 1) << "); do parts+=(\"$dir/parts/t$tile-p$pass.exr\"); done\n"
-      << "  if [ " << p.passes << " -gt 1 ]; then\n"
-      << "    " << lantern << " merge -q \"${parts[@]}\" -o \"$dir/merged/t$tile.exr\"\n"
+      << "mkdir -p \"$dir/merged\"\n";
+    if (p.animated())
+        s << "for frame in $(seq " << p.first_frame << " " << p.last_frame << "); do\n"
+          << "  prefix=f$frame-\n"
+          << "  printf -v out '%s.%04d.exr' " << sh_quote(p.output.substr(0, p.output.size() - 4))
+          << " \"$frame\"\n";
+    else
+        s << "for prefix in ''; do\n"
+          << "  out=" << sh_quote(p.output) << "\n";
+    s << "  tiles=()\n"
+      << "  for tile in $(seq 1 " << p.tiles << "); do\n"
+      << "    parts=()\n"
+      << "    for pass in $(seq 0 " << (p.passes - 1)
+      << "); do parts+=(\"$dir/parts/${prefix}t$tile-p$pass.exr\"); done\n"
+      << "    if [ " << p.passes << " -gt 1 ]; then\n"
+      << "      " << lantern << " merge -q \"${parts[@]}\" -o \"$dir/merged/t$tile.exr\"\n"
+      << "    else\n"
+      << "      cp \"${parts[0]}\" \"$dir/merged/t$tile.exr\"\n"
+      << "    fi\n"
+      << "    tiles+=(\"$dir/merged/t$tile.exr\")\n"
+      << "  done\n"
+      << "  if [ " << p.tiles << " -gt 1 ]; then\n"
+      << "    " << lantern << " assemble -q \"${tiles[@]}\" -o \"$dir/merged/frame.exr\"\n"
       << "  else\n"
-      << "    cp \"${parts[0]}\" \"$dir/merged/t$tile.exr\"\n"
+      << "    cp \"${tiles[0]}\" \"$dir/merged/frame.exr\"\n"
       << "  fi\n"
-      << "  tiles+=(\"$dir/merged/t$tile.exr\")\n"
-      << "done\n"
-      << "if [ " << p.tiles << " -gt 1 ]; then\n"
-      << "  " << lantern << " assemble -q \"${tiles[@]}\" -o \"$dir/merged/frame.exr\"\n"
-      << "else\n"
-      << "  cp \"${tiles[0]}\" \"$dir/merged/frame.exr\"\n"
-      << "fi\n"
-      << "mv -f \"$dir/merged/frame.exr\" \"$out\"\n"
-      << "echo \"lantern farm: wrote $out\"\n";
+      << "  mv -f \"$dir/merged/frame.exr\" \"$out\"\n"
+      << "  echo \"lantern farm: wrote $out\"\n"
+      << "done\n";
     return s.str();
 }
 
@@ -273,6 +350,11 @@ std::string sbatch_common(const Plan& p, const fs::path& dir) {
     if (!p.partition.empty()) o += " --partition=" + sh_quote(p.partition);
     if (p.time_limit > 0) o += " --time=" + std::to_string(p.time_limit);
     return o;
+}
+
+// The array's GPUs per task.
+std::string gres_option(const Plan& p) {
+    return p.gpus_per_task > 0 ? " --gres=gpu:" + std::to_string(p.gpus_per_task) : "";
 }
 
 std::string array_list(const std::vector<uint32_t>& ids) {
@@ -291,8 +373,8 @@ std::string submitted_id(const Captured& c) {
 // Submits the array of `ids` and the merge job after it; returns their ids.
 std::pair<std::string, std::string> submit_jobs(const Plan& p, const fs::path& dir,
                                                 const std::vector<uint32_t>& ids) {
-    std::string array = "sbatch" + sbatch_common(p, dir) + " --array=" + array_list(ids);
-    if (p.gpus_per_task > 0) array += " --gres=gpu:" + std::to_string(p.gpus_per_task);
+    std::string array =
+        "sbatch" + sbatch_common(p, dir) + gres_option(p) + " --array=" + array_list(ids);
     Captured a = capture(array + " " + sh_quote((dir / "task.sh").string()));
     const std::string array_id = submitted_id(a);
     if (array_id.empty()) throw DeviceError("sbatch refused the array: " + trim(a.output));
@@ -331,11 +413,23 @@ void check_cluster(const std::string& partition) {
                      "(it has " + (known.empty() ? std::string("none") : known) + ")");
 }
 
+// A job array's indices stop below the cluster's MaxArraySize (Slurm's default: 1001).
+void check_array_size(uint64_t pieces) {
+    Captured c = capture("scontrol show config", false);
+    std::smatch m;
+    if (!std::regex_search(c.output, m, std::regex(R"(MaxArraySize\s*=\s*(\d+))"))) return;
+    const uint64_t max = std::stoull(m[1]);
+    if (pieces > max)
+        throw InputError(std::to_string(pieces) + " pieces (frames x tiles x passes) are more "
+                         "than the cluster's MaxArraySize of " + std::to_string(max) +
+                         " array tasks: use fewer, or farm the frames in several ranges");
+}
+
 // The pieces whose part exists.
 std::vector<bool> done_pieces(const Plan& p, const fs::path& dir) {
     std::vector<bool> done(p.pieces(), false);
     for (uint32_t id = 0; id < p.pieces(); ++id)
-        done[id] = fs::exists(dir / "parts" / (piece_name(id / p.passes + 1, id % p.passes) + ".exr"));
+        done[id] = fs::exists(dir / "parts" / (piece_name(p, id) + ".exr"));
     return done;
 }
 
@@ -424,7 +518,7 @@ Summary summarise(const Plan& p, const fs::path& dir, const QueueState& q) {
     const uint64_t piece_samples =
         p.pixels / p.tiles * (p.spp / p.passes); // (tiles differ by a row at most)
     for (uint32_t id = 0; id < p.pieces(); ++id) {
-        std::string name = piece_name(id / p.passes + 1, id % p.passes);
+        std::string name = piece_name(p, id);
         Attempts a = attempts_of(dir, name);
         if (a.count > 0) {
             first = first == 0.0 ? a.first_start : std::min(first, a.first_start);
@@ -474,6 +568,20 @@ int run_submit(const FarmArgs& a) {
         throw InputError("--backend '" + a.backend + "': expected gpu or embree");
     // The scene must load here, before anything is submitted (the tasks load it again).
     Scene scene = load_scene_file(a.scene);
+    int64_t first_frame = -1, last_frame = -1;
+    if (!a.frames.empty()) {
+        std::smatch m;
+        if (!std::regex_match(a.frames, m, std::regex(R"((\d{1,9})(?:-(\d{1,9}))?)")))
+            throw InputError("--frames '" + a.frames + "': expected FIRST-LAST or one frame, "
+                             "e.g. 0-47");
+        first_frame = std::stoll(m[1]);
+        last_frame = m[2].matched ? std::stoll(m[2]) : first_frame;
+        if (last_frame < first_frame)
+            throw InputError("--frames '" + a.frames + "': the last frame comes before the first");
+        Scene probe = scene; // the clear errors of a still scene or a frame outside it
+        select_frame(probe, uint64_t(first_frame));
+        select_frame(probe, uint64_t(last_frame));
+    }
     uint32_t width = scene.film.width, height = scene.film.height;
     if (!a.resolution.empty()) {
         std::smatch m;
@@ -504,20 +612,23 @@ int run_submit(const FarmArgs& a) {
     p.retries = a.retries;
     p.lantern = self_path();
     p.pixels = uint64_t(width) * height;
+    p.first_frame = first_frame;
+    p.last_frame = last_frame;
     const fs::path dir = farm_folder_for(a.output);
     std::vector<uint32_t> ids(p.pieces());
     for (uint32_t i = 0; i < p.pieces(); ++i) ids[i] = i;
     if (a.dry_run) {
         std::printf("# %s/task.sh\n%s\n# %s/merge.sh\n%s\n# submitted as (nothing is):\n"
-                    "sbatch%s --array=0-%u %s\nsbatch%s --dependency=afterok:ARRAY "
+                    "sbatch%s%s --array=0-%u %s\nsbatch%s --dependency=afterok:ARRAY "
                     "--kill-on-invalid-dep=yes %s\n",
                     dir.c_str(), task_script(p, dir).c_str(), dir.c_str(),
                     merge_script(p, dir).c_str(), sbatch_common(p, dir).c_str(),
-                    p.pieces() - 1, (dir / "task.sh").c_str(), sbatch_common(p, dir).c_str(),
+                    gres_option(p).c_str(), p.pieces() - 1, (dir / "task.sh").c_str(), sbatch_common(p, dir).c_str(),
                     (dir / "merge.sh").c_str());
         return kExitOk;
     }
     check_cluster(a.partition);
+    check_array_size(uint64_t(p.frames()) * p.tiles * p.passes);
     if (fs::exists(dir))
         throw InputError(dir.string() + " exists: `lantern farm resume " + dir.string() +
                          "` finishes it, or remove it to start again");
@@ -530,9 +641,10 @@ int run_submit(const FarmArgs& a) {
     write_text(dir / "farm.json", to_json(p).dump(2) + "\n");
     std::printf("%s\n", merge_id.c_str());
     std::fprintf(stderr,
-                 "lantern farm: job %s (%u tasks: %u tiles x %u passes of %u spp) and merge "
-                 "job %s, into %s\nlantern farm: `lantern farm wait %s` follows it\n",
-                 array_id.c_str(), p.pieces(), p.tiles, p.passes, p.spp / p.passes,
+                 "lantern farm: job %s (%u tasks: %u frame%s x %u tiles x %u passes of %u spp) "
+                 "and merge job %s, into %s\nlantern farm: `lantern farm wait %s` follows it\n",
+                 array_id.c_str(), p.pieces(), p.frames(), p.frames() == 1 ? "" : "s", p.tiles,
+                 p.passes, p.spp / p.passes,
                  merge_id.c_str(), dir.c_str(), merge_id.c_str());
     return kExitOk;
 }
@@ -548,8 +660,8 @@ int run_resume(const FarmArgs& a) {
     std::vector<uint32_t> missing;
     for (uint32_t id = 0; id < p.pieces(); ++id)
         if (!done[id]) missing.push_back(id);
-    if (missing.empty() && fs::exists(p.output) && merge_exit(dir) == 0) {
-        std::fprintf(stderr, "lantern farm: %s is complete\n", p.output.c_str());
+    if (missing.empty() && all_written(p) && merge_exit(dir) == 0) {
+        std::fprintf(stderr, "lantern farm: %s is complete\n", outputs_text(p).c_str());
         return kExitOk;
     }
     if (missing.empty()) missing.push_back(0); // (a task with its part only merges after)
@@ -572,8 +684,8 @@ int run_status(const FarmArgs& a) {
     std::printf("%s: %s\n", dir.c_str(), summary_line(p, s).c_str());
     for (const std::string& f : s.failed_pieces) std::printf("  failed: %s\n", f.c_str());
     if (q.merge_queued) std::printf("  merge job: %s\n", q.merge_state.c_str());
-    else if (fs::exists(p.output) && merge_exit(dir) == 0)
-        std::printf("  merged: %s\n", p.output.c_str());
+    else if (all_written(p) && merge_exit(dir) == 0)
+        std::printf("  merged: %s\n", outputs_text(p).c_str());
     return kExitOk;
 }
 
@@ -602,12 +714,12 @@ int run_wait(const FarmArgs& a) {
         if (!q.merge_queued && q.tasks.empty()) {
             if (tty && !a.quiet) std::fprintf(stderr, "\n");
             int code = merge_exit(dir);
-            if (code == 0 && fs::exists(p.output)) {
+            if (code == 0 && all_written(p)) {
                 double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                                started).count();
                 if (!a.quiet)
                     std::fprintf(stderr, "lantern farm: wrote %s (waited %s)\n",
-                                 p.output.c_str(), format_seconds(seconds).c_str());
+                                 outputs_text(p).c_str(), format_seconds(seconds).c_str());
                 return kExitOk;
             }
             std::string why;
@@ -617,7 +729,7 @@ int run_wait(const FarmArgs& a) {
             if (why.empty()) why = "\n  the jobs left the queue without a result (cancelled?)";
             std::fprintf(stderr, "lantern farm: %s was not rendered:%s\n  `lantern farm resume %s` "
                                  "renders what is missing\n",
-                         p.output.c_str(), why.c_str(), dir.c_str());
+                         outputs_text(p).c_str(), why.c_str(), dir.c_str());
             return kExitDeviceError;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -628,14 +740,21 @@ int run_wait(const FarmArgs& a) {
 
 void add_farm_command(CLI::App& app, FarmArgs& a) {
     CLI::App* farm = app.add_subcommand(
-        "farm", "Render one frame on a Slurm cluster: a job array of (tile, pass) pieces and a "
-                "job that merges and assembles them (docs/farm.md)");
+        "farm", "Render a frame, or frames of a camera animation, on a Slurm cluster: a job "
+                "array of (frame, tile, pass) pieces and a job that merges and assembles them "
+                "(docs/farm.md)");
     farm->require_subcommand(1);
     CLI::App* submit = farm->add_subcommand(
         "submit", "Write the batch scripts into OUT.farm/ beside the output and submit them "
                   "with sbatch; prints the merge job's id");
     submit->add_option("scene", a.scene, "Scene file (JSON, glTF or mesh), as for render")->required();
-    submit->add_option("-o,--output", a.output, "The frame, OUT.exr")->required();
+    submit->add_option("-o,--output", a.output,
+                       "The frame, OUT.exr; with --frames, OUT.0000.exr, OUT.0001.exr, ... "
+                       "(frame numbers of 4 digits or more)")
+        ->required();
+    submit->add_option("--frames", a.frames,
+                       "FIRST-LAST (or one frame): frames of the scene's camera animation, as "
+                       "render --frame [default: the still camera]");
     submit->add_option("--spp", a.spp, "Samples per pixel in all [default: the scene's]");
     submit->add_option("--tiles", a.tiles, "Bands of rows, one task each [default: 1]");
     submit->add_option("--passes", a.passes,
@@ -649,7 +768,9 @@ void add_farm_command(CLI::App& app, FarmArgs& a) {
                        "Minutes per task; a task near its limit is requeued [default: the "
                        "partition's]");
     submit->add_option("--gpus-per-task", a.gpus_per_task,
-                       "GPUs each task asks Slurm for (--gres=gpu:G) [default: 0]");
+                       "GPUs each task asks Slurm for (--gres=gpu:G); a task renders on the "
+                       "first GPU Slurm gives it (LANTERN_DEVICE=gpu:K from "
+                       "CUDA_VISIBLE_DEVICES) [default: 0]");
     submit->add_option("--retries", a.retries,
                        "Times a failed task is requeued before the farm gives up [default: 2]");
     submit->add_flag("--dry-run", a.dry_run, "Print the scripts and the sbatch commands; submit nothing");
