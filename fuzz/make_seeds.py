@@ -635,6 +635,37 @@ def gltf_seeds():
                     "offset": [0.5, 0], "rotation": 0.3, "scale": [2, 2], "texCoord": 1}}}}}}]})
     doc["buffers"][0]["byteLength"] = len(b.data)
     seeds["glb-layer-textures.glb"] = as_glb(doc, b.data)
+
+    # A camera on an animated rig: the rig turns (LINEAR rotation, normalized shorts), the
+    # camera slides (CUBICSPLINE translation) and steps its scale (STEP); the read samples
+    # every frame of the clip.
+    b = Builder()
+    prim = quad(b)
+
+    def keys(times):
+        return b.accessor(b.view(struct.pack("<%df" % len(times), *times)), F32, len(times),
+                          "SCALAR", bounds=([min(times)], [max(times)]))
+
+    def vectors(values, kind, per):
+        return b.accessor(b.view(struct.pack("<%df" % len(values), *values)), F32,
+                          len(values) // per, kind)
+
+    turn = b.accessor(b.view(struct.pack("<8h", 0, 0, 0, 32767, 0, 23170, 0, 23170)), SHORT, 2,
+                      "VEC4", normalized=True)
+    samplers = [{"input": keys([0, 1]), "output": turn},
+                {"input": keys([0, 0.5, 2]), "interpolation": "CUBICSPLINE",
+                 "output": vectors([1, 0, 0, 0, 0, 4, 1, 0, 0] + [1, 0, 0, 1, 0, 4, 1, 0, 0] +
+                                   [1, 0, 0, 2, 1, 4, 1, 0, 0], "VEC3", 3)},
+                {"input": keys([0, 1]), "interpolation": "STEP",
+                 "output": vectors([1, 1, 1, 2, 2, 2], "VEC3", 3)}]
+    channels = [{"sampler": 0, "target": {"node": 1, "path": "rotation"}},
+                {"sampler": 1, "target": {"node": 2, "path": "translation"}},
+                {"sampler": 2, "target": {"node": 2, "path": "scale"}}]
+    nodes = [{"mesh": 0}, {"children": [2]}, camera_node()]
+    doc = gltf_doc(b, [{"primitives": [prim]}], nodes,
+                   {"animations": [{"samplers": samplers, "channels": channels}]})
+    doc["scenes"] = [{"nodes": [0, 1]}]
+    seeds["gltf-camera-animation.gltf"] = as_gltf_embedded(doc, b)
     return seeds
 
 
