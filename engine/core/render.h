@@ -58,6 +58,7 @@ struct RenderStats {
     double device_ms = 0.0;         // GPU timestamps summed over passes (0 on the CPU)
     uint32_t passes = 0;
     uint32_t samples_per_pass = 0; // as planned (the last pass may have fewer)
+    uint32_t bands = 1;            // bands of rows the window was split into on the device
     PixelRect window;              // the rectangle of the frame that was rendered
     bool cancelled = false;        // stopped by `cancel`
     bool timed_out = false;        // stopped by `time_limit_s`

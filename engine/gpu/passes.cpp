@@ -55,6 +55,7 @@ void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t fra
                     const std::function<void(VkCommandBuffer, const PixelRect&, uint32_t,
                                              uint32_t)>& record,
                     RenderStats& stats, const std::string& what_lowers_it) {
+    stats.bands = uint32_t(accumulation.bands().size());
     run_timed_passes(ctx, options, frame_width, frame_height, accumulation.window(),
                      [&](uint32_t begin, uint32_t count, vk::GpuTimer& timer) {
         for (size_t b = 0; b < accumulation.bands().size(); ++b) {

@@ -311,6 +311,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         },
         local);
     local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
+    local.bands = uint32_t(accumulation.bands().size());
     Image image = window_mean(accumulation.sums(0), window);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;

@@ -243,14 +243,16 @@ int run_render(const RenderArgs& a) {
                                        std::to_string(options.crop.height) + " at " +
                                        std::to_string(options.crop.x) + "," +
                                        std::to_string(options.crop.y) + ")";
+        const std::string bands =
+            stats.bands > 1 ? ", in " + std::to_string(stats.bands) + " bands of rows" : "";
         const char* stopped = stats.cancelled   ? ", interrupted"
                               : stats.timed_out ? ", time limit reached"
                                                 : "";
         std::fprintf(stderr,
-                     "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp)%s\n", w,
+                     "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp%s)%s\n", w,
                      h, region.c_str(), stats.samples_per_pixel, a.backend.c_str(),
                      device_name.c_str(), format_seconds(stats.seconds).c_str(), stats.passes,
-                     stats.samples_per_pass, stopped);
+                     stats.samples_per_pass, bands.c_str(), stopped);
         for (const std::string* p : {&out.exr, &out.png})
             if (!p->empty()) std::fprintf(stderr, "lantern: wrote %s\n", p->c_str());
     }
