@@ -9,6 +9,7 @@
 #include <cmath>
 
 using namespace lantern;
+using lantern::test::check_near;
 using lantern::test::base64;
 using lantern::test::check_scene_error_at;
 using lantern::test::expect_input_error;
@@ -17,14 +18,6 @@ using lantern::test::temp_dir;
 using lantern::test::write_file;
 
 namespace {
-
-void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
-             << ")");
-    CHECK(a.x == Approx(b.x).margin(margin));
-    CHECK(a.y == Approx(b.y).margin(margin));
-    CHECK(a.z == Approx(b.z).margin(margin));
-}
 
 KeyTrack track(KeyInterpolation interpolation, std::vector<float> times,
                std::vector<glm::vec4> values, bool rotation = false) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 using namespace lantern;
+using lantern::test::check_near;
 using lantern::test::expect_input_error;
 using lantern::test::read_file;
 using lantern::test::scene_fixture;
@@ -15,14 +16,6 @@ using lantern::test::shared_data_path;
 using lantern::test::write_file;
 
 namespace {
-
-void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
-             << ")");
-    CHECK(a.x == Approx(b.x).margin(margin));
-    CHECK(a.y == Approx(b.y).margin(margin));
-    CHECK(a.z == Approx(b.z).margin(margin));
-}
 
 // The framing rule for models without a camera, restated independently.
 void check_framed(const Scene& s, glm::vec3 lo, glm::vec3 hi) {

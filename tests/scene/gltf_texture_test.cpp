@@ -10,6 +10,7 @@
 #include <cstring>
 
 using namespace lantern;
+using lantern::test::check_near;
 using lantern::test::put;
 using lantern::test::base64;
 using lantern::test::expect_input_error;
@@ -119,14 +120,6 @@ std::string write_model(const std::string& dir, const Model& m = {}) {
     std::string path = dir + "/textured.gltf";
     write_file(path, model_json(m));
     return path;
-}
-
-void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
-             << ")");
-    CHECK(a.x == Approx(b.x).margin(margin));
-    CHECK(a.y == Approx(b.y).margin(margin));
-    CHECK(a.z == Approx(b.z).margin(margin));
 }
 
 } // namespace

@@ -5,20 +5,13 @@
 #include <filesystem>
 
 using namespace lantern;
+using lantern::test::check_near;
 using lantern::test::scene_fixture;
 
 namespace {
 
 Scene load(const std::string& text, const std::string& base_dir = "") {
     return load_scene_json(text, "test.json", base_dir);
-}
-
-void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
-             << ")");
-    CHECK(a.x == Approx(b.x).margin(margin));
-    CHECK(a.y == Approx(b.y).margin(margin));
-    CHECK(a.z == Approx(b.z).margin(margin));
 }
 
 // A one-triangle scene with the given transform, for checking where vertices end up.

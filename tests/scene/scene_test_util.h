@@ -13,6 +13,15 @@
 
 namespace lantern::test {
 
+// Each component of `a` within `margin` of `b`'s.
+inline void check_near(glm::vec3 a, glm::vec3 b, float margin = 1e-5f) {
+    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z
+             << ")");
+    CHECK(a.x == Approx(b.x).margin(margin));
+    CHECK(a.y == Approx(b.y).margin(margin));
+    CHECK(a.z == Approx(b.z).margin(margin));
+}
+
 inline std::string scene_fixture(const std::string& name) {
     return source_path("tests/data/scenes/" + name);
 }
