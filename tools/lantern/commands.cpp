@@ -355,7 +355,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "Maximum surface interactions per path (1 = direct light only) [default: the scene's]")
         ->check(CLI::Range(1u, 1024u));
     r->add_option("--device", a.device,
-                  "Vulkan device: index or name substring (see `lantern devices`); also "
+                  "Vulkan device: index or name substring (see `lantern devices`), or gpu:K "
+                  "for the K-th GPU by PCI address (as nvidia-smi and Slurm number them); also "
                   "LANTERN_DEVICE [default: discrete > integrated > CPU]");
     r->add_option("--backend", a.backend, "gpu (Vulkan compute) or embree (CPU reference)")
         ->check(CLI::IsMember({"gpu", "embree"}));
