@@ -94,6 +94,36 @@ class Warnings {
     std::vector<std::string>* sink_;
 };
 
+// The GLB container's sizes against the file's, before tinygltf reads it: tinygltf 2.7
+// copies a BIN chunk whose declared length runs past the end of the file, reading beyond
+// its buffer (found by fuzz_gltf after 7.3 million executions; fuzz/regressions/gltf/).
+void check_glb_container(const std::string& bytes, const std::string& path) {
+    auto u32 = [&](size_t at) {
+        uint32_t v;
+        std::memcpy(&v, bytes.data() + at, 4);
+        return uint64_t(v);
+    };
+    auto bad = [&](const std::string& what) {
+        throw InputError(path, "", 0, 0, "broken GLB container: " + what);
+    };
+    if (bytes.size() < 20) bad("shorter than its 12-byte header and one chunk header");
+    if (u32(4) != 2) bad("version " + std::to_string(u32(4)) + " (expected 2)");
+    const uint64_t length = u32(8);
+    if (length > bytes.size() || length < 20)
+        bad("the header declares " + std::to_string(length) + " bytes but the file has " +
+            std::to_string(bytes.size()));
+    const uint64_t json = u32(12);
+    if (20 + json > length)
+        bad("the JSON chunk (" + std::to_string(json) + " bytes) runs past the end of the file");
+    const uint64_t bin_at = 20 + json;
+    if (bin_at + 8 <= length) {
+        const uint64_t bin = u32(bin_at);
+        if (bin_at + 8 + bin > length)
+            bad("the chunk after the JSON (" + std::to_string(bin) +
+                " bytes) runs past the end of the file");
+    }
+}
+
 tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
     std::string bytes = read_whole_file(path);
     if (bytes.size() > std::numeric_limits<unsigned int>::max())
@@ -109,6 +139,7 @@ tinygltf::Model load_model(const std::string& path, const Warnings& warn) {
     bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (!binary && lowercase_extension(path) == ".glb")
         throw InputError(path, "", 0, 0, "not a binary glTF file (it does not start with 'glTF')");
+    if (binary) check_glb_container(bytes, path);
     bool ok;
     // tinygltf indexes some arrays with .at(): an accessor whose bufferView the file does not
     // have made it throw std::out_of_range, which ended the process (found by fuzz_gltf
