@@ -257,6 +257,23 @@ TEST_CASE("gltf: a GLB whose accessors point at bufferViews it lacks is an input
     CHECK_THAT(e.what_is_wrong, Catch::StartsWith("cannot read glTF"));
 }
 
+TEST_CASE("gltf: a GLB whose chunks run past the file, or of another version, is refused before tinygltf reads it",
+          "[gltf][errors]") {
+    // fuzz_gltf's input (version 1282, BIN chunk 8 bytes longer than the file: tinygltf 2.7
+    // copied past its buffer), and the same with version 2.
+    for (auto [name, message] :
+         {std::pair<const char*, const char*>{"glb-bin-chunk-past-end.glb", "version 1282 (expected 2)"},
+          {"glb-v2-bin-chunk-past-end.glb",
+           "the chunk after the JSON (248 bytes) runs past the end of the file"}}) {
+        const std::string path =
+            lantern::test::source_path(std::string("fuzz/regressions/gltf/") + name);
+        InputError e = expect_input_error([&] { load_scene_file(path); });
+        INFO(e.what());
+        CHECK(e.file == path);
+        CHECK_THAT(e.what_is_wrong, Catch::Contains(message));
+    }
+}
+
 TEST_CASE("gltf: broken files give InputErrors naming the file", "[gltf][errors]") {
     std::string dir = lantern::test::temp_dir("scene-gltf");
     auto error_of = [](const std::string& path) {
