@@ -1,8 +1,6 @@
 #include "cpu/path_tracer.h"
 
 #include "cpu/scene_context.h"
-#include "film/accumulation.h"
-#include "film/first_hit_aovs.h"
 #include "sdf/marcher.h"
 #include "shared/math/bsdf.h"
 #include "shared/math/camera.h"
@@ -50,7 +48,7 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 PathTracer::~PathTracer() = default;
 
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
-                         std::vector<ImageLayer>* aovs) {
+                         std::vector<ImageLayer>* aovs, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     const FlatScene& flat = scene_.flat();
     IntegratorContext ctx{
@@ -58,8 +56,8 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
         sdf::Marcher{flat.sdf_objects.data(), uint32_t(flat.sdf_objects.size())}};
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
-    std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
-    std::vector<glm::vec4> aov_sums(2 * window.pixel_count(), glm::vec4(0.0f));
+    ExactFilm sums = make_film(flat.sdf_objects.empty() ? FilmKind::path : FilmKind::path_steps,
+                               window.width, window.height);
     RenderStats local;
     local.window = window;
     // Same plan as the GPU driver (run_passes): each pixel adds one sum per pass, so the two
@@ -70,22 +68,21 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
             IntegratorContext local_ctx = ctx;
             for (uint32_t y = rows.begin(); y != rows.end(); ++y)
                 for (uint32_t x = 0; x < window.width; ++x) {
-                    vec3 radiance;
-                    vec4 albedo, normal_depth;
-                    local_ctx.pixel_samples(window.x + x, window.y + y, begin, count, radiance,
-                                            albedo, normal_depth);
-                    size_t i = size_t(y) * window.width + x;
-                    sums[i] += glm::vec4(radiance, float(count));
-                    aov_sums[2 * i] += albedo;
-                    aov_sums[2 * i + 1] += normal_depth;
+                    PathSums pass;
+                    local_ctx.pixel_samples(window.x + x, window.y + y, begin, count, pass);
+                    glm::i64vec2* pixel =
+                        sums.sums.data() + (size_t(y) * window.width + x) * PATH_SUM_CHANNELS;
+                    for (uint32_t c = 0; c < PATH_SUM_CHANNELS; ++c)
+                        pixel[c] = exact_add(pixel[c], pass.c[c]);
                 }
         });
     }, local);
-    Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
-    if (aovs) *aovs = first_hit_aov_layers(sums, aov_sums, !flat.sdf_objects.empty());
+    DevelopedFilm developed = develop(sums);
+    if (aovs) *aovs = std::move(developed.layers);
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
-    return image;
+    return std::move(developed.beauty);
 }
 
 } // namespace lantern::cpu

@@ -1,7 +1,6 @@
 #include "cpu/photon_mapper.h"
 
 #include "cpu/scene_context.h"
-#include "film/accumulation.h"
 #include "shared/math/bsdf.h"
 #include "shared/math/camera.h"
 #include "shared/math/noise.h"
@@ -134,11 +133,11 @@ void PhotonMapper::trace_and_build(uint32_t pass, float radius, PhotonStats& sta
 }
 
 Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
-                           PhotonStats* photon_stats) {
+                           PhotonStats* photon_stats, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
-    std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
+    ExactFilm sums = make_film(FilmKind::radiance, window.width, window.height);
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass, as on the GPU
     RenderStats local;
@@ -183,8 +182,13 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
                                 vec3 c = local_ctx.photon_radiance(
                                     origin, dir, key, settings_.final_gather,
                                     lookup[PHOTON_MAP_GLOBAL], lookup[PHOTON_MAP_CAUSTIC]);
-                                sums[size_t(y) * window.width + x] +=
-                                    glm::vec4(finite_or_black(c), 1.0f);
+                                c = finite_or_black(c);
+                                glm::i64vec2* pixel = sums.sums.data() +
+                                                    (size_t(y) * window.width + x) * PATH_SUM_BEAUTY;
+                                for (int k = 0; k < 3; ++k)
+                                    pixel[k] = exact_add(pixel[k], exact_from_float(c[k]));
+                                pixel[PATH_SUM_COUNT] =
+                                    exact_add(pixel[PATH_SUM_COUNT], exact_from_count(1u));
                             }
                     });
                 ps.gather_ms += ms_since(tp);
@@ -192,7 +196,8 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
             }
         },
         local);
-    Image image = image_from_sums(sums.data(), window.width, window.width, window.height);
+    Image image = develop(sums).beauty;
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     if (photon_stats) *photon_stats = ps;

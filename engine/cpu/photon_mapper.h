@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "cpu/prepared_scene.h"
 #include "io/image.h"
 #include "render/photon_setup.h"
@@ -29,8 +30,9 @@ class PhotonMapper {
     // InputError on bad photon settings (check_photon_settings).
     explicit PhotonMapper(const PreparedScene& scene); // keeps a reference
     ~PhotonMapper();
+    // `film`, when given, receives the exact sums the image was made from (io/exact_film.h).
     Image render(const RenderOptions& options, RenderStats* stats = nullptr,
-                 PhotonStats* photon_stats = nullptr);
+                 PhotonStats* photon_stats = nullptr, ExactFilm* film = nullptr);
     // The photons of pass `pass`, in photon order (tests).
     PhotonMaps trace(uint32_t pass) const;
     // Traces pass `pass` and builds both grids for `radius`; no camera pass (benchmarks).

@@ -46,7 +46,7 @@ const radiosity::RadiositySolution& Radiosity::solve() {
     return *solution_;
 }
 
-Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
+Image Radiosity::render(const RenderOptions& options, RenderStats* stats, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     const radiosity::RadiositySolution& sol = solve();
     std::vector<GpuPatchNode> nodes = radiosity::gpu_patch_nodes(sol.mesh);
@@ -61,7 +61,7 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     const uint32_t mode = scene_.scene().radiosity.final_gather ? DISPLAY_FINAL_GATHER : DISPLAY_GOURAUD;
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
-    std::vector<glm::vec4> sums(window.pixel_count(), glm::vec4(0.0f));
+    ExactFilm sums = make_film(FilmKind::radiance, window.width, window.height);
     RenderStats local;
     local.window = window;
     run_passes(
@@ -71,20 +71,23 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
                               [&](const tbb::blocked_range<uint32_t>& rows) {
                                   DisplayContext c = ctx;
                                   for (uint32_t y = rows.begin(); y != rows.end(); ++y)
-                                      for (uint32_t x = 0; x < window.width; ++x)
-                                          sums[size_t(y) * window.width + x] += glm::vec4(
-                                              c.radiosity_pixel_sum(window.x + x, window.y + y,
-                                                                    begin, count, mode),
-                                              float(count));
+                                      for (uint32_t x = 0; x < window.width; ++x) {
+                                          i64vec2 pass[PATH_SUM_BEAUTY];
+                                          c.radiosity_pixel_sums(window.x + x, window.y + y,
+                                                                 begin, count, mode, pass[0],
+                                                                 pass[1], pass[2]);
+                                          pass[PATH_SUM_COUNT] = exact_from_count(count);
+                                          glm::i64vec2* pixel =
+                                              sums.sums.data() + (size_t(y) * window.width + x) *
+                                                                     PATH_SUM_BEAUTY;
+                                          for (uint32_t k = 0; k < PATH_SUM_BEAUTY; ++k)
+                                              pixel[k] = exact_add(pixel[k], pass[k]);
+                                      }
                               });
         },
         local);
-    Image image = make_image(window.width, window.height);
-    for (uint32_t y = 0; y < window.height; ++y)
-        for (uint32_t x = 0; x < window.width; ++x) {
-            glm::vec4 s = sums[size_t(y) * window.width + x];
-            image.set(x, y, s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f));
-        }
+    Image image = develop(sums).beauty;
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

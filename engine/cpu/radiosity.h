@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "cpu/prepared_scene.h"
 #include "cpu/radiosity_form_factors.h"
 #include "io/image.h"
@@ -21,7 +22,9 @@ class Radiosity {
     // The solution, computed on the first call.
     const radiosity::RadiositySolution& solve();
     // Solves if needed, then renders options.spp jittered primary rays per pixel.
-    Image render(const RenderOptions& options, RenderStats* stats = nullptr);
+    // `film`, when given, receives the exact sums the image was made from (io/exact_film.h).
+    Image render(const RenderOptions& options, RenderStats* stats = nullptr,
+                 ExactFilm* film = nullptr);
 
     RadiosityFormFactors& form_factors() { return *form_factors_; }
     const FlatScene& flat() const { return scene_.flat(); }

@@ -1,6 +1,6 @@
 #include "gpu/accumulation_image.h"
 
-#include "film/accumulation.h"
+#include "shared/math/exact_sum.h"
 
 #include <algorithm>
 
@@ -20,7 +20,8 @@ std::vector<PixelRect> bands_of(const PixelRect& window, uint64_t max_pixels) {
     return bands;
 }
 
-uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>& vec4s_per_pixel) {
+uint64_t device_band_pixels(const vk::Context& ctx,
+                            const std::vector<uint32_t>& channels_per_pixel) {
     const uint64_t range = ctx.properties().limits.maxStorageBufferRange;
     VkDeviceSize heap = 0;
     const VkPhysicalDeviceMemoryProperties& mem = ctx.memory_properties();
@@ -28,8 +29,8 @@ uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>&
         if (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
             heap = std::max(heap, mem.memoryHeaps[i].size);
     uint64_t total_bytes = 0, pixels = UINT64_MAX;
-    for (uint32_t n : vec4s_per_pixel) {
-        const uint64_t bytes = uint64_t(n) * sizeof(glm::vec4);
+    for (uint32_t n : channels_per_pixel) {
+        const uint64_t bytes = uint64_t(n) * sizeof(glm::i64vec2);
         pixels = std::min(pixels, range / bytes);
         total_bytes += bytes;
     }
@@ -38,20 +39,20 @@ uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>&
 }
 
 WindowAccumulation::WindowAccumulation(vk::Context& ctx, const PixelRect& window,
-                                       std::vector<uint32_t> vec4s_per_pixel,
+                                       std::vector<uint32_t> channels_per_pixel,
                                        uint64_t max_band_pixels)
-    : ctx_(ctx), window_(window), vec4s_(std::move(vec4s_per_pixel)) {
-    uint64_t limit = device_band_pixels(ctx, vec4s_);
+    : ctx_(ctx), window_(window), channels_(std::move(channels_per_pixel)) {
+    uint64_t limit = device_band_pixels(ctx, channels_);
     if (max_band_pixels > 0) limit = std::min(limit, max_band_pixels);
     bands_ = bands_of(window, limit);
     uint64_t band_pixels = 0;
     for (const PixelRect& b : bands_) band_pixels = std::max(band_pixels, b.pixel_count());
     static const char* const kNames[] = {"the accumulation image", "the AOV accumulation"};
-    for (size_t i = 0; i < vec4s_.size(); ++i) {
-        images_.emplace_back(ctx, VkDeviceSize(band_pixels) * vec4s_[i] * sizeof(glm::vec4),
+    for (size_t i = 0; i < channels_.size(); ++i) {
+        images_.emplace_back(ctx, VkDeviceSize(band_pixels) * channels_[i] * sizeof(glm::i64vec2),
                              kNames[std::min<size_t>(i, 1)]);
         images_.back().fill_zero();
-        if (banded()) host_.emplace_back(window.pixel_count() * vec4s_[i], glm::vec4(0.0f));
+        if (banded()) host_.emplace_back(window.pixel_count() * channels_[i], glm::i64vec2(0));
     }
 }
 
@@ -65,21 +66,23 @@ void WindowAccumulation::end_band(size_t band) {
     const PixelRect& b = bands_[band];
     const size_t first_row = b.y - window_.y;
     for (size_t i = 0; i < images_.size(); ++i) {
-        const size_t n = b.pixel_count() * vec4s_[i];
-        std::vector<glm::vec4> pass = images_[i].download_vector<glm::vec4>(n);
-        glm::vec4* dst = host_[i].data() + first_row * window_.width * vec4s_[i];
-        for (size_t k = 0; k < n; ++k) dst[k] += pass[k];
+        const size_t n = b.pixel_count() * channels_[i];
+        std::vector<glm::i64vec2> pass = images_[i].download_vector<glm::i64vec2>(n);
+        glm::i64vec2* dst = host_[i].data() + first_row * window_.width * channels_[i];
+        for (size_t k = 0; k < n; ++k) dst[k] = shader::exact_add(dst[k], pass[k]);
     }
 }
 
-std::vector<glm::vec4> WindowAccumulation::sums(size_t i) const {
+std::vector<glm::i64vec2> WindowAccumulation::sums(size_t i) const {
     if (banded()) return host_[i];
-    return images_[i].download_vector<glm::vec4>(window_.pixel_count() * vec4s_[i]);
+    return images_[i].download_vector<glm::i64vec2>(window_.pixel_count() * channels_[i]);
 }
 
-Image window_mean(const std::vector<glm::vec4>& sums, const PixelRect& window) {
-    if (window.pixel_count() == 0) return make_image(window.width, window.height);
-    return image_from_sums(sums.data(), window.width, window.width, window.height);
+ExactFilm radiance_film(const WindowAccumulation& accumulation, size_t i) {
+    ExactFilm film = make_film(FilmKind::radiance, accumulation.window().width,
+                               accumulation.window().height);
+    if (film.pixel_count() > 0) film.sums = accumulation.sums(i);
+    return film;
 }
 
 } // namespace lantern::gpu

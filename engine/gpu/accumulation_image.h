@@ -1,21 +1,23 @@
-// The accumulation images of the kernels that add samples per pixel (rgb = sum of
-// radiance, w = number of samples; the path tracer's AOV sums). They hold the window
-// rendered, not the frame: a crop or a tile allocates only its own pixels.
+// The accumulation images of the kernels that add samples per pixel: exact sums
+// (shared/math/exact_sum.h), one i64vec2 a channel (radiance R, G, B and the sample count;
+// the path tracer's AOV sums). They hold the window rendered, not the frame: a crop or a
+// tile allocates only its own pixels.
 //
 // A window whose images do not fit the device (one image beyond maxStorageBufferRange, or
 // all of them beyond a quarter of the largest device-local heap) is split into bands of
 // whole rows, and the device keeps one band's images. Each pass then renders the bands in
 // turn: the band's images are zeroed, the kernels add the pass's samples, and the host adds
-// what they hold to its copy of the window. Float addition is correctly rounded on the
-// host and in Vulkan's SPIR-V alike, and a pass adds its samples to zero first, so a
-// banded window's sums equal, bit for bit, those of a window kept whole on the device.
+// what they hold to its copy of the window. The sums are integers, so a banded window's
+// sums equal, bit for bit, those of a window kept whole on the device.
 // So any resolution renders on any device (lavapipe's storage buffers stop at 128 MiB, a
-// 3840×2160 frame's AOV image is 253 MiB).
+// 3840×2160 frame's AOV image is 1 GiB).
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "io/image.h"
 #include "shared/data/accum_window.h"
+#include "shared/data/path_sums.h"
 #include "vk/buffer.h"
 
 #include <glm/vec4.hpp>
@@ -26,10 +28,10 @@ namespace lantern::gpu {
 
 class WindowAccumulation {
   public:
-    // One image per entry of `vec4s_per_pixel`. `max_band_pixels` caps the pixels of a
-    // band below what the device allows (0: the device's limits alone).
+    // One image per entry of `channels_per_pixel` (exact sums a pixel). `max_band_pixels` caps
+    // the pixels of a band below what the device allows (0: the device's limits alone).
     WindowAccumulation(vk::Context& ctx, const PixelRect& window,
-                       std::vector<uint32_t> vec4s_per_pixel, uint64_t max_band_pixels = 0);
+                       std::vector<uint32_t> channels_per_pixel, uint64_t max_band_pixels = 0);
 
     const PixelRect& window() const { return window_; }
     const std::vector<PixelRect>& bands() const { return bands_; }
@@ -43,16 +45,16 @@ class WindowAccumulation {
     void end_band(size_t band);
 
     // Image `i`'s sums over the window, row by row, window.width pixels a row and
-    // vec4s_per_pixel vec4s a pixel.
-    std::vector<glm::vec4> sums(size_t i) const;
+    // channels_per_pixel[i] sums a pixel.
+    std::vector<glm::i64vec2> sums(size_t i) const;
 
   private:
     vk::Context& ctx_;
     PixelRect window_;
-    std::vector<uint32_t> vec4s_;
+    std::vector<uint32_t> channels_;
     std::vector<PixelRect> bands_;
     std::vector<vk::Buffer> images_;
-    std::vector<std::vector<glm::vec4>> host_; // banded only
+    std::vector<std::vector<glm::i64vec2>> host_; // banded only
 };
 
 // The push-constant form of a band.
@@ -62,10 +64,11 @@ shader::AccumWindow accum_window(const PixelRect& band);
 // each); one band when it fits.
 std::vector<PixelRect> bands_of(const PixelRect& window, uint64_t max_pixels);
 
-// The most pixels a band of images of `vec4s_per_pixel` may have on this device.
-uint64_t device_band_pixels(const vk::Context& ctx, const std::vector<uint32_t>& vec4s_per_pixel);
+// The most pixels a band of images of `channels_per_pixel` may have on this device.
+uint64_t device_band_pixels(const vk::Context& ctx,
+                            const std::vector<uint32_t>& channels_per_pixel);
 
-// The window's mean image from its sums (black pixels where no sample landed).
-Image window_mean(const std::vector<glm::vec4>& sums, const PixelRect& window);
+// The radiance film (io/exact_film.h) of a window's accumulation image `i`.
+ExactFilm radiance_film(const WindowAccumulation& accumulation, size_t i = 0);
 
 } // namespace lantern::gpu

@@ -1,7 +1,6 @@
 #include "gpu/path_tracer.h"
 
 #include "core/error.h"
-#include "film/first_hit_aovs.h"
 #include "shared/data/bindings.h"
 #include "gpu/accumulation_image.h"
 #include "gpu/passes.h"
@@ -30,12 +29,14 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 PathTracer::~PathTracer() = default;
 
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
-                         std::vector<ImageLayer>* aovs) {
+                         std::vector<ImageLayer>* aovs, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     vk::Context& ctx = scene_.ctx();
     const uint32_t w = frame_.width, h = frame_.height;
     const PixelRect window = resolve_crop(options, w, h);
-    WindowAccumulation accumulation(ctx, window, {1, 2}, options.band_pixels);
+    WindowAccumulation accumulation(ctx, window,
+                                    {PATH_SUM_BEAUTY, PATH_SUM_CHANNELS - PATH_SUM_BEAUTY},
+                                    options.band_pixels);
     auto bindings = scene_.buffers().bindings();
     bindings[BINDING_FRAME] = &frame_buffer_;
     bindings.push_back(&accumulation.image(0));
@@ -51,14 +52,18 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                      shader::PassParams{0, 0, begin, count, accum_window(band)});
     }, local);
 
-    const std::vector<glm::vec4> sums = accumulation.sums(0);
-    Image image = window_mean(sums, window);
-    if (aovs && window.pixel_count() > 0)
-        *aovs = first_hit_aov_layers(sums, accumulation.sums(1),
-                                     !scene_.flat().sdf_objects.empty());
+    const bool steps = !scene_.flat().sdf_objects.empty();
+    ExactFilm sums = make_film(steps ? FilmKind::path_steps : FilmKind::path, window.width,
+                               window.height);
+    if (window.pixel_count() > 0)
+        sums = path_film(accumulation.sums(0), accumulation.sums(1), window.width, window.height,
+                         steps);
+    DevelopedFilm developed = develop(sums);
+    if (aovs) *aovs = std::move(developed.layers);
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
-    return image;
+    return std::move(developed.beauty);
 }
 
 uint64_t dispatch_budget_for(const vk::Context& ctx) {

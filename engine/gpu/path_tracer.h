@@ -6,6 +6,7 @@
 
 #include "core/render.h"
 #include "gpu/prepared_scene.h"
+#include "io/exact_film.h"
 #include "io/image.h"
 #include "vk/pipeline.h"
 
@@ -20,9 +21,10 @@ class PathTracer {
     ~PathTracer();
     // The image of options.crop (the whole frame by default). A DeviceError during a pass
     // (device lost, out of memory) names the pass and the sizes of its dispatches.
-    // `aovs`, when given, receives the first-hit albedo, normal and depth layers.
+    // `aovs`, when given, receives the first-hit albedo, normal and depth layers; `film`,
+    // the exact sums they were made from (io/exact_film.h).
     Image render(const RenderOptions& options, RenderStats* stats = nullptr,
-                 std::vector<ImageLayer>* aovs = nullptr);
+                 std::vector<ImageLayer>* aovs = nullptr, ExactFilm* film = nullptr);
 
   private:
     const PreparedScene& scene_;

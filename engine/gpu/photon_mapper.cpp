@@ -279,12 +279,12 @@ void PhotonMapper::gather(WindowAccumulation& accumulation, uint32_t sample, flo
 }
 
 Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
-                           PhotonStats* photon_stats) {
+                           PhotonStats* photon_stats, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     const shader::FrameParams& frame = scene_.frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    WindowAccumulation accumulation(ctx_, window, {1}, options.band_pixels);
+    WindowAccumulation accumulation(ctx_, window, {PATH_SUM_BEAUTY}, options.band_pixels);
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
     RenderStats local;
@@ -312,7 +312,9 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
         local);
     local.device_ms = ps.trace_ms + ps.build_ms + ps.gather_ms;
     local.bands = uint32_t(accumulation.bands().size());
-    Image image = window_mean(accumulation.sums(0), window);
+    ExactFilm sums = radiance_film(accumulation);
+    Image image = develop(sums).beauty;
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     if (photon_stats) *photon_stats = ps;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "gpu/accumulation_image.h"
 #include "gpu/prepared_scene.h"
 #include "io/image.h"
@@ -24,8 +25,9 @@ class PhotonMapper {
     ~PhotonMapper();
     // options.spp passes, each with a fresh photon map of scene.photon.photons photons and
     // one camera sample per pixel; photon pass i is sample index i.
+    // `film`, when given, receives the exact sums the image was made from (io/exact_film.h).
     Image render(const RenderOptions& options, RenderStats* stats = nullptr,
-                 PhotonStats* photon_stats = nullptr);
+                 PhotonStats* photon_stats = nullptr, ExactFilm* film = nullptr);
     // The photons of pass `pass`, as the kernel stored them (tests).
     PhotonMaps trace(uint32_t pass);
     // Traces pass `pass` and builds both grids for `radius`; no camera pass (benchmarks).

@@ -32,7 +32,7 @@ const radiosity::RadiositySolution& Radiosity::solve() {
     return *solution_;
 }
 
-Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
+Image Radiosity::render(const RenderOptions& options, RenderStats* stats, ExactFilm* film) {
     auto t0 = std::chrono::steady_clock::now();
     const radiosity::RadiositySolution& sol = solve();
     vk::Buffer nodes =
@@ -47,7 +47,7 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
     const shader::FrameParams& frame = scene_.frame();
     const uint32_t w = frame.width, h = frame.height;
     const PixelRect window = resolve_crop(options, w, h);
-    WindowAccumulation accumulation(ctx_, window, {1}, options.band_pixels);
+    WindowAccumulation accumulation(ctx_, window, {PATH_SUM_BEAUTY}, options.band_pixels);
     auto bindings = scene_.buffers().bindings();
     for (const vk::Buffer* b : std::initializer_list<const vk::Buffer*>{
              &unused, &unused, &unused, &nodes, &roots, &shading, &vertices,
@@ -67,7 +67,9 @@ Image Radiosity::render(const RenderOptions& options, RenderStats* stats) {
                                                     accum_window(band)});
     }, local);
 
-    Image image = window_mean(accumulation.sums(0), window);
+    ExactFilm sums = radiance_film(accumulation);
+    Image image = develop(sums).beauty;
+    if (film) *film = std::move(sums);
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stats) *stats = local;
     return image;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "gpu/prepared_scene.h"
 #include "gpu/radiosity_form_factors.h"
 #include "io/image.h"
@@ -23,7 +24,9 @@ class Radiosity {
     const radiosity::RadiositySolution& solve();
     // Solves if needed, then renders options.spp jittered primary rays per pixel of
     // options.crop (the whole frame by default). device_ms counts the display kernel only.
-    Image render(const RenderOptions& options, RenderStats* stats = nullptr);
+    // `film`, when given, receives the exact sums the image was made from (io/exact_film.h).
+    Image render(const RenderOptions& options, RenderStats* stats = nullptr,
+                 ExactFilm* film = nullptr);
 
     RadiosityFormFactors& form_factors() { return *form_factors_; }
     const FlatScene& flat() const { return scene_.flat(); }

@@ -8,10 +8,12 @@
 #pragma once
 
 #include "core/render.h"
+#include "io/exact_film.h"
 #include "io/image.h"
 #include "scene/scene.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,10 @@ struct RenderOutput {
     Image beauty;                   // the EXR's R, G, B: the crop of options.crop
     std::vector<ImageLayer> layers; // extra EXR layers (AOVs), crop-sized; may be empty
     RenderStats stats;
+    // The exact sums beauty and layers were developed from (io/exact_film.h), for the
+    // integrators that add samples per pixel (all but ao and ssao): what `render --sums`
+    // stores so that `merge` adds runs exactly.
+    std::optional<ExactFilm> film;
 };
 
 // A scene prepared for one backend, built once and borrowed by every integrator made from
@@ -78,10 +84,13 @@ class Integrator {
 struct IntegratorInfo {
     const char* name;
     const char* description; // one line for --help
+    bool exact_sums = false; // its RenderOutput has a film (exact sums: io/exact_film.h)
 };
 
 // Every integrator, in the order --help lists them.
 const std::vector<IntegratorInfo>& integrators();
+// Whether integrator `name` (a known one) hands back its exact sums.
+bool integrator_keeps_sums(const std::string& name);
 // InputError when `name` is none of them, listing them; it names `place` (a scene file's
 // integrator.type) when that is given, else `what` (a command-line option, say).
 void check_integrator_name(const std::string& name, const std::string& file = "",

@@ -13,7 +13,9 @@ namespace {
 std::unique_ptr<Integrator> make_mode(const PreparedScene& scene, uint32_t mode) {
     auto render = [](auto& tracer, const RenderOptions& options) {
         RenderOutput out;
-        out.beauty = tracer.render(options, &out.stats, &out.layers);
+        ExactFilm film;
+        out.beauty = tracer.render(options, &out.stats, &out.layers, &film);
+        out.film = std::move(film);
         return out;
     };
     return make_twin<gpu::PathTracer, cpu::PathTracer>(scene, render, mode);

@@ -6,7 +6,14 @@
 namespace lantern::integrator_twins {
 
 std::unique_ptr<Integrator> make_photon(const PreparedScene& scene) {
-    return make_twin<gpu::PhotonMapper, cpu::PhotonMapper>(scene, render_beauty);
+    auto render = [](auto& mapper, const RenderOptions& options) {
+        RenderOutput out;
+        ExactFilm film;
+        out.beauty = mapper.render(options, &out.stats, nullptr, &film);
+        out.film = std::move(film);
+        return out;
+    };
+    return make_twin<gpu::PhotonMapper, cpu::PhotonMapper>(scene, render);
 }
 
 } // namespace lantern::integrator_twins

@@ -20,14 +20,14 @@ const std::vector<Entry>& table() {
     using namespace integrator_twins;
     static const std::vector<Entry> entries = {
         {{"path", "unidirectional path tracing: next-event estimation and BSDF sampling combined "
-                  "by multiple importance sampling, Russian roulette; every material and light"},
+                  "by multiple importance sampling, Russian roulette; every material and light", true},
          make_path},
         {{"whitted", "the notes' Whitted ray tracer: shadowed direct light, mirror reflection "
-                     "and refraction, an ambient term (the scene's integrator.ambient)"},
+                     "and refraction, an ambient term (the scene's integrator.ambient)", true},
          make_whitted},
         {{"radiosity", "the notes' radiosity: patches with adaptive subdivision, form factors "
                        "with ray-traced visibility, Gauss-Seidel / Jacobi / progressive "
-                       "solution, Gouraud display"},
+                       "solution, Gouraud display", true},
          make_radiosity},
         {{"ao", "ray-traced ambient occlusion (the notes' A_p by Monte Carlo) at the first hit: "
                 "integrator.ao_samples rays per sample within ao_distance; grey image and 'ao' "
@@ -40,11 +40,11 @@ const std::vector<Entry>& table() {
         {{"photon", "progressive photon mapping: global and caustic maps in a hashed grid, "
                     "direct light by next-event estimation, specular paths ray traced; "
                     "integrator.photons per pass (one pass per sample), photon_radius, "
-                    "photon_alpha, photon_final_gather"},
+                    "photon_alpha, photon_final_gather", true},
          make_photon},
         {{"sdf-steps", "the notes' step-count view of sphere tracing: each camera ray's SDF "
                        "steps as a heat ramp (black none, yellow 64 or more); the mean is the "
-                       "'steps' layer"},
+                       "'steps' layer", true},
          make_sdf_steps},
     };
     return entries;
@@ -64,6 +64,12 @@ const Entry& find(const std::string& name, const std::string& file, const Source
 }
 
 } // namespace
+
+bool integrator_keeps_sums(const std::string& name) {
+    for (const Entry& e : table())
+        if (name == e.info.name) return e.info.exact_sums;
+    return false;
+}
 
 const std::vector<IntegratorInfo>& integrators() {
     static const std::vector<IntegratorInfo> infos = [] {

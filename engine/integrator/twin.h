@@ -32,10 +32,12 @@ std::unique_ptr<Integrator> make_twin(const PreparedScene& scene, RenderFn rende
     return std::make_unique<TwinIntegrator<CpuTwin, RenderFn>>(render, scene.cpu(), args...);
 }
 
-// The render of twins whose render(options, &stats) returns the beauty alone.
+// The render of twins whose render(options, &stats, &film) returns the beauty alone.
 inline constexpr auto render_beauty = [](auto& twin, const RenderOptions& options) {
     RenderOutput out;
-    out.beauty = twin.render(options, &out.stats);
+    ExactFilm film;
+    out.beauty = twin.render(options, &out.stats, &film);
+    out.film = std::move(film);
     return out;
 };
 

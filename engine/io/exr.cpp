@@ -34,6 +34,20 @@ char* as_slice_base(const float* data) {
     return reinterpret_cast<char*>(const_cast<float*>(data));
 }
 
+// The film's channels: channel c's sum is the words (whole low, whole high, fraction low,
+// fraction high) of its i64vec2, in memory order on a little-endian host.
+constexpr const char* kSumsPrefix = "sums.";
+constexpr const char* kSumWords[4] = {"wl", "wh", "fl", "fh"};
+static_assert(sizeof(glm::i64vec2) == 16, "a sum is four 32-bit words");
+
+std::string sum_channel_name(uint32_t channel, int word) {
+    char index[8];
+    std::snprintf(index, sizeof index, "%02u", channel);
+    return std::string(kSumsPrefix) + index + kSumWords[word];
+}
+
+bool is_sum_channel(const std::string& name) { return name.rfind(kSumsPrefix, 0) == 0; }
+
 std::string full_channel_name(const ImageLayer& layer, const std::string& channel) {
     return layer.name.empty() ? channel : layer.name + "." + channel;
 }
@@ -308,10 +322,17 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
 
     bool has_r = false, has_g = false, has_b = false;
     std::map<std::string, ChannelGroup> groups;
+    std::set<std::string> sum_channels;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
         const std::string name = it.name();
         if (it.channel().xSampling != 1 || it.channel().ySampling != 1) {
             input_error(path, "subsampled channel '" + name + "' is not supported");
+        }
+        if (is_sum_channel(name)) {
+            if (it.channel().type != Imf::UINT)
+                input_error(path, "channel '" + name + "' holds exact sums but is not UINT");
+            sum_channels.insert(name);
+            continue;
         }
         if (name == "R" || name == "G" || name == "B") {
             has_r |= name == "R";
@@ -354,9 +375,27 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
     out.placement.frame_height = uint32_t(frame_h);
     out.placement.x = int32_t(offset_x);
     out.placement.y = int32_t(offset_y);
-    size_t channels = 3;
+    size_t channels = 3 + sum_channels.size();
     for (const auto& group : groups)
         channels += group.second.channels.size();
+    std::optional<FilmKind> film_kind;
+    if (!sum_channels.empty()) {
+        auto kind = header.findTypedAttribute<Imf::StringAttribute>("lantern:film");
+        if (!kind)
+            input_error(path, "has exact-sum channels (sums.*) but no lantern:film attribute");
+        film_kind = parse_film_kind(kind->value());
+        if (!film_kind)
+            input_error(path, "lantern:film is '" + kind->value() +
+                                  "', not radiance, path or path+steps");
+        std::set<std::string> expected;
+        for (uint32_t c = 0; c < film_channels(*film_kind); ++c)
+            for (int w = 0; w < 4; ++w) expected.insert(sum_channel_name(c, w));
+        if (expected != sum_channels)
+            input_error(path, "its exact-sum channels are not the " +
+                                  std::to_string(expected.size()) + " of a '" + kind->value() +
+                                  "' film (sums.00wl to " + *expected.rbegin() + "), but " +
+                                  std::to_string(sum_channels.size()) + " others");
+    }
     check_memory_budget(uint64_t(width) * uint64_t(height) * channels * float_size,
                         "reading its " + std::to_string(width) + "x" + std::to_string(height) +
                             " data window of " + std::to_string(channels) + " channels",
@@ -403,13 +442,26 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
         }
     }
 
+    if (film_kind) {
+        out.film = make_film(*film_kind, uint32_t(width), uint32_t(height));
+        const uint32_t n = film_channels(*film_kind);
+        const size_t pixel = n * sizeof(glm::i64vec2);
+        for (uint32_t c = 0; c < n; ++c)
+            for (int w = 0; w < 4; ++w)
+                frame.insert(sum_channel_name(c, w),
+                             Imf::Slice::Make(Imf::UINT,
+                                              reinterpret_cast<char*>(out.film->sums.data() + c) +
+                                                  4 * w,
+                                              window, pixel, pixel * size_t(width)));
+    }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
 
     for (auto it = header.begin(); it != header.end(); ++it) {
         const Imf::Attribute& attribute = it.attribute();
         if (auto* s = dynamic_cast<const Imf::StringAttribute*>(&attribute)) {
-            out.meta.strings[it.name()] = s->value();
+            // The film's kind belongs to its channels: out.film has it.
+            if (std::string(it.name()) != "lantern:film") out.meta.strings[it.name()] = s->value();
         } else if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&attribute)) {
             out.meta.ints[it.name()] = i->value();
         }
@@ -421,8 +473,16 @@ ExrFile read_opened(const std::string& path, Imf::InputFile& file) {
 
 void write_exr(const std::string& path, const Image& rgb,
                const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta,
-               const FramePlacement& placement) {
+               const FramePlacement& placement, const ExactFilm* film) {
     check_image(rgb, "EXR image for " + path);
+    if (film && (film->width != rgb.width || film->height != rgb.height ||
+                 film->sums.size() != film->pixel_count() * film_channels(film->kind)))
+        throw std::invalid_argument("the exact sums for " + path + " are not of its image's size");
+    for (const ImageLayer& layer : extra_layers)
+        for (const std::string& c : layer.channels)
+            if (is_sum_channel(full_channel_name(layer, c)))
+                throw std::invalid_argument("EXR channel '" + full_channel_name(layer, c) +
+                                            "' for " + path + " takes the exact sums' name");
     if (rgb.width == 0 || rgb.height == 0) {
         throw std::invalid_argument("cannot write an empty image to " + path);
     }
@@ -468,6 +528,21 @@ void write_exr(const std::string& path, const Image& rgb,
             frame.insert(name, Imf::Slice::Make(Imf::FLOAT, as_slice_base(values + c), data,
                                                 n * float_size, n * float_size * width));
         }
+    }
+
+    if (film) {
+        header.insert("lantern:film", Imf::StringAttribute(film_kind_name(film->kind)));
+        const uint32_t n = film_channels(film->kind);
+        const size_t pixel = n * sizeof(glm::i64vec2);
+        for (uint32_t c = 0; c < n; ++c)
+            for (int w = 0; w < 4; ++w) {
+                const std::string name = sum_channel_name(c, w);
+                header.channels().insert(name, Imf::Channel(Imf::UINT));
+                frame.insert(name, Imf::Slice::Make(
+                                       Imf::UINT,
+                                       reinterpret_cast<const char*>(film->sums.data() + c) + 4 * w,
+                                       data, pixel, pixel * width));
+            }
     }
 
     write_atomically(path, [&](const std::string& temp_path) {

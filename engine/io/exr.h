@@ -2,9 +2,11 @@
 // compressed (lossless, so floats survive a round trip bit for bit).
 #pragma once
 
+#include "io/exact_film.h"
 #include "io/image.h"
 #include "io/metadata.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,23 +37,30 @@ struct FramePlacement {
 // naming the path when OpenEXR fails.
 // With a `placement`, the image is the data window at (x, y) of a frame_width×frame_height
 // display window; it must lie inside the frame (std::invalid_argument otherwise).
+// With a `film` (the exact sums the image was developed from, io/exact_film.h, of the
+// image's size), each of its sums is also written, losslessly, as four 32-bit UINT channels
+// "sums.NNwl", "sums.NNwh", "sums.NNfl", "sums.NNfh" (channel NN's whole and fraction parts,
+// low and high words), with its kind as the attribute "lantern:film".
 void write_exr(const std::string& path, const Image& rgb,
                const std::vector<ImageLayer>& extra_layers, const ImageMetadata& meta,
-               const FramePlacement& placement = {});
+               const FramePlacement& placement = {}, const ExactFilm* film = nullptr);
 
 struct ExrFile {
     Image rgb;                      // the data window
     std::vector<ImageLayer> layers; // sorted by name; "" (top-level channels) first
     ImageMetadata meta;             // every string and int attribute of the header
     FramePlacement placement;       // the data window within the display window
+    std::optional<ExactFilm> film;  // the "sums.*" channels, when the file has them
 };
 
 // Reads R, G, B (any pixel type, converted to float) into `rgb`. Every other channel joins
 // the layer named by its prefix before the last '.', or the unnamed layer when it has no
 // '.'. EXR keeps channels sorted by name, so within a layer they come back in a canonical
 // order: R, G, B, A, then X, Y, Z, then the rest alphabetically. Values are returned as
-// stored (no sanitizing). Throws InputError(path, ...) when the file cannot be opened, is
-// not a readable flat OpenEXR image, or lacks R, G or B.
+// stored (no sanitizing). The "sums.*" channels are read into `film` instead, and must be
+// complete, UINT, and of the kind "lantern:film" names. Throws InputError(path, ...) when
+// the file cannot be opened, is not a readable flat OpenEXR image, lacks R, G or B, or has
+// sums that do not make a film.
 ExrFile read_exr(const std::string& path);
 
 // The checks read_exr makes before it lets OpenEXR open the file, for code that opens it

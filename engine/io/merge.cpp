@@ -91,28 +91,58 @@ ExrFile merge_renders(const std::vector<NamedExr>& inputs, std::vector<std::stri
     }
 
     ExrFile out = first.file;
-    std::fill(out.rgb.rgb.begin(), out.rgb.rgb.end(), 0.0f);
-    for (ImageLayer& l : out.layers)
-        std::fill(l.data.begin(), l.data.end(), 0.0f);
-    // Weighted sums in double: the inputs are means, and a 16-spp run is their weighted mean.
-    std::vector<double> rgb(out.rgb.rgb.size(), 0.0);
-    std::vector<std::vector<double>> layers;
-    for (const ImageLayer& l : out.layers)
-        layers.emplace_back(l.data.size(), 0.0);
-    for (size_t i = 0; i < inputs.size(); ++i) {
-        const double w = double(spp[i]) / double(total);
-        const ExrFile& f = inputs[i].file;
+    // Exact sums in every input: their sum is the film of the one longer run, and its images
+    // are that run's, bit for bit.
+    bool exact = true;
+    for (const NamedExr& in : inputs)
+        exact = exact && in.file.film && in.file.film->kind == first.file.film->kind;
+    if (exact) {
+        for (size_t i = 1; i < inputs.size(); ++i) {
+            try {
+                add_films(*out.film, *inputs[i].file.film);
+            } catch (const std::overflow_error& e) {
+                fail(inputs[i], e.what());
+            }
+        }
+        DevelopedFilm developed = develop(*out.film);
+        out.rgb = std::move(developed.beauty);
+        out.layers = std::move(developed.layers);
+        std::sort(out.layers.begin(), out.layers.end(),
+                  [](const ImageLayer& a, const ImageLayer& b) { return a.name < b.name; });
+        if (!same_layout(out, first.file))
+            fail(first, "has the channels " + layer_text(first.file.layers) +
+                            " but its exact sums make " + layer_text(out.layers));
+    } else {
+        out.film.reset();
+        bool some = false;
+        for (const NamedExr& in : inputs) some = some || in.file.film.has_value();
+        if (some)
+            warnings.push_back("not every input has exact sums of one kind (lantern render "
+                               "--sums), so the merge weights their images: equal to one "
+                               "longer run up to float rounding, not bit for bit");
+        std::fill(out.rgb.rgb.begin(), out.rgb.rgb.end(), 0.0f);
+        for (ImageLayer& l : out.layers)
+            std::fill(l.data.begin(), l.data.end(), 0.0f);
+        // Weighted sums in double: the inputs are means, and a 16-spp run is their weighted mean.
+        std::vector<double> rgb(out.rgb.rgb.size(), 0.0);
+        std::vector<std::vector<double>> layers;
+        for (const ImageLayer& l : out.layers)
+            layers.emplace_back(l.data.size(), 0.0);
+        for (size_t i = 0; i < inputs.size(); ++i) {
+            const double w = double(spp[i]) / double(total);
+            const ExrFile& f = inputs[i].file;
+            for (size_t k = 0; k < rgb.size(); ++k)
+                rgb[k] += w * f.rgb.rgb[k];
+            for (size_t l = 0; l < layers.size(); ++l)
+                for (size_t k = 0; k < layers[l].size(); ++k)
+                    layers[l][k] += w * f.layers[l].data[k];
+        }
         for (size_t k = 0; k < rgb.size(); ++k)
-            rgb[k] += w * f.rgb.rgb[k];
+            out.rgb.rgb[k] = float(rgb[k]);
         for (size_t l = 0; l < layers.size(); ++l)
             for (size_t k = 0; k < layers[l].size(); ++k)
-                layers[l][k] += w * f.layers[l].data[k];
+                out.layers[l].data[k] = float(layers[l][k]);
     }
-    for (size_t k = 0; k < rgb.size(); ++k)
-        out.rgb.rgb[k] = float(rgb[k]);
-    for (size_t l = 0; l < layers.size(); ++l)
-        for (size_t k = 0; k < layers[l].size(); ++k)
-            out.layers[l].data[k] = float(layers[l][k]);
 
     // Provenance: which samples the result holds.
     struct Range {

@@ -19,6 +19,7 @@ struct RenderFiles {
     std::string png; // "" → no PNG
     FramePlacement placement;
     PngOptions png_options;
+    const ExactFilm* film = nullptr; // also written into the EXR when given (write_exr)
 };
 
 struct NonfiniteCounts {

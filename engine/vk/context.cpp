@@ -298,6 +298,15 @@ Context::Context(const ContextOptions& options) {
         vkGetPhysicalDeviceProperties(physical_, &properties_);
         vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
         queue_family_ = uint32_t(compute_family(physical_));
+        // The kernels add samples as 64-bit integers (shaders/shared/math/exact_sum.h).
+        VkPhysicalDeviceFeatures supported{};
+        vkGetPhysicalDeviceFeatures(physical_, &supported);
+        if (!supported.shaderInt64)
+            throw DeviceError("the Vulkan device " + info_.name +
+                              " lacks shaderInt64, which Lantern's kernels need to add samples "
+                              "exactly (64-bit integers); choose another with --device");
+        VkPhysicalDeviceFeatures enabled{};
+        enabled.shaderInt64 = VK_TRUE;
 
         float priority = 1.0f;
         VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -307,6 +316,7 @@ Context::Context(const ContextOptions& options) {
         VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
         di.queueCreateInfoCount = 1;
         di.pQueueCreateInfos = &qi;
+        di.pEnabledFeatures = &enabled;
         check(vkCreateDevice(physical_, &di, nullptr, &device_), "vkCreateDevice");
         vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

@@ -5,6 +5,7 @@
 // One invocation per pixel.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
 #include "shared/data/bindings.h"
 #include "shared/data/ao_data.h"

@@ -1,6 +1,6 @@
 // pathtrace: adds `sample_count` samples per pixel of one tile to the accumulation buffer
-// (rgb = sum of radiance, w = number of samples) and the AOV sums (albedo, camera-ray
-// sphere-tracing steps; normal, depth).
+// (exact sums of radiance R, G, B and the number of samples) and the AOV sums (albedo,
+// camera-ray sphere-tracing steps; normal, depth): shared/data/path_sums.h.
 // Inputs: the scene buffers (BVH, primitives, materials, emitters, punctual lights,
 // textures, triangle shading, environment tables, frame parameters). Parameters (push
 // constants): the tile origin, the sample range, and the rectangle the accumulation
@@ -8,6 +8,7 @@
 // integrator (path tracing or Whitted, by frame.integrator) is shared/integrators/path_integrator.h.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
 #include "shared/data/bindings.h"
 #include "shared/math/camera.h"
@@ -19,8 +20,8 @@
 layout(local_size_x = PATHTRACE_GROUP_X, local_size_y = PATHTRACE_GROUP_Y) in;
 
 #include "kernels/scene_bindings.glsl"
-layout(std430, binding = BINDING_ACCUM) buffer AccumBuffer { vec4 accum[]; };
-layout(std430, binding = BINDING_AOV) buffer AovBuffer { vec4 aov[]; };
+layout(std430, binding = BINDING_ACCUM) buffer AccumBuffer { i64vec2 accum[]; };
+layout(std430, binding = BINDING_AOV) buffer AovBuffer { i64vec2 aov[]; };
 layout(push_constant) uniform PushConstants { PassParams pass; };
 
 #include "common/bvh_traverse.glsl"
@@ -34,12 +35,12 @@ void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
     if (x >= frame.width || y >= frame.height || !accum_contains(pass.accum, x, y)) return;
-    vec3 radiance;
-    vec4 albedo_steps;
-    vec4 normal_depth;
-    pixel_samples(x, y, pass.sample_begin, pass.sample_count, radiance, albedo_steps, normal_depth);
+    PathSums sums;
+    pixel_samples(x, y, pass.sample_begin, pass.sample_count, sums);
     uint pixel = accum_index(pass.accum, x, y);
-    accum[pixel] += vec4(radiance, float(pass.sample_count));
-    aov[2u * pixel] += albedo_steps;
-    aov[2u * pixel + 1u] += normal_depth;
+    for (uint c = 0u; c < PATH_SUM_BEAUTY; ++c)
+        accum[PATH_SUM_BEAUTY * pixel + c] = exact_add(accum[PATH_SUM_BEAUTY * pixel + c], sums.c[c]);
+    const uint aovs = PATH_SUM_CHANNELS - PATH_SUM_BEAUTY;
+    for (uint c = 0u; c < aovs; ++c)
+        aov[aovs * pixel + c] = exact_add(aov[aovs * pixel + c], sums.c[PATH_SUM_BEAUTY + c]);
 }

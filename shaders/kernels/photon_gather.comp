@@ -1,11 +1,13 @@
 // photon_gather: one pass of the photon-mapped image: one camera sample per pixel of a
 // tile, shaded by shared/integrators/photon_gather.h from the two maps built this pass, added to the
-// accumulation buffer (rgb = radiance sum, w = samples).
+// accumulation buffer (exact sums of R, G, B and the number of samples, four i64vec2 a pixel:
+// shared/math/exact_sum.h).
 // Inputs: the scene buffers; for each map its photons, table offsets and cell-ordered
 // indices. Parameters (GatherParams): tile, sample index, radius, cell size, table sizes,
 // map sizes, final-gather rays, the rectangle the accumulation buffer holds. One invocation per pixel.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
 #include "shared/data/photon_bindings.h"
 #include "shared/math/camera.h"
@@ -19,7 +21,7 @@
 layout(local_size_x = PATHTRACE_GROUP_X, local_size_y = PATHTRACE_GROUP_Y) in;
 
 #include "kernels/scene_bindings.glsl"
-layout(std430, binding = BINDING_GATHER_ACCUM) buffer AccumBuffer { vec4 accum[]; };
+layout(std430, binding = BINDING_GATHER_ACCUM) buffer AccumBuffer { i64vec2 accum[]; };
 layout(std430, binding = BINDING_GATHER_GLOBAL_PHOTONS) readonly buffer GlobalPhotons { GpuPhoton global_photons[]; };
 layout(std430, binding = BINDING_GATHER_GLOBAL_CELLS) readonly buffer GlobalCells { uint global_cells[]; };
 layout(std430, binding = BINDING_GATHER_GLOBAL_INDEX) readonly buffer GlobalIndex { uint global_index[]; };
@@ -69,5 +71,9 @@ void main() {
     vec3 dir;
     SampleKey key = pixel_sample_ray(frame, x, y, gather.sample_index, origin, dir);
     vec3 c = photon_radiance(origin, dir, key, gather.final_gather, global_map, caustic_map);
-    accum[accum_index(gather.accum, x, y)] += vec4(finite_or_black(c), 1.0f);
+    c = finite_or_black(c);
+    uint pixel = 4u * accum_index(gather.accum, x, y);
+    for (uint k = 0u; k < 3u; ++k)
+        accum[pixel + k] = exact_add(accum[pixel + k], exact_from_float(c[k]));
+    accum[pixel + 3u] = exact_add(accum[pixel + 3u], exact_from_count(1u));
 }

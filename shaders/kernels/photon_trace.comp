@@ -7,6 +7,7 @@
 // capacities, the scene's bounding sphere. One invocation per photon.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
 #include "shared/data/photon_bindings.h"
 #include "shared/math/camera.h"

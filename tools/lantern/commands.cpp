@@ -179,6 +179,10 @@ int run_render(const RenderArgs& a) {
     check_scene_integrator(scene);
     if (a.flatten_instances) expand_instances(scene);
     adapt_scene_to_integrator(scene);
+    if (a.sums && !integrator_keeps_sums(scene.integrator))
+        throw InputError("--sums: the " + scene.integrator +
+                         " integrator adds its samples as floats and keeps no exact sums; "
+                         "its runs merge to float rounding without --sums");
     const uint32_t w = scene.film.width, h = scene.film.height;
     if (w == 0 || h == 0 || scene.film.spp == 0)
         throw InputError("the film needs a resolution and a sample count of at least 1");
@@ -232,6 +236,7 @@ int run_render(const RenderArgs& a) {
     files.png = out.png;
     files.png_options = png_options;
     files.placement = FramePlacement{w, h, int32_t(options.crop.x), int32_t(options.crop.y)};
+    if (a.sums && result.film) files.film = &*result.film;
     NonfiniteCounts bad = write_render_files(files, result.beauty, result.layers, meta);
     // Only now: a first Ctrl-C while the files are written must not leave a temporary file.
     std::signal(SIGINT, SIG_DFL);
@@ -398,6 +403,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "auto (a bar when stderr is a terminal), bar, lines (one per pass) or none")
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     r->add_flag("--no-png", a.no_png, "Write only the EXR");
+    r->add_flag("--sums", a.sums,
+                "Also store each pixel's exact sample sums in the EXR (UINT channels sums.*), "
+                "so that `lantern merge` of runs with different --seed-offset gives the one "
+                "longer run bit for bit (every integrator but ao and ssao; farm passes use it)");
     r->add_flag("--flatten-instances", a.flatten_instances,
                 "Store every instance as a world-space copy of its mesh instead of tracing a "
                 "two-level BVH (for comparisons; the memory budget still applies)");

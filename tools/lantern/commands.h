@@ -35,6 +35,7 @@ struct RenderArgs {
     std::string tonemap = "clamp";
     std::string progress = "auto";
     bool no_png = false;
+    bool sums = false; // also store the exact sums (merge adds them bit for bit)
     bool flatten_instances = false;
     bool validate = false;
     bool quiet = false;
@@ -54,6 +55,7 @@ struct BenchArgs {
 struct MergeArgs {
     std::vector<std::string> inputs;
     std::string output;
+    bool sums = false; // store the merged exact sums
     bool quiet = false;
 };
 

@@ -20,6 +20,7 @@
 #include "progress.h"
 
 #include "core/error.h"
+#include "integrator/integrator.h"
 #include "scene/loader.h"
 
 #include <nlohmann/json.hpp>
@@ -129,6 +130,7 @@ struct Plan {
     uint32_t time_limit = 0;
     uint32_t gpus_per_task = 0;
     uint32_t retries = 0;
+    bool exact_sums = false; // passes store exact sums (render --sums), so merge is bit for bit
     std::string lantern;
     uint64_t pixels = 0; // of the frame
     int64_t first_frame = -1, last_frame = -1; // -1: the still camera, one frame
@@ -183,6 +185,7 @@ json to_json(const Plan& p) {
                 {"seed", p.seed},           {"backend", p.backend},
                 {"partition", p.partition}, {"time_limit_minutes", p.time_limit},
                 {"gpus_per_task", p.gpus_per_task}, {"retries", p.retries},
+                {"exact_sums", p.exact_sums},
                 {"lantern", p.lantern},     {"pixels", p.pixels},
                 {"first_frame", p.first_frame}, {"last_frame", p.last_frame},
                 {"jobs", p.jobs}};
@@ -208,6 +211,7 @@ Plan read_plan(const fs::path& dir) {
         p.time_limit = j.at("time_limit_minutes");
         p.gpus_per_task = j.at("gpus_per_task");
         p.retries = j.at("retries");
+        p.exact_sums = j.value("exact_sums", false);
         p.lantern = j.at("lantern");
         p.pixels = j.at("pixels");
         p.first_frame = j.at("first_frame");
@@ -227,7 +231,7 @@ std::string task_script(const Plan& p, const fs::path& dir) {
     const uint32_t per_pass = p.spp / p.passes;
     std::string render = sh_quote(p.lantern) + " render " + sh_quote(p.scene) +
                          " --spp " + std::to_string(per_pass) + " --backend " + p.backend +
-                         " --progress lines --no-png";
+                         " --progress lines --no-png" + (p.exact_sums ? " --sums" : "");
     if (!p.resolution.empty()) render += " --res " + p.resolution;
     if (p.seed >= 0) render += " --seed " + std::to_string(p.seed);
     std::ostringstream s;
@@ -283,6 +287,13 @@ std::string task_script(const Plan& p, const fs::path& dir) {
           << "  echo \"lantern farm: $piece: Slurm named no GPU index ('$gpus'); the default "
              "device renders it\"\n"
           << "fi\n";
+    // Fault injection for tests: the first attempt of the piece LANTERN_FARM_FAIL_ONCE names
+    // renders with an injected device loss (a GPU backend's error, exit 1).
+    s << "if [ \"${LANTERN_FARM_FAIL_ONCE:-}\" = \"$piece\" ] && [ ! -s \"$dir/status/$piece\" ]; then\n"
+      << "  echo \"lantern farm: $piece: LANTERN_FARM_FAIL_ONCE injects a device loss into its "
+         "first attempt\"\n"
+      << "  export LANTERN_INJECT_FAULT=device-lost\n"
+      << "fi\n";
     s
       << "start=$(date +%s.%N)\n"
       << render << (p.animated() ? " --frame $frame" : "") << " --tile $tile/" << p.tiles << " --seed-offset $(( pass * " << per_pass
@@ -610,6 +621,7 @@ int run_submit(const FarmArgs& a) {
     p.time_limit = a.time_limit;
     p.gpus_per_task = a.gpus_per_task;
     p.retries = a.retries;
+    p.exact_sums = a.passes > 1 && integrator_keeps_sums(scene.integrator);
     p.lantern = self_path();
     p.pixels = uint64_t(width) * height;
     p.first_frame = first_frame;
@@ -758,8 +770,9 @@ void add_farm_command(CLI::App& app, FarmArgs& a) {
     submit->add_option("--spp", a.spp, "Samples per pixel in all [default: the scene's]");
     submit->add_option("--tiles", a.tiles, "Bands of rows, one task each [default: 1]");
     submit->add_option("--passes", a.passes,
-                       "Sample passes per tile, one task each, merged by sample count (one "
-                       "render's image up to float rounding); must divide --spp [default: 1]");
+                       "Sample passes per tile, one task each, merged exactly (render --sums: "
+                       "one render's image bit for bit; ao and ssao to float rounding); must "
+                       "divide --spp [default: 1]");
     submit->add_option("--res", a.resolution, "Resolution WIDTHxHEIGHT [default: the scene's]");
     submit->add_option("--seed", a.seed, "Random seed [default: the scene's]");
     submit->add_option("--backend", a.backend, "gpu or embree, as for render [default: gpu]");

@@ -506,15 +506,14 @@ INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
 }
 #endif
 
-// The sums over samples [sample_begin, sample_begin + sample_count) of pixel (x, y): of
-// radiance, and of the AOVs (albedo and camera-ray steps; normal and depth). A non-finite
-// sample counts as black.
+// The exact sums (shared/math/exact_sum.h) over samples [sample_begin, sample_begin +
+// sample_count) of pixel (x, y), in the order of the accumulation images
+// (shared/data/path_sums.h): radiance R, G, B and the sample count; the AOVs albedo R, G, B,
+// camera-ray steps, normal X, Y, Z and depth. A non-finite sample counts as black.
 INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
-                          OUT(vec3) radiance_sum, OUT(vec4) albedo_steps_sum,
-                          OUT(vec4) normal_depth_sum) {
-    radiance_sum = vec3(0.0f);
-    albedo_steps_sum = vec4(0.0f);
-    normal_depth_sum = vec4(0.0f);
+                          OUT(PathSums) sums) {
+    for (uint c = 0u; c < PATH_SUM_CHANNELS; ++c) sums.c[c] = i64vec2(0, 0);
+    sums.c[PATH_SUM_COUNT] = exact_from_count(sample_count);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
         vec3 origin;
         vec3 dir;
@@ -529,8 +528,13 @@ INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
 #endif
         else
             c = path_radiance(origin, dir, key, aov);
-        radiance_sum += finite_or_black(c);
-        albedo_steps_sum += vec4(aov.albedo, aov.steps);
-        normal_depth_sum += vec4(aov.normal, aov.depth);
+        c = finite_or_black(c);
+        for (uint k = 0u; k < 3u; ++k) {
+            exact_accumulate(sums.c[PATH_SUM_RADIANCE + k], c[k]);
+            exact_accumulate(sums.c[PATH_SUM_ALBEDO + k], aov.albedo[k]);
+            exact_accumulate(sums.c[PATH_SUM_NORMAL + k], aov.normal[k]);
+        }
+        exact_accumulate(sums.c[PATH_SUM_STEPS], aov.steps);
+        exact_accumulate(sums.c[PATH_SUM_DEPTH], aov.depth);
     }
 }

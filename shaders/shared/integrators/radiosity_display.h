@@ -63,15 +63,21 @@ INLINE vec3 radiosity_radiance(vec3 origin, vec3 dir, SampleKey key, uint mode) 
     return l + vec3(material.base_color) * incoming;
 }
 
-// The sum of samples [sample_begin, sample_begin + sample_count) of pixel (x, y), jittered
-// inside the pixel like the path tracer's.
-INLINE vec3 radiosity_pixel_sum(uint x, uint y, uint sample_begin, uint sample_count, uint mode) {
-    vec3 sum = vec3(0.0f);
+// The exact sums (shared/math/exact_sum.h) of R, G and B over samples [sample_begin,
+// sample_begin + sample_count) of pixel (x, y), jittered inside the pixel like the path
+// tracer's.
+INLINE void radiosity_pixel_sums(uint x, uint y, uint sample_begin, uint sample_count, uint mode,
+                                 OUT(i64vec2) r, OUT(i64vec2) g, OUT(i64vec2) b) {
+    r = i64vec2(0, 0);
+    g = i64vec2(0, 0);
+    b = i64vec2(0, 0);
     for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
         vec3 origin;
         vec3 dir;
         SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
-        sum += finite_or_black(radiosity_radiance(origin, dir, key, mode));
+        vec3 c = finite_or_black(radiosity_radiance(origin, dir, key, mode));
+        exact_accumulate(r, c.x);
+        exact_accumulate(g, c.y);
+        exact_accumulate(b, c.z);
     }
-    return sum;
 }

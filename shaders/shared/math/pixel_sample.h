@@ -1,8 +1,12 @@
 // The camera ray of sample s of pixel (x, y), shared by every integrator that renders
 // through the camera: Sobol-jittered inside the pixel, thin-lens on dimension DIM_LENS_U.
+// Also brings what every such integrator adds its samples with: exact sums
+// (shared/math/exact_sum.h) and the path tracer's channels of them.
 #ifndef LANTERN_SHARED_PIXEL_SAMPLE_H
 #define LANTERN_SHARED_PIXEL_SAMPLE_H
+#include "shared/data/path_sums.h"
 #include "shared/math/camera.h"
+#include "shared/math/exact_sum.h"
 #include "shared/math/rng.h"
 #include "shared/math/sobol.h"
 
