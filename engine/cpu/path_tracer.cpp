@@ -68,12 +68,18 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
             IntegratorContext local_ctx = ctx;
             for (uint32_t y = rows.begin(); y != rows.end(); ++y)
                 for (uint32_t x = 0; x < window.width; ++x) {
-                    PathSums pass;
-                    local_ctx.pixel_samples(window.x + x, window.y + y, begin, count, pass);
                     glm::i64vec2* pixel =
                         sums.sums.data() + (size_t(y) * window.width + x) * PATH_SUM_CHANNELS;
-                    for (uint32_t c = 0; c < PATH_SUM_CHANNELS; ++c)
-                        pixel[c] = exact_add(pixel[c], pass.c[c]);
+                    for (uint32_t s = begin; s < begin + count; ++s) {
+                        IntegratorContext::FirstHit first;
+                        const vec3 c = local_ctx.pixel_sample(window.x + x, window.y + y, s, first);
+                        for (uint32_t k = 0; k < 3; ++k)
+                            exact_accumulate(pixel[PATH_SUM_RADIANCE + k], c[k]);
+                        for (uint32_t k = PATH_SUM_ALBEDO; k < PATH_SUM_CHANNELS; ++k)
+                            exact_accumulate(pixel[k], local_ctx.aov_channel(first, k));
+                    }
+                    pixel[PATH_SUM_COUNT] =
+                        exact_add(pixel[PATH_SUM_COUNT], exact_from_count(count));
                 }
         });
     }, local);

@@ -35,12 +35,21 @@ void main() {
     uint x = gl_GlobalInvocationID.x + pass.tile_x;
     uint y = gl_GlobalInvocationID.y + pass.tile_y;
     if (x >= frame.width || y >= frame.height || !accum_contains(pass.accum, x, y)) return;
-    PathSums sums;
-    pixel_samples(x, y, pass.sample_begin, pass.sample_count, sums);
+    // Radiance sums in registers; the AOV sums in the buffer, sample by sample, which keeps
+    // 16 fewer 64-bit values live across the path (lavapipe compiled the kernel 30 % slower
+    // with them in registers). Integer sums do not care in which order they are added.
     uint pixel = accum_index(pass.accum, x, y);
-    for (uint c = 0u; c < PATH_SUM_BEAUTY; ++c)
-        accum[PATH_SUM_BEAUTY * pixel + c] = exact_add(accum[PATH_SUM_BEAUTY * pixel + c], sums.c[c]);
     const uint aovs = PATH_SUM_CHANNELS - PATH_SUM_BEAUTY;
-    for (uint c = 0u; c < aovs; ++c)
-        aov[aovs * pixel + c] = exact_add(aov[aovs * pixel + c], sums.c[PATH_SUM_BEAUTY + c]);
+    i64vec2 radiance[3];
+    for (uint k = 0u; k < 3u; ++k) radiance[k] = accum[PATH_SUM_BEAUTY * pixel + k];
+    for (uint s = pass.sample_begin; s < pass.sample_begin + pass.sample_count; ++s) {
+        FirstHit first;
+        vec3 c = pixel_sample(x, y, s, first);
+        for (uint k = 0u; k < 3u; ++k) exact_accumulate(radiance[k], c[k]);
+        for (uint k = 0u; k < aovs; ++k)
+            exact_accumulate(aov[aovs * pixel + k], aov_channel(first, PATH_SUM_BEAUTY + k));
+    }
+    for (uint k = 0u; k < 3u; ++k) accum[PATH_SUM_BEAUTY * pixel + k] = radiance[k];
+    accum[PATH_SUM_BEAUTY * pixel + PATH_SUM_COUNT] =
+        exact_add(accum[PATH_SUM_BEAUTY * pixel + PATH_SUM_COUNT], exact_from_count(pass.sample_count));
 }

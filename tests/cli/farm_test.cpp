@@ -125,18 +125,20 @@ RunResult farm(const std::string& args, const LocalCluster& cluster, const std::
     return run_lantern("farm " + args, cluster.env() + (env.empty() ? "" : " " + env));
 }
 
-double worst_relative(const ExrFile& a, const ExrFile& b) {
-    REQUIRE(a.rgb.rgb.size() == b.rgb.rgb.size());
-    double worst = 0.0;
-    for (size_t i = 0; i < a.rgb.rgb.size(); ++i)
-        worst = std::max(worst, std::abs(double(a.rgb.rgb[i]) - b.rgb.rgb[i]) /
-                                    std::max(1e-3, std::abs(double(b.rgb.rgb[i]))));
-    return worst;
+// The same pixels, bit for bit: beauty and every layer.
+void check_same_pixels(const ExrFile& a, const ExrFile& b) {
+    CHECK(a.rgb.rgb == b.rgb.rgb);
+    REQUIRE(a.layers.size() == b.layers.size());
+    for (size_t l = 0; l < a.layers.size(); ++l) {
+        INFO("layer " << a.layers[l].name);
+        CHECK(a.layers[l].channels == b.layers[l].channels);
+        CHECK(a.layers[l].data == b.layers[l].data);
+    }
 }
 
 } // namespace
 
-TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, passes merge into it") {
+TEST_CASE("cli: farm: tiles and passes on a local Slurm cluster are exactly one render") {
     if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
     fs::path dir = test::temp_dir("cli-farm");
     LocalCluster cluster(dir / "slurm");
@@ -153,10 +155,11 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     INFO(w.output);
     REQUIRE(w.exit_code == 0);
     ExrFile tiles = read_exr((dir / "tiles.exr").string());
-    CHECK(tiles.rgb.rgb == reference.rgb.rgb);
+    check_same_pixels(tiles, reference);
     CHECK(find_int(tiles.meta, "lantern:spp") == 4);
 
-    // 4 tiles x 2 passes of 2 spp: lantern merge's sums, to float rounding.
+    // 4 tiles x 2 passes of 2 spp: the passes' exact sums (render --sums) merged, so again
+    // the same pixels bit for bit.
     s = farm("submit " + sq(kScene) + " -o " + sq(dir / "pieces.exr") + " " + common +
                  " --tiles 4 --passes 2",
              cluster);
@@ -168,7 +171,9 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     CHECK(w.output.find("8/8 done") != std::string::npos);
     ExrFile pieces = read_exr((dir / "pieces.exr").string());
     CHECK(find_int(pieces.meta, "lantern:spp") == 4);
-    CHECK(worst_relative(pieces, reference) < 1e-5);
+    check_same_pixels(pieces, reference);
+    CHECK_FALSE(pieces.film); // the sums stay in the parts
+    CHECK(read_exr((dir / "pieces.farm" / "parts" / "t1-p1.exr").string()).film);
     // status reads the finished farm from its folder.
     RunResult st = farm("status " + sq(dir / "pieces.farm"), cluster);
     INFO(st.output);
@@ -181,7 +186,7 @@ TEST_CASE("cli: farm: tiles on a local Slurm cluster are exactly one render, pas
     CHECK(again.output.find("is complete") != std::string::npos);
 }
 
-TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks are named") {
+TEST_CASE("cli: farm: a task killed mid-render or failing once is requeued, and failing tasks are named") {
     if (!slurm_installed()) LANTERN_SKIP("Slurm is not installed (tools/setup.sh installs it)");
     fs::path dir = test::temp_dir("cli-farm-faults");
     LocalCluster cluster(dir / "slurm");
@@ -210,7 +215,27 @@ TEST_CASE("cli: farm: a task killed mid-render is requeued, and failing tasks ar
     CHECK(attempts.rfind("137 ", 0) == 0);
     CHECK(std::count(attempts.begin(), attempts.end(), '\n') == 2);
     ExrFile reference = render_reference(dir / "reference.exr", slow);
-    CHECK(read_exr((dir / "killed.exr").string()).rgb.rgb == reference.rgb.rgb);
+    check_same_pixels(read_exr((dir / "killed.exr").string()), reference);
+
+    // A task whose first attempt fails (the GPU driver's injected device loss, for the piece
+    // LANTERN_FARM_FAIL_ONCE names) is requeued, and the image is still one render's.
+    const std::string small = "--res 16x16 --spp 2 --seed 5 --backend gpu";
+    s = farm("submit " + sq(kScene) + " -o " + sq(dir / "once.exr") + " " + small +
+                 " --tiles 2 --passes 2 --retries 1",
+             cluster, "LANTERN_FARM_FAIL_ONCE=t2-p1");
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    w = farm("wait -q " + sq(dir / "once.farm"), cluster);
+    INFO(w.output);
+    REQUIRE(w.exit_code == 0);
+    attempts = test::read_file(dir / "once.farm" / "status" / "t2-p1");
+    INFO(attempts);
+    CHECK(attempts.rfind("1 ", 0) == 0);
+    CHECK(std::count(attempts.begin(), attempts.end(), '\n') == 2);
+    const std::string once_other = test::read_file(dir / "once.farm" / "status" / "t1-p1");
+    CHECK(std::count(once_other.begin(), once_other.end(), '\n') == 1);
+    check_same_pixels(read_exr((dir / "once.exr").string()),
+                      render_reference(dir / "once-reference.exr", small));
 
     // A task that fails every time (the GPU driver's injected device loss) uses its retries,
     // then `wait` names it and exits 1.

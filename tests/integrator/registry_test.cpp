@@ -94,6 +94,43 @@ TEST_CASE("registry: a window the GPU renders in bands equals one it keeps whole
     CHECK_NO_VALIDATION_MESSAGES();
 }
 
+TEST_CASE("registry: runs of sample ranges add up to one run's film and images, bit for bit") {
+    // The exact sums (shared/math/exact_sum.h) make a pixel's sum independent of how its
+    // samples were split: here 5 samples as one pass, as passes of 2, and as runs of 1 and 4
+    // (sample offsets 0 and 1) whose films are added, as `lantern merge` adds them.
+    const Backend backend = test::each_backend();
+    for (const IntegratorInfo& info : integrators()) {
+        INFO("integrator " << info.name);
+        const Scene scene = scene_for(info.name, 16);
+        PreparedScene prepared(scene, backend, test::context_for(backend));
+        RenderOptions one;
+        one.spp = 5;
+        one.samples_per_pass = 5;
+        const std::unique_ptr<Integrator> integrator = make_integrator(info.name, prepared);
+        const RenderOutput whole = integrator->render(one);
+        REQUIRE(whole.film.has_value() == info.exact_sums);
+        CHECK(integrator_keeps_sums(info.name) == info.exact_sums);
+        if (!info.exact_sums) continue;
+        RenderOptions passes = one;
+        passes.samples_per_pass = 2;
+        const RenderOutput split = integrator->render(passes);
+        CHECK(split.film->sums == whole.film->sums);
+        RenderOptions first = one, rest = one;
+        first.spp = 1;
+        rest.spp = 4;
+        rest.sample_offset = 1;
+        ExactFilm sum = *integrator->render(first).film;
+        add_films(sum, *integrator->render(rest).film);
+        CHECK(sum.sums == whole.film->sums);
+        const DevelopedFilm developed = develop(sum);
+        CHECK(developed.beauty.rgb == whole.beauty.rgb);
+        REQUIRE(developed.layers.size() == whole.layers.size());
+        for (size_t i = 0; i < whole.layers.size(); ++i)
+            CHECK(developed.layers[i].data == whole.layers[i].data);
+    }
+    if (backend == Backend::gpu) CHECK_NO_VALIDATION_MESSAGES();
+}
+
 TEST_CASE("registry: one prepared scene serves several integrators as separate ones would") {
     const Backend backend = test::each_backend();
     Scene scene = scene_for("path", 16);

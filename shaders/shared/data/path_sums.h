@@ -15,12 +15,4 @@
 #define PATH_SUM_DEPTH 11u
 #define PATH_SUM_BEAUTY 4u
 #define PATH_SUM_CHANNELS 12u
-
-SHARED_BEGIN
-
-struct PathSums {
-    i64vec2 c[PATH_SUM_CHANNELS];
-};
-
-SHARED_END
 #endif

@@ -506,35 +506,27 @@ INLINE vec3 steps_view(vec3 origin, vec3 dir, OUT(FirstHit) aov) {
 }
 #endif
 
-// The exact sums (shared/math/exact_sum.h) over samples [sample_begin, sample_begin +
-// sample_count) of pixel (x, y), in the order of the accumulation images
-// (shared/data/path_sums.h): radiance R, G, B and the sample count; the AOVs albedo R, G, B,
-// camera-ray steps, normal X, Y, Z and depth. A non-finite sample counts as black.
-INLINE void pixel_samples(uint x, uint y, uint sample_begin, uint sample_count,
-                          OUT(PathSums) sums) {
-    for (uint c = 0u; c < PATH_SUM_CHANNELS; ++c) sums.c[c] = i64vec2(0, 0);
-    sums.c[PATH_SUM_COUNT] = exact_from_count(sample_count);
-    for (uint s = sample_begin; s < sample_begin + sample_count; ++s) {
-        vec3 origin;
-        vec3 dir;
-        SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
-        FirstHit aov;
-        vec3 c;
-        if (frame.integrator == INTEGRATOR_WHITTED)
-            c = whitted_radiance(origin, dir, key, aov);
+// Sample s of pixel (x, y): its radiance (black when not finite) and its first-hit AOVs.
+INLINE vec3 pixel_sample(uint x, uint y, uint s, OUT(FirstHit) aov) {
+    vec3 origin;
+    vec3 dir;
+    SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
+    vec3 c;
+    if (frame.integrator == INTEGRATOR_WHITTED)
+        c = whitted_radiance(origin, dir, key, aov);
 #ifdef SDF_CONTEXT
-        else if (frame.integrator == INTEGRATOR_SDF_STEPS)
-            c = steps_view(origin, dir, aov);
+    else if (frame.integrator == INTEGRATOR_SDF_STEPS)
+        c = steps_view(origin, dir, aov);
 #endif
-        else
-            c = path_radiance(origin, dir, key, aov);
-        c = finite_or_black(c);
-        for (uint k = 0u; k < 3u; ++k) {
-            exact_accumulate(sums.c[PATH_SUM_RADIANCE + k], c[k]);
-            exact_accumulate(sums.c[PATH_SUM_ALBEDO + k], aov.albedo[k]);
-            exact_accumulate(sums.c[PATH_SUM_NORMAL + k], aov.normal[k]);
-        }
-        exact_accumulate(sums.c[PATH_SUM_STEPS], aov.steps);
-        exact_accumulate(sums.c[PATH_SUM_DEPTH], aov.depth);
-    }
+    else
+        c = path_radiance(origin, dir, key, aov);
+    return finite_or_black(c);
+}
+
+// The AOV channels of a sample (shared/data/path_sums.h), PATH_SUM_ALBEDO onwards.
+INLINE float aov_channel(FirstHit aov, uint c) {
+    if (c < PATH_SUM_STEPS) return aov.albedo[c - PATH_SUM_ALBEDO];
+    if (c == PATH_SUM_STEPS) return aov.steps;
+    if (c < PATH_SUM_DEPTH) return aov.normal[c - PATH_SUM_NORMAL];
+    return aov.depth;
 }
