@@ -6,6 +6,7 @@
 #include "support.h"
 
 #include "io/exr.h"
+#include "shared/data/path_sums.h"
 
 #include <catch2/catch.hpp>
 
@@ -63,10 +64,11 @@ TEST_CASE("cli: a frame beyond the storage-buffer range renders in bands, as the
     REQUIRE(
         std::regex_search(devices.output, m, std::regex("storage buffers up to ([0-9]+) bytes")));
     const uint64_t limit = std::stoull(m[1]);
-    // The path tracer's AOV image holds 32 bytes per pixel: a crop of one row more than
-    // fits, from the middle of a frame twice as tall, so that the second band (the crop's
-    // last row) sees the lit box.
-    const uint64_t width = 2048, rows = limit / (32 * width) + 1;
+    // The path tracer's AOV image holds 8 exact sums of 16 bytes a pixel: a crop of one row
+    // more than fits, from the middle of a frame twice as tall, so that the second band (the
+    // crop's last row) sees the lit box.
+    const uint64_t aov_bytes = (PATH_SUM_CHANNELS - PATH_SUM_BEAUTY) * 16;
+    const uint64_t width = 2048, rows = limit / (aov_bytes * width) + 1;
     if (rows > 8192)
         LANTERN_SKIP("this device's storage-buffer range (" + std::to_string(limit) +
                      " bytes) holds a 2048x8192 frame");

@@ -43,29 +43,60 @@ std::string text_meta(const ExrFile& f, const std::string& key) {
 // CLI's part is the same for both backends, so most of these run on the fast Embree one.
 TEST_CASE("cli: 8 spp merged with 8 spp at --seed-offset 8 equals a 16 spp run") {
     fs::path dir = test::temp_dir("cli-merge");
-    {
-        const char* backend = "embree";
-        const std::string common = std::string("--res 24x16 --backend ") + backend;
-        ExrFile full = render_to(dir / "full.exr", common + " --spp 16");
-        ExrFile a = render_to(dir / "a.exr", common + " --spp 8");
-        ExrFile b = render_to(dir / "b.exr", common + " --spp 8 --seed-offset 8");
-        CHECK(find_int(b.meta, "lantern:sample_offset") == 8);
-        CHECK(a.rgb.rgb != b.rgb.rgb);
-        RunResult r = run_lantern("merge " + quoted(dir / "a.exr") + " " + quoted(dir / "b.exr") +
-                                  " -o " + quoted(dir / "m.exr"));
-        INFO(r.output);
-        REQUIRE(r.exit_code == 0);
-        ExrFile m = read_exr((dir / "m.exr").string());
-        CHECK(find_int(m.meta, "lantern:spp") == 16);
-        CHECK(find_int(m.meta, "lantern:sample_offset") == 0);
-        REQUIRE(m.rgb.rgb.size() == full.rgb.rgb.size());
-        double worst = 0.0;
-        for (size_t i = 0; i < m.rgb.rgb.size(); ++i)
-            worst = std::max(worst, std::abs(double(m.rgb.rgb[i]) - full.rgb.rgb[i]) /
-                                        std::max(1e-3, std::abs(double(full.rgb.rgb[i]))));
-        INFO("largest relative difference " << worst);
-        CHECK(worst < 1e-5); // float rounding of the per-pass sums, nothing more
-    }
+    const std::string common = "--res 24x16 --backend embree";
+    ExrFile full = render_to(dir / "full.exr", common + " --spp 16");
+    CHECK_FALSE(full.film);
+    // With --sums the runs store their exact sums, and the merge is the 16 spp run bit for
+    // bit, beauty and layers.
+    ExrFile a = render_to(dir / "a.exr", common + " --spp 8 --sums");
+    ExrFile b = render_to(dir / "b.exr", common + " --spp 8 --seed-offset 8 --sums");
+    REQUIRE(a.film);
+    CHECK(a.film->kind == FilmKind::path);
+    CHECK(find_int(b.meta, "lantern:sample_offset") == 8);
+    CHECK(a.rgb.rgb != b.rgb.rgb);
+    RunResult r = run_lantern("merge " + quoted(dir / "a.exr") + " " + quoted(dir / "b.exr") +
+                              " -o " + quoted(dir / "m.exr"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output.find("warning") == std::string::npos);
+    ExrFile m = read_exr((dir / "m.exr").string());
+    CHECK(find_int(m.meta, "lantern:spp") == 16);
+    CHECK(find_int(m.meta, "lantern:sample_offset") == 0);
+    CHECK(m.rgb.rgb == full.rgb.rgb);
+    REQUIRE(m.layers.size() == full.layers.size());
+    for (size_t l = 0; l < m.layers.size(); ++l) CHECK(m.layers[l].data == full.layers[l].data);
+    CHECK_FALSE(m.film);
+    // merge --sums keeps them, for a later merge.
+    r = run_lantern("merge --sums " + quoted(dir / "a.exr") + " " + quoted(dir / "b.exr") +
+                    " -o " + quoted(dir / "ms.exr"));
+    REQUIRE(r.exit_code == 0);
+    CHECK(read_exr((dir / "ms.exr").string()).film);
+
+    // Without sums the images are weighted by their sample counts: float rounding, said so.
+    render_to(dir / "a-plain.exr", common + " --spp 8");
+    r = run_lantern("merge " + quoted(dir / "a-plain.exr") + " " + quoted(dir / "b.exr") +
+                    " -o " + quoted(dir / "w.exr"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("not bit for bit"));
+    ExrFile w = read_exr((dir / "w.exr").string());
+    double worst = 0.0;
+    for (size_t i = 0; i < w.rgb.rgb.size(); ++i)
+        worst = std::max(worst, std::abs(double(w.rgb.rgb[i]) - full.rgb.rgb[i]) /
+                                    std::max(1e-3, std::abs(double(full.rgb.rgb[i]))));
+    INFO("largest relative difference " << worst);
+    CHECK(worst < 1e-5); // float rounding of the runs' means, nothing more
+    r = run_lantern("merge --sums " + quoted(dir / "a-plain.exr") + " " + quoted(dir / "b.exr") +
+                    " -o " + quoted(dir / "x.exr"));
+    CHECK(r.exit_code == 2);
+    CHECK_FALSE(fs::exists(dir / "x.exr"));
+
+    // The AO integrators add floats and keep no sums: --sums is refused before rendering.
+    r = run_lantern("render " + common + " --spp 1 --integrator ao --sums -q -o " +
+                    quoted(dir / "ao.exr"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("--sums: the ao integrator"));
+    CHECK_FALSE(fs::exists(dir / "ao.exr"));
 }
 
 TEST_CASE("cli: tiles and crops are exactly the pixels of the full render and assemble into it") {
