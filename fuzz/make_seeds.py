@@ -335,6 +335,10 @@ def exr_seeds():
                  Part(4, 4, RGB_HALF + [("A", HALF)], tiles=(2, 2), name="aux")]),
         "exr-multipart-half-float.exr":
             exr([Part(3, 2, RGB_HALF, name="a"), Part(3, 2, RGB, ZIP, name="b")]),
+        # A radiance film's exact sums (render --sums): 4 channels x 4 UINT words.
+        "exr-film-radiance-sums.exr": exr([Part(3, 2, RGB + [
+            ("sums.%02d%s" % (c, w), UINT) for c in range(4) for w in ("wl", "wh", "fl", "fh")],
+            ZIPS, meta=dict(META, **{"lantern:film": "radiance"}))]),
         # Readable by OpenEXR but refused by Lantern (no B channel): the error path.
         "exr-missing-blue.exr": exr([Part(2, 2, [("R", FLOAT), ("G", FLOAT)])]),
     }
