@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The farm's timings on this machine (medians of 3): one `lantern render` of the Cornell
-# box against `lantern farm submit` + `wait` with 1, 2 and 4 tiles, and 16 tiny tasks for
-# the overhead per task. Starts and stops its own local cluster (tools/slurm-local.sh).
+# box against `lantern farm submit` + `wait` with 1, 2 and 4 tiles and 2 tiles x 2 passes,
+# and 16 tiny tasks for the overhead per task. Starts and stops its own local cluster (tools/slurm-local.sh).
 # Usage: tools/farm-timings.sh [BUILD_DIR]   (default build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,5 +22,6 @@ echo "one render (128x128, 64 spp, embree): $(for r in 1 2 3; do seconds "$L" re
 for t in 1 2 4; do
   echo "farm, $t tiles: $(for r in 1 2 3; do seconds farm "$W/f$t-$r.exr" "${args[@]}" --tiles "$t"; done | median) s"
 done
+echo "farm, 2 tiles x 2 passes (exact sums merged): $(for r in 1 2 3; do seconds farm "$W/p4-$r.exr" "${args[@]}" --tiles 2 --passes 2; done | median) s"
 echo "one tiny render (a 16x16 tile of 1 spp): $(for r in 1 2 3; do seconds "$L" render "$S" "${tiny[@]}" --tile 1/16 -q --no-png -o "$W/tiny$r.exr"; done | median) s"
 echo "farm, 16 tiny tasks: $(for r in 1 2 3; do seconds farm "$W/t16-$r.exr" "${tiny[@]}" --tiles 16; done | median) s"

@@ -39,7 +39,8 @@ ExactFilm make_film(FilmKind kind, uint32_t width, uint32_t height) {
 
 double exact_value(const glm::i64vec2& s) {
     // whole * 2^40 + fraction fits 128 bits for any sum of exact_sum.h's range.
-    const __int128 units = (__int128(s.x) << 40) + __int128(s.y);
+    // (A product, not a shift: shifting a negative value left is undefined in C++17.)
+    const __int128 units = __int128(s.x) * (__int128(1) << 40) + __int128(s.y);
     return double(units) * 0x1p-40;
 }
 
