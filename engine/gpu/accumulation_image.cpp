@@ -78,10 +78,17 @@ std::vector<glm::i64vec2> WindowAccumulation::sums(size_t i) const {
     return images_[i].download_vector<glm::i64vec2>(window_.pixel_count() * channels_[i]);
 }
 
-ExactFilm radiance_film(const WindowAccumulation& accumulation, size_t i) {
-    ExactFilm film = make_film(FilmKind::radiance, accumulation.window().width,
-                               accumulation.window().height);
-    if (film.pixel_count() > 0) film.sums = accumulation.sums(i);
+std::vector<glm::i64vec2> WindowAccumulation::take_sums(size_t i) {
+    if (banded()) return std::move(host_[i]);
+    return sums(i);
+}
+
+ExactFilm radiance_film(WindowAccumulation& accumulation, size_t i) {
+    ExactFilm film;
+    film.kind = FilmKind::radiance;
+    film.width = accumulation.window().width;
+    film.height = accumulation.window().height;
+    if (film.pixel_count() > 0) film.sums = accumulation.take_sums(i);
     return film;
 }
 

@@ -47,6 +47,8 @@ class WindowAccumulation {
     // Image `i`'s sums over the window, row by row, window.width pixels a row and
     // channels_per_pixel[i] sums a pixel.
     std::vector<glm::i64vec2> sums(size_t i) const;
+    // The same, once, at the end: a banded window hands over its host copy (no second one).
+    std::vector<glm::i64vec2> take_sums(size_t i);
 
   private:
     vk::Context& ctx_;
@@ -69,6 +71,7 @@ uint64_t device_band_pixels(const vk::Context& ctx,
                             const std::vector<uint32_t>& channels_per_pixel);
 
 // The radiance film (io/exact_film.h) of a window's accumulation image `i`.
-ExactFilm radiance_film(const WindowAccumulation& accumulation, size_t i = 0);
+// (Takes the sums: call it once, at the end.)
+ExactFilm radiance_film(WindowAccumulation& accumulation, size_t i = 0);
 
 } // namespace lantern::gpu

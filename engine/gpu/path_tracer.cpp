@@ -53,11 +53,11 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
     }, local);
 
     const bool steps = !scene_.flat().sdf_objects.empty();
-    ExactFilm sums = make_film(steps ? FilmKind::path_steps : FilmKind::path, window.width,
-                               window.height);
-    if (window.pixel_count() > 0)
-        sums = path_film(accumulation.sums(0), accumulation.sums(1), window.width, window.height,
-                         steps);
+    ExactFilm sums = window.pixel_count() == 0
+                         ? make_film(steps ? FilmKind::path_steps : FilmKind::path,
+                                     window.width, window.height)
+                         : path_film(accumulation.take_sums(0), accumulation.take_sums(1),
+                                     window.width, window.height, steps);
     DevelopedFilm developed = develop(sums);
     if (aovs) *aovs = std::move(developed.layers);
     if (film) *film = std::move(sums);
