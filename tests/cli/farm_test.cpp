@@ -125,6 +125,15 @@ RunResult farm(const std::string& args, const LocalCluster& cluster, const std::
     return run_lantern("farm " + args, cluster.env() + (env.empty() ? "" : " " + env));
 }
 
+// `farm submit ARGS`, which must succeed, then `farm wait -q` on its folder `farm_dir`.
+RunResult submit_and_wait(const std::string& args, const fs::path& farm_dir,
+                          const LocalCluster& cluster, const std::string& env = "") {
+    RunResult s = farm("submit " + args, cluster, env);
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    return farm("wait -q " + sq(farm_dir), cluster);
+}
+
 // The same pixels, bit for bit: beauty and every layer.
 void check_same_pixels(const ExrFile& a, const ExrFile& b) {
     CHECK(a.rgb.rgb == b.rgb.rgb);
@@ -220,12 +229,9 @@ TEST_CASE("cli: farm: a task killed mid-render or failing once is requeued, and 
     // A task whose first attempt fails (the GPU driver's injected device loss, for the piece
     // LANTERN_FARM_FAIL_ONCE names) is requeued, and the image is still one render's.
     const std::string small = "--res 16x16 --spp 2 --seed 5 --backend gpu";
-    s = farm("submit " + sq(kScene) + " -o " + sq(dir / "once.exr") + " " + small +
-                 " --tiles 2 --passes 2 --retries 1",
-             cluster, "LANTERN_FARM_FAIL_ONCE=t2-p1");
-    INFO(s.output);
-    REQUIRE(s.exit_code == 0);
-    w = farm("wait -q " + sq(dir / "once.farm"), cluster);
+    w = submit_and_wait(sq(kScene) + " -o " + sq(dir / "once.exr") + " " + small +
+                            " --tiles 2 --passes 2 --retries 1",
+                        dir / "once.farm", cluster, "LANTERN_FARM_FAIL_ONCE=t2-p1");
     INFO(w.output);
     REQUIRE(w.exit_code == 0);
     attempts = test::read_file(dir / "once.farm" / "status" / "t2-p1");
@@ -239,12 +245,9 @@ TEST_CASE("cli: farm: a task killed mid-render or failing once is requeued, and 
 
     // A task that fails every time (the GPU driver's injected device loss) uses its retries,
     // then `wait` names it and exits 1.
-    s = farm("submit " + sq(kScene) + " -o " + sq(dir / "lost.exr") +
-                 " --res 16x16 --spp 2 --backend gpu --retries 1",
-             cluster, "LANTERN_INJECT_FAULT=device-lost");
-    INFO(s.output);
-    REQUIRE(s.exit_code == 0);
-    w = farm("wait -q " + sq(dir / "lost.farm"), cluster);
+    w = submit_and_wait(sq(kScene) + " -o " + sq(dir / "lost.exr") +
+                            " --res 16x16 --spp 2 --backend gpu --retries 1",
+                        dir / "lost.farm", cluster, "LANTERN_INJECT_FAULT=device-lost");
     INFO(w.output);
     CHECK(w.exit_code == 1);
     CHECK(w.output.find("failed: t1-p0 (exit 1 after 2 attempts)") != std::string::npos);
