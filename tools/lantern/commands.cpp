@@ -341,7 +341,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::Range(int64_t(0), int64_t(UINT32_MAX)));
     r->add_option("--seed-offset", a.seed_offset,
                   "Index of the first sample: runs of N spp at offsets 0, N, 2N... are parts of "
-                  "one run, and `lantern merge` joins them exactly [default: 0]");
+                  "one run, and `lantern merge` joins them (bit for bit when rendered with "
+                  "--sums) [default: 0]");
     r->add_option("--frame", a.frame,
                   "Render frame N of the scene's camera animation (a JSON camera_path, or a glTF "
                   "animation of the camera at 24 fps); the EXR records it as lantern:frame "
