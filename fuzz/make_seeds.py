@@ -777,6 +777,47 @@ f 1 2 3 4 5
 l 1 2
 p 3
 """
+    # An OBJ that is its own MTL (fuzz_mesh writes each OBJ input as input.mtl too): the
+    # OBJ reader skips the material lines, the MTL reader the geometry.
+    seeds["self-mtl.obj"] = b"""mtllib input.mtl
+newmtl red
+Kd 0.8 0.1 0.1
+Ke 1 0.5 0.25
+d 0.5
+newmtl plain
+Ka 0 0 0
+o first
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vn 0 0 1
+usemtl red
+f 1/1/1 2/2/1 3/3/1
+usemtl plain
+f 1//1 3//1 4//1
+g second
+usemtl nothing
+f 1 2 4
+usemtl red
+f 2/2 3/3 4/1
+"""
+    seeds["textured-mtl.obj"] = b"""mtllib input.mtl
+newmtl painted
+Kd 1 1 1
+map_Kd -s 2 2 1 texture.png
+v 0 0 0
+v 1 0 0
+v 0 1 0
+vt 0 0
+vt 1 0
+vt 0 1
+usemtl painted
+f 1/1 2/2 3/3
+"""
     ply_header = ("ply\nformat %s 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
                   "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
                   "property float s\nproperty float t\nelement face 2\n"
@@ -797,6 +838,45 @@ p 3
                              b"property float y\nproperty float z\nelement face 1\n"
                              b"property list uchar int vertex_indices\nend_header\n"
                              b"0 0 0\n4 0 0\n4 4 0\n2 1 0\n0 4 0\n5 0 1 2 3 4\n")
+    # Elements and properties the reader reads past: colours, a per-face uv list, an edge
+    # element, integer positions of every width, and vertex_index for the corner list.
+    seeds["extras.ply"] = (b"ply\nformat ascii 1.0\ncomment extras\nobj_info none\n"
+                           b"element vertex 3\nproperty short x\nproperty int8 y\nproperty double z\n"
+                           b"property uchar red\nproperty uint16 green\nproperty uint blue\n"
+                           b"property float texture_u\nproperty float texture_v\n"
+                           b"element face 1\nproperty list int8 uint vertex_index\n"
+                           b"property list uchar float texcoord\nelement edge 1\n"
+                           b"property int vertex1\nproperty int32 vertex2\nend_header\n"
+                           b"0 0 0 255 0 0 0 0\n1 0 0 0 65535 0 1 0\n0 1 0.5 0 0 4294967295 0 1\n"
+                           b"3 0 1 2 6 0 0 1 0 0 1\n0 1\n")
+    order = "<"
+    blob = (b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
+            b"property double y\nproperty double z\nproperty uchar alpha\nelement face 1\n"
+            b"property list ushort ushort vertex_indices\nelement material 1\nproperty float ambient\n"
+            b"end_header\n")
+    for v in ((0, 0, 0), (1, 0, 0), (0, 1, 0)):
+        blob += struct.pack(order + "3dB", *v, 7)
+    blob += struct.pack(order + "4H", 3, 0, 1, 2) + struct.pack(order + "f", 0.5)
+    seeds["doubles-little.ply"] = blob
+    seeds["two-solids.stl"] = b"""solid one
+facet normal 0 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 0 1 0
+ endloop
+endfacet
+endsolid one
+solid two
+facet normal 0 0 1
+ outer loop
+  vertex 0 0 1
+  vertex 1e1 0 1
+  vertex 0 -1.5e0 1
+ endloop
+endfacet
+endsolid two
+"""
     seeds["tri-ascii.stl"] = b"""solid tri
 facet normal 0 0 1
  outer loop

@@ -4,20 +4,26 @@
 #include "core/memory_budget.h"
 #include "scene/file.h"
 #include "scene/image_texture.h"
+#include "scene/mesh_formats.h"
 #include "scene/polygon.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/material.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#define TINYOBJLOADER_IMPLEMENTATION
+#include <tiny_obj_loader.h>
+#pragma GCC diagnostic pop
 
 #include <cctype>
-#include <cstdlib>
-#include <cstring>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -26,263 +32,56 @@ namespace lantern {
 
 namespace {
 
-bool finite(const aiVector3D& v) {
+bool finite(const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// A PLY file checked before Assimp sees it. The header: "ply", then only format, comment,
-// obj_info, element and property lines up to "end_header", within the first 64 KiB (Debian's
-// Assimp 5.2 loops for ever on a header that never ends: found by fuzz_mesh, a 182-byte
-// file). The body: every element row there (a file that declares 10^9 vertices in 2 KB is
-// refused here), and every index of a face's vertex list below the vertex count (Assimp's
-// PLY reader copies the vertices that faces name without checking the names). ASCII and
-// both binary byte orders; what Assimp refuses anyway is left to it.
-class PlyCheck {
+// An OBJ file's MTL libraries, for tinyobjloader: found beside the OBJ, sized against the
+// memory budget, and scanned for the materials that give a Kd (tinyobjloader makes a
+// missing one black; Lantern's default albedo is 0.8).
+class MtlReader : public tinyobj::MaterialReader {
   public:
-    explicit PlyCheck(const std::string& path) : path_(path) {}
+    MtlReader(const std::string& obj_path, std::set<std::string>& with_kd)
+        : obj_path_(obj_path), dir_(fs::path(obj_path).parent_path()), with_kd_(with_kd) {}
 
-    void run() {
-        std::FILE* f = std::fopen(path_.c_str(), "rb");
-        if (!f) return; // the importer reports it
-        std::string head(65536, '\0');
-        head.resize(std::fread(head.data(), 1, head.size(), f));
-        size_t pos = 0;
-        int line = 1;
-        for (;; ++line) {
-            const size_t end = head.find('\n', pos);
-            if (end == std::string::npos) {
-                std::fclose(f);
-                throw InputError(path_, "", line, 0,
-                                 "the PLY header has no end_header line (within its first 64 KiB)");
-            }
-            std::string text = head.substr(pos, end - pos);
-            if (!text.empty() && text.back() == '\r') text.pop_back();
-            pos = end + 1;
-            const std::string word = text.substr(0, text.find(' '));
-            if (line == 1) {
-                if (text != "ply") fail(1, "a PLY file must begin with 'ply'");
-            } else if (word == "end_header") {
-                break;
-            } else if (word == "format" || word == "element" || word == "property") {
-                header_line(text, line);
-            } else if (word != "comment" && word != "obj_info") {
-                fail(line, "unexpected PLY header line '" + text.substr(0, 40) +
-                               "' (expected format, comment, obj_info, element, property or "
-                               "end_header)");
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+        const fs::path path = dir_ / name;
+        std::error_code ec;
+        if (name.empty() || !fs::is_regular_file(path, ec)) {
+            if (warn) *warn += "material library '" + name + "' not found beside the file\n";
+            return false;
+        }
+        check_memory_budget(uint64_t(fs::file_size(path, ec)) * 4, "reading the material library",
+                            path.string());
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string line, current;
+        while (std::getline(text, line)) {
+            std::istringstream words(line);
+            std::string word;
+            words >> word;
+            if (word == "newmtl") {
+                words >> std::ws;
+                std::getline(words, current);
+                while (!current.empty() && std::isspace(static_cast<unsigned char>(current.back())))
+                    current.pop_back();
+            } else if (word == "Kd") {
+                with_kd_.insert(current);
             }
         }
-        // The body: the rest of the file.
-        std::string body = head.substr(pos);
-        char buffer[65536];
-        for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;)
-            body.append(buffer, n);
-        std::fclose(f);
-        if (format_.empty()) return; // Assimp refuses a file without a format
-        body_line_ = line + 1;
-        if (format_ == "ascii")
-            check_ascii(body);
-        else if (format_ == "binary_little_endian" || format_ == "binary_big_endian")
-            check_binary(body, format_ == "binary_big_endian");
-    }
-
-  private:
-    struct Property {
-        std::string name;
-        int size = 0;       // bytes of a scalar, or of a list's items
-        int count_size = 0; // > 0: a list, whose length has this many bytes
-        bool is_float = false;
-        bool is_signed = false;
-    };
-    struct Element {
-        std::string name;
-        uint64_t count = 0;
-        std::vector<Property> properties;
-    };
-
-    [[noreturn]] void fail(int line, const std::string& message) const {
-        throw InputError(path_, "", line, 0, message);
-    }
-
-    static bool type_of(const std::string& t, Property& p, bool count) {
-        static const std::map<std::string, std::pair<int, int>> types = {
-            // bytes, kind (0 unsigned, 1 signed, 2 float)
-            {"char", {1, 1}},   {"int8", {1, 1}},     {"uchar", {1, 0}},  {"uint8", {1, 0}},
-            {"short", {2, 1}},  {"int16", {2, 1}},    {"ushort", {2, 0}}, {"uint16", {2, 0}},
-            {"int", {4, 1}},    {"int32", {4, 1}},    {"uint", {4, 0}},   {"uint32", {4, 0}},
-            {"float", {4, 2}},  {"float32", {4, 2}},  {"double", {8, 2}}, {"float64", {8, 2}}};
-        auto it = types.find(t);
-        if (it == types.end()) return false;
-        if (count) {
-            p.count_size = it->second.first;
-        } else {
-            p.size = it->second.first;
-            p.is_float = it->second.second == 2;
-            p.is_signed = it->second.second == 1;
-        }
+        text.clear();
+        text.seekg(0);
+        tinyobj::LoadMtl(names, materials, &text, warn, err);
         return true;
     }
 
-    void header_line(const std::string& text, int line) {
-        std::vector<std::string> w;
-        for (size_t i = 0; i < text.size();) {
-            size_t j = text.find(' ', i);
-            if (j == std::string::npos) j = text.size();
-            if (j > i) w.push_back(text.substr(i, j - i));
-            i = j + 1;
-        }
-        if (w[0] == "format") {
-            if (w.size() >= 2) format_ = w[1];
-        } else if (w[0] == "element") {
-            if (w.size() != 3) fail(line, "expected 'element NAME COUNT'");
-            Element e;
-            e.name = w[1];
-            char* end = nullptr;
-            e.count = std::strtoull(w[2].c_str(), &end, 10);
-            if (w[2].empty() || *end != '\0' || w[2][0] == '-')
-                fail(line, "element '" + w[1] + "' has no count");
-            elements_.push_back(e);
-        } else { // property
-            if (elements_.empty()) fail(line, "a property before any element");
-            Property p;
-            bool ok = w.size() == 3 ? type_of(w[1], p, false)
-                      : w.size() == 5 && w[1] == "list"
-                          ? type_of(w[2], p, true) && type_of(w[3], p, false) && !p.is_float
-                          : false;
-            if (!ok) fail(line, "unknown PLY property '" + text.substr(0, 60) + "'");
-            p.name = w.back();
-            if (p.count_size > 0 && p.is_float) fail(line, "a list's length must be an integer");
-            elements_.back().properties.push_back(p);
-        }
-    }
-
-    uint64_t vertex_count() const {
-        for (const Element& e : elements_)
-            if (e.name == "vertex") return e.count;
-        return 0;
-    }
-
-    static bool is_index_list(const Element& e, const Property& p) {
-        return e.name == "face" && p.count_size > 0 &&
-               (p.name == "vertex_indices" || p.name == "vertex_index");
-    }
-
-    void check_index(double index, const Element& e, uint64_t row, int line) const {
-        if (!(index >= 0.0) || index >= double(vertex_count()))
-            fail(line, "PLY " + e.name + " " + std::to_string(row) + " names vertex " +
-                           std::to_string(int64_t(index)) + ", but there are " +
-                           std::to_string(vertex_count()) + " vertices");
-    }
-
-    // One row a line, as Assimp reads them, with exactly the values its properties need.
-    void check_ascii(const std::string& body) const {
-        size_t pos = 0;
-        int line = body_line_ - 1;
-        for (const Element& e : elements_)
-            for (uint64_t row = 0; row < e.count; ++row) {
-                std::vector<std::string> values;
-                while (values.empty()) { // (blank lines hold no row)
-                    if (pos >= body.size())
-                        fail(line, "the PLY body ends in " + e.name + " " + std::to_string(row) +
-                                       " of the " + std::to_string(e.count) +
-                                       " its header declares");
-                    size_t end = body.find('\n', pos);
-                    if (end == std::string::npos) end = body.size();
-                    ++line;
-                    for (size_t i = pos; i < end;) {
-                        while (i < end && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-                        size_t j = i;
-                        while (j < end && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
-                        if (j > i) values.push_back(body.substr(i, j - i));
-                        i = j;
-                    }
-                    pos = end + 1;
-                }
-                size_t k = 0;
-                auto next = [&]() -> const std::string& {
-                    if (k >= values.size())
-                        fail(line, "PLY " + e.name + " " + std::to_string(row) + " has " +
-                                       std::to_string(values.size()) +
-                                       " values, fewer than its properties need");
-                    return values[k++];
-                };
-                for (const Property& p : e.properties) {
-                    if (p.count_size == 0) {
-                        next();
-                        continue;
-                    }
-                    const double n = std::strtod(next().c_str(), nullptr);
-                    if (!(n >= 0.0) || n > double(values.size()))
-                        fail(line, "PLY " + e.name + " " + std::to_string(row) +
-                                       " has a list of " + next_count(n) + " items in a line of " +
-                                       std::to_string(values.size()) + " values");
-                    for (int64_t i = 0; i < int64_t(n); ++i) {
-                        const double v = std::strtod(next().c_str(), nullptr);
-                        if (is_index_list(e, p)) check_index(v, e, row, line);
-                    }
-                }
-                if (k != values.size())
-                    fail(line, "PLY " + e.name + " " + std::to_string(row) + " has " +
-                                   std::to_string(values.size()) + " values where its properties need " +
-                                   std::to_string(k));
-            }
-    }
-
-    static std::string next_count(double n) {
-        return std::isfinite(n) ? std::to_string(int64_t(n)) : std::string("non-finite");
-    }
-
-    void check_binary(const std::string& body, bool big_endian) const {
-        size_t pos = 0;
-        auto read = [&](const Element& e, uint64_t row, int size, bool is_float,
-                        bool is_signed) -> double {
-            if (body.size() - pos < size_t(size))
-                throw InputError(path_, "", 0, 0,
-                                 "the PLY body ends in " + e.name + " " + std::to_string(row) +
-                                     " of the " + std::to_string(e.count) +
-                                     " its header declares (at byte " + std::to_string(pos) + " of the body)");
-            unsigned char b[8];
-            for (int k = 0; k < size; ++k)
-                b[k] = static_cast<unsigned char>(body[pos + size_t(big_endian ? size - 1 - k : k)]);
-            pos += size_t(size);
-            uint64_t u = 0;
-            for (int k = size - 1; k >= 0; --k)
-                u = (u << 8) | b[k];
-            if (is_float) {
-                if (size == 4) {
-                    float x;
-                    uint32_t v = uint32_t(u);
-                    std::memcpy(&x, &v, 4);
-                    return x;
-                }
-                double x;
-                std::memcpy(&x, &u, 8);
-                return x;
-            }
-            if (is_signed && size < 8 && (u >> (8 * size - 1)) != 0) return double(int64_t(u) - (int64_t(1) << (8 * size)));
-            return double(u);
-        };
-        for (const Element& e : elements_)
-            for (uint64_t row = 0; row < e.count; ++row)
-                for (const Property& p : e.properties) {
-                    if (p.count_size == 0) {
-                        read(e, row, p.size, p.is_float, p.is_signed);
-                        continue;
-                    }
-                    const double n = read(e, row, p.count_size, false, false);
-                    for (int64_t k = 0; k < int64_t(n); ++k) {
-                        const double index = read(e, row, p.size, p.is_float, p.is_signed);
-                        if (is_index_list(e, p)) check_index(index, e, row, 0);
-                    }
-                }
-    }
-
-    const std::string& path_;
-    std::string format_;
-    std::vector<Element> elements_;
-    int body_line_ = 0;
+  private:
+    std::string obj_path_;
+    fs::path dir_;
+    std::set<std::string>& with_kd_;
 };
-
-void check_ply(const std::string& path) { PlyCheck(path).run(); }
 
 class MeshImporter {
   public:
@@ -293,28 +92,19 @@ class MeshImporter {
         std::error_code ec;
         const uintmax_t size = fs::file_size(path_, ec);
         if (ec || !fs::is_regular_file(path_, ec)) fail("", "cannot open file");
-        // Assimp holds the file, its own arrays and ours at once: a few times the file.
-        check_memory_budget(uint64_t(size) * 4, "importing the mesh file", path_);
-        std::string ext = fs::path(path_).extension().string();
-        for (char& c : ext)
-            c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (ext == ".ply") check_ply(path_);
-        Assimp::Importer importer;
-        // No post-processing: Assimp's steps (ValidateDataStructure, SortByPType) read the
-        // vertices that faces name before anything checks the names, and a PLY face naming
-        // a vertex past its element's count ended `lantern render` with a bus error (found by
-        // fuzz_mesh; fuzz/regressions/mesh/). add_mesh checks every index and skips points
-        // and lines itself.
-        const aiScene* scene = importer.ReadFile(path_, 0);
-        if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
-            const std::string error = importer.GetErrorString();
-            // What is left once points and lines are sorted out: nothing.
-            if (error.find("No meshes remaining") != std::string::npos)
-                fail("", "the file contains no faces to render");
-            fail("", "cannot read mesh file: " + (error.empty() ? "it holds no scene" : error));
+        const std::string ext = lowercase_extension(path_);
+        // What the reader and this importer hold at once, per byte of the file at most:
+        // tinyobjloader's 12-byte corners for a 2-byte "1 " and our copies; PLY and STL
+        // keep the file, their vertices and our triangles.
+        check_memory_budget(uint64_t(size) * (ext == ".obj" ? 16 : 6), "importing the mesh file", path_);
+        if (ext == ".obj") {
+            read_obj();
+        } else {
+            PolygonMesh mesh = ext == ".ply" ? read_ply(path_) : read_stl(path_);
+            add_mesh(mesh, "", material(-1));
         }
-        scene_ = scene;
-        walk(scene->mRootNode, aiMatrix4x4());
+        if (skipped_faces_ > 0)
+            warn(std::to_string(skipped_faces_) + " face(s) with fewer than three corners are not rendered");
         if (content_.meshes.empty()) fail("", "the file contains no faces to render");
         if (fan_faces_ > 0)
             warn(std::to_string(fan_faces_) +
@@ -327,10 +117,13 @@ class MeshImporter {
     const std::string& path_;
     std::vector<std::string>* warnings_;
     std::string prefix_;
-    const aiScene* scene_ = nullptr;
     GltfContent content_;
-    std::map<unsigned, uint32_t> material_map_; // Assimp material -> content_.materials
+    std::vector<tinyobj::material_t> obj_materials_;
+    std::set<std::string> with_kd_;        // OBJ materials that give a Kd
+    std::map<int, uint32_t> material_map_; // file material (-1 the default) -> content_.materials
     size_t fan_faces_ = 0;
+    size_t skipped_faces_ = 0;
+    size_t mesh_count_ = 0;
 
     [[noreturn]] void fail(const std::string& where, const std::string& message) const {
         throw InputError(path_, where, 0, 0, message);
@@ -343,108 +136,214 @@ class MeshImporter {
             std::fprintf(stderr, "warning: %s: %s\n", path_.c_str(), message.c_str());
     }
 
-    void walk(const aiNode* node, const aiMatrix4x4& parent) {
-        const aiMatrix4x4 world = parent * node->mTransformation;
-        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-            const unsigned index = node->mMeshes[i];
-            if (index >= scene_->mNumMeshes) fail("", "a node refers to a missing mesh");
-            add_mesh(*scene_->mMeshes[index], index, world);
+    // The OBJ's shapes (its objects and groups), one PolygonMesh per material a shape uses,
+    // in the order the faces first use them, with a vertex for each distinct v/vt/vn corner.
+    void read_obj() {
+        std::ifstream in(path_, std::ios::binary);
+        if (!in) fail("", "cannot open file");
+        tinyobj::attrib_t attrib;
+        std::vector<tinyobj::shape_t> shapes;
+        std::string warnings, error;
+        MtlReader mtl(path_, with_kd_);
+        const bool ok = tinyobj::LoadObj(&attrib, &shapes, &obj_materials_, &warnings, &error, &in, &mtl,
+                                         /*triangulate=*/false, /*default_vcols_fallback=*/false);
+        // tinyobjloader's warnings, but for its note on indices out of bounds, which names the
+        // line: it goes into the error the index check below gives.
+        std::string bounds_line;
+        std::istringstream lines(warnings);
+        for (std::string line; std::getline(lines, line);) {
+            if (line.find("out of bounds") != std::string::npos)
+                bounds_line = line.substr(line.find("out of bounds") + 13);
+            else if (!line.empty() && line.find("Failed to load material file(s)") == std::string::npos)
+                warn(line);
         }
-        for (unsigned i = 0; i < node->mNumChildren; ++i)
-            walk(node->mChildren[i], world);
+        if (!ok || !error.empty()) {
+            while (!error.empty() && std::isspace(static_cast<unsigned char>(error.back())))
+                error.pop_back();
+            fail("", "cannot read OBJ file: " + (error.empty() ? std::string("tinyobjloader refused it") : error));
+        }
+        const int positions = int(attrib.vertices.size() / 3);
+        const int normals = int(attrib.normals.size() / 3);
+        const int uvs = int(attrib.texcoords.size() / 2);
+        size_t lines_and_points = 0;
+        for (size_t s = 0; s < shapes.size(); ++s) {
+            const tinyobj::mesh_t& src = shapes[s].mesh;
+            lines_and_points += shapes[s].lines.num_line_vertices.size() + shapes[s].points.indices.size();
+            const std::string shape_where = "object " + std::to_string(s) +
+                                            (shapes[s].name.empty() ? "" : " ('" + shapes[s].name + "')");
+            size_t total = 0;
+            for (unsigned char n : src.num_face_vertices)
+                total += n;
+            // tinyobjloader counts a face's corners in a byte.
+            if (total != src.indices.size() || src.material_ids.size() != src.num_face_vertices.size())
+                fail(shape_where, "a face has more than 255 corners");
+            struct Corner {
+                int v, t, n;
+                bool operator==(const Corner& o) const { return v == o.v && t == o.t && n == o.n; }
+            };
+            struct CornerHash {
+                size_t operator()(const Corner& c) const {
+                    return std::hash<uint64_t>()(uint64_t(uint32_t(c.v)) * 0x9E3779B97F4A7C15ull ^
+                                                 uint64_t(uint32_t(c.t)) << 21 ^ uint64_t(uint32_t(c.n)));
+                }
+            };
+            struct Part {
+                PolygonMesh mesh;
+                std::unordered_map<Corner, uint32_t, CornerHash> vertices;
+                size_t with_uv = 0, with_normal = 0;
+                std::vector<glm::vec2> uvs;
+                std::vector<glm::vec3> normals;
+            };
+            std::vector<Part> parts;
+            std::map<int, size_t> part_of; // material -> parts
+            size_t first = 0;
+            for (size_t f = 0; f < src.num_face_vertices.size(); ++f) {
+                const size_t n = src.num_face_vertices[f];
+                int material = src.material_ids[f];
+                if (material < -1 || material >= int(obj_materials_.size())) material = -1;
+                auto [it, is_new] = part_of.emplace(material, parts.size());
+                if (is_new) {
+                    parts.emplace_back();
+                    parts.back().mesh.material = material;
+                    parts.back().mesh.name = shapes[s].name;
+                }
+                Part& part = parts[it->second];
+                part.mesh.face_sizes.push_back(uint32_t(n));
+                for (size_t k = first; k < first + n; ++k) {
+                    const tinyobj::index_t& c = src.indices[k];
+                    if (c.vertex_index < 0 || c.vertex_index >= positions)
+                        fail(shape_where, "face " + std::to_string(f) + " refers to vertex " +
+                                              std::to_string(int64_t(c.vertex_index) + 1) + ", but there are only " +
+                                              std::to_string(positions) + bounds_line);
+                    if (c.texcoord_index < -1 || c.texcoord_index >= uvs)
+                        fail(shape_where, "face " + std::to_string(f) + " refers to texture coordinate " +
+                                              std::to_string(int64_t(c.texcoord_index) + 1) +
+                                              ", but there are only " + std::to_string(uvs));
+                    if (c.normal_index < -1 || c.normal_index >= normals)
+                        fail(shape_where, "face " + std::to_string(f) + " refers to normal " +
+                                              std::to_string(int64_t(c.normal_index) + 1) + ", but there are only " +
+                                              std::to_string(normals));
+                    const Corner key{c.vertex_index, c.texcoord_index, c.normal_index};
+                    auto [v, added] = part.vertices.emplace(key, uint32_t(part.mesh.positions.size()));
+                    if (added) {
+                        const tinyobj::real_t* p = &attrib.vertices[size_t(c.vertex_index) * 3];
+                        part.mesh.positions.emplace_back(p[0], p[1], p[2]);
+                        if (c.texcoord_index >= 0) {
+                            const tinyobj::real_t* t = &attrib.texcoords[size_t(c.texcoord_index) * 2];
+                            part.uvs.emplace_back(t[0], t[1]);
+                            ++part.with_uv;
+                        } else {
+                            part.uvs.emplace_back(0.0f);
+                        }
+                        if (c.normal_index >= 0) {
+                            const tinyobj::real_t* q = &attrib.normals[size_t(c.normal_index) * 3];
+                            part.normals.emplace_back(q[0], q[1], q[2]);
+                            ++part.with_normal;
+                        } else {
+                            part.normals.emplace_back(0.0f);
+                        }
+                    }
+                    part.mesh.corners.push_back(v->second);
+                }
+                first += n;
+            }
+            for (Part& part : parts) {
+                const size_t count = part.mesh.positions.size();
+                const std::string where = "object " + std::to_string(s) +
+                                          (part.mesh.name.empty() ? "" : " ('" + part.mesh.name + "')");
+                if (part.with_uv == count)
+                    part.mesh.uvs = std::move(part.uvs);
+                else if (part.with_uv > 0)
+                    warn(where + ": some corners have texture coordinates and some not; none are used");
+                if (part.with_normal == count)
+                    part.mesh.normals = std::move(part.normals);
+                else if (part.with_normal > 0)
+                    warn(where + ": some corners have normals and some not; the faces' own are used");
+                add_mesh(part.mesh, where, material(part.mesh.material));
+            }
+        }
+        if (lines_and_points > 0)
+            warn(std::to_string(lines_and_points) + " line(s) and point(s) are not rendered");
     }
 
-    void add_mesh(const aiMesh& src, unsigned index, const aiMatrix4x4& world) {
-        const std::string where =
-            "mesh " + std::to_string(index) +
-            (src.mName.length ? " ('" + std::string(src.mName.C_Str()) + "')" : std::string());
+    // A polygon mesh checked (indices, finiteness), its faces triangulated, and its normals
+    // made unit, as a TriangleMesh of the content.
+    void add_mesh(PolygonMesh& src, const std::string& where_given, uint32_t material) {
+        const std::string where = where_given.empty() ? "" : where_given;
+        const size_t index = mesh_count_++;
         TriangleMesh mesh;
-        mesh.name = prefix_ + "/" + (src.mName.length ? src.mName.C_Str() : "mesh" + std::to_string(index));
-        aiMatrix3x3 normal_matrix(world);
-        normal_matrix.Inverse().Transpose();
-        const bool has_normals = src.HasNormals();
-        const bool has_uvs = src.HasTextureCoords(0);
-        mesh.positions.reserve(src.mNumVertices);
-        for (unsigned v = 0; v < src.mNumVertices; ++v) {
-            const aiVector3D p = world * src.mVertices[v];
-            if (!finite(src.mVertices[v]) || !finite(p))
-                fail(where, "vertex " + std::to_string(v) + " is not finite");
-            mesh.positions.emplace_back(p.x, p.y, p.z);
-        }
-        if (has_normals) {
+        mesh.name = prefix_ + "/" + (src.name.empty() ? "mesh" + std::to_string(index) : src.name);
+        for (size_t v = 0; v < src.positions.size(); ++v)
+            if (!finite(src.positions[v])) fail(where, "vertex " + std::to_string(v) + " is not finite");
+        mesh.positions = std::move(src.positions);
+        if (!src.normals.empty()) {
             bool usable = true;
-            for (unsigned v = 0; v < src.mNumVertices && usable; ++v) {
-                aiVector3D n = normal_matrix * src.mNormals[v];
-                const float length = n.Length();
-                usable = finite(src.mNormals[v]) && std::isfinite(length) && length > 0.0f;
-                if (usable) mesh.normals.emplace_back(n.x / length, n.y / length, n.z / length);
+            for (size_t v = 0; v < src.normals.size() && usable; ++v) {
+                const glm::vec3 n = src.normals[v];
+                const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+                usable = finite(n) && std::isfinite(length) && length > 0.0f;
+                if (usable) mesh.normals.push_back(n / length);
             }
             if (!usable) {
-                warn(where + ": normals that are zero or not finite; the faces' own are used");
+                warn((where.empty() ? std::string() : where + ": ") +
+                     "normals that are zero or not finite; the faces' own are used");
                 mesh.normals.clear();
             }
         }
-        if (has_uvs) {
-            for (unsigned v = 0; v < src.mNumVertices; ++v) {
-                const aiVector3D& t = src.mTextureCoords[0][v];
-                if (!std::isfinite(t.x) || !std::isfinite(t.y))
-                    fail(where, "texture coordinate " + std::to_string(v) + " is not finite");
-                // OBJ and PLY put v = 0 at the bottom of the image; Lantern (as glTF) at the top.
-                mesh.uvs.emplace_back(t.x, 1.0f - t.y);
-            }
+        for (size_t v = 0; v < src.uvs.size(); ++v) {
+            const glm::vec2 t = src.uvs[v];
+            if (!std::isfinite(t.x) || !std::isfinite(t.y))
+                fail(where, "texture coordinate " + std::to_string(v) + " is not finite");
+            // OBJ and PLY put v = 0 at the bottom of the image; Lantern (as glTF) at the top.
+            mesh.uvs.emplace_back(t.x, 1.0f - t.y);
         }
-        // A negative-determinant transform mirrors the mesh: keep the faces' winding.
-        const bool mirrored = world.Determinant() < 0.0f;
         std::vector<uint32_t> corners;
-        for (unsigned f = 0; f < src.mNumFaces; ++f) {
-            const aiFace& face = src.mFaces[f];
-            if (face.mNumIndices < 3) continue; // sorted out above; a stray one is skipped
-            corners.assign(face.mIndices, face.mIndices + face.mNumIndices);
+        size_t first = 0;
+        for (size_t f = 0; f < src.face_sizes.size(); ++f) {
+            const size_t n = src.face_sizes[f];
+            if (n > src.corners.size() - first) fail(where, "face " + std::to_string(f) + " is cut short");
+            corners.assign(src.corners.begin() + ptrdiff_t(first), src.corners.begin() + ptrdiff_t(first + n));
+            first += n;
+            if (n < 3) {
+                ++skipped_faces_;
+                continue;
+            }
             for (uint32_t c : corners)
-                if (c >= src.mNumVertices)
-                    fail(where, "face " + std::to_string(f) + " refers to vertex " +
-                                    std::to_string(c) + ", but there are only " +
-                                    std::to_string(src.mNumVertices));
+                if (c >= mesh.positions.size())
+                    fail(where, "face " + std::to_string(f) + " refers to vertex " + std::to_string(c) +
+                                    ", but there are only " + std::to_string(mesh.positions.size()));
             PolygonTriangulation t = triangulate_polygon(mesh.positions, corners);
             if (t.fan_corners) ++fan_faces_;
-            for (size_t k = 0; k < t.indices.size(); k += 3) {
-                mesh.indices.push_back(t.indices[k]);
-                mesh.indices.push_back(t.indices[k + (mirrored ? 2 : 1)]);
-                mesh.indices.push_back(t.indices[k + (mirrored ? 1 : 2)]);
-            }
+            mesh.indices.insert(mesh.indices.end(), t.indices.begin(), t.indices.end());
         }
         if (mesh.indices.empty()) return;
-        mesh.material = material(src.mMaterialIndex);
+        mesh.material = material;
         content_.meshes.push_back(std::move(mesh));
     }
 
-    uint32_t material(unsigned index) {
+    // A file material as a Lantern one, once: OBJ's Kd the albedo (0.8 without one), map_Kd
+    // its texture (sRGB, relative to the OBJ), Ke the emission; -1, and PLY and STL, the
+    // grey default.
+    uint32_t material(int index) {
         auto known = material_map_.find(index);
         if (known != material_map_.end()) return known->second;
         Material m;
         m.type = MaterialType::diffuse;
         m.albedo = glm::vec3(0.8f);
         std::string name = "default";
-        // PLY and STL files have no materials (Assimp makes up one, emissive among its
-        // colours), nor has an OBJ face before any usemtl: they get the grey default.
-        aiString ai_name;
-        const aiMaterial* found = index < scene_->mNumMaterials ? scene_->mMaterials[index] : nullptr;
-        if (found && found->Get(AI_MATKEY_NAME, ai_name) == AI_SUCCESS && ai_name.length &&
-            std::string(ai_name.C_Str()) != AI_DEFAULT_MATERIAL_NAME && lowercase_extension(path_) == ".obj") {
-            const aiMaterial& src = *found;
-            name = ai_name.C_Str();
+        if (index >= 0) {
+            const tinyobj::material_t& src = obj_materials_[size_t(index)];
+            name = src.name;
             const std::string where = "material '" + name + "'";
-            aiColor3D c;
-            if (src.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
-                m.albedo = glm::clamp(glm::vec3(c.r, c.g, c.b), glm::vec3(0.0f), glm::vec3(1.0f));
-            if (src.Get(AI_MATKEY_COLOR_EMISSIVE, c) == AI_SUCCESS)
-                m.emission = glm::max(glm::vec3(c.r, c.g, c.b), glm::vec3(0.0f));
+            if (with_kd_.count(src.name))
+                m.albedo = glm::clamp(glm::vec3(src.diffuse[0], src.diffuse[1], src.diffuse[2]), glm::vec3(0.0f),
+                                      glm::vec3(1.0f));
+            m.emission = glm::max(glm::vec3(src.emission[0], src.emission[1], src.emission[2]), glm::vec3(0.0f));
             if (!std::isfinite(m.albedo.x + m.albedo.y + m.albedo.z) ||
                 !std::isfinite(m.emission.x + m.emission.y + m.emission.z))
                 fail(where, "colours are not finite");
-            aiString file;
-            if (src.GetTexture(aiTextureType_DIFFUSE, 0, &file) == AI_SUCCESS && file.length) {
-                fs::path image = fs::path(path_).parent_path() / file.C_Str();
+            if (!src.diffuse_texname.empty()) {
+                const fs::path image = fs::path(path_).parent_path() / src.diffuse_texname;
                 try {
                     content_.textures.push_back(load_image_texture(image.string(), true));
                 } catch (const InputError& e) {
@@ -452,10 +351,8 @@ class MeshImporter {
                 }
                 m.base_color_texture = uint32_t(content_.textures.size() - 1);
             }
-            float opacity = 1.0f;
-            if (src.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < 1.0f)
-                warn(where + ": opacity " + std::to_string(opacity) +
-                     " is not rendered (the surface is opaque)");
+            if (src.dissolve < 1.0f)
+                warn(where + ": opacity " + std::to_string(src.dissolve) + " is not rendered (the surface is opaque)");
         }
         m.name = prefix_ + "/" + name;
         const uint32_t mapped = uint32_t(content_.materials.size());

@@ -1,16 +1,12 @@
 // Models from files: glTF (gltf.h) and the common mesh formats — Wavefront OBJ with its
 // MTL materials, PLY (ASCII and binary) and STL (ASCII and binary) — as a GltfContent, the
 // model IR both a whole-model scene (`lantern render bunny.ply`) and a JSON scene's `mesh`
-// shapes take. The mesh formats are read by Assimp (libassimp-dev in Debian): one
-// well-kept importer for all three and their variants, where tinyobjloader reads OBJ only
-// and hand-written PLY and STL parsers would be more code to get right. Assimp is asked
-// for no post-processing (its steps read the vertices faces name before anything checks
-// them) and so does not triangulate: faces of any size, concave ones included, go through
-// the ear clipping of polygon.h, which reports faces it cannot triangulate. A PLY header is
-// checked before Assimp reads the file (it looped for ever on one without end_header).
-// Every index is checked against the vertex count and every position, normal and texture
-// coordinate for finiteness, so a broken file is an InputError naming the file (and the
-// mesh and face), never a crash.
+// shapes take. OBJ is read by tinyobjloader (libtinyobjloader-dev in Debian), PLY and STL
+// by Lantern's own readers (scene/mesh_formats.h says why). Faces of any size, concave ones
+// included, go through the ear clipping of polygon.h, which reports faces it cannot
+// triangulate. Every index is checked against the vertex count and every position, normal
+// and texture coordinate for finiteness, so a broken file is an InputError naming the file
+// (and the object, face, material or line), never a crash.
 #pragma once
 
 #include "scene/gltf.h"

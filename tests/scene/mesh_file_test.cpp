@@ -290,12 +290,12 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
         return e;
     };
     CHECK_THAT(error_of("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").what(),
-               Catch::Contains("index.obj"));
+               Catch::Contains("index.obj") && Catch::Contains("refers to vertex 9, but there are only 3 (line 4.)"));
     CHECK_THAT(error_of("empty.obj", "# nothing\n").what(), Catch::Contains("empty.obj"));
     CHECK_THAT(error_of("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n").what_is_wrong,
                Catch::Contains("no faces"));
-    CHECK_THAT(error_of("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n").what(),
-               Catch::Contains("nan.obj"));
+    CHECK_THAT(error_of("inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n").what(),
+               Catch::Contains("inf.obj") && Catch::Contains("vertex 1 is not finite"));
     write_file(dir + "/t.mtl", "newmtl t\nmap_Kd missing.png\n");
     CHECK_THAT(error_of("texture.obj", "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl t\nf 1 2 3\n")
                    .what(),
@@ -330,7 +330,7 @@ TEST_CASE("mesh files: broken files give InputErrors naming the file", "[mesh][e
     CHECK(e.line == 5);
 }
 
-TEST_CASE("mesh files: a PLY body is checked before Assimp reads it (rows, lists, vertex names)") {
+TEST_CASE("mesh files: a PLY body is checked against its header (rows, lists, vertex names)") {
     using lantern::test::expect_input_error;
     const std::string dir = test::temp_dir("ply-body");
     auto error_of = [&](const std::string& name, const std::string& bytes) {
@@ -393,6 +393,35 @@ TEST_CASE("mesh files: a PLY body is checked before Assimp reads it (rows, lists
     }
     // 10^9 vertices declared in a few bytes: refused at once.
     e = error_of("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
-                             "property float x\nend_header\n\x01\x02\x03\x04");
+                             "property float x\nproperty float y\nproperty float z\nend_header\n"
+                             "\x01\x02\x03\x04\x01\x02\x03\x04\x01\x02\x03\x04\x01\x02");
     CHECK_THAT(e.what_is_wrong, Catch::Contains("the PLY body ends in vertex 1 of the 1000000000"));
+}
+
+TEST_CASE("mesh files: PLY's other property names and types, elements read past, STL solids", "[mesh]") {
+    // The fuzz seeds: vertex_index, texture_u/v, integer and double positions, colour
+    // properties, a per-face uv list, edge and material elements; two ASCII STL solids.
+    auto load = [](const char* name) {
+        std::vector<std::string> warnings;
+        GltfContent c = import_mesh_file(test::source_path(std::string("fuzz/corpus/mesh/") + name), &warnings);
+        CHECK(warnings.empty());
+        return c;
+    };
+    GltfContent extras = load("extras.ply");
+    REQUIRE(extras.meshes.size() == 1);
+    const TriangleMesh& e = extras.meshes[0];
+    CHECK(e.indices == std::vector<uint32_t>{0, 1, 2});
+    REQUIRE(e.positions.size() == 3);
+    CHECK(e.positions[2] == glm::vec3(0.0f, 1.0f, 0.5f));
+    REQUIRE(e.uvs.size() == 3);
+    CHECK(e.uvs[1] == glm::vec2(1.0f, 1.0f)); // texture_u 1, texture_v 0, flipped
+    CHECK(e.uvs[2] == glm::vec2(0.0f, 0.0f));
+    GltfContent doubles = load("doubles-little.ply");
+    REQUIRE(doubles.meshes.size() == 1);
+    CHECK(doubles.meshes[0].positions[1] == glm::vec3(1.0f, 0.0f, 0.0f));
+    CHECK(doubles.meshes[0].indices.size() == 3);
+    GltfContent solids = load("two-solids.stl");
+    CHECK(triangles_of(solids) == 2);
+    CHECK(solids.meshes[0].positions[4] == glm::vec3(10.0f, 0.0f, 1.0f));
+    CHECK(solids.meshes[0].normals.empty()); // facet normals are not kept
 }
