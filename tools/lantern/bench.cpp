@@ -40,14 +40,18 @@ void bench_pathtrace(BenchEnv& env) {
     if (!images_agree(env, "pathtrace", name, pair.gpu->render(ro).beauty,
                       pair.embree->render(ro).beauty, 1e-6))
         return;
-    double gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
-    double gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
-    double cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
-    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)", samples / gpu_wall * 1e-6, "Msamples/s"});
-    if (gpu_kernel > 0.0)
-        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)", samples / gpu_kernel * 1e-6, "Msamples/s"});
-    env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)", samples / cpu_wall * 1e-6, "Msamples/s"});
-    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall", cpu_wall / gpu_wall, "×"});
+    const Runs gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
+    const Runs gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
+    const Runs cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
+    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)",
+                    samples / gpu_wall.median * 1e-6, "Msamples/s", gpu_wall.spread});
+    if (gpu_kernel.median > 0.0)
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)",
+                        samples / gpu_kernel.median * 1e-6, "Msamples/s", gpu_kernel.spread});
+    env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)",
+                    samples / cpu_wall.median * 1e-6, "Msamples/s", cpu_wall.spread});
+    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall",
+                    cpu_wall.median / gpu_wall.median, "×", cpu_wall.spread + gpu_wall.spread});
 }
 
 std::string today() {
@@ -80,13 +84,13 @@ const std::vector<BenchSection>& bench_sections() {
     return table;
 }
 
-double median_render_seconds(const BenchOptions& options, Integrator& integrator,
-                             const RenderOptions& render_options) {
+Runs median_render_seconds(const BenchOptions& options, Integrator& integrator,
+                           const RenderOptions& render_options) {
     return median_of_runs(options, [&] { return integrator.render(render_options).stats.seconds; });
 }
 
-double median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
-                             const RenderOptions& render_options) {
+Runs median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
+                           const RenderOptions& render_options) {
     return median_of_runs(options, [&] {
         return integrator.render(render_options).stats.device_ms * 1e-3;
     });
@@ -119,13 +123,23 @@ bool images_agree(BenchEnv& env, const std::string& section, const std::string& 
     return true;
 }
 
-double median_of_runs(const BenchOptions& options, const std::function<double()>& f) {
+Runs summarize_runs(std::vector<double> v) {
+    if (v.empty()) return {};
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    Runs r;
+    r.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    r.spread = n < 2 ? BenchRow::kOneRun
+               : r.median != 0.0 ? (v.back() - v.front()) / (2.0 * std::abs(r.median))
+                                 : 0.0;
+    return r;
+}
+
+Runs median_of_runs(const BenchOptions& options, const std::function<double()>& f) {
     for (uint32_t i = 0; i < options.warmup; ++i) f();
     std::vector<double> v;
     for (uint32_t i = 0; i < std::max(options.runs, 1u); ++i) v.push_back(f());
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return summarize_runs(std::move(v));
 }
 
 void BenchReport::fail(const std::string& section, const std::string& what) {
@@ -170,7 +184,8 @@ void BenchReport::write_json(const std::string& path, const vk::Context* ctx) co
                              {"metric", r.metric},
                              {"variant", r.variant},
                              {"value", r.value},
-                             {"unit", r.unit}});
+                             {"unit", r.unit},
+                             {"spread", r.spread < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(r.spread)}});
     j["failures"] = failures_;
     std::ofstream f(path);
     if (!f) throw InputError("--json '" + path + "': cannot open for writing");

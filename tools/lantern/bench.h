@@ -39,7 +39,22 @@ struct BenchRow {
     std::string variant; // e.g. "gpu bvh2", "embree"
     double value = 0.0;
     std::string unit;
+    // How far the value strays from run to run, relative: the timed runs' (largest −
+    // smallest) / (2 × median), carried through to this figure (the spreads of a quotient's
+    // two measurements add). 0 for figures that do not vary (counts, sizes, errors).
+    // `lantern bench compare` flags a change larger than the two files' spreads together.
+    // kOneRun for a time measured once (the JSON's null): its changes are shown, not flagged.
+    double spread = 0.0;
+    static constexpr double kOneRun = -1.0;
 };
+
+// The timed runs of one measurement: their median and their spread (as BenchRow's;
+// kOneRun for a single run).
+struct Runs {
+    double median = 0.0;
+    double spread = 0.0;
+};
+Runs summarize_runs(std::vector<double> values);
 
 class BenchReport {
   public:
@@ -70,16 +85,16 @@ struct BenchSection {
 
 const std::vector<BenchSection>& bench_sections();
 
-// Runs `f` warmup + runs times and returns the median of the timed runs' results (f returns
-// the time it measured, in whatever unit the caller uses).
-double median_of_runs(const BenchOptions& options, const std::function<double()>& f);
+// Runs `f` warmup + runs times and returns the median and spread of the timed runs' results
+// (f returns the time it measured, in whatever unit the caller uses).
+Runs median_of_runs(const BenchOptions& options, const std::function<double()>& f);
 
 // The median wall-clock seconds of integrator.render(render_options), transfers included.
-double median_render_seconds(const BenchOptions& options, Integrator& integrator,
-                             const RenderOptions& render_options);
+Runs median_render_seconds(const BenchOptions& options, Integrator& integrator,
+                           const RenderOptions& render_options);
 // The same for the GPU's kernel time alone (the sum of the passes' GPU timestamps).
-double median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
-                             const RenderOptions& render_options);
+Runs median_kernel_seconds(const BenchOptions& options, Integrator& integrator,
+                           const RenderOptions& render_options);
 
 // One integrator over one scene on both backends, each backend's scene prepared once.
 struct IntegratorPair {

@@ -69,18 +69,18 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     gpu::AmbientOcclusion ao(gpu_scene);
     cpu::AmbientOcclusion cpu_ao(cpu_scene);
     cpu_ao.gbuffer(); // built once, outside the timing, as the GPU's is for its SSAO
-    double cpu_ssao_ms = median_of_runs(env.options, [&] {
+    const Runs cpu_ssao_ms = median_of_runs(env.options, [&] {
         RenderStats s;
         cpu_ao.ssao(&s);
         return s.seconds * 1e3;
     });
-    double gbuffer_ms = median_of_runs(env.options, [&] {
+    const Runs gbuffer_ms = median_of_runs(env.options, [&] {
         ao.invalidate_gbuffer();
         ao.gbuffer();
         return ao.gbuffer_ms();
     });
     AoFrame ssao, rtao;
-    double ssao_ms = median_of_runs(env.options, [&] {
+    const Runs ssao_ms = median_of_runs(env.options, [&] {
         RenderStats s;
         ssao = ao.ssao(&s);
         return s.device_ms;
@@ -88,19 +88,25 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     RenderOptions ro;
     ro.spp = 1; // one sample of `samples` rays: as many rays as SSAO has kernel points
     ro.dispatch_budget = uint64_t(samples) * scene.film.width * scene.film.height; // one pass
-    double rtao_ms = median_of_runs(env.options, [&] {
+    const Runs rtao_ms = median_of_runs(env.options, [&] {
         RenderStats s;
         rtao = ao.rtao(ro, &s);
         return s.device_ms;
     });
-    env.report.add({"ao", label, "ms/frame", "gpu gbuffer (kernel timestamps)", gbuffer_ms, "ms"});
-    env.report.add({"ao", label, "ms/frame", "gpu ssao, kernel + blur (kernel timestamps)", ssao_ms, "ms"});
-    env.report.add({"ao", label, "ms/frame", "embree ssao, kernel + blur (wall clock, all threads)", cpu_ssao_ms, "ms"});
-    if (ssao_ms > 0.0)
-        env.report.add({"ao", label, "ratio gpu/embree", "ssao time", cpu_ssao_ms / ssao_ms, "×"});
-    env.report.add({"ao", label, "ms/frame", "gpu rtao, same rays/px (kernel timestamps)", rtao_ms, "ms"});
-    if (rtao_ms > 0.0)
-        env.report.add({"ao", label, "ratio ssao/rtao", "time", ssao_ms / rtao_ms, "×"});
+    env.report.add({"ao", label, "ms/frame", "gpu gbuffer (kernel timestamps)", gbuffer_ms.median, "ms",
+                    gbuffer_ms.spread});
+    env.report.add({"ao", label, "ms/frame", "gpu ssao, kernel + blur (kernel timestamps)", ssao_ms.median,
+                    "ms", ssao_ms.spread});
+    env.report.add({"ao", label, "ms/frame", "embree ssao, kernel + blur (wall clock, all threads)",
+                    cpu_ssao_ms.median, "ms", cpu_ssao_ms.spread});
+    if (ssao_ms.median > 0.0)
+        env.report.add({"ao", label, "ratio gpu/embree", "ssao time", cpu_ssao_ms.median / ssao_ms.median, "×",
+                        cpu_ssao_ms.spread + ssao_ms.spread});
+    env.report.add({"ao", label, "ms/frame", "gpu rtao, same rays/px (kernel timestamps)", rtao_ms.median,
+                    "ms", rtao_ms.spread});
+    if (rtao_ms.median > 0.0)
+        env.report.add({"ao", label, "ratio ssao/rtao", "time", ssao_ms.median / rtao_ms.median, "×",
+                        ssao_ms.spread + rtao_ms.spread});
     env.report.add({"ao", label, "mean |ssao - rtao|", "vs rtao same rays/px",
                     ao_mean_abs_error(ssao, rtao), ""});
 }

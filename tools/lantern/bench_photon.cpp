@@ -42,16 +42,10 @@ const char* kCausticScene = R"({
 constexpr double kMaxCountSigmas = 4.0;
 constexpr double kMaxImageRelMse = 1e-3;
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct Rates {
-    double trace = 0.0;  // Mphotons traced / s
-    double build = 0.0;  // Mphotons stored into the grids / s
-    double gather = 0.0; // Mqueries / s
+    Runs trace;  // Mphotons traced / s
+    Runs build;  // Mphotons stored into the grids / s
+    Runs gather; // Mqueries / s
 };
 
 template <class Mapper> Rates measure(const BenchOptions& o, Mapper& mapper) {
@@ -69,7 +63,7 @@ template <class Mapper> Rates measure(const BenchOptions& o, Mapper& mapper) {
         build.push_back(1e-3 * double(s.photons_stored) / s.build_ms);
         gather.push_back(1e-3 * double(g.gather_queries) / g.gather_ms);
     }
-    return {median(trace), median(build), median(gather)};
+    return {summarize_runs(trace), summarize_runs(build), summarize_runs(gather)};
 }
 
 bool validate(BenchEnv& env, const std::string& name, Scene scene) {
@@ -114,12 +108,12 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     cpu::PreparedScene c_scene(scene);
     cpu::PhotonMapper c(c_scene);
     const Rates rg = measure(env.options, g), rc = measure(env.options, c);
-    auto add = [&](const char* metric, double gpu_value, double cpu_value, const char* unit) {
-        env.report.add({"photon", label, metric, "gpu", gpu_value, unit});
-        env.report.add({"photon", label, metric, "embree", cpu_value, unit});
-        if (cpu_value > 0.0)
-            env.report.add(
-                {"photon", label, metric, "ratio gpu/embree", gpu_value / cpu_value, "×"});
+    auto add = [&](const char* metric, const Runs& gpu_value, const Runs& cpu_value, const char* unit) {
+        env.report.add({"photon", label, metric, "gpu", gpu_value.median, unit, gpu_value.spread});
+        env.report.add({"photon", label, metric, "embree", cpu_value.median, unit, cpu_value.spread});
+        if (cpu_value.median > 0.0)
+            env.report.add({"photon", label, metric, "ratio gpu/embree", gpu_value.median / cpu_value.median, "×",
+                            gpu_value.spread + cpu_value.spread});
     };
     add("photons traced", rg.trace, rc.trace, "Mphotons/s");
     add("map build", rg.build, rc.build, "Mphotons/s");
@@ -202,11 +196,14 @@ void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
     }
     const std::string label =
         name + " " + std::to_string(photons.size()) + " global photons, 1 CPU thread";
-    env.report.add(
-        {"photon", label, "structure build", "hashed grid", median(grid_build), "Mphotons/s"});
-    env.report.add({"photon", label, "structure build", "kd-tree", median(kd_build), "Mphotons/s"});
-    env.report.add({"photon", label, "radius query", "hashed grid", median(grid_q), "Mqueries/s"});
-    env.report.add({"photon", label, "radius query", "kd-tree", median(kd_q), "Mqueries/s"});
+    auto add = [&](const char* metric, const char* variant, std::vector<double> values, const char* unit) {
+        const Runs r = summarize_runs(std::move(values));
+        env.report.add({"photon", label, metric, variant, r.median, unit, r.spread});
+    };
+    add("structure build", "hashed grid", grid_build, "Mphotons/s");
+    add("structure build", "kd-tree", kd_build, "Mphotons/s");
+    add("radius query", "hashed grid", grid_q, "Mqueries/s");
+    add("radius query", "kd-tree", kd_q, "Mqueries/s");
     env.report.add({"photon", label, "photons per query", "both",
                     double(found_grid) / double(queries.size()), ""});
 }

@@ -80,30 +80,30 @@ bool time_rows(BenchEnv& env, const Scene& scene, const std::string& label, uint
         return false;
     }
     const double pairs = double(rows) * n;
-    double gpu_wall = median_of_runs(env.options, [&] {
+    const Runs gpu_wall = median_of_runs(env.options, [&] {
         auto t0 = Clock::now();
         b.gpu->rows(ids, g);
         return seconds_since(t0);
     });
-    double gpu_kernel = median_of_runs(env.options, [&] {
+    const Runs gpu_kernel = median_of_runs(env.options, [&] {
         double before = b.gpu->device_ms();
         b.gpu->rows(ids, g);
         return (b.gpu->device_ms() - before) * 1e-3;
     });
-    double cpu_wall = median_of_runs(env.options, [&] {
+    const Runs cpu_wall = median_of_runs(env.options, [&] {
         auto t0 = Clock::now();
         b.cpu->rows(ids, c);
         return seconds_since(t0);
     });
     const std::string name = label + ", " + std::to_string(n) + " patches";
     const std::string metric = variant + " Mff/s";
-    env.report.add({"radiosity", name, metric, "gpu (wall)", pairs / gpu_wall * 1e-6, "M/s"});
-    if (gpu_kernel > 0.0)
-        env.report.add(
-            {"radiosity", name, metric, "gpu (kernel)", pairs / gpu_kernel * 1e-6, "M/s"});
-    env.report.add({"radiosity", name, metric, "embree", pairs / cpu_wall * 1e-6, "M/s"});
-    env.report.add(
-        {"radiosity", name, variant + " ratio", "gpu (wall) / embree", cpu_wall / gpu_wall, "×"});
+    env.report.add({"radiosity", name, metric, "gpu (wall)", pairs / gpu_wall.median * 1e-6, "M/s", gpu_wall.spread});
+    if (gpu_kernel.median > 0.0)
+        env.report.add({"radiosity", name, metric, "gpu (kernel)", pairs / gpu_kernel.median * 1e-6, "M/s",
+                        gpu_kernel.spread});
+    env.report.add({"radiosity", name, metric, "embree", pairs / cpu_wall.median * 1e-6, "M/s", cpu_wall.spread});
+    env.report.add({"radiosity", name, variant + " ratio", "gpu (wall) / embree", cpu_wall.median / gpu_wall.median,
+                    "×", cpu_wall.spread + gpu_wall.spread});
     return true;
 }
 
@@ -119,13 +119,13 @@ void bench_solvers(BenchEnv& env, Scene scene, const std::string& label) {
                     "of " + std::to_string(uint64_t(n) * n)});
     for (bool gs : {false, true}) {
         radiosity::SolveStats s;
-        double t = median_of_runs(env.options, [&] {
+        const Runs t = median_of_runs(env.options, [&] {
             radiosity::solve_iterative(b.mesh.elements, f, gs, scene.radiosity, scene.background,
                                        {}, s);
             return s.seconds;
         });
         const char* solver = gs ? "gauss-seidel" : "jacobi";
-        env.report.add({"radiosity", name, "solve ms (matrix given)", solver, t * 1e3, "ms"});
+        env.report.add({"radiosity", name, "solve ms (matrix given)", solver, t.median * 1e3, "ms", t.spread});
         env.report.add({"radiosity", name, "sweeps", solver, double(s.iterations), ""});
     }
     // Progressive refinement computes the shooters' form factors as it goes.
@@ -142,7 +142,7 @@ void bench_solvers(BenchEnv& env, Scene scene, const std::string& label) {
         radiosity::solve_progressive(b.mesh.elements, columns, scene.radiosity, s);
         double t = seconds_since(t0);
         const char* variant = on_gpu ? "progressive, gpu form factors" : "progressive, embree";
-        env.report.add({"radiosity", name, "solve s (with form factors)", variant, t, "s"});
+        env.report.add({"radiosity", name, "solve s (with form factors)", variant, t, "s", BenchRow::kOneRun});
         env.report.add({"radiosity", name, "shots", variant, double(s.shots), ""});
     }
 }
@@ -174,9 +174,9 @@ void bench_adaptive(BenchEnv& env, const Scene& scene, const std::string& label)
                         double(st.initial_elements), ""});
         env.report.add(
             {"radiosity", label, "patches after adaptive", variant, double(st.elements), ""});
-        env.report.add({"radiosity", label, "form-factor s", variant, st.form_factor_seconds, "s"});
-        env.report.add({"radiosity", label, "solve s", variant, st.solve_seconds, "s"});
-        env.report.add({"radiosity", label, "total s", variant, seconds[k], "s"});
+        env.report.add({"radiosity", label, "form-factor s", variant, st.form_factor_seconds, "s", BenchRow::kOneRun});
+        env.report.add({"radiosity", label, "solve s", variant, st.solve_seconds, "s", BenchRow::kOneRun});
+        env.report.add({"radiosity", label, "total s", variant, seconds[k], "s", BenchRow::kOneRun});
     }
 }
 

@@ -47,10 +47,11 @@ void bench_sdf(BenchEnv& env) {
         const std::vector<ImageLayer>& gpu_layers = gpu_out.layers;
         const std::vector<ImageLayer>& cpu_layers = cpu_out.layers;
         if (!images_agree(env, "sdf", label, gpu_out.beauty, cpu_out.beauty, 1e-3, 1e-2)) continue;
-        double gpu_s = median_render_seconds(env.options, *pair.gpu, ro);
-        double cpu_s = median_render_seconds(env.options, *pair.embree, ro);
-        env.report.add({"sdf", label, "ms/frame", "gpu (wall clock)", gpu_s * 1e3, "ms"});
-        env.report.add({"sdf", label, "ms/frame", "embree (wall clock, all threads)", cpu_s * 1e3, "ms"});
+        const Runs gpu_s = median_render_seconds(env.options, *pair.gpu, ro);
+        const Runs cpu_s = median_render_seconds(env.options, *pair.embree, ro);
+        env.report.add({"sdf", label, "ms/frame", "gpu (wall clock)", gpu_s.median * 1e3, "ms", gpu_s.spread});
+        env.report.add({"sdf", label, "ms/frame", "embree (wall clock, all threads)", cpu_s.median * 1e3, "ms",
+                        cpu_s.spread});
         env.report.add(
             {"sdf", label, "steps/camera ray", "gpu", mean_steps(gpu_layers, false), "steps"});
         env.report.add(

@@ -24,14 +24,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Runs f warmup + runs times; f appends its measurements (one per series) to `series`.
-std::vector<double> medians(const BenchOptions& o, size_t count,
+std::vector<Runs> medians(const BenchOptions& o, size_t count,
                             const std::function<void(std::vector<double>&)>& f) {
     std::vector<std::vector<double>> samples(count);
     for (uint32_t i = 0; i < o.warmup + std::max(o.runs, 1u); ++i) {
@@ -41,9 +35,9 @@ std::vector<double> medians(const BenchOptions& o, size_t count,
         for (size_t k = 0; k < count && k < one.size(); ++k)
             samples[k].push_back(one[k]);
     }
-    std::vector<double> out;
+    std::vector<Runs> out;
     for (auto& s : samples)
-        out.push_back(median(s));
+        out.push_back(summarize_runs(std::move(s)));
     return out;
 }
 
@@ -67,29 +61,31 @@ void bench_bvh(BenchEnv& env) {
         const double tris = std::max<double>(1.0, double(flat.primitives.size()));
         auto bounds = primitive_bounds(flat.primitives);
         Bvh ours;
-        double ours_ms = medians(o, 1, [&](std::vector<double>& out) {
+        const Runs ours_ms = medians(o, 1, [&](std::vector<double>& out) {
             auto t0 = std::chrono::steady_clock::now();
             ours = build_bvh(bounds);
             out.push_back(ms_since(t0));
         })[0];
         Bvh theirs;
-        double theirs_ms = medians(o, 1, [&](std::vector<double>& out) {
+        const Runs theirs_ms = medians(o, 1, [&](std::vector<double>& out) {
             auto t0 = std::chrono::steady_clock::now();
             theirs = cpu::build_embree_bvh(flat.primitives);
             out.push_back(ms_since(t0));
         })[0];
-        double scene_ms = medians(o, 1, [&](std::vector<double>& out) {
+        const Runs scene_ms = medians(o, 1, [&](std::vector<double>& out) {
             cpu::EmbreeScene e(flat);
             out.push_back(e.build_ms());
         })[0];
         const std::string& n = s->name;
         auto row = [&](const std::string& metric, const std::string& variant, double v,
-                       const std::string& unit) {
-            env.report.add({"bvh", n, metric, variant, v, unit});
+                       const std::string& unit, double spread = 0.0) {
+            env.report.add({"bvh", n, metric, variant, v, unit, spread});
         };
-        row("build ms", "ours (binned SAH, all threads)", ours_ms, "ms");
-        row("build ms", "embree rtcBuildBVH high (binary, spatial splits)", theirs_ms, "ms");
-        row("build ms", "embree scene commit (high quality, for tracing)", scene_ms, "ms");
+        row("build ms", "ours (binned SAH, all threads)", ours_ms.median, "ms", ours_ms.spread);
+        row("build ms", "embree rtcBuildBVH high (binary, spatial splits)", theirs_ms.median, "ms",
+            theirs_ms.spread);
+        row("build ms", "embree scene commit (high quality, for tracing)", scene_ms.median, "ms",
+            scene_ms.spread);
         row("SAH cost", "ours", bvh_sah_cost(ours), "");
         row("SAH cost", "embree high (binary)", bvh_sah_cost(theirs), "");
         row("SAH cost", "ratio ours / embree",
@@ -99,7 +95,7 @@ void bench_bvh(BenchEnv& env) {
         row("leaves", "ours canonical", double(bvh_leaf_count(ours)), "");
         for (BvhLayout layout : all_layouts()) {
             GpuBvh g;
-            double convert_ms = medians(o, 1, [&](std::vector<double>& out) {
+            const Runs convert_ms = medians(o, 1, [&](std::vector<double>& out) {
                 auto t0 = std::chrono::steady_clock::now();
                 g = make_gpu_bvh(layout, ours, flat.primitives);
                 out.push_back(ms_since(t0));
@@ -119,7 +115,7 @@ void bench_bvh(BenchEnv& env) {
             row("bytes/triangle", l + " read by the traversal", traversal_bytes / tris, "B");
             row("bytes/triangle", l + " on the device (with the shading primitives)",
                 device_bytes / tris, "B");
-            row("convert ms", l, convert_ms, "ms");
+            row("convert ms", l, convert_ms.median, "ms", convert_ms.spread);
         }
     }
 }
@@ -137,20 +133,20 @@ void bench_traversal(BenchEnv& env) {
         std::vector<RayBatch> batches = make_ray_batches(s->scene, flat, embree, size, size, 7);
         const std::string& n = s->name;
         auto row = [&](const std::string& metric, const std::string& variant, double v,
-                       const std::string& unit) {
-            env.report.add({"traversal", n, metric, variant, v, unit});
+                       const std::string& unit, double spread = 0.0) {
+            env.report.add({"traversal", n, metric, variant, v, unit, spread});
         };
 
         // Embree on all threads, one ray at a time (rtcIntersect1) and as streams
         // (rtcIntersect1M); the GPU is compared with the faster of the two.
         std::vector<std::vector<shader::GpuHit>> reference;
-        std::vector<double> embree_rate, embree_cpu_rate;
+        std::vector<double> embree_rate, embree_cpu_rate, embree_spread, embree_cpu_spread;
         for (const RayBatch& b : batches) {
             reference.push_back(embree.trace(b.rays, b.any_hit));
             const bool coherent = b.name == "primary";
             double stream_agree = hit_agreement(embree.trace_stream(b.rays, b.any_hit, coherent),
                                                 reference.back(), b.any_hit);
-            std::vector<double> m = medians(o, 4, [&](std::vector<double>& out) {
+            const std::vector<Runs> m = medians(o, 4, [&](std::vector<double>& out) {
                 double c0 = process_cpu_seconds();
                 auto t0 = std::chrono::steady_clock::now();
                 embree.trace(b.rays, b.any_hit);
@@ -163,21 +159,23 @@ void bench_traversal(BenchEnv& env) {
                 out.push_back(process_cpu_seconds() - c0);
             });
             const double rays = double(b.rays.size());
-            double single = rays / std::max(m[0], 1e-6) * 1e-3;
-            double stream = rays / std::max(m[2], 1e-6) * 1e-3;
+            double single = rays / std::max(m[0].median, 1e-6) * 1e-3;
+            double stream = rays / std::max(m[2].median, 1e-6) * 1e-3;
             const std::string metric = b.name + " Mrays/s";
-            row(metric, "embree rtcIntersect1 (all threads)", single, "Mrays/s");
-            row(metric, "embree rtcIntersect1M stream (all threads)", stream, "Mrays/s");
+            row(metric, "embree rtcIntersect1 (all threads)", single, "Mrays/s", m[0].spread);
+            row(metric, "embree rtcIntersect1M stream (all threads)", stream, "Mrays/s", m[2].spread);
             if (stream_agree < kRequiredAgreement)
                 env.report.fail("traversal", n + " " + b.name +
                                                  ": Embree's stream and single-ray "
                                                  "answers disagree");
             bool use_stream = stream > single && stream_agree >= kRequiredAgreement;
             embree_rate.push_back(use_stream ? stream : single);
-            embree_cpu_rate.push_back(rays / std::max(use_stream ? m[3] : m[1], 1e-9) * 1e-6);
+            embree_spread.push_back(m[use_stream ? 2 : 0].spread);
+            embree_cpu_rate.push_back(rays / std::max(m[use_stream ? 3 : 1].median, 1e-9) * 1e-6);
+            embree_cpu_spread.push_back(m[use_stream ? 3 : 1].spread);
             if (cpu_device)
                 row(b.name + " Mrays/cpu-s", "embree (faster API)", embree_cpu_rate.back(),
-                    "Mrays/cpu-s");
+                    "Mrays/cpu-s", embree_cpu_spread.back());
             row(b.name + " rays", "count", rays, "");
         }
 
@@ -204,7 +202,7 @@ void bench_traversal(BenchEnv& env) {
             if (!valid) continue;
             for (size_t k = 0; k < batches.size(); ++k) {
                 const RayBatch& b = batches[k];
-                std::vector<double> m = medians(o, 3, [&](std::vector<double>& out) {
+                const std::vector<Runs> m = medians(o, 3, [&](std::vector<double>& out) {
                     gpu::TraceTimes t;
                     double c0 = process_cpu_seconds();
                     tracer.trace(b.rays, b.any_hit, t);
@@ -213,19 +211,21 @@ void bench_traversal(BenchEnv& env) {
                     out.push_back(process_cpu_seconds() - c0);
                 });
                 double rays = double(b.rays.size());
-                double kernel = rays / std::max(m[0], 1e-6) * 1e-3;
-                double wall = rays / std::max(m[1], 1e-6) * 1e-3;
+                double kernel = rays / std::max(m[0].median, 1e-6) * 1e-3;
+                double wall = rays / std::max(m[1].median, 1e-6) * 1e-3;
                 const std::string metric = b.name + " Mrays/s";
                 const std::string ratio = b.name + " ratio gpu/embree";
-                if (m[0] > 0.0) row(metric, "gpu " + l + " (kernel)", kernel, "Mrays/s");
-                row(metric, "gpu " + l + " (wall)", wall, "Mrays/s");
-                if (m[0] > 0.0) row(ratio, l + " (kernel)", kernel / embree_rate[k], "×");
-                row(ratio, l + " (wall)", wall / embree_rate[k], "×");
+                if (m[0].median > 0.0) row(metric, "gpu " + l + " (kernel)", kernel, "Mrays/s", m[0].spread);
+                row(metric, "gpu " + l + " (wall)", wall, "Mrays/s", m[1].spread);
+                if (m[0].median > 0.0)
+                    row(ratio, l + " (kernel)", kernel / embree_rate[k], "×", m[0].spread + embree_spread[k]);
+                row(ratio, l + " (wall)", wall / embree_rate[k], "×", m[1].spread + embree_spread[k]);
                 if (cpu_device) {
-                    double cpu_rate = rays / std::max(m[2], 1e-9) * 1e-6;
-                    row(b.name + " Mrays/cpu-s", "gpu " + l + " (whole call)", cpu_rate,
-                        "Mrays/cpu-s");
-                    row(ratio, l + " (cpu time)", cpu_rate / embree_cpu_rate[k], "×");
+                    double cpu_rate = rays / std::max(m[2].median, 1e-9) * 1e-6;
+                    row(b.name + " Mrays/cpu-s", "gpu " + l + " (whole call)", cpu_rate, "Mrays/cpu-s",
+                        m[2].spread);
+                    row(ratio, l + " (cpu time)", cpu_rate / embree_cpu_rate[k], "×",
+                        m[2].spread + embree_cpu_spread[k]);
                 }
             }
         }

@@ -3,6 +3,7 @@
 #include "progress.h"
 
 #include "bench.h"
+#include "bench_compare.h"
 
 #include "core/error.h"
 #include "gpu/path_tracer.h"
@@ -434,6 +435,15 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     b->add_option("--json", a.json_path, "Also write the results as JSON to this file");
     b->add_option("--device", a.device, "Vulkan device (as for render)");
     b->add_flag("--validate", a.validate, "Enable the Khronos validation layer");
+    CLI::App* c = b->add_subcommand(
+        "compare",
+        "Compare two `bench --json` files: every figure they share, its change, and a flag (WORSE, "
+        "BETTER, CHANGED) where it moved by more than the two runs' spread together (the ranges "
+        "of their timed runs do not overlap; counts and sizes on any change; figures timed once "
+        "are shown, never flagged). Rates and ratios are better higher, times lower.");
+    c->add_option("old", a.compare_files, "OLD.json NEW.json")->expected(2)->required();
+    c->add_flag("--strict", a.strict, "Exit 1 when any figure got worse beyond the spread");
+    c->add_flag("--flagged", a.flagged_only, "Print only the flagged figures and those in one file");
 }
 
 int run_selected(CLI::App& app, const CliArgs& args) {
@@ -447,6 +457,14 @@ int run_selected(CLI::App& app, const CliArgs& args) {
     if (app.got_subcommand("bench"))
         return report_errors([&] {
             const BenchArgs& bench_args = args.bench;
+            if (app.get_subcommand("bench")->got_subcommand("compare")) {
+                BenchCompareOptions c;
+                c.old_path = bench_args.compare_files.at(0);
+                c.new_path = bench_args.compare_files.at(1);
+                c.strict = bench_args.strict;
+                c.flagged_only = bench_args.flagged_only;
+                return run_bench_compare(c);
+            }
             BenchOptions o;
             o.runs = bench_args.quick ? 1 : bench_args.runs;
             o.warmup = bench_args.quick ? 0 : bench_args.warmup;

@@ -50,6 +50,10 @@ struct BenchArgs {
     std::string json_path;
     std::string device;
     bool validate = false;
+    // `bench compare OLD NEW`
+    std::vector<std::string> compare_files;
+    bool strict = false;
+    bool flagged_only = false;
 };
 
 struct MergeArgs {
