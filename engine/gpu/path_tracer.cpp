@@ -23,7 +23,8 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
     pipeline_ = make_scene_kernel(scene.ctx(), scene.flat(),
                                   {"kernels/pathtrace.comp", lantern_spv_pathtrace,
                                    sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
-                                   sizeof(shader::PassParams), "pathtrace"});
+                                   sizeof(shader::PassParams), "pathtrace"},
+                                  mode);
 }
 
 PathTracer::~PathTracer() = default;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace lantern::gpu {
@@ -27,13 +28,47 @@ struct KernelSpec {
 
 inline const char* kSceneFeaturesInclude = "generated/scene_features.glsl";
 
+// What a scene's kernels are compiled for (shaders/shared/data/scene_features.h). The
+// defaults are the shipped generated/scene_features.glsl's: what the build-time SPIR-V has.
+struct SceneFeatures {
+    bool alpha_tested = false;
+    bool instanced = false;
+    bool layered_materials = false;
+    uint32_t material_types = 0xffffffffu; // bit 1 << MATERIAL_*
+    uint32_t texture_kinds = 0xffffffffu;  // bit 1 << TEXTURE_*
+    bool spheres = true;
+    bool punctual_lights = true;
+    bool environment_map = true;
+    uint32_t integrator = 255; // an INTEGRATOR_*, or 255 for any
+    bool operator==(const SceneFeatures& o) const {
+        return alpha_tested == o.alpha_tested && instanced == o.instanced &&
+               layered_materials == o.layered_materials && material_types == o.material_types &&
+               texture_kinds == o.texture_kinds && spheres == o.spheres &&
+               punctual_lights == o.punctual_lights && environment_map == o.environment_map &&
+               integrator == o.integrator;
+    }
+};
+constexpr uint32_t kAnyIntegrator = 255;
+
+// The features a scene uses; `integrator` that of the kernel (kAnyIntegrator: all).
+SceneFeatures scene_features(const FlatScene& flat, uint32_t integrator = kAnyIntegrator);
+std::string scene_features_glsl(const SceneFeatures& features);
+
+// LANTERN_GENERIC_KERNELS=1: kernels keep every material type, texture kind, light and
+// integrator (the features a scene must have still set), to measure what specialising gains.
+bool generic_kernels();
+// The same for the kernels made from now on (the bench times both kinds).
+void set_generic_kernels(bool generic);
+
 // The generated files a scene's kernels compile with (none: the build-time SPIR-V serves);
 // without `with_sdf`, its features only (the ray-batch kernels leave SDF objects as boxes).
-std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf = true);
+std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf = true,
+                                               uint32_t integrator = kAnyIntegrator);
 
 // DeviceError when the generated code does not compile.
 std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx, const FlatScene& flat,
-                                                       const KernelSpec& spec);
+                                                       const KernelSpec& spec,
+                                                       uint32_t integrator = kAnyIntegrator);
 // The same with the generated files given.
 std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx,
                                                        const std::vector<vk::ShaderFile>& files,

@@ -28,6 +28,7 @@
 // by 2 ulp as in shared/math/intersect.h intersect_box.
 #include "shared/data/bvh_node.h"
 #include "shared/math/intersect.h"
+#include "shared/data/scene_features.h"
 
 #ifndef __cplusplus
 INLINE uvec2 bvh8q_bases() {
@@ -192,11 +193,13 @@ INLINE bool bvh8q_triangle_hit(GpuPrimitive p, Bvh8qShear shear, vec3 origin, ve
 INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 dir, float t_max,
                             OUT(float) t, OUT(float) u, OUT(float) v) {
 #ifndef BVH8Q_TRIANGLES_ONLY
+#if SCENE_SPHERES
     if (prim_kind(p) == PRIM_SPHERE) {
         u = 0.0f;
         v = 0.0f;
         return intersect_sphere(origin, dir, vec3(p.p0), p.p1.x, t_max, t);
     }
+#endif
 #if SDF_OBJECT_COUNT > 0
     if (prim_kind(p) == PRIM_SDF)
         return !sdf_skip_objects && sdf_intersect_primitive(p, origin, dir, t_max, t, u, v);

@@ -7,9 +7,18 @@
 // walk two levels (shared/integrators/instance.h).
 // SCENE_LAYERED_MATERIALS: some metal_rough material has a clearcoat or a sheen
 // (shared/math/bsdf.h).
+// The rest (shared/data/scene_features.h) are on here, for every scene: a bit per material
+// type (1 << MATERIAL_*) and texture kind (1 << TEXTURE_*), spheres, punctual lights, an
+// environment map, and SCENE_INTEGRATOR, one INTEGRATOR_* or 255 for any.
 #ifndef LANTERN_SCENE_FEATURES
 #define LANTERN_SCENE_FEATURES
 #define SCENE_ALPHA_TESTED 0
 #define SCENE_INSTANCED 0
 #define SCENE_LAYERED_MATERIALS 0
+#define SCENE_MATERIAL_TYPES 0xffffffffu
+#define SCENE_TEXTURE_KINDS 0xffffffffu
+#define SCENE_SPHERES 1
+#define SCENE_PUNCTUAL_LIGHTS 1
+#define SCENE_ENVIRONMENT_MAP 1
+#define SCENE_INTEGRATOR 255u
 #endif

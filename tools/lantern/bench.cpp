@@ -6,6 +6,7 @@
 #include "bench_traversal.h"
 
 #include "core/error.h"
+#include "gpu/scene_kernel.h"
 #include "io/compare.h"
 #include "scene/loader.h"
 
@@ -23,35 +24,60 @@ namespace lantern::cli {
 
 namespace {
 
-// Path-traced samples per second on the Cornell box, GPU vs the Embree backend, after
-// checking that the two render the same image.
+// Path-traced samples per second, GPU vs the Embree backend, after checking that the two
+// render the same image: the Cornell box (--quick: it alone, small), its glass variant, the
+// materials showcase and the caustic scene. The GPU is timed twice: with its kernel
+// specialised for the scene (what `lantern render` runs) and with the generic kernel
+// (LANTERN_GENERIC_KERNELS), so that what specialising gains stays measured.
 void bench_pathtrace(BenchEnv& env) {
-    Scene scene = builtin_cornell_box();
-    uint32_t size = env.options.quick ? 32 : 256;
-    scene.film.width = scene.film.height = size;
-    RenderOptions ro;
-    ro.spp = env.options.quick ? 2 : 16;
-    const double samples = double(size) * size * ro.spp;
-    const std::string name = "cornell-box " + std::to_string(size) + "x" + std::to_string(size) + " " +
-                             std::to_string(ro.spp) + " spp";
-
-    IntegratorPair pair(env.ctx, scene, "path");
-    // The backends agree to float rounding (relative MSE about 1e-11 on this scene).
-    if (!images_agree(env, "pathtrace", name, pair.gpu->render(ro).beauty,
-                      pair.embree->render(ro).beauty, 1e-6))
-        return;
-    const Runs gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
-    const Runs gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
-    const Runs cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
-    env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)",
-                    samples / gpu_wall.median * 1e-6, "Msamples/s", gpu_wall.spread});
-    if (gpu_kernel.median > 0.0)
-        env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)",
-                        samples / gpu_kernel.median * 1e-6, "Msamples/s", gpu_kernel.spread});
-    env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)",
-                    samples / cpu_wall.median * 1e-6, "Msamples/s", cpu_wall.spread});
-    env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall",
-                    cpu_wall.median / gpu_wall.median, "×", cpu_wall.spread + gpu_wall.spread});
+    struct Case {
+        const char* name;
+        const char* file; // under scenes/, "" for the built-in Cornell box
+        double max_rel_mse; // GPU against Embree, just above what they achieve
+    };
+    std::vector<Case> cases = {{"cornell-box", "", 1e-6},
+                               {"cornell-box-glass", "cornell-box-glass.json", 1e-4},
+                               // (1.5e-4: a few paths through its rough glass part ways)
+                               {"materials-showcase", "materials-showcase.json", 2e-4},
+                               {"caustic", "caustic.json", 1e-4}};
+    if (env.options.quick) cases.resize(1);
+    for (const Case& c : cases) {
+        Scene scene = *c.file ? load_scene_file(std::string(LANTERN_SCENES_DIR) + "/" + c.file)
+                              : builtin_cornell_box();
+        const uint32_t size = env.options.quick ? 32 : c.file[0] ? 128 : 256;
+        scene.film.width = scene.film.height = size;
+        RenderOptions ro;
+        ro.spp = env.options.quick ? 2 : 16;
+        const double samples = double(size) * size * ro.spp;
+        const std::string name = std::string(c.name) + " " + std::to_string(size) + "x" + std::to_string(size) +
+                                 " " + std::to_string(ro.spp) + " spp";
+        IntegratorPair pair(env.ctx, scene, "path");
+        const Image gpu_image = pair.gpu->render(ro).beauty, embree_image = pair.embree->render(ro).beauty;
+        env.report.add({"pathtrace", name, "relative MSE", "gpu vs embree",
+                        compare_images(gpu_image, embree_image).relative_mse, ""});
+        if (!images_agree(env, "pathtrace", name, gpu_image, embree_image, c.max_rel_mse)) continue;
+        const Runs gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
+        const Runs gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
+        const Runs cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)",
+                        samples / gpu_wall.median * 1e-6, "Msamples/s", gpu_wall.spread});
+        if (gpu_kernel.median > 0.0)
+            env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)",
+                            samples / gpu_kernel.median * 1e-6, "Msamples/s", gpu_kernel.spread});
+        env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)",
+                        samples / cpu_wall.median * 1e-6, "Msamples/s", cpu_wall.spread});
+        env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall",
+                        cpu_wall.median / gpu_wall.median, "×", cpu_wall.spread + gpu_wall.spread});
+        if (env.options.quick) continue;
+        gpu::set_generic_kernels(true);
+        auto generic = make_integrator("path", pair.gpu_scene);
+        gpu::set_generic_kernels(false);
+        const Runs generic_wall = median_render_seconds(env.options, *generic, ro);
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu generic kernel (wall clock)",
+                        samples / generic_wall.median * 1e-6, "Msamples/s", generic_wall.spread});
+        env.report.add({"pathtrace", name, "ratio specialised/generic", "gpu wall",
+                        generic_wall.median / gpu_wall.median, "×", generic_wall.spread + gpu_wall.spread});
+    }
 }
 
 std::string today() {
@@ -65,7 +91,9 @@ std::string today() {
 
 const std::vector<BenchSection>& bench_sections() {
     static const std::vector<BenchSection> table = {
-        {"pathtrace", "path-traced samples per second, Cornell box, GPU vs Embree backend",
+        {"pathtrace", "path-traced samples per second, GPU (kernel specialised for the scene, and "
+                      "generic) vs Embree backend: Cornell box, its glass variant, materials "
+                      "showcase, caustic",
          bench_pathtrace},
         {"bvh", "BVH build time, SAH cost, nodes and bytes per triangle: ours vs Embree",
          bench_bvh},

@@ -11,6 +11,8 @@
 // Context-included (no include guard), like path_integrator.h: reads frame, textures[],
 // texels[] and env_cdf[].
 
+#include "shared/data/scene_features.h"
+
 INLINE vec2 environment_uv(vec3 d) {
     return vec2(0.5f + atan(d.x, -d.z) * (0.5f * INV_PI), acos(clamp(d.y, -1.0f, 1.0f)) * INV_PI);
 }
@@ -22,7 +24,9 @@ INLINE vec3 environment_direction(vec2 uv) {
     return vec3(s * sin(phi), cos(theta), -s * cos(phi));
 }
 
-INLINE bool environment_has_map() { return floatBitsToUint(frame.environment.x) != NO_TEXTURE; }
+INLINE bool environment_has_map() {
+    return SCENE_ENVIRONMENT_MAP != 0 && floatBitsToUint(frame.environment.x) != NO_TEXTURE;
+}
 
 INLINE uvec2 environment_size() {
     return uvec2(floatBitsToUint(frame.environment.z), floatBitsToUint(frame.environment.w));

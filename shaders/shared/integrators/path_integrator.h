@@ -171,7 +171,7 @@ INLINE bool is_black(vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f);
 // sample finds them); plus every punctual light (delta: no MIS).
 INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce, bool mis) {
     vec3 result = vec3(0.0f);
-    for (uint i = 0u; i < frame.point_light_count; ++i) {
+    for (uint i = 0u; SCENE_PUNCTUAL_LIGHTS != 0 && i < frame.point_light_count; ++i) {
         vec3 wi;
         float dist;
         vec3 li = punctual_incident(point_lights[i], sp.position, wi, dist);
@@ -223,7 +223,7 @@ INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
 
 // Direction towards the first light, for the Gooch model's lighting term.
 INLINE vec3 gooch_light_direction(vec3 p, vec3 fallback) {
-    if (frame.point_light_count > 0u) {
+    if (SCENE_PUNCTUAL_LIGHTS != 0 && frame.point_light_count > 0u) {
         vec3 wi;
         float dist;
         punctual_incident(point_lights[0], p, wi, dist);
@@ -349,7 +349,7 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         }
         if (bounce == frame.max_depth) break;
         uint type = material_type(sp.material);
-        if (type == MATERIAL_GOOCH) {
+        if (material_is(type, MATERIAL_GOOCH)) {
             radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
                                                  gooch_light_direction(sp.position, wo));
             break;
@@ -365,7 +365,7 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
         prev_delta = (bs.flags & BSDF_DELTA) != 0u;
         cone_width = width;
         if (!prev_delta) cone_spread = -1.0f;
-        if ((bs.flags & BSDF_TRANSMISSION) != 0u && material_type(sp.material) == MATERIAL_GLASS)
+        if ((bs.flags & BSDF_TRANSMISSION) != 0u && material_is(material_type(sp.material), MATERIAL_GLASS))
             sigma = dot(bs.wi, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
         origin = spawn_origin(sp, bs.wi);
         dir = bs.wi;
@@ -431,19 +431,19 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         }
         radiance += r.weight * emitted_radiance(sp.material, s.normal, wo);
         uint type = material_type(sp.material);
-        if (type == MATERIAL_GOOCH) {
+        if (material_is(type, MATERIAL_GOOCH)) {
             radiance += r.weight * gooch_shade(sp.material, sp.normal, wo,
                                                gooch_light_direction(sp.position, wo));
             continue;
         }
         bool more = r.depth + 1u < frame.max_depth;
-        if (type == MATERIAL_MIRROR || (type == MATERIAL_GLASS && sp.material.params.x < SMOOTH_ROUGHNESS)) {
+        if (material_is(type, MATERIAL_MIRROR) || (material_is(type, MATERIAL_GLASS) && sp.material.params.x < SMOOTH_ROUGHNESS)) {
             if (!more) continue;
             vec3 n = sp.normal;
             float c = dot(n, wo);
             float fr = 1.0f;
             vec3 tint = vec3(sp.material.base_color);
-            if (type == MATERIAL_GLASS) {
+            if (material_is(type, MATERIAL_GLASS)) {
                 float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
                 vec3 side = c > 0.0f ? n : -n;
                 fr = fresnel_dielectric(abs(c), eta);
@@ -512,10 +512,11 @@ INLINE vec3 pixel_sample(uint x, uint y, uint s, OUT(FirstHit) aov) {
     vec3 dir;
     SampleKey key = pixel_sample_ray(frame, x, y, s, origin, dir);
     vec3 c;
-    if (frame.integrator == INTEGRATOR_WHITTED)
+    // (A kernel compiled for one integrator has the others' code compiled out.)
+    if (SCENE_RUNS_INTEGRATOR(INTEGRATOR_WHITTED) && frame.integrator == INTEGRATOR_WHITTED)
         c = whitted_radiance(origin, dir, key, aov);
 #ifdef SDF_CONTEXT
-    else if (frame.integrator == INTEGRATOR_SDF_STEPS)
+    else if (SCENE_RUNS_INTEGRATOR(INTEGRATOR_SDF_STEPS) && frame.integrator == INTEGRATOR_SDF_STEPS)
         c = steps_view(origin, dir, aov);
 #endif
     else

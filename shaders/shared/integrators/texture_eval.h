@@ -24,6 +24,10 @@
 
 #include "shared/integrators/instance.h" // (context-included with this file)
 #include "shared/data/layered_materials.h"
+#include "shared/data/scene_features.h"
+
+// A texture slot that names a texture (compiled out where the scene has no textures).
+INLINE bool textured(uint id) { return SCENE_TEXTURE_KINDS != 0u && id != NO_TEXTURE; }
 
 // Texel index i of a row or column of n texels under a wrap mode: repeat (modulo n), clamp
 // (to the edge) or mirror (repeat with every other copy reversed, as GL's mirrored repeat).
@@ -132,14 +136,14 @@ INLINE vec4 eval_texture_footprint(uint id, vec2 uv, vec3 p, float footprint) {
     vec3 b = vec3(t.color_b);
     float scale = t.color_a.w;
     float param = t.color_b.w;
-    if (kind == TEXTURE_IMAGE) return image_sample_filtered(t, uv, footprint);
-    if (kind == TEXTURE_BRICK) return vec4(mix(a, b, brick_mortar(uv, scale, param)), 1.0f);
-    if (kind == TEXTURE_CHECKER) return vec4(mix(a, b, checker(uv, scale)), 1.0f);
-    if (kind == TEXTURE_PERLIN) {
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_IMAGE) && kind == TEXTURE_IMAGE) return image_sample_filtered(t, uv, footprint);
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_BRICK) && kind == TEXTURE_BRICK) return vec4(mix(a, b, brick_mortar(uv, scale, param)), 1.0f);
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_CHECKER) && kind == TEXTURE_CHECKER) return vec4(mix(a, b, checker(uv, scale)), 1.0f);
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_PERLIN) && kind == TEXTURE_PERLIN) {
         float n = fractal_noise(p * scale, param);
         return vec4(mix(a, b, clamp(0.5f + 0.5f * n, 0.0f, 1.0f)), 1.0f);
     }
-    if (kind == TEXTURE_WOOD) return vec4(mix(a, b, wood_rings(p * scale, param)), 1.0f);
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_WOOD) && kind == TEXTURE_WOOD) return vec4(mix(a, b, wood_rings(p * scale, param)), 1.0f);
     return vec4(1.0f);
 }
 
@@ -339,7 +343,7 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, uint set, vec
 // handedness of the uvs.
 INLINE vec3 apply_normal_texture(uint id, float scale, vec3 shading_normal, GpuPrimitive prim,
                                  uint global_id, TexCoords uvs, vec3 p) {
-    if (id == NO_TEXTURE) return shading_normal;
+    if (!textured(id)) return shading_normal;
     vec3 c = vec3(eval_texture_at(id, uvs, p));
     uint set = texture_uv_set(id);
     vec3 n = shading_normal;
@@ -412,16 +416,16 @@ INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, ve
     GpuMaterial r = m;
     vec3 base_rgb = vec3(m.base_color) * vec3(color);
     uint base = floatBitsToUint(m.textures.x);
-    if (base != NO_TEXTURE) base_rgb *= vec3(eval_texture_at(base, uvs, p));
+    if (textured(base)) base_rgb *= vec3(eval_texture_at(base, uvs, p));
     r.base_color = vec4(base_rgb.x, base_rgb.y, base_rgb.z, m.base_color.w);
     uint metal_rough = floatBitsToUint(m.textures.y);
-    if (metal_rough != NO_TEXTURE) {
+    if (textured(metal_rough)) {
         vec4 t = eval_texture_at(metal_rough, uvs, p);
         r.params.x = m.params.x * t.y;
         r.params.y = m.params.y * t.z;
     }
     uint emission = floatBitsToUint(m.textures.w);
-    if (emission != NO_TEXTURE) {
+    if (textured(emission)) {
         vec4 t = eval_texture_at(emission, uvs, p);
         r.emission = vec4(vec3(m.emission) * vec3(t), m.emission.w);
     }
@@ -430,7 +434,7 @@ INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, ve
     // copy of the texture code (six copies took its compiler minutes).
     for (uint k = 0u; k < 6u; ++k) {
         uint id = layer_texture(m, k);
-        if (id == NO_TEXTURE) continue;
+        if (!textured(id)) continue;
         vec4 t = eval_texture_at(id, uvs, p);
         if (k == 0u) {
             r.coat.x *= t.x;
@@ -456,7 +460,7 @@ INLINE GpuMaterial resolve_material(GpuMaterial m, TexCoords uvs, vec4 color, ve
 INLINE float surface_alpha(GpuMaterial m, TexCoords uvs, vec4 color, vec3 p) {
     float a = m.alpha.x * color.w;
     uint base = floatBitsToUint(m.textures.x);
-    if (base != NO_TEXTURE) a *= eval_texture_at(base, uvs, p).w;
+    if (textured(base)) a *= eval_texture_at(base, uvs, p).w;
     return a;
 }
 

@@ -10,6 +10,7 @@
 #include "shared/math/microfacet.h"
 #include "shared/math/sampling.h"
 #include "shared/data/scene_data.h"
+#include "shared/data/scene_features.h"
 
 #include "shared/data/layered_materials.h"
 #if LANTERN_LAYERED_MATERIALS
@@ -30,12 +31,15 @@ struct BsdfSample {
 
 INLINE uint material_type(GpuMaterial m) { return floatBitsToUint(m.base_color.w); }
 
+// type == t, compiled out (false) where the scene has no material of type t.
+INLINE bool material_is(uint type, uint t) { return SCENE_HAS_MATERIAL(t) && type == t; }
+
 // Below this roughness glass is treated as perfectly smooth.
 const float SMOOTH_ROUGHNESS = 0.02f;
 
 INLINE bool material_is_delta(GpuMaterial m) {
     uint t = material_type(m);
-    return t == MATERIAL_MIRROR || (t == MATERIAL_GLASS && m.params.x < SMOOTH_ROUGHNESS);
+    return material_is(t, MATERIAL_MIRROR) || (material_is(t, MATERIAL_GLASS) && m.params.x < SMOOTH_ROUGHNESS);
 }
 
 struct ShadingFrame {
@@ -339,41 +343,41 @@ INLINE bool rough_glass_sample_direction(GpuMaterial m, vec3 lo, vec3 u, OUT(vec
 
 // -1 where a reflective material turns n towards wo, else 1.
 INLINE float bsdf_side(uint type, vec3 n, vec3 wo) {
-    return type != MATERIAL_GLASS && dot(n, wo) < 0.0f ? -1.0f : 1.0f;
+    return !material_is(type, MATERIAL_GLASS) && dot(n, wo) < 0.0f ? -1.0f : 1.0f;
 }
 
 INLINE vec3 bsdf_eval(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     uint type = material_type(m);
-    if (material_is_delta(m) || type == MATERIAL_GOOCH) return vec3(0.0f);
+    if (material_is_delta(m) || material_is(type, MATERIAL_GOOCH)) return vec3(0.0f);
     float side = bsdf_side(type, n, wo);
     n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
     vec3 li = frame_local(f, wi);
-    if (type == MATERIAL_PHONG) return phong_eval(m, lo, li);
-    if (type == MATERIAL_METAL_ROUGH) {
+    if (material_is(type, MATERIAL_PHONG)) return phong_eval(m, lo, li);
+    if (material_is(type, MATERIAL_METAL_ROUGH)) {
         ShadingFrame fc = coat_frame(m, f, side);
         return metal_rough_eval(m, lo, li, frame_local(fc, wo), frame_local(fc, wi));
     }
-    if (type == MATERIAL_GLASS) return rough_glass_eval(m, lo, li);
+    if (material_is(type, MATERIAL_GLASS)) return rough_glass_eval(m, lo, li);
     if (li.z <= 0.0f || lo.z <= 0.0f) return vec3(0.0f);
     return vec3(m.base_color) * (INV_PI * li.z);
 }
 
 INLINE float bsdf_pdf(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     uint type = material_type(m);
-    if (material_is_delta(m) || type == MATERIAL_GOOCH) return 0.0f;
+    if (material_is_delta(m) || material_is(type, MATERIAL_GOOCH)) return 0.0f;
     float side = bsdf_side(type, n, wo);
     n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
     vec3 li = frame_local(f, wi);
-    if (type == MATERIAL_PHONG) return phong_pdf(m, lo, li);
-    if (type == MATERIAL_METAL_ROUGH) {
+    if (material_is(type, MATERIAL_PHONG)) return phong_pdf(m, lo, li);
+    if (material_is(type, MATERIAL_METAL_ROUGH)) {
         ShadingFrame fc = coat_frame(m, f, side);
         return metal_rough_pdf(m, lo, li, frame_local(fc, wo), frame_local(fc, wi));
     }
-    if (type == MATERIAL_GLASS) return rough_glass_pdf(m, lo, li);
+    if (material_is(type, MATERIAL_GLASS)) return rough_glass_pdf(m, lo, li);
     if (li.z <= 0.0f || lo.z <= 0.0f) return 0.0f;
     return li.z * INV_PI;
 }
@@ -386,12 +390,12 @@ INLINE bool bsdf_sample(GpuMaterial m, vec3 n, vec3 wo, vec3 u, OUT(BsdfSample) 
     s.pdf = 0.0f;
     s.weight = vec3(0.0f);
     s.wi = vec3(0.0f);
-    if (type == MATERIAL_GOOCH) return false;
+    if (material_is(type, MATERIAL_GOOCH)) return false;
     float side = bsdf_side(type, n, wo);
     n = side * n;
     ShadingFrame f = make_shading_frame(n);
     vec3 lo = frame_local(f, wo);
-    if (type == MATERIAL_MIRROR) {
+    if (material_is(type, MATERIAL_MIRROR)) {
         if (lo.z <= 0.0f) return false;
         s.wi = frame_world(f, vec3(-lo.x, -lo.y, lo.z));
         s.pdf = 1.0f;
@@ -399,7 +403,7 @@ INLINE bool bsdf_sample(GpuMaterial m, vec3 n, vec3 wo, vec3 u, OUT(BsdfSample) 
         s.flags = BSDF_DELTA;
         return true;
     }
-    if (type == MATERIAL_GLASS && m.params.x < SMOOTH_ROUGHNESS) {
+    if (material_is(type, MATERIAL_GLASS) && m.params.x < SMOOTH_ROUGHNESS) {
         float eta = lo.z > 0.0f ? m.params.z : 1.0f / m.params.z;
         vec3 side = vec3(0.0f, 0.0f, lo.z > 0.0f ? 1.0f : -1.0f);
         float fr = fresnel_dielectric(abs(lo.z), eta);
@@ -418,11 +422,11 @@ INLINE bool bsdf_sample(GpuMaterial m, vec3 n, vec3 wo, vec3 u, OUT(BsdfSample) 
         return true;
     }
     vec3 li;
-    if (type == MATERIAL_GLASS) {
+    if (material_is(type, MATERIAL_GLASS)) {
         if (!rough_glass_sample_direction(m, lo, u, li)) return false;
-    } else if (type == MATERIAL_PHONG) {
+    } else if (material_is(type, MATERIAL_PHONG)) {
         li = phong_sample_direction(m, lo, u);
-    } else if (type == MATERIAL_METAL_ROUGH) {
+    } else if (material_is(type, MATERIAL_METAL_ROUGH)) {
         li = metal_rough_sample_direction(m, f, coat_frame(m, f, side), wo, lo, u);
     } else {
         li = sample_cosine_hemisphere(vec2(u.x, u.y));
