@@ -858,35 +858,13 @@ f 1/1 2/2 3/3
         blob += struct.pack(order + "3dB", *v, 7)
     blob += struct.pack(order + "4H", 3, 0, 1, 2) + struct.pack(order + "f", 0.5)
     seeds["doubles-little.ply"] = blob
-    seeds["two-solids.stl"] = b"""solid one
-facet normal 0 0 0
- outer loop
-  vertex 0 0 0
-  vertex 1 0 0
-  vertex 0 1 0
- endloop
-endfacet
-endsolid one
-solid two
-facet normal 0 0 1
- outer loop
-  vertex 0 0 1
-  vertex 1e1 0 1
-  vertex 0 -1.5e0 1
- endloop
-endfacet
-endsolid two
-"""
-    seeds["tri-ascii.stl"] = b"""solid tri
-facet normal 0 0 1
- outer loop
-  vertex 0 0 0
-  vertex 1 0 0
-  vertex 0 1 0
- endloop
-endfacet
-endsolid tri
-"""
+    def ascii_solid(name, normal, corners):
+        text = "solid %s\nfacet normal %s\n outer loop\n" % (name, normal)
+        text += "".join("  vertex %s\n" % c for c in corners)
+        return (text + " endloop\nendfacet\nendsolid %s\n" % name).encode()
+    seeds["two-solids.stl"] = (ascii_solid("one", "0 0 0", ["0 0 0", "1 0 0", "0 1 0"]) +
+                               ascii_solid("two", "0 0 1", ["0 0 1", "1e1 0 1", "0 -1.5e0 1"]))
+    seeds["tri-ascii.stl"] = ascii_solid("tri", "0 0 1", ["0 0 0", "1 0 0", "0 1 0"])
     tris = [((0, 0, 1), (0, 0, 0), (1, 0, 0), (0, 1, 0)),
             ((0, 0, 1), (1, 0, 0), (1, 1, 0), (0, 1, 0))]
     blob = b"binary stl seed".ljust(80, b"\0") + struct.pack("<I", len(tris))
