@@ -14,7 +14,7 @@ add_custom_target(lantern_build_commit
   VERBATIM)
 add_executable(lantern ${lantern_cli_srcs} "${commit_cpp}")
 add_dependencies(lantern lantern_build_commit)
-target_link_libraries(lantern PRIVATE lantern_integrator lantern_experiments lantern_io CLI11::CLI11)
+target_link_libraries(lantern PRIVATE lantern_integrator lantern_experiments lantern_io lantern_geometry CLI11::CLI11)
 install(TARGETS lantern RUNTIME DESTINATION bin)
 
 find_package(nlohmann_json 3 REQUIRED)

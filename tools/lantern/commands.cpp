@@ -474,6 +474,7 @@ int run_selected(CLI::App& app, const CliArgs& args) {
             o.json_path = bench_args.json_path;
             return run_bench(o, bench_args.device, bench_args.validate);
         });
+    if (app.got_subcommand("mesh-info")) return report_errors([&] { return run_mesh_info(args.mesh_info); });
     if (app.got_subcommand("devices")) return report_errors(run_devices);
     return kExitBadInput;
 }

@@ -101,6 +101,11 @@ struct FarmArgs {
     bool quiet = false;
 };
 
+struct MeshInfoArgs {
+    std::string input;
+    bool json = false;
+};
+
 struct CliArgs {
     RenderArgs render;
     FarmArgs farm;
@@ -108,6 +113,7 @@ struct CliArgs {
     MergeArgs merge;
     AssembleArgs assemble;
     DiffArgs diff;
+    MeshInfoArgs mesh_info;
 };
 
 // Exit codes.
@@ -124,11 +130,13 @@ void add_merge_command(CLI::App& app, MergeArgs& args);       // merge.cpp
 void add_assemble_command(CLI::App& app, AssembleArgs& args); // assemble.cpp
 void add_diff_command(CLI::App& app, DiffArgs& args);         // diff.cpp
 void add_farm_command(CLI::App& app, FarmArgs& args);         // farm.cpp
+void add_mesh_info_command(CLI::App& app, MeshInfoArgs& args); // mesh_info.cpp
 
 int run_merge(const MergeArgs& args);
 int run_assemble(const AssembleArgs& args);
 int run_diff(const DiffArgs& args);
 int run_farm(CLI::App& farm, const FarmArgs& args);
+int run_mesh_info(const MeshInfoArgs& args);
 
 // Runs `f`, turning InputError into exit code 2 and DeviceError or anything else into 1,
 // each with its message on stderr.

@@ -1,5 +1,5 @@
 // lantern: the command-line renderer. Subcommands: render, merge, assemble, diff, farm,
-// devices, bench.
+// mesh-info, devices, bench.
 #include "commands.h"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     lantern::cli::add_assemble_command(app, args.assemble);
     lantern::cli::add_diff_command(app, args.diff);
     lantern::cli::add_farm_command(app, args.farm);
+    lantern::cli::add_mesh_info_command(app, args.mesh_info);
     lantern::cli::add_bench_command(app, args.bench);
     lantern::cli::add_devices_command(app);
     try {

@@ -1,0 +1,88 @@
+// `lantern mesh-info FILE`: what the notes compute of a mesh (geometry/mesh_analysis.h), for
+// any file Lantern renders: a mesh file, a glTF model, or a JSON scene's triangle meshes.
+#include "commands.h"
+
+#include "core/error.h"
+#include "geometry/mesh_analysis.h"
+#include "scene/loader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace lantern::cli {
+
+void add_mesh_info_command(CLI::App& app, MeshInfoArgs& a) {
+    CLI::App* m = app.add_subcommand(
+        "mesh-info",
+        "Report a mesh's discrete geometry, as the notes compute it: vertices (welded by exact "
+        "position), edges, faces (triangles), boundary loops, non-manifold edges and vertices, "
+        "connected components, Euler characteristic V - E + F and genus, the total angle "
+        "deficit beside 2 pi chi (Descartes' theorem; boundary vertices count pi minus their "
+        "angles), and the Gaussian curvature of interior vertices (angle deficit over a third "
+        "of the area around them)");
+    m->add_option("file", a.input, "A mesh file (.obj, .ply, .stl), a glTF model or a JSON scene")->required();
+    m->add_flag("--json", a.json, "Print the figures as one JSON object instead");
+}
+
+int run_mesh_info(const MeshInfoArgs& a) {
+    std::vector<std::string> warnings;
+    const Scene scene = load_scene_file(a.input);
+    if (scene.meshes.empty())
+        throw InputError(a.input, "", 0, 0, "the file has no triangle meshes to analyse");
+    const MeshAnalysis m = analyse_scene_meshes(scene);
+    if (m.faces == 0) throw InputError(a.input, "", 0, 0, "every triangle of the file is degenerate");
+    if (a.json) {
+        nlohmann::json j = {
+            {"file", a.input},
+            {"stored_vertices", m.input_vertices},
+            {"vertices", m.vertices},
+            {"edges", m.edges},
+            {"faces", m.faces},
+            {"degenerate_faces", m.degenerate_faces},
+            {"boundary_edges", m.boundary_edges},
+            {"boundary_loops", m.boundary_loops},
+            {"nonmanifold_edges", m.nonmanifold_edges},
+            {"nonmanifold_vertices", m.nonmanifold_vertices},
+            {"components", m.components},
+            {"manifold", m.manifold},
+            {"oriented", m.oriented},
+            {"euler_characteristic", m.euler},
+            {"genus", m.genus >= 0 ? nlohmann::json(m.genus) : nlohmann::json(nullptr)},
+            {"area", m.area},
+            {"total_angle_deficit", m.total_angle_deficit},
+            {"two_pi_chi", m.two_pi_chi},
+            {"interior_vertices", m.interior_vertices},
+            {"gaussian_curvature", {{"min", m.curvature_min}, {"mean", m.curvature_mean}, {"max", m.curvature_max}}}};
+        std::printf("%s\n", j.dump(2).c_str());
+        return kExitOk;
+    }
+    const std::string name = std::filesystem::path(a.input).filename().string();
+    std::printf("%s\n", name.c_str());
+    std::printf("  vertices    %llu (%llu stored, welded by position)\n", (unsigned long long)m.vertices,
+                (unsigned long long)m.input_vertices);
+    std::printf("  edges       %llu\n", (unsigned long long)m.edges);
+    std::printf("  faces       %llu triangles", (unsigned long long)m.faces);
+    if (m.degenerate_faces) std::printf(" (%llu degenerate left out)", (unsigned long long)m.degenerate_faces);
+    std::printf("\n  boundary    %llu loops, %llu edges\n", (unsigned long long)m.boundary_loops,
+                (unsigned long long)m.boundary_edges);
+    std::printf("  non-manifold %llu edges, %llu vertices: %s\n", (unsigned long long)m.nonmanifold_edges,
+                (unsigned long long)m.nonmanifold_vertices,
+                !m.manifold ? "not a manifold" : m.oriented ? "a manifold, consistently oriented"
+                                                            : "a manifold, not consistently oriented");
+    std::printf("  components  %llu\n", (unsigned long long)m.components);
+    std::printf("  Euler characteristic  V - E + F = %lld\n", (long long)m.euler);
+    if (m.genus >= 0)
+        std::printf("  genus       %lld (chi = 2c - 2g - b)\n", (long long)m.genus);
+    else
+        std::printf("  genus       not defined (%s)\n", m.manifold ? "not orientable as stored" : "not a manifold");
+    std::printf("  angle deficit  total %.9g, 2 pi chi %.9g\n", m.total_angle_deficit, m.two_pi_chi);
+    if (m.interior_vertices)
+        std::printf("  Gaussian curvature  min %.6g, mean %.6g, max %.6g (%llu interior vertices)\n", m.curvature_min,
+                    m.curvature_mean, m.curvature_max, (unsigned long long)m.interior_vertices);
+    std::printf("  area        %.9g\n", m.area);
+    return kExitOk;
+}
+
+} // namespace lantern::cli
