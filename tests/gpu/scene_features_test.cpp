@@ -46,3 +46,21 @@ TEST_CASE("scene features: every material type, texture kind and light a scene h
     CHECK(f.spheres == (flat.sphere_count > 0));
     CHECK(f.integrator == gpu::kAnyIntegrator);
 }
+
+TEST_CASE("scene features: a specialised kernel renders what the generic kernel renders, bit for bit", "[gpu][features]") {
+    // The glass Cornell box (diffuse, glass, quad emitters) and the materials showcase (most
+    // material types and textures): what specialising leaves out must never change a pixel.
+    for (const char* file : {"scenes/cornell-box-glass.json", "scenes/materials-showcase.json"}) {
+        INFO(file);
+        Scene scene = load_scene_file(test::source_path(file));
+        scene.film.width = scene.film.height = 24;
+        const RenderOutput specialised = test::render(Backend::gpu, scene, 2);
+        gpu::set_generic_kernels(true);
+        const RenderOutput generic = test::render(Backend::gpu, scene, 2);
+        gpu::set_generic_kernels(false);
+        REQUIRE(specialised.beauty.rgb.size() == generic.beauty.rgb.size());
+        CHECK(specialised.beauty.rgb == generic.beauty.rgb);
+        REQUIRE(specialised.film.has_value());
+        CHECK(specialised.film->sums == generic.film->sums);
+    }
+}
