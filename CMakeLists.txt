@@ -19,6 +19,7 @@ find_package(TinyGLTF REQUIRED)
 # OBJ models (engine/scene/mesh_file.cpp): the header-only tinyobjloader
 find_path(TINYOBJLOADER_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
+find_package(Qhull REQUIRED) # convex hulls for `lantern mesh-info` (engine/geometry/mesh_analysis.h)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 

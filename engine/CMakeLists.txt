@@ -46,7 +46,7 @@ lantern_module(radiosity DEPS lantern_render)
 lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity)
 lantern_module(cpu DEPS lantern_bvh lantern_render lantern_film lantern_io embree TBB::tbb lantern_radiosity)
 # The notes' discrete geometry of meshes (`lantern mesh-info`).
-lantern_module(geometry DEPS lantern_scene)
+lantern_module(geometry DEPS lantern_scene Qhull::qhull_r)
 # SDF trees: code generation for the GPU path tracer, the evaluator for the Embree reference.
 lantern_module(sdf DEPS lantern_scene)
 target_link_libraries(lantern_gpu PUBLIC lantern_sdf)

@@ -10,6 +10,9 @@
 // Boundary vertices' deficits are π − Σα (the boundary's turning angle), so that the total
 // is 2πχ for surfaces with boundary too; the Gaussian curvature is reported for interior
 // vertices only: AD(v) / (A(v) / 3), A(v) the area of the triangles around v.
+// The convex hull (its area and volume beside the mesh's) is qhull's (libqhull-dev in
+// Debian: Barber, Dobkin and Huhdanpaa's Quickhull), a library the notes' computational
+// geometry chapter would have us write and Debian keeps well.
 #pragma once
 
 #include "scene/scene.h"
@@ -44,6 +47,13 @@ struct MeshAnalysis {
     double two_pi_chi = 0.0;
     uint64_t interior_vertices = 0;
     double curvature_min = 0.0, curvature_mean = 0.0, curvature_max = 0.0; // interior vertices
+    // The volume the surface encloses: for a closed (no boundary), oriented manifold only
+    // (|Σ a · (b × c)| / 6 over its triangles); -1 otherwise.
+    double volume = -1.0;
+    // The convex hull of the vertices; hull_error says why there is none (coplanar points).
+    bool has_hull = false;
+    double hull_area = 0.0, hull_volume = 0.0;
+    std::string hull_error;
 };
 
 // One triangle list (indices three per triangle into positions).

@@ -98,6 +98,10 @@ TEST_CASE("mesh analysis: the notes' cube and tetrahedron (V - E + F = 2, defici
     CHECK(c.two_pi_chi == Approx(4.0 * M_PI).epsilon(1e-15));
     // Each corner has three right angles, so a deficit of π/2, whichever way the diagonals go.
     CHECK(c.area == Approx(6.0).epsilon(1e-12));
+    CHECK(c.volume == Approx(1.0).epsilon(1e-12));
+    REQUIRE(c.has_hull); // the cube is its own hull
+    CHECK(c.hull_area == Approx(6.0).epsilon(1e-9));
+    CHECK(c.hull_volume == Approx(1.0).epsilon(1e-9));
     Mesh t;
     t.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
     t.indices = {0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2};
@@ -128,6 +132,14 @@ TEST_CASE("mesh analysis: a torus has chi 0 and genus 1, a sphere curvature 1/r^
     CHECK(s.total_angle_deficit == Approx(4.0 * M_PI).epsilon(1e-9));
     CHECK(s.curvature_mean == Approx(0.25).epsilon(0.01)); // 1 / r²
     CHECK(s.area == Approx(4.0 * M_PI * 4.0).epsilon(0.01));
+    // Convex: its hull is itself; the torus's hull holds more than the torus.
+    CHECK(s.volume == Approx(4.0 / 3.0 * M_PI * 8.0).epsilon(0.01));
+    CHECK(s.hull_volume == Approx(s.volume).epsilon(1e-6));
+    CHECK(t.hull_volume > 1.5 * t.volume);
+    // Pappus: 2π²Rr², which a fine torus's inscribed polygons approach from below.
+    const MeshAnalysis fine = analyse(torus(192, 96));
+    CHECK(fine.volume < 2.0 * M_PI * M_PI * 2.0 * 0.25);
+    CHECK(fine.volume == Approx(2.0 * M_PI * M_PI * 2.0 * 0.25).epsilon(1e-3));
 }
 
 TEST_CASE("mesh analysis: boundaries, components, welding", "[geometry]") {
@@ -142,6 +154,13 @@ TEST_CASE("mesh analysis: boundaries, components, welding", "[geometry]") {
     CHECK(q.interior_vertices == 0);
     // Descartes with the boundary's turning: π − π/2 at each corner, 2π = 2πχ.
     CHECK(q.total_angle_deficit == Approx(2.0 * M_PI).epsilon(1e-12));
+    CHECK(q.volume == -1.0); // open
+    CHECK_FALSE(q.has_hull);
+    CHECK(q.hull_error == "the vertices are coplanar");
+    Mesh triangle;
+    triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.indices = {0, 1, 2};
+    CHECK(analyse(triangle).hull_error == "fewer than four vertices");
     // Two cubes apart: two components, chi 4.
     Mesh two = cube();
     const Mesh other = cube(glm::vec3(3.0f, 0.0f, 0.0f));

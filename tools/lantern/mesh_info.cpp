@@ -21,7 +21,8 @@ void add_mesh_info_command(CLI::App& app, MeshInfoArgs& a) {
         "connected components, Euler characteristic V - E + F and genus, the total angle "
         "deficit beside 2 pi chi (Descartes' theorem; boundary vertices count pi minus their "
         "angles), and the Gaussian curvature of interior vertices (angle deficit over a third "
-        "of the area around them)");
+        "of the area around them), the enclosed volume, and the convex hull's area and volume "
+        "(qhull)");
     m->add_option("file", a.input, "A mesh file (.obj, .ply, .stl), a glTF model or a JSON scene")->required();
     m->add_flag("--json", a.json, "Print the figures as one JSON object instead");
 }
@@ -54,7 +55,10 @@ int run_mesh_info(const MeshInfoArgs& a) {
             {"total_angle_deficit", m.total_angle_deficit},
             {"two_pi_chi", m.two_pi_chi},
             {"interior_vertices", m.interior_vertices},
-            {"gaussian_curvature", {{"min", m.curvature_min}, {"mean", m.curvature_mean}, {"max", m.curvature_max}}}};
+            {"gaussian_curvature", {{"min", m.curvature_min}, {"mean", m.curvature_mean}, {"max", m.curvature_max}}},
+            {"volume", m.volume >= 0.0 ? nlohmann::json(m.volume) : nlohmann::json(nullptr)},
+            {"convex_hull", m.has_hull ? nlohmann::json{{"area", m.hull_area}, {"volume", m.hull_volume}}
+                                       : nlohmann::json{{"error", m.hull_error}}}};
         std::printf("%s\n", j.dump(2).c_str());
         return kExitOk;
     }
@@ -82,6 +86,14 @@ int run_mesh_info(const MeshInfoArgs& a) {
         std::printf("  Gaussian curvature  min %.6g, mean %.6g, max %.6g (%llu interior vertices)\n", m.curvature_min,
                     m.curvature_mean, m.curvature_max, (unsigned long long)m.interior_vertices);
     std::printf("  area        %.9g\n", m.area);
+    if (m.volume >= 0.0)
+        std::printf("  volume      %.9g\n", m.volume);
+    else
+        std::printf("  volume      not defined (the surface is not closed and oriented)\n");
+    if (m.has_hull)
+        std::printf("  convex hull area %.9g, volume %.9g\n", m.hull_area, m.hull_volume);
+    else
+        std::printf("  convex hull none: %s\n", m.hull_error.c_str());
     return kExitOk;
 }
 
