@@ -45,7 +45,7 @@ class ShapeReader {
             add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2},
                         {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}});
         } else if (t == "mesh") {
-            shape.expect_keys({"type", "name", "material", "transform", "instances", "file", "normals"});
+            shape.expect_keys({"type", "name", "material", "transform", "instances", "file"});
             read_mesh(shape);
         } else {
             type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
@@ -164,10 +164,6 @@ class ShapeReader {
         auto transform = shape.find("transform");
         if (transform) m = read_transform(*transform);
         const std::optional<std::vector<glm::mat4>> instances = read_instances(shape);
-        MeshNormals normals = MeshNormals::angle;
-        if (auto f = shape.find("normals"))
-            if (!parse_mesh_normals(f->as_string(), normals))
-                f->fail("expected \"angle\", \"area\" or \"faces\" but found '" + f->as_string() + "'");
 
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
@@ -184,11 +180,10 @@ class ShapeReader {
 
         std::string key = fs::weakly_canonical(resolved, ec).string();
         if (ec) key = resolved_str;
-        if (normals != MeshNormals::angle) key += normals == MeshNormals::area ? "#area" : "#faces";
         auto it = models_.find(key);
         if (it == models_.end()) {
             try {
-                it = models_.emplace(key, import_model(resolved_str, nullptr, normals)).first;
+                it = models_.emplace(key, import_model(resolved_str)).first;
             } catch (const InputError& e) {
                 // Keep both places: where the scene refers to the model, and what is wrong in it.
                 file.fail(std::string("cannot import model: ") + e.what());
