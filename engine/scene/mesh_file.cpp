@@ -42,7 +42,7 @@ bool finite(const glm::vec3& v) {
 class MtlReader : public tinyobj::MaterialReader {
   public:
     MtlReader(const std::string& obj_path, std::set<std::string>& with_kd)
-        : obj_path_(obj_path), dir_(fs::path(obj_path).parent_path()), with_kd_(with_kd) {}
+        : dir_(fs::path(obj_path).parent_path()), with_kd_(with_kd) {}
 
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string* err) override {
@@ -78,7 +78,6 @@ class MtlReader : public tinyobj::MaterialReader {
     }
 
   private:
-    std::string obj_path_;
     fs::path dir_;
     std::set<std::string>& with_kd_;
 };
@@ -268,8 +267,7 @@ class MeshImporter {
 
     // A polygon mesh checked (indices, finiteness), its faces triangulated, and its normals
     // made unit, as a TriangleMesh of the content.
-    void add_mesh(PolygonMesh& src, const std::string& where_given, uint32_t material) {
-        const std::string where = where_given.empty() ? "" : where_given;
+    void add_mesh(PolygonMesh& src, const std::string& where, uint32_t material) {
         const size_t index = mesh_count_++;
         TriangleMesh mesh;
         mesh.name = prefix_ + "/" + (src.name.empty() ? "mesh" + std::to_string(index) : src.name);
