@@ -58,7 +58,7 @@ lantern_test(cpu lantern_test_render lantern_experiments)
 lantern_test(radiosity lantern_radiosity lantern_test_render)
 lantern_test(cli lantern_scene lantern_io)
 lantern_test(sdf lantern_sdf lantern_test_render)
-lantern_test(geometry lantern_geometry)
+lantern_test(geometry lantern_geometry lantern_render lantern_sdf)
 # Lantern against Mitsuba 3 references (tests/reference/): Welch's t-test needs Student's t
 # distribution, from GSL (libgsl-dev) rather than a hand-written incomplete beta function.
 find_package(GSL REQUIRED)

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "sdf/marcher.h"
+#include "shared/data/sdf_hit.h"
 #include "shared/math/intersect.h"
 #include "shared/math/noise.h"
 #include "shared/math/rng.h"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace lantern::cpu {
 
@@ -23,7 +25,8 @@ using namespace shader;
 const unsigned kTriangleGeometry = 0;
 const unsigned kSphereGeometry = 1;
 const unsigned kSdfGeometry = 2;
-const unsigned kInstanceGeometry = 3; // instance k is geometry kInstanceGeometry + k
+const unsigned kCsgGeometry = 3;
+const unsigned kInstanceGeometry = 4; // instance k is geometry kInstanceGeometry + k
 
 struct SphereGeometry {
     const shader::GpuPrimitive* spheres; // the FlatScene's sphere primitives
@@ -85,31 +88,57 @@ struct SdfGeometry {
     const FlatScene* flat;
 };
 
-void sdf_bounds(const RTCBoundsFunctionArguments* args) {
-    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+// CSG shapes: user geometry whose box is the shape's and whose test is the interval walk
+// of shared/integrators/csg.h over the flattened scene's node records.
+struct CsgGeometry {
+    const shader::GpuPrimitive* prims; // the FlatScene's PRIM_CSG primitives
+    const shader::GpuTriangleShading* shading;
+#include "shared/integrators/csg.h"
+};
+
+// SDF objects and CSG shapes: p0, p1 of their primitives are their boxes.
+template <class Geometry>
+void box_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* g = static_cast<const Geometry*>(args->geometryUserPtr);
     const shader::GpuPrimitive& p = g->prims[args->primID];
     *args->bounds_o = RTCBounds{p.p0.x, p.p0.y, p.p0.z, 0.0f, p.p1.x, p.p1.y, p.p1.z, 0.0f};
 }
 
-bool sdf_hit(const SdfGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i, float& t,
-             float& u, float& v) {
-    glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-    glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+glm::vec3 ray_origin(RTCRayN* ray, unsigned n, unsigned i) {
+    return glm::vec3(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+}
+glm::vec3 ray_direction(RTCRayN* ray, unsigned n, unsigned i) {
+    return glm::vec3(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+}
+
+bool user_hit(CsgGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i, float& t,
+              float& u, float& v) {
+    return g->csg_intersect_primitive(g->prims[prim], ray_origin(ray, n, i),
+                                      ray_direction(ray, n, i), RTCRayN_tfar(ray, n, i), t, u,
+                                      v) &&
+           t >= RTCRayN_tnear(ray, n, i);
+}
+
+bool user_hit(SdfGeometry* g, unsigned prim, RTCRayN* ray, unsigned n, unsigned i, float& t,
+              float& u, float& v) {
     sdf::Marcher m{g->flat->sdf_objects.data(), uint32_t(g->flat->sdf_objects.size())};
-    bool hit = m.sdf_intersect_primitive(g->prims[prim], o, d, RTCRayN_tfar(ray, n, i), t, u, v) &&
+    bool hit = m.sdf_intersect_primitive(g->prims[prim], ray_origin(ray, n, i),
+                                         ray_direction(ray, n, i), RTCRayN_tfar(ray, n, i), t, u,
+                                         v) &&
                t >= RTCRayN_tnear(ray, n, i);
     sdf_steps_counter() += m.sdf_steps_taken;
     return hit;
 }
 
-void sdf_intersect(const RTCIntersectFunctionNArguments* args) {
-    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+template <class Geometry>
+void user_intersect(const RTCIntersectFunctionNArguments* args) {
+    auto* g = static_cast<Geometry*>(args->geometryUserPtr);
     RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         float t, u, v;
-        if (!sdf_hit(g, args->primID, ray, args->N, i, t, u, v)) continue;
+        if (!user_hit(g, args->primID, ray, args->N, i, t, u, v)) continue;
         RTCRayN_tfar(ray, args->N, i) = t;
         RTCHitN_u(hit, args->N, i) = u;
         RTCHitN_v(hit, args->N, i) = v;
@@ -122,13 +151,15 @@ void sdf_intersect(const RTCIntersectFunctionNArguments* args) {
 // Set by EmbreeScene::occluded_surfaces for the query it makes on this thread.
 thread_local bool skip_sdf_objects = false;
 
-void sdf_occluded(const RTCOccludedFunctionNArguments* args) {
-    if (skip_sdf_objects) return;
-    const auto* g = static_cast<const SdfGeometry*>(args->geometryUserPtr);
+// (EmbreeScene::occluded_surfaces skips SDF objects, not CSG shapes: they are surfaces.)
+template <class Geometry>
+void user_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (skip_sdf_objects && std::is_same_v<Geometry, SdfGeometry>) return;
+    auto* g = static_cast<Geometry*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         float t, u, v;
-        if (sdf_hit(g, args->primID, args->ray, args->N, i, t, u, v))
+        if (user_hit(g, args->primID, args->ray, args->N, i, t, u, v))
             RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
     }
 }
@@ -160,12 +191,14 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
 }
 
 // Global id of hit (geometry, primitive, instance): triangles, then spheres, then SDF
-// objects; a triangle of an instance's mesh (its scene's only geometry) by its mesh's range.
+// objects, then CSG shapes; a triangle of an instance's mesh (its scene's only geometry) by its mesh's range.
 uint32_t global_id(const FlatScene& flat, unsigned geom, unsigned prim, unsigned inst) {
     if (inst != RTC_INVALID_GEOMETRY_ID)
         return flat.prototypes[flat.instances[inst - kInstanceGeometry].prototype].first + prim;
     if (geom == kTriangleGeometry) return prim;
     if (geom == kSphereGeometry) return flat.triangle_count + prim;
+    if (geom == kCsgGeometry)
+        return flat.triangle_count + flat.sphere_count + uint32_t(flat.sdf_objects.size()) + prim;
     return flat.triangle_count + flat.sphere_count + prim;
 }
 
@@ -235,8 +268,15 @@ EmbreeScene::EmbreeScene(const FlatScene& flat) : flat_(flat) {
         uint32_t first = flat.triangle_count + flat.sphere_count;
         auto* user = new SdfGeometry{flat.primitives.data() + first, &flat};
         sdf_user_ = user;
-        attach_user(user, unsigned(flat.sdf_objects.size()), sdf_bounds, sdf_intersect,
-                    sdf_occluded, kSdfGeometry);
+        attach_user(user, unsigned(flat.sdf_objects.size()), box_bounds<SdfGeometry>,
+                    user_intersect<SdfGeometry>, user_occluded<SdfGeometry>, kSdfGeometry);
+    }
+    if (flat.csg_count > 0) {
+        uint32_t first = flat.triangle_count + flat.sphere_count + uint32_t(flat.sdf_objects.size());
+        auto* user = new CsgGeometry{flat.primitives.data() + first, flat.shading.data()};
+        csg_user_ = user;
+        attach_user(user, flat.csg_count, box_bounds<CsgGeometry>, user_intersect<CsgGeometry>,
+                    user_occluded<CsgGeometry>, kCsgGeometry);
     }
     rtcCommitScene(scene_);
     RTCError error = rtcGetDeviceError(device_);
@@ -294,6 +334,7 @@ void EmbreeScene::release() {
     if (device_) rtcReleaseDevice(device_);
     delete static_cast<SphereGeometry*>(sphere_user_);
     delete static_cast<SdfGeometry*>(sdf_user_);
+    delete static_cast<CsgGeometry*>(csg_user_);
     for (void* user : alpha_users_)
         delete static_cast<AlphaGeometry*>(user);
     alpha_users_.clear();
@@ -302,6 +343,7 @@ void EmbreeScene::release() {
     scene_ = nullptr;
     device_ = nullptr;
     sphere_user_ = nullptr;
+    csg_user_ = nullptr;
     sdf_user_ = nullptr;
 }
 

@@ -54,6 +54,7 @@ class EmbreeScene {
     RTCScene scene_ = nullptr;
     void* sphere_user_ = nullptr; // the spheres' user-geometry data
     void* sdf_user_ = nullptr;    // the SDF objects' user-geometry data
+    void* csg_user_ = nullptr;    // the CSG shapes' user-geometry data
     std::vector<void*> alpha_users_; // the alpha test's data, per triangle geometry
     void* surface_ = nullptr;        // the shared surface code over the scene (instances)
     std::vector<void*> mesh_scenes_; // an RTCScene per instanced mesh

@@ -17,7 +17,7 @@ namespace lantern::gpu {
 RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, BvhLayout layout) : ctx_(ctx) {
     FlatScene flat = flatten_scene(scene);
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, layout);
-    triangles_only_ = flat.sphere_count == 0;
+    triangles_only_ = flat.sphere_count == 0 && flat.csg_count == 0;
     make_pipeline();
 }
 
@@ -25,7 +25,7 @@ RayTracer::RayTracer(vk::Context& ctx, const Scene& scene, const FlatScene& flat
                      BvhLayout layout)
     : ctx_(ctx) {
     buffers_ = std::make_unique<SceneBuffers>(ctx, scene, flat, bvh, layout);
-    triangles_only_ = flat.sphere_count == 0;
+    triangles_only_ = flat.sphere_count == 0 && flat.csg_count == 0;
     make_pipeline();
 }
 

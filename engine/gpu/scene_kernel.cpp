@@ -17,6 +17,7 @@ SceneFeatures scene_features(const FlatScene& flat, uint32_t integrator) {
     f.alpha_tested = flat.alpha_tested;
     f.instanced = !flat.instances.empty();
     f.layered_materials = flat.layered_materials;
+    f.csg = flat.csg_count > 0;
     f.material_types = 0;
     for (const shader::GpuMaterial& m : flat.materials)
         f.material_types |= 1u << (shader::floatBitsToUint(m.base_color.w) & 31u);
@@ -43,6 +44,7 @@ std::string scene_features_glsl(const SceneFeatures& f) {
            "#define SCENE_ALPHA_TESTED " + flag(f.alpha_tested) + "\n"
            "#define SCENE_INSTANCED " + flag(f.instanced) + "\n"
            "#define SCENE_LAYERED_MATERIALS " + flag(f.layered_materials) + "\n"
+           "#define SCENE_CSG " + flag(f.csg) + "\n"
            "#define SCENE_MATERIAL_TYPES " + mask(f.material_types) + "\n"
            "#define SCENE_TEXTURE_KINDS " + mask(f.texture_kinds) + "\n"
            "#define SCENE_SPHERES " + flag(f.spheres) + "\n"

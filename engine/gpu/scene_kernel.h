@@ -34,6 +34,7 @@ struct SceneFeatures {
     bool alpha_tested = false;
     bool instanced = false;
     bool layered_materials = false;
+    bool csg = false; // some CSG shape: the traversals trace them (shared/integrators/csg.h)
     uint32_t material_types = 0xffffffffu; // bit 1 << MATERIAL_*
     uint32_t texture_kinds = 0xffffffffu;  // bit 1 << TEXTURE_*
     bool spheres = true;
@@ -42,7 +43,8 @@ struct SceneFeatures {
     uint32_t integrator = 255; // an INTEGRATOR_*, or 255 for any
     bool operator==(const SceneFeatures& o) const {
         return alpha_tested == o.alpha_tested && instanced == o.instanced &&
-               layered_materials == o.layered_materials && material_types == o.material_types &&
+               layered_materials == o.layered_materials && csg == o.csg &&
+               material_types == o.material_types &&
                texture_kinds == o.texture_kinds && spheres == o.spheres &&
                punctual_lights == o.punctual_lights && environment_map == o.environment_map &&
                integrator == o.integrator;

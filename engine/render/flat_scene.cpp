@@ -284,8 +284,8 @@ FlatScene flatten_scene(const Scene& scene) {
             flat.instances.push_back(FlatInstance{prototype_of[instance.mesh], instance.transform});
     // The extras go after every primitive's record, whose count is known now.
     const uint64_t primitive_total = uint64_t(world_triangles) + scene.spheres.size() +
-                                     scene.sdf_objects.size() + flat.instances.size() +
-                                     prototype_triangles;
+                                     scene.sdf_objects.size() + scene.csg_shapes.size() +
+                                     flat.instances.size() + prototype_triangles;
     // Placed triangles carry their instance's global id + 1 above PRIM_INSTANCE_SHIFT.
     if (!flat.instances.empty() && primitive_total >= (uint64_t(1) << (32 - shader::PRIM_INSTANCE_SHIFT)))
         throw std::length_error("too many primitives in a scene with instances");
@@ -320,6 +320,32 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
+    // CSG shapes: a box each; their trees' node records go among the extras
+    // (shared/integrators/csg.h).
+    for (const CsgShape& csg : scene.csg_shapes) {
+        const uint64_t first = primitive_total + extras.size();
+        // (CSG_BITS keeps the words normal floats below 0x7f800000.)
+        if (first + csg.program.size() >= 0x3f800000u)
+            throw std::length_error("too many shading records for the CSG shapes");
+        GpuPrimitive p;
+        p.p0 = glm::vec4(csg.bounds_min, uint_bits(shader::PRIM_CSG));
+        p.p1 = glm::vec4(csg.bounds_max, uint_bits(csg.material));
+        p.p2 = glm::vec4(uint_bits(uint32_t(first) | shader::CSG_BITS),
+                         uint_bits(uint32_t(csg.program.size()) | shader::CSG_BITS), 0.0f,
+                         uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+        flat.shading.push_back(shader::GpuTriangleShading{});
+        for (const CsgNode& node : csg.program) {
+            if (node.material > shader::CSG_MAX_MATERIAL)
+                throw std::length_error("a CSG solid's material index is beyond 2^21");
+            shader::GpuTriangleShading r = affine_rows(glm::dmat4(node.world_to_local), 0.0f);
+            r.uv = glm::vec4(node.params,
+                             uint_bits(node.kind | (node.material << shader::CSG_MATERIAL_SHIFT) |
+                                       shader::CSG_BITS));
+            extras.push_back(r);
+        }
+    }
+    flat.csg_count = uint32_t(scene.csg_shapes.size());
 
     // Instances: a box in the world each; their records hold world-to-object, with the index
     // of an extra record that holds object-to-world (shared/integrators/instance.h).

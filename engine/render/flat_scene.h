@@ -1,6 +1,7 @@
 // The Scene IR flattened into the arrays both backends trace and shade: one primitive list
 // (all world-space triangles in mesh order, then all spheres, then one box per SDF object,
-// whose trees are kept beside it, then one PRIM_INSTANCE per mesh instance, then the
+// whose trees are kept beside it, then one box per CSG shape, whose trees are node records
+// among the shading extras, then one PRIM_INSTANCE per mesh instance, then the
 // triangles of the instanced meshes in their own space, mesh after mesh; a primitive's index
 // here is its global id), the materials, the emitters for next-event estimation and the point lights, in the
 // GPU's struct layouts (shaders/shared/data/scene_data.h).
@@ -39,9 +40,10 @@ struct FlatScene {
     uint32_t env_cdf_width = 0, env_cdf_height = 0;
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
+    uint32_t csg_count = 0; // PRIM_CSG primitives, after the SDF objects' boxes
     bool alpha_tested = false; // some primitive has PRIM_ALPHA_TESTED
     bool layered_materials = false; // some metal_rough material has layers (Material::has_layers)
-    uint32_t instance_first = 0; // global id of the first PRIM_INSTANCE (after the SDF boxes)
+    uint32_t instance_first = 0; // global id of the first PRIM_INSTANCE (after the CSG boxes)
     std::vector<FlatInstance> instances;
     std::vector<FlatPrototype> prototypes;
     // The primitives a one-level BVH holds: all but the instanced meshes' triangles.

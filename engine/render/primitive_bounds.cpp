@@ -6,6 +6,7 @@ Aabb primitive_bounds(const shader::GpuPrimitive& p) {
     Aabb box;
     switch (shader::prim_kind(p)) {
     case shader::PRIM_SDF: // p0, p1: its box
+    case shader::PRIM_CSG:
         box.grow(glm::vec3(p.p0));
         box.grow(glm::vec3(p.p1));
         break;

@@ -1,4 +1,5 @@
 #include "scene/json_scene.h"
+#include "scene/json_csg.h"
 
 #include "core/error.h"
 #include "scene/file.h"
@@ -17,7 +18,7 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* shape_types = "sphere, quad, triangle, mesh";
+constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg";
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -47,6 +48,9 @@ class ShapeReader {
         } else if (t == "mesh") {
             shape.expect_keys({"type", "name", "material", "transform", "instances", "file"});
             read_mesh(shape);
+        } else if (t == "csg") {
+            shape.expect_keys({"type", "name", "material", "transform", "root"});
+            read_csg(shape, [this](const JsonField& f) { return material(f); }, scene_);
         } else {
             type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
         }

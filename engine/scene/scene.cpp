@@ -1,4 +1,5 @@
 #include "scene/scene.h"
+#include "shared/data/scene_data.h"
 
 #include "core/error.h"
 
@@ -67,6 +68,9 @@ bool Scene::has_emitters() const {
     for (const Sphere& sphere : spheres) {
         if (emits(sphere.material)) return true;
     }
+    for (const CsgShape& csg : csg_shapes)
+        for (const CsgNode& node : csg.program)
+            if (node.kind < 8 && emits(node.material)) return true; // its solids
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

@@ -203,6 +203,24 @@ struct Sphere {
     uint32_t material = 0;
 };
 
+// A CSG shape (scene files' "csg" shapes, docs/csg.md): its tree in postfix order, solids
+// and operations, traced by ray intervals (shaders/shared/integrators/csg.h). `kind` is a
+// shader::CSG_* value; a solid's `params` are those csg.h reads for its kind, in the space
+// that `world_to_local` maps the world into; operations use neither.
+struct CsgNode {
+    uint32_t kind = 0;
+    glm::vec3 params{0.0f};
+    glm::mat4 world_to_local{1.0f};
+    uint32_t material = 0;
+};
+
+struct CsgShape {
+    std::string name;
+    std::vector<CsgNode> program;
+    uint32_t material = 0; // the shape's own (a solid that names none uses it)
+    glm::vec3 bounds_min{0.0f}, bounds_max{0.0f}; // world box of the tree's solid set
+};
+
 // Triangles in world space (transforms are applied on load), or, for a mesh that
 // `instanced` marks, in its own space, drawn only where Scene::instances place it.
 // `triangle_materials` is either empty (every triangle uses `material`) or holds one index
@@ -328,6 +346,7 @@ struct Scene {
     std::vector<MeshInstance> instances;
     std::vector<PointLight> point_lights;
     std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
+    std::vector<CsgShape> csg_shapes;   // scene files' "csg" shapes (docs/csg.md)
     SdfRenderSettings sdf_render;
 
     // Triangles drawn: those of the world-space meshes, and each instanced mesh's once per

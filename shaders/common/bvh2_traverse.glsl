@@ -18,6 +18,10 @@ bool bvh2_test_primitive(uint i, vec3 origin, vec3 dir, float t_max, bool any_hi
 #else
     bool hit = intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
 #endif
+#if SCENE_CSG
+    if (prim_kind(primitives[i]) == PRIM_CSG)
+        hit = csg_intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
+#endif
 #if SCENE_ALPHA_TESTED
     if (hit && prim_alpha_tested(primitives[i])) hit = alpha_passes(primitives[i], u, v, dir);
 #endif

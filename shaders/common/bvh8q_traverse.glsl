@@ -204,6 +204,9 @@ INLINE bool bvh8q_primitive(GpuPrimitive p, Bvh8qShear shear, vec3 origin, vec3 
     if (prim_kind(p) == PRIM_SDF)
         return !sdf_skip_objects && sdf_intersect_primitive(p, origin, dir, t_max, t, u, v);
 #endif
+#if SCENE_CSG
+    if (prim_kind(p) == PRIM_CSG) return csg_intersect_primitive(p, origin, dir, t_max, t, u, v);
+#endif
     if (prim_kind(p) != PRIM_TRIANGLE) return false; // SDF objects without their functions
 #endif
     return bvh8q_triangle_hit(p, shear, origin, dir, t_max, t, u, v);

@@ -4,6 +4,7 @@
 // traversals march SDF objects with shared/integrators/sphere_trace.h.
 // The scene's features (shaders/generated/scene_features.glsl: none in the shipped file)
 // decide what the traversal tests: with alpha-tested triangles, their alpha (texture_eval.h);
+// with CSG shapes, their trees (shared/integrators/csg.h);
 // with instances, the BVHs of their meshes below the scene's (shared/integrators/instance.h).
 #include "shared/data/bvh_node.h"
 #include "generated/sdf_scene.glsl"
@@ -11,9 +12,14 @@
 #if SCENE_ALPHA_TESTED || SCENE_INSTANCED
 #include "shared/integrators/texture_eval.h"
 #endif
-#if SDF_OBJECT_COUNT > 0
+#if SDF_OBJECT_COUNT > 0 || SCENE_CSG
 #include "shared/data/sdf_hit.h"
+#endif
+#if SDF_OBJECT_COUNT > 0
 #include "shared/integrators/sphere_trace.h"
+#endif
+#if SCENE_CSG
+#include "shared/integrators/csg.h"
 #endif
 #if BVH_LAYOUT == BVH_LAYOUT_BVH8Q
 #include "common/bvh8q_traverse.glsl"

@@ -7,6 +7,8 @@
 // walk two levels (shared/integrators/instance.h).
 // SCENE_LAYERED_MATERIALS: some metal_rough material has a clearcoat or a sheen
 // (shared/math/bsdf.h).
+// SCENE_CSG: the scene has CSG shapes, so the traversals trace their trees by ray intervals
+// (shared/integrators/csg.h).
 // The rest (shared/data/scene_features.h) are on here, for every scene: a bit per material
 // type (1 << MATERIAL_*) and texture kind (1 << TEXTURE_*), spheres, punctual lights, an
 // environment map, and SCENE_INTEGRATOR, one INTEGRATOR_* or 255 for any.
@@ -15,6 +17,7 @@
 #define SCENE_ALPHA_TESTED 0
 #define SCENE_INSTANCED 0
 #define SCENE_LAYERED_MATERIALS 0
+#define SCENE_CSG 0
 #define SCENE_MATERIAL_TYPES 0xffffffffu
 #define SCENE_TEXTURE_KINDS 0xffffffffu
 #define SCENE_SPHERES 1

@@ -199,4 +199,8 @@ TEST_CASE("registry: integrators refuse scenes they cannot render, naming the re
     PreparedScene sdf_prepared(sdf, Backend::embree);
     CHECK_THROWS_WITH(make_integrator("radiosity", sdf_prepared),
                       Catch::Contains("does not render SDF objects"));
+    const Scene csg = load_scene_file(test::source_path("scenes/geometry/csg-part.json"));
+    PreparedScene csg_prepared(csg, Backend::embree);
+    CHECK_THROWS_WITH(make_integrator("radiosity", csg_prepared),
+                      Catch::Contains("does not render CSG shapes"));
 }

@@ -1,5 +1,6 @@
 #include "bench.h"
 #include "bench_ao.h"
+#include "bench_csg.h"
 #include "bench_photon.h"
 #include "bench_radiosity.h"
 #include "bench_sdf.h"
@@ -108,6 +109,9 @@ const std::vector<BenchSection>& bench_sections() {
         {"sdf", "SDF demo scenes: ms per frame GPU vs Embree, mean sphere-tracing steps per "
                 "camera ray",
          bench_sdf},
+        {"csg", "CSG demo: ms per frame GPU vs Embree, and against the same trees sphere traced "
+                "as SDF objects (time and image difference)",
+         bench_csg},
     };
     return table;
 }

@@ -11,6 +11,31 @@ const uint PRIM_TRIANGLE = 0u;
 const uint PRIM_SPHERE = 1u;
 const uint PRIM_SDF = 2u; // an SDF object (engine/sdf), marched by shared/integrators/sphere_trace.h
 const uint PRIM_INSTANCE = 3u; // an instance of a mesh (shared/integrators/instance.h)
+const uint PRIM_CSG = 4u; // a CSG shape, traced by ray intervals (shared/integrators/csg.h)
+
+// CSG node kinds (shared/integrators/csg.h): solids, then the operations.
+const uint CSG_SPHERE = 0u;          // radius x
+const uint CSG_BOX = 1u;             // half sizes xyz
+const uint CSG_CAPPED_CYLINDER = 2u; // radius x, half height y, along y
+const uint CSG_CYLINDER = 3u;        // radius x, infinite along y
+const uint CSG_CONE = 4u;            // base radius x, height y: apex at 0, base at y = -height
+const uint CSG_TORUS = 5u;           // ring radius x, tube radius y, in the xz plane
+const uint CSG_UNION = 8u;
+const uint CSG_INTERSECTION = 9u;
+const uint CSG_DIFFERENCE = 10u;
+const uint CSG_KIND_MASK = 255u;
+const uint CSG_MATERIAL_SHIFT = 8u;
+const uint CSG_MAX_MATERIAL = 2097151u; // 21 bits
+// Set in every uint that a CSG shape keeps among floats (its node words, its primitive's
+// record index and count), so that the bits always form a normal float: a denormal one
+// (a small uint's bits) can be flushed to zero by whatever float code moves it, and the GPU
+// and Embree (which runs with denormals flushed) did so in different places.
+const uint CSG_BITS = 0x40000000u;
+const uint CSG_MAX_SOLIDS = 16u; // per shape (the ray's inside bits, and its ends on the stack)
+const uint CSG_MAX_NODES = 31u;  // 2 CSG_MAX_SOLIDS - 1: binary operations over the solids
+const uint CSG_MAX_ENDS = 64u;   // 4 per solid (a torus has two intervals)
+const uint CSG_BISECTIONS = 26u; // halvings per torus root (its chord over 2^26)
+const float CSG_FAR = 3.0e38f;   // no end: beyond every ray
 
 // A triangle whose material is alpha-tested (glTF alphaMode MASK or BLEND) has this bit set
 // beside its kind in p0.w: the traversals test its alpha (alpha_passes in
@@ -22,6 +47,8 @@ const uint PRIM_INSTANCE_SHIFT = 5u;
 
 // 48 bytes. Triangle: p0..p2 are its vertices. Sphere: p0 = centre, p1.x = radius. SDF
 // object: p0, p1 = its world box, p2.x = object index bits (p1.w: the object's material).
+// CSG shape: p0, p1 = its world box, p2.x, p2.y = its first node record in the shading
+// array and their count (uint bits; shared/integrators/csg.h), p1.w: the shape's material.
 // Instance: p1.xyz, p2.xyz = its world box, p0.x = the root node of its mesh's BVH in the
 // layout's nodes (uint bits; set by the layout), p0.y = its mesh's index among the instanced
 // meshes (bits), p1.w = 0; its shading record holds its transforms (instance.h).
@@ -232,6 +259,11 @@ INLINE bool prim_alpha_tested(GpuPrimitive p) {
 }
 INLINE uint prim_material(GpuPrimitive p) { return floatBitsToUint(p.p1.w); }
 INLINE uint prim_global_id(GpuPrimitive p) { return floatBitsToUint(p.p2.w); }
+// SDF objects and CSG shapes: their hits carry the normal and the material in (u, v)
+// (shared/data/sdf_hit.h), and they have no parametrisation of their own.
+INLINE bool prim_hit_carries_surface(GpuPrimitive p) {
+    return prim_kind(p) == PRIM_SDF || prim_kind(p) == PRIM_CSG;
+}
 
 SHARED_END
 #endif

@@ -43,7 +43,7 @@ INLINE ShadingPoint shading_point_filtered(GpuPrimitive prim, SurfacePoint s, ve
     surface_attributes(prim, id, s.position, s.normal, s.bary.x, s.bary.y, ns, uvs.uvs, color);
     uvs.footprint = texcoord_footprint(prim, id, s.position, s.normal, dir, cone_width);
     // An SDF hit names its node's material in v (shared/data/sdf_hit.h).
-    uint material = prim_kind(prim) == PRIM_SDF ? uint(s.bary.y) : prim_material(prim);
+    uint material = prim_hit_carries_surface(prim) ? uint(s.bary.y) : prim_material(prim);
     GpuMaterial raw = materials[material];
     ShadingPoint sp;
     sp.position = s.position;

@@ -233,11 +233,11 @@ INLINE void triangle_texcoords(uint global_id, float u, float v, OUT(vec4) uvs, 
     }
 }
 
-// The centre of a sphere's or an SDF object's spherical texture coordinates: the sphere's
-// centre, the centre of the object's box (an SDF has no parametrisation of its own; a
+// The centre of a sphere's, an SDF object's or a CSG shape's spherical texture coordinates:
+// the sphere's centre, the centre of the object's box (an SDF has no parametrisation of its own; a
 // sphere centred in its box gets exactly the analytic sphere's coordinates).
 INLINE vec3 spherical_centre(GpuPrimitive prim) {
-    return prim_kind(prim) == PRIM_SDF ? 0.5f * (vec3(prim.p0) + vec3(prim.p1)) : vec3(prim.p0);
+    return prim_hit_carries_surface(prim) ? 0.5f * (vec3(prim.p0) + vec3(prim.p1)) : vec3(prim.p0);
 }
 
 // The shading normal, texture coordinates (xy: TEXCOORD_0, zw: TEXCOORD_1) and vertex
@@ -249,7 +249,7 @@ INLINE void surface_attributes(GpuPrimitive prim, uint global_id, vec3 position,
                                float u, float v, OUT(vec3) shading_normal, OUT(vec4) uvs,
                                OUT(vec4) color) {
     shading_normal = geo_normal;
-    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+    if (prim_kind(prim) == PRIM_SPHERE || prim_hit_carries_surface(prim)) {
         vec3 d = position - spherical_centre(prim);
         float len = length(d);
         vec2 uv = sphere_uv(len > 0.0f ? d / len : geo_normal);
@@ -280,7 +280,7 @@ INLINE vec2 texcoord_footprint(GpuPrimitive prim, uint global_id, vec3 p, vec3 g
                                vec3 dir, float width) {
     if (!(width > 0.0f)) return vec2(0.0f);
     float along = width / max(abs(dot(dir, geo_normal)), 1e-3f);
-    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+    if (prim_kind(prim) == PRIM_SPHERE || prim_hit_carries_surface(prim)) {
         float r = length(p - spherical_centre(prim));
         float s = r > 0.0f ? along / (sqrt(4.0f * PI) * r) : 0.0f;
         return vec2(s, s);
@@ -313,7 +313,7 @@ INLINE bool surface_derivatives(GpuPrimitive prim, uint global_id, uint set, vec
                                 OUT(vec3) dpdu, OUT(vec3) dpdv) {
     dpdu = vec3(0.0f);
     dpdv = vec3(0.0f);
-    if (prim_kind(prim) == PRIM_SPHERE || prim_kind(prim) == PRIM_SDF) {
+    if (prim_kind(prim) == PRIM_SPHERE || prim_hit_carries_surface(prim)) {
         vec3 d = p - spherical_centre(prim);
         // u grows with the angle atan2(d.x, -d.z) about +Y; v grows from +Y downwards.
         dpdu = vec3(-d.z, 0.0f, d.x);

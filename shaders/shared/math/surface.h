@@ -11,8 +11,9 @@ SHARED_BEGIN
 struct SurfacePoint {
     vec3 position;
     vec3 normal; // geometric, unit; for triangles the winding normal, for spheres outward
-    vec2 bary;   // triangles: barycentric weights of vertices 1 and 2; SDF objects: the
-                 // hit's (u, v), which carry its normal and material (shared/data/sdf_hit.h)
+    vec2 bary;   // triangles: barycentric weights of vertices 1 and 2; SDF objects and CSG
+                 // shapes: the hit's (u, v), which carry its normal and material
+                 // (shared/data/sdf_hit.h)
 };
 
 INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t, float u,
@@ -25,7 +26,7 @@ INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t
         // Re-project onto the sphere: more precise than the ray's point for offsetting.
         s.position = center + radius * s.normal;
         s.bary = vec2(0.0f);
-    } else if (prim_kind(p) == PRIM_SDF) {
+    } else if (prim_hit_carries_surface(p)) {
         s.position = origin + t * dir;
         s.normal = sdf_decode_normal(u);
         s.bary = vec2(u, v);
@@ -40,10 +41,10 @@ INLINE SurfacePoint surface_point(GpuPrimitive p, vec3 origin, vec3 dir, float t
     return s;
 }
 
-// SDF objects and instances (whose triangles are placed as emitters of their own) have no
-// area here: they are never emitters for next-event estimation.
+// SDF objects, CSG shapes and instances (whose triangles are placed as emitters of their
+// own) have no area here: they are never emitters for next-event estimation.
 INLINE float primitive_area(GpuPrimitive p) {
-    if (prim_kind(p) == PRIM_SDF || prim_kind(p) == PRIM_INSTANCE) return 0.0f;
+    if (prim_hit_carries_surface(p) || prim_kind(p) == PRIM_INSTANCE) return 0.0f;
     if (prim_kind(p) == PRIM_SPHERE) return 4.0f * PI * p.p1.x * p.p1.x;
     return 0.5f * length(cross(vec3(p.p1) - vec3(p.p0), vec3(p.p2) - vec3(p.p0)));
 }
