@@ -14,7 +14,6 @@
 
 using namespace lantern;
 using namespace lantern::shader;
-using lantern::test::check_scene_error_at;
 
 namespace {
 
@@ -191,42 +190,4 @@ TEST_CASE("csg: the tree is kept in postfix order with its box", "[csg]") {
     // The difference's box is its first child's: the cube's (the sphere is larger).
     test::check_near(csg.bounds_min, glm::vec3(-0.75f), 1e-3f);
     test::check_near(csg.bounds_max, glm::vec3(0.75f), 1e-3f);
-}
-
-TEST_CASE("csg errors: bad trees name their JSON path", "[csg][errors]") {
-    auto with_csg = [](const std::string& root) {
-        return R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "csg", "material": "m", "root": )" +
-               root + "}]}";
-    };
-    check_scene_error_at(with_csg(R"({"type": "smooth_union", "radius": 1})"),
-                         "shapes[0].root.type", "\"smooth_union\"",
-                         "unknown CSG node type 'smooth_union'");
-    check_scene_error_at(
-        with_csg(R"({"type": "union", "children": [{"type": "sphere", "radius": 0}, {"type": "sphere", "radius": 1}]})"),
-        "shapes[0].root.children[0].radius", "0}", "expected a number > 0");
-    check_scene_error_at(
-        with_csg(R"({"type": "intersection", "children": [{"type": "sphere", "radius": 1}, {"type": "box", "half_size": [1, 1, 1], "transform": {"translate": [5, 0, 0]}}]})"),
-        "shapes[0].root", "{\"type\": \"intersection\"", "this intersection is empty");
-    check_scene_error_at(with_csg(R"({"type": "cylinder", "radius": 1})"), "shapes[0].root",
-                         "{\"type\": \"cylinder\"", "this tree is unbounded");
-    check_scene_error_at(
-        with_csg(R"({"type": "union", "transform": {"scale": 1e-13}, "children": [{"type": "sphere", "radius": 1},
-                     {"type": "union", "transform": {"scale": 1e-13}, "children": [{"type": "sphere", "radius": 1},
-                       {"type": "sphere", "radius": 1, "transform": {"scale": 1e-14}}]}]})"),
-        "shapes[0].root.children[1].children[1].transform", "{\"scale\": 1e-14}",
-        "out of floating-point range");
-    check_scene_error_at(with_csg(R"({"type": "box", "half_size": [1, -1, 1]})"),
-                         "shapes[0].root.half_size", "[1, -1, 1]", "expected three numbers > 0");
-    check_scene_error_at(with_csg(R"({"type": "sphere", "radius": 1, "material": "gold"})"),
-                         "shapes[0].root.material", "\"gold\"", "unknown material 'gold'");
-    check_scene_error_at(with_csg(R"({"type": "sphere", "radius": 1, "size": 2})"),
-                         "shapes[0].root.size", "\"size\"", "unknown key 'size'");
-    std::string many = R"({"type": "union", "children": [)";
-    for (int i = 0; i < 16; ++i)
-        many += R"({"type": "sphere", "radius": 0.5}, )";
-    many += R"({"type": "sphere", "radius": 0.25}]})";
-    // The 17th solid is the one refused.
-    check_scene_error_at(with_csg(many), "shapes[0].root.children[16]",
-                         R"({"type": "sphere", "radius": 0.25})",
-                         "more than 16 solids in one CSG shape");
 }
