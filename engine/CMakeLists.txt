@@ -45,11 +45,11 @@ lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glsla
 lantern_module(radiosity DEPS lantern_render)
 lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity)
 lantern_module(cpu DEPS lantern_bvh lantern_render lantern_film lantern_io embree TBB::tbb lantern_radiosity)
-# The notes' discrete geometry of meshes (`lantern mesh-info`).
+# The notes' discrete geometry of meshes (`lantern mesh-info`, the curvature view).
 lantern_module(geometry DEPS lantern_scene Qhull::qhull_r)
 # SDF trees: code generation for the GPU path tracer, the evaluator for the Embree reference.
 lantern_module(sdf DEPS lantern_scene)
 target_link_libraries(lantern_gpu PUBLIC lantern_sdf)
 target_link_libraries(lantern_cpu PUBLIC lantern_sdf)
 # Integrators as engine objects: one interface, one registry, one prepared scene per backend.
-lantern_module(integrator DEPS lantern_gpu lantern_cpu)
+lantern_module(integrator DEPS lantern_gpu lantern_cpu lantern_geometry)

@@ -96,7 +96,8 @@ double corner_angle(const glm::dvec3& v, const glm::dvec3& p, const glm::dvec3& 
 
 } // namespace
 
-MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
+MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
+                          std::vector<double>* vertex_curvature) {
     MeshAnalysis r;
     r.input_vertices = positions.size();
     // Weld by exact position; then keep the faces whose three corners differ.
@@ -222,11 +223,13 @@ MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::ve
     }
     bool first_curvature = true;
     double curvature_sum = 0.0;
+    std::vector<double> curvature(vertex_curvature ? n : 0, std::nan(""));
     for (uint32_t v = 0; v < n; ++v) {
         const double deficit = (on_boundary[v] ? M_PI : 2.0 * M_PI) - angle_sum[v];
         r.total_angle_deficit += deficit;
         if (on_boundary[v] || !(area_around[v] > 0.0)) continue;
         const double k = deficit / (area_around[v] / 3.0);
+        if (vertex_curvature) curvature[v] = k;
         ++r.interior_vertices;
         curvature_sum += k;
         r.curvature_min = first_curvature ? k : std::min(r.curvature_min, k);
@@ -234,13 +237,18 @@ MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::ve
         first_curvature = false;
     }
     if (r.interior_vertices > 0) r.curvature_mean = curvature_sum / double(r.interior_vertices);
+    if (vertex_curvature) {
+        vertex_curvature->assign(positions.size(), std::nan(""));
+        for (size_t i = 0; i < positions.size(); ++i)
+            if (dense[weld_of[i]] != UINT32_MAX) (*vertex_curvature)[i] = curvature[dense[weld_of[i]]];
+    }
     if (r.oriented && r.boundary_edges == 0) {
         double six_volume = 0.0;
         for (size_t f = 0; f < face_count; ++f)
             six_volume += glm::dot(p[faces[3 * f]], glm::cross(p[faces[3 * f + 1]], p[faces[3 * f + 2]]));
         r.volume = std::abs(six_volume) / 6.0;
     }
-    convex_hull(p, r);
+    if (!vertex_curvature) convex_hull(p, r);
     return r;
 }
 

@@ -56,8 +56,11 @@ struct MeshAnalysis {
     std::string hull_error;
 };
 
-// One triangle list (indices three per triangle into positions).
-MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices);
+// One triangle list (indices three per triangle into positions). With vertex_curvature, also
+// the Gaussian curvature of every input vertex (its welded vertex's; NaN at boundary and
+// unused vertices, and where the faces around it have no area), and no convex hull.
+MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
+                          std::vector<double>* vertex_curvature = nullptr);
 
 // Every mesh of a scene, in the world (instanced meshes once per placement), welded together.
 MeshAnalysis analyse_scene_meshes(const Scene& scene);

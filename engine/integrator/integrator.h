@@ -100,7 +100,9 @@ void check_scene_integrator(const Scene& scene);
 
 // What the scene's integrator needs changed before the scene is prepared: radiosity cuts its
 // patches from world-space triangles, so its instances become world-space copies
-// (expand_instances; InputError beyond the memory budget). The others take scenes as they are.
+// (expand_instances; InputError beyond the memory budget), and the curvature view is the
+// Whitted integrator over a scene it recolours (make_curvature_view, integrator/curvature.h).
+// The others take scenes as they are.
 void adapt_scene_to_integrator(Scene& scene);
 
 // The integrator `name` over `scene`, on the scene's backend. InputError for an unknown

@@ -2,6 +2,7 @@
 // factory that makes it over a prepared scene. Adding an integrator is one line here, its own
 // file in this folder (a factory over its two backend twins) and its tests.
 #include "core/error.h"
+#include "integrator/curvature.h"
 #include "integrator/twin.h"
 #include "scene/transform.h"
 
@@ -46,6 +47,11 @@ const std::vector<Entry>& table() {
                        "steps as a heat ramp (black none, yellow 64 or more); the mean is the "
                        "'steps' layer", true},
          make_sdf_steps},
+        {{"curvature", "the notes' discrete Gaussian curvature of meshes (angle deficit over a "
+                       "third of the area around each vertex) in false colour: blue negative, "
+                       "white 0, red positive, full at the 95th percentile of |K|; grey for "
+                       "boundaries and other shapes; shaded by the ambient occlusion", true},
+         make_curvature},
     };
     return entries;
 }
@@ -97,12 +103,15 @@ std::unique_ptr<Integrator> make_integrator(const std::string& name, const Prepa
 
 void adapt_scene_to_integrator(Scene& scene) {
     if (scene.integrator == "radiosity") expand_instances(scene);
+    if (scene.integrator == "curvature" && !(scene.curvature_view_scale > 0.0f))
+        make_curvature_view(scene);
 }
 
 RenderOutput render_scene(const Scene& scene, Backend backend, vk::Context* ctx,
                           const RenderOptions& options) {
     check_scene_integrator(scene);
-    if (scene.integrator == "radiosity" && !scene.instances.empty()) {
+    if ((scene.integrator == "radiosity" && !scene.instances.empty()) ||
+        (scene.integrator == "curvature" && !(scene.curvature_view_scale > 0.0f))) {
         Scene adapted = scene;
         adapt_scene_to_integrator(adapted);
         return render_scene(adapted, backend, ctx, options);

@@ -45,6 +45,7 @@ inline constexpr auto render_beauty = [](auto& twin, const RenderOptions& option
 std::unique_ptr<Integrator> make_path(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_whitted(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_sdf_steps(const PreparedScene& scene);
+std::unique_ptr<Integrator> make_curvature(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_radiosity(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_ao(const PreparedScene& scene);
 std::unique_ptr<Integrator> make_ssao(const PreparedScene& scene);

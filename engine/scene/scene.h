@@ -348,6 +348,9 @@ struct Scene {
     std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
     std::vector<CsgShape> csg_shapes;   // scene files' "csg" shapes (docs/csg.md)
     SdfRenderSettings sdf_render;
+    // Set when adapt_scene_to_integrator has made the scene the curvature view
+    // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².
+    float curvature_view_scale = 0.0f;
 
     // Triangles drawn: those of the world-space meshes, and each instanced mesh's once per
     // instance.

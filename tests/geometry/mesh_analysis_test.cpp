@@ -212,3 +212,41 @@ TEST_CASE("mesh analysis: non-manifold edges and vertices, and a flipped face", 
     CHECK(analyse(degenerate).degenerate_faces == 1);
     CHECK(analyse(degenerate).faces == 12);
 }
+
+TEST_CASE("mesh analysis: each vertex's curvature approaches the torus's closed form", "[geometry]") {
+    // K = cos v / (r (R + r cos v)) at tube angle v (R = 2, r = 0.5); the angle deficit's
+    // error falls as the square of the edge length.
+    double worst[2] = {0.0, 0.0};
+    const uint32_t sizes[2][2] = {{48, 24}, {96, 48}};
+    for (int s = 0; s < 2; ++s) {
+        const uint32_t n = sizes[s][0], m = sizes[s][1];
+        const Mesh t = torus(n, m);
+        std::vector<double> k;
+        const MeshAnalysis a = analyse_mesh(t.positions, t.indices, &k);
+        REQUIRE(k.size() == t.positions.size());
+        CHECK_FALSE(a.has_hull); // not computed alongside the curvature
+        for (uint32_t i = 0; i < n; ++i)
+            for (uint32_t j = 0; j < m; ++j) {
+                const double v = 2.0 * M_PI * j / m;
+                const double exact = std::cos(v) / (0.5 * (2.0 + 0.5 * std::cos(v)));
+                // relative to the largest |K|, 1 / (r (R - r)) = 4/3
+                worst[s] = std::max(worst[s], std::abs(k[i * m + j] - exact) / (4.0 / 3.0));
+            }
+    }
+    INFO("worst error over max |K|: " << worst[0] << " (48 x 24), " << worst[1] << " (96 x 48)");
+    CHECK(worst[0] < 0.0045); // 0.0037 measured
+    CHECK(worst[1] < 0.0012); // 0.00097 measured
+    CHECK(worst[1] < 0.3 * worst[0]); // second order: halving the edges quarters it
+
+    // A boundary vertex has none.
+    const Mesh square = [] {
+        Mesh q;
+        q.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+        q.quad(0, 1, 2, 3);
+        return q;
+    }();
+    std::vector<double> flat;
+    analyse_mesh(square.positions, square.indices, &flat);
+    REQUIRE(flat.size() == 4);
+    for (double v : flat) CHECK(std::isnan(v));
+}

@@ -30,6 +30,7 @@ Scene scene_for(const std::string& integrator, uint32_t size) {
     s.integrator_place = SourcePlace{};
     if (integrator == "photon") s.photon.photons = 5000;
     if (integrator == "radiosity") s.radiosity.patch_size = 240.0f;
+    adapt_scene_to_integrator(s); // (the curvature view recolours the scene)
     return s;
 }
 
@@ -42,7 +43,7 @@ TEST_CASE("registry: the integrators --help lists, each named once") {
         CHECK(std::string(i.description).size() > 20);
     }
     CHECK(names == std::set<std::string>{"path", "whitted", "radiosity", "ao", "ssao", "photon",
-                                         "sdf-steps"});
+                                         "sdf-steps", "curvature"});
 }
 
 TEST_CASE("registry: every integrator renders a crop on both backends, and they agree") {

@@ -180,6 +180,11 @@ int run_render(const RenderArgs& a) {
     check_scene_integrator(scene);
     if (a.flatten_instances) expand_instances(scene);
     adapt_scene_to_integrator(scene);
+    if (scene.curvature_view_scale > 0.0f && !a.quiet)
+        std::fprintf(stderr,
+                     "lantern: curvature view: blue K <= %.4g, white K = 0, red K >= %.4g "
+                     "(per unit area; the 95th percentile of |K|)\n",
+                     -double(scene.curvature_view_scale), double(scene.curvature_view_scale));
     if (a.sums && !integrator_keeps_sums(scene.integrator))
         throw InputError("--sums: the " + scene.integrator +
                          " integrator adds its samples as floats and keeps no exact sums; "
