@@ -35,6 +35,16 @@ Scene load_photon_scene(const std::string& relative, uint32_t photons, uint32_t 
     return s;
 }
 
+Scene showcase_with_spheres_replaced(uint32_t size,
+                                     const std::function<void(Scene&, const Sphere&)>& replace) {
+    Scene scene = load_scene_file(source_path("scenes/materials-showcase.json"));
+    scene.film.width = scene.film.height = size;
+    const std::vector<Sphere> spheres = std::move(scene.spheres);
+    scene.spheres.clear();
+    for (const Sphere& s : spheres) replace(scene, s);
+    return scene;
+}
+
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {
     RenderOptions o;
     o.spp = spp;

@@ -9,6 +9,7 @@
 #include "scene/scene.h"
 #include "shared/data/scene_data.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ vk::Context* context_for(Backend backend);
 // A scene file of the source tree at size×size pixels with `photons` photons per pass,
 // rendered by the photon mapper.
 Scene load_photon_scene(const std::string& relative, uint32_t photons, uint32_t size);
+
+// scenes/materials-showcase.json at size×size pixels, with every analytic sphere removed
+// and handed to `replace`, which adds what stands in for it (an SDF object, a CSG shape).
+Scene showcase_with_spheres_replaced(uint32_t size,
+                                     const std::function<void(Scene&, const Sphere&)>& replace);
 
 // `scene` rendered by its integrator (scene.integrator) on `backend`: spp samples from
 // sample_offset, the whole frame.

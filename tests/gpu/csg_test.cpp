@@ -45,23 +45,22 @@ TEST_CASE("csg scenes: the GPU renders the demo as Embree does", "[csg]") {
 
 TEST_CASE("csg scenes: every material on CSG spheres, as on analytic ones", "[csg]") {
     // The materials showcase with each analytic sphere replaced by a CSG shape of one sphere.
-    Scene analytic = load_scene_file(test::source_path("scenes/materials-showcase.json"));
-    analytic.film.width = analytic.film.height = 32;
-    Scene scene = analytic;
-    for (const Sphere& s : scene.spheres) {
+    const Scene analytic = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
+        s.spheres.push_back(sp);
+    });
+    const Scene scene = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
         CsgShape csg;
         CsgNode n;
         n.kind = shader::CSG_SPHERE;
-        n.params.x = s.radius;
-        n.material = s.material;
-        n.world_to_local = glm::translate(glm::mat4(1.0f), -s.center);
+        n.params.x = sp.radius;
+        n.material = sp.material;
+        n.world_to_local = glm::translate(glm::mat4(1.0f), -sp.center);
         csg.program.push_back(n);
-        csg.material = s.material;
-        csg.bounds_min = s.center - glm::vec3(1.001f * s.radius);
-        csg.bounds_max = s.center + glm::vec3(1.001f * s.radius);
-        scene.csg_shapes.push_back(csg);
-    }
-    scene.spheres.clear();
+        csg.material = sp.material;
+        csg.bounds_min = sp.center - glm::vec3(1.001f * sp.radius);
+        csg.bounds_max = sp.center + glm::vec3(1.001f * sp.radius);
+        s.csg_shapes.push_back(csg);
+    });
     const uint32_t spp = 4;
     Image gpu = test::render_image(Backend::gpu, scene, spp);
     Image cpu = test::render_image(Backend::embree, scene, spp);

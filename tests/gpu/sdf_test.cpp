@@ -170,21 +170,20 @@ void check_like_analytic(const Scene& sdf, const Scene& analytic, uint32_t spp,
 
 TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sdf]") {
     // The materials showcase with each analytic sphere replaced by the same SDF sphere.
-    Scene analytic = load_scene_file(test::source_path("scenes/materials-showcase.json"));
-    analytic.film.width = analytic.film.height = 32;
-    Scene scene = analytic;
-    for (const Sphere& s : scene.spheres) {
+    const Scene analytic = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
+        s.spheres.push_back(sp);
+    });
+    const Scene scene = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
         SdfObject o;
         SdfNode n;
         n.kind = SdfKind::sphere;
-        n.a.x = s.radius;
-        n.material = s.material;
-        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), s.center));
+        n.a.x = sp.radius;
+        n.material = sp.material;
+        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), sp.center));
         o.nodes.push_back(n);
         sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
-        scene.sdf_objects.push_back(o);
-    }
-    scene.spheres.clear();
+        s.sdf_objects.push_back(o);
+    });
     check_like_analytic(scene, analytic, 4, 1e-2);
 }
 
