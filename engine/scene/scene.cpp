@@ -70,7 +70,7 @@ bool Scene::has_emitters() const {
     }
     for (const CsgShape& csg : csg_shapes)
         for (const CsgNode& node : csg.program)
-            if (node.kind < 8 && emits(node.material)) return true; // its solids
+            if (node.kind < shader::CSG_UNION && emits(node.material)) return true; // its solids
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

@@ -10,17 +10,20 @@ bool bvh2_test_primitive(uint i, vec3 origin, vec3 dir, float t_max, bool any_hi
                          out float u, out float v, out uint hit_index, out uint hit_instance) {
     hit_index = i;
     hit_instance = INVALID_ID;
-#if SDF_OBJECT_COUNT > 0
-    bool hit = prim_kind(primitives[i]) == PRIM_SDF
-                   ? !sdf_skip_objects &&
-                         sdf_intersect_primitive(primitives[i], origin, dir, t_max, t, u, v)
-                   : intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
-#else
-    bool hit = intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
-#endif
+    bool hit;
 #if SCENE_CSG
+    // (A CSG shape's record is no triangle: only its own test runs.)
     if (prim_kind(primitives[i]) == PRIM_CSG)
         hit = csg_intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
+    else
+#endif
+#if SDF_OBJECT_COUNT > 0
+        hit = prim_kind(primitives[i]) == PRIM_SDF
+                  ? !sdf_skip_objects &&
+                        sdf_intersect_primitive(primitives[i], origin, dir, t_max, t, u, v)
+                  : intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
+#else
+        hit = intersect_primitive(primitives[i], origin, dir, t_max, t, u, v);
 #endif
 #if SCENE_ALPHA_TESTED
     if (hit && prim_alpha_tested(primitives[i])) hit = alpha_passes(primitives[i], u, v, dir);
