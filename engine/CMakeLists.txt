@@ -43,10 +43,10 @@ add_custom_command(
 lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glslang::glslang
                glslang::SPIRV glslang::glslang-default-resource-limits)
 lantern_module(radiosity DEPS lantern_render)
-lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity)
+lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity lantern_geometry)
 lantern_module(cpu DEPS lantern_bvh lantern_render lantern_film lantern_io embree TBB::tbb lantern_radiosity)
 # The notes' discrete geometry of meshes (`lantern mesh-info`, the curvature view).
-lantern_module(geometry DEPS lantern_scene Qhull::qhull_r)
+lantern_module(geometry DEPS lantern_scene Qhull::qhull_r TBB::tbb)
 # SDF trees: code generation for the GPU path tracer, the evaluator for the Embree reference.
 lantern_module(sdf DEPS lantern_scene)
 target_link_libraries(lantern_gpu PUBLIC lantern_sdf)

@@ -60,13 +60,15 @@ class PreparedScene {
     PreparedScene& operator=(const PreparedScene&) = delete;
 
     Backend backend() const { return backend_; }
-    const Scene& scene() const { return scene_; }
+    // The scene rendered: the one given, or its copy with Bezier patches tessellated.
+    const Scene& scene() const { return *scene_; }
     // The backend's part; std::logic_error when asked for the other backend's.
     const gpu::PreparedScene& gpu() const;
     const cpu::PreparedScene& cpu() const;
 
   private:
-    const Scene& scene_;
+    std::unique_ptr<Scene> tessellated_; // when the scene had patches
+    const Scene* scene_;
     Backend backend_;
     std::unique_ptr<gpu::PreparedScene> gpu_;
     std::unique_ptr<cpu::PreparedScene> cpu_;
@@ -104,6 +106,18 @@ void check_scene_integrator(const Scene& scene);
 // Whitted integrator over a scene it recolours (make_curvature_view, integrator/curvature.h).
 // The others take scenes as they are.
 void adapt_scene_to_integrator(Scene& scene);
+
+// Every Bezier patch shape of `scene` tessellated by `backend` (the GPU's kernels, or the
+// same code in C++ for Embree) into a mesh appended to scene.meshes; scene.bezier_patches
+// is then empty. PreparedScene does this to a copy when it is given patches; callers that
+// adapt the scene first (the curvature view colours meshes) call it before
+// adapt_scene_to_integrator. InputError beyond the memory budget.
+struct TessellationReport {
+    size_t patches = 0;
+    uint64_t triangles = 0;
+    double milliseconds = 0.0; // wall time of the tessellation (plan, kernels, read-back)
+};
+TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* ctx);
 
 // The integrator `name` over `scene`, on the scene's backend. InputError for an unknown
 // name, or for a scene the integrator cannot render (SDF objects in radiosity, none in

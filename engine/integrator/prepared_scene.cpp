@@ -21,13 +21,18 @@ const std::vector<Backend>& all_backends() {
 }
 
 PreparedScene::PreparedScene(const Scene& scene, Backend backend, vk::Context* ctx)
-    : scene_(scene), backend_(backend) {
-    if (backend == Backend::gpu) {
-        if (!ctx) throw std::logic_error("a GPU prepared scene needs a Vulkan context");
-        gpu_ = std::make_unique<gpu::PreparedScene>(*ctx, scene);
-    } else {
-        cpu_ = std::make_unique<cpu::PreparedScene>(scene);
+    : scene_(&scene), backend_(backend) {
+    if (backend == Backend::gpu && !ctx)
+        throw std::logic_error("a GPU prepared scene needs a Vulkan context");
+    if (!scene.bezier_patches.empty()) {
+        tessellated_ = std::make_unique<Scene>(scene);
+        tessellate_scene(*tessellated_, backend, ctx);
+        scene_ = tessellated_.get();
     }
+    if (backend == Backend::gpu)
+        gpu_ = std::make_unique<gpu::PreparedScene>(*ctx, *scene_);
+    else
+        cpu_ = std::make_unique<cpu::PreparedScene>(*scene_);
 }
 
 PreparedScene::~PreparedScene() = default;

@@ -110,6 +110,11 @@ void adapt_scene_to_integrator(Scene& scene) {
 RenderOutput render_scene(const Scene& scene, Backend backend, vk::Context* ctx,
                           const RenderOptions& options) {
     check_scene_integrator(scene);
+    if (!scene.bezier_patches.empty()) { // before the curvature view, which colours meshes
+        Scene tessellated = scene;
+        tessellate_scene(tessellated, backend, ctx);
+        return render_scene(tessellated, backend, ctx, options);
+    }
     if ((scene.integrator == "radiosity" && !scene.instances.empty()) ||
         (scene.integrator == "curvature" && !(scene.curvature_view_scale > 0.0f))) {
         Scene adapted = scene;

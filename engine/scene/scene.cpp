@@ -71,6 +71,8 @@ bool Scene::has_emitters() const {
     for (const CsgShape& csg : csg_shapes)
         for (const CsgNode& node : csg.program)
             if (node.kind < shader::CSG_UNION && emits(node.material)) return true; // its solids
+    for (const BezierPatchSet& patches : bezier_patches)
+        if (patches.patch_count() > 0 && emits(patches.material)) return true;
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

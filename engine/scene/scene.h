@@ -221,6 +221,33 @@ struct CsgShape {
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f}; // world box of the tree's solid set
 };
 
+// How a patch shape is cut into triangles (scene files' "tessellation", docs/patches.md):
+// adaptively, by the notes' flatness test (a Bezier curve is flat when its inner control
+// points lie within the tolerance of its chord) to a tolerance in pixels at the patch's
+// distance from the camera or in world units; or into a fixed number of segments per
+// patch edge.
+enum class TessellationMode : uint32_t { pixels, world, segments };
+struct Tessellation {
+    TessellationMode mode = TessellationMode::pixels;
+    float tolerance = 0.5f;       // pixels or world units (the adaptive modes)
+    uint32_t segments = 8;        // the segments mode's count per edge
+    uint32_t max_segments = 64;   // adaptive modes: the most segments along a patch's side
+};
+constexpr uint32_t kMaxTessellationSegments = 1024;
+
+// Bicubic Bezier patches (scene files' "bezier_patch" shapes): 16 world-space control
+// points per patch, control_points[16 p + 4 j + i] = P_ij of patch p (i along u). Each
+// backend tessellates them when the scene is prepared (tessellate_scene in
+// engine/integrator/integrator.h): the GPU by kernels/bezier_tessellate.comp, Embree's by
+// the same code in C++.
+struct BezierPatchSet {
+    std::string name;
+    std::vector<glm::vec3> control_points;
+    uint32_t material = 0;
+    Tessellation tessellation;
+    size_t patch_count() const { return control_points.size() / 16; }
+};
+
 // Triangles in world space (transforms are applied on load), or, for a mesh that
 // `instanced` marks, in its own space, drawn only where Scene::instances place it.
 // `triangle_materials` is either empty (every triangle uses `material`) or holds one index
@@ -347,6 +374,9 @@ struct Scene {
     std::vector<PointLight> point_lights;
     std::vector<SdfObject> sdf_objects; // scene files' "sdf" (docs/sdf.md)
     std::vector<CsgShape> csg_shapes;   // scene files' "csg" shapes (docs/csg.md)
+    // Patch shapes not yet tessellated (docs/patches.md): tessellate_scene turns each into a
+    // mesh; the backends draw only triangles.
+    std::vector<BezierPatchSet> bezier_patches;
     SdfRenderSettings sdf_render;
     // Set when adapt_scene_to_integrator has made the scene the curvature view
     // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².

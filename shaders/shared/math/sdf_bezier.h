@@ -5,15 +5,11 @@
 // stops where a sub-curve's control polygon is flat, measuring its chord.
 #ifndef LANTERN_SHARED_SDF_BEZIER_H
 #define LANTERN_SHARED_SDF_BEZIER_H
+#include "shared/math/bezier.h"
 #include "shared/math/constants.h"
 #include "shared/math/sdf_primitives.h"
 
 SHARED_BEGIN
-
-INLINE vec3 bezier_point(vec3 p0, vec3 p1, vec3 p2, vec3 p3, float t) {
-    float s = 1.0f - t;
-    return (s * s * s) * p0 + (3.0f * s * s * t) * p1 + (3.0f * s * t * t) * p2 + (t * t * t) * p3;
-}
 
 INLINE float sdf_bezier_iterative(vec3 p, vec3 p0, vec3 p1, vec3 p2, vec3 p3, float radius,
                                   uint segments) {
