@@ -1,5 +1,6 @@
 #include "scene/json_scene.h"
 #include "scene/json_csg.h"
+#include "scene/json_patches.h"
 
 #include "core/error.h"
 #include "scene/file.h"
@@ -18,7 +19,7 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg";
+constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch";
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -51,6 +52,11 @@ class ShapeReader {
         } else if (t == "csg") {
             shape.expect_keys({"type", "name", "material", "transform", "root"});
             read_csg(shape, [this](const JsonField& f) { return material(f); }, scene_);
+        } else if (t == "bezier_patch") {
+            shape.expect_keys({"type", "name", "material", "transform", "patches", "file",
+                               "tessellation"});
+            read_bezier_patch(shape, [this](const JsonField& f) { return material(f); },
+                              base_dir_, scene_);
         } else {
             type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
         }

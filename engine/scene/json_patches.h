@@ -1,0 +1,13 @@
+// The scene file's "bezier_patch" shapes (docs/patches.md), read by json_shapes.cpp.
+#pragma once
+
+#include "scene/json_csg.h"
+
+namespace lantern::scene_json {
+
+// Appends the shape at `shape` ({"type": "bezier_patch", ...}) to scene.bezier_patches;
+// a "file" is resolved against `base_dir`.
+void read_bezier_patch(const JsonField& shape, const MaterialLookup& material,
+                       const std::string& base_dir, Scene& scene);
+
+} // namespace lantern::scene_json
