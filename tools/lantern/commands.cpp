@@ -179,12 +179,6 @@ int run_render(const RenderArgs& a) {
     apply_overrides(a, scene);
     check_scene_integrator(scene);
     if (a.flatten_instances) expand_instances(scene);
-    adapt_scene_to_integrator(scene);
-    if (scene.curvature_view_scale > 0.0f && !a.quiet)
-        std::fprintf(stderr,
-                     "lantern: curvature view: blue K <= %.4g, white K = 0, red K >= %.4g "
-                     "(per unit area; the 95th percentile of |K|)\n",
-                     -double(scene.curvature_view_scale), double(scene.curvature_view_scale));
     if (a.sums && !integrator_keeps_sums(scene.integrator))
         throw InputError("--sums: the " + scene.integrator +
                          " integrator adds its samples as floats and keeps no exact sums; "
@@ -215,6 +209,21 @@ int run_render(const RenderArgs& a) {
         device_name = ctx->info().name;
         options.dispatch_budget = gpu::dispatch_budget_for(*ctx);
     }
+    // Patches become meshes on the backend that renders them, before the integrator adapts
+    // the scene (the curvature view colours meshes).
+    if (!scene.bezier_patches.empty()) {
+        const TessellationReport t = tessellate_scene(scene, backend, ctx.get());
+        if (!a.quiet)
+            std::fprintf(stderr, "lantern: tessellated %zu patches into %llu triangles (%s) in %.0f ms\n",
+                         t.patches, (unsigned long long)t.triangles, backend_name(backend),
+                         t.milliseconds);
+    }
+    adapt_scene_to_integrator(scene);
+    if (scene.curvature_view_scale > 0.0f && !a.quiet)
+        std::fprintf(stderr,
+                     "lantern: curvature view: blue K <= %.4g, white K = 0, red K >= %.4g "
+                     "(per unit area; the 95th percentile of |K|)\n",
+                     -double(scene.curvature_view_scale), double(scene.curvature_view_scale));
     ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, time_limit);
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
     install_sigint_handler();
