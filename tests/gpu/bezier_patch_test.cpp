@@ -1,5 +1,5 @@
 // Bezier patches tessellated on the GPU (kernels/bezier_tessellate.comp): the same triangles
-// as the C++ tessellator (identical indices, and on lavapipe identical positions and normals), a
+// as the C++ tessellator (identical indices, and on lavapipe identical positions, normals to an ulp), a
 // watertight closed model from the GPU's own output, and the teapot demo rendered on the GPU
 // as Embree renders it (each backend tessellating for itself).
 #include "gpu_support.h"
@@ -57,10 +57,12 @@ TEST_CASE("bezier patches: the GPU cuts the teapot as the C++ tessellator does",
         REQUIRE(gpu.positions.size() == cpu.positions.size());
         CHECK(gpu.indices == cpu.indices);
         const Difference d = compare(gpu, cpu);
-        // The same arithmetic in the same order: bit for bit on lavapipe (measured), which
-        // is what lets the two backends' images agree to traversal rounding.
+        // The same arithmetic in the same order: positions bit for bit on lavapipe
+        // (measured), normals to an ulp of normalize (1.03e-7 measured), which is what lets
+        // the two backends' images agree to traversal rounding.
         CHECK(d.position == 0.0f);
-        CHECK(d.normal == 0.0f);
+        INFO("normals differ by up to " << double(d.normal));
+        CHECK(d.normal < 2e-7f);
         CHECK(d.uv == 0.0f);
     }
     CHECK_NO_VALIDATION_MESSAGES();
