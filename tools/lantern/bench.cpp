@@ -1,6 +1,7 @@
 #include "bench.h"
 #include "bench_ao.h"
 #include "bench_csg.h"
+#include "bench_tessellation.h"
 #include "bench_photon.h"
 #include "bench_radiosity.h"
 #include "bench_sdf.h"
@@ -112,6 +113,9 @@ const std::vector<BenchSection>& bench_sections() {
         {"csg", "CSG demo: ms per frame GPU vs Embree, and against the same trees sphere traced "
                 "as SDF objects (time and image difference)",
          bench_csg},
+        {"tessellation", "the Bezier teapot cut into ~10^6 triangles: ms and Mtriangles/s, GPU "
+                         "kernels vs the same code in C++, and the demo's adaptive cut",
+         bench_tessellation},
     };
     return table;
 }

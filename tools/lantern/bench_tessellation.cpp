@@ -1,0 +1,89 @@
+#include "bench_tessellation.h"
+
+#include "geometry/bezier_tessellation.h"
+#include "gpu/bezier_tessellator.h"
+#include "scene/loader.h"
+
+#include <glm/geometric.hpp>
+
+#include <chrono>
+
+namespace lantern::cli {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Whether the GPU's mesh is the C++ one: the same triangles, vertices within float rounding.
+bool meshes_agree(BenchEnv& env, const std::string& label, const TriangleMesh& gpu,
+                  const TriangleMesh& cpu) {
+    if (gpu.indices != cpu.indices || gpu.positions.size() != cpu.positions.size()) {
+        env.report.fail("tessellation", label + ": the GPU's triangles differ from the C++ ones");
+        return false;
+    }
+    for (size_t i = 0; i < gpu.positions.size(); ++i)
+        if (glm::length(gpu.positions[i] - cpu.positions[i]) > 1e-5f ||
+            glm::length(gpu.normals[i] - cpu.normals[i]) > 1e-4f) {
+            env.report.fail("tessellation", label + ": GPU vertex " + std::to_string(i) +
+                                                " differs from the C++ one");
+            return false;
+        }
+    return true;
+}
+
+} // namespace
+
+void bench_tessellation(BenchEnv& env) {
+    const std::string path = std::string(LANTERN_SCENES_DIR) + "/geometry/teapot.json";
+    const Scene scene = load_scene_file(path);
+    BezierPatchSet fixed = scene.bezier_patches.at(0);
+    fixed.tessellation.mode = TessellationMode::segments;
+    fixed.tessellation.segments = env.options.quick ? 16 : 128;
+    const BezierPatchSet& adaptive = scene.bezier_patches.at(0);
+
+    for (const BezierPatchSet* set : {static_cast<const BezierPatchSet*>(&fixed), &adaptive}) {
+        const bool is_fixed = set == &fixed;
+        const TessellationPlan probe = plan_tessellation(*set, scene.camera, scene.film, path);
+        const std::string label =
+            std::string("teapot ") +
+            (is_fixed ? std::to_string(fixed.tessellation.segments) + " segments"
+                      : "adaptive 0.5 px") +
+            " (" + std::to_string(probe.triangle_count) + " triangles)";
+        const TriangleMesh cpu = tessellate_on_cpu(*set, probe);
+        const TriangleMesh gpu = gpu::tessellate_on_gpu(env.ctx, *set, probe);
+        if (!meshes_agree(env, label, gpu, cpu)) continue;
+
+        const Runs cpu_s = median_of_runs(env.options, [&] {
+            const auto start = std::chrono::steady_clock::now();
+            const TessellationPlan plan = plan_tessellation(*set, scene.camera, scene.film, path);
+            const TriangleMesh mesh = tessellate_on_cpu(*set, plan);
+            return seconds_since(start);
+        });
+        const Runs gpu_s = median_of_runs(env.options, [&] {
+            const auto start = std::chrono::steady_clock::now();
+            const TessellationPlan plan = plan_tessellation(*set, scene.camera, scene.film, path);
+            const TriangleMesh mesh = gpu::tessellate_on_gpu(env.ctx, *set, plan);
+            return seconds_since(start);
+        });
+        const Runs kernel_s = median_of_runs(env.options, [&] {
+            double ms = 0.0;
+            gpu::tessellate_on_gpu(env.ctx, *set, probe, &ms);
+            return ms * 1e-3;
+        });
+        const double mtri = double(probe.triangle_count) * 1e-6;
+        env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)",
+                        cpu_s.median * 1e3, "ms", cpu_s.spread});
+        env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)",
+                        gpu_s.median * 1e3, "ms", gpu_s.spread});
+        env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
+                        kernel_s.spread});
+        env.report.add({"tessellation", label, "Mtriangles/s", "c++", mtri / cpu_s.median,
+                        "Mtri/s", cpu_s.spread});
+        env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)",
+                        mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
+    }
+}
+
+} // namespace lantern::cli
