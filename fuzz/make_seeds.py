@@ -874,6 +874,28 @@ f 1/1 2/2 3/3
     return seeds
 
 
+def bpt_patch(points, degrees="3 3"):
+    return degrees + "\n" + "".join("%g %g %g\n" % tuple(p) for p in points)
+
+
+def bpt_seeds():
+    """Bezier patch files: one flat patch; two sharing an edge with a comment; a patch with
+    a collapsed edge (the teapot's lid top); a curved patch in scientific notation."""
+    flat = [(i, j, 0) for j in range(4) for i in range(4)]
+    bump = [(i, j, 1 if 0 < i < 3 and 0 < j < 3 else 0) for j in range(4) for i in range(4)]
+    moved = [(x + 3, y, z) for x, y, z in bump]
+    pole = [(0, 0, 2)] * 4 + [(i, j, 2 - j / 2.0) for j in range(1, 4) for i in range(4)]
+    curved = [(i * 1e-1, j * 1e-1, (i - 1.5) ** 2 * 1e-2) for j in range(4) for i in range(4)]
+    return {
+        "flat.bpt": ("1\n" + bpt_patch(flat)).encode(),
+        "pair.bpt": ("# two patches that share an edge\n2\n" + bpt_patch(bump) +
+                     bpt_patch(moved)).encode(),
+        "pole.bpt": ("1\n" + bpt_patch(pole)).encode(),
+        "curved.bpt": ("1\n" + "\n".join(
+            "3 3" if k == 0 else "%e %e %e" % curved[k - 1] for k in range(17)) + "\n").encode(),
+    }
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "corpus")
     exrs = exr_seeds()
@@ -885,7 +907,7 @@ def main():
     else:
         texture.update(jpegs)
     corpora = {"gltf": gltf_seeds(), "texture": texture, "exr": exrs, "sdf": sdf_seeds(),
-               "mesh": mesh_seeds()}
+               "mesh": mesh_seeds(), "bpt": bpt_seeds()}
     for target, seeds in corpora.items():
         for name, data in sorted(seeds.items()):
             write(os.path.join(out, target, name), data)

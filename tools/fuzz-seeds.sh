@@ -4,7 +4,8 @@
 # fuzz/make_seeds.py), fuzz/regressions/<target>/, and per target the inputs the repository
 # has anyway: scenes for scene_json, test models for gltf (tests/data/scenes/ and
 # tests/reference/gltf/), fuzz/seeds/texture/ for texture,
-# every EXR among the texture seeds and regressions for exr, and the SDF scenes for sdf.
+# every EXR among the texture seeds and regressions for exr, the SDF scenes for sdf, and
+# the Bezier patch files for bpt.
 # Usage: tools/fuzz-seeds.sh TARGET DIR   (run from anywhere; DIR is created)
 set -euo pipefail
 target=$1
@@ -20,4 +21,5 @@ case $target in
   texture) copy fuzz/seeds/texture ;;
   exr) copy fuzz/seeds/texture fuzz/regressions/texture -name '*.exr' ;;
   sdf) copy scenes/sdf tests/data/scenes -name '*.json' ;;
+  bpt) copy scenes tests/data/scenes -name '*.bpt' ;;
 esac

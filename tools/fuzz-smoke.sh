@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A short libFuzzer run of the scene parser, glTF import, the mesh-file readers (OBJ, PLY,
 # STL), image-texture decoding, the EXR inputs of merge/assemble/diff and SDF code
-# generation through glslang, part of CI (the
+# generation through glslang and the Bezier patch reader with its tessellation, part of CI (the
 # README's test command runs it before ctest).
 # Builds the fuzz targets with clang, AddressSanitizer and coverage instrumentation in their
 # own build directory, then fuzzes each for a few seconds from a seed corpus: the scenes
@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-20}
 # Their long runs are in fuzz/README.md, "Long runs".
-targets=(scene_json gltf mesh texture exr sdf)
+targets=(scene_json gltf mesh texture exr sdf bpt)
 tools/fuzz-build.sh "$build" fuzz-smoke "${targets[@]}"
 
 work=$(mktemp -d)
