@@ -12,7 +12,7 @@
 # BUILD_DIR/fuzz/ (a copy, say, so that builds in the meantime do not replace them).
 # Inputs are written under $TMPDIR, /dev/shm when TMPDIR is unset and /dev/shm exists.
 # Usage: tools/fuzz-long.sh [--merge] [--build DIR] [--runs N] [--no-build] SECONDS [TARGET...]
-#   TARGET: scene_json, gltf, mesh, texture, exr, sdf (default: all six); DIR defaults to build-fuzz.
+#   TARGET: scene_json, gltf, mesh, texture, exr, sdf, bpt (default: all seven); DIR defaults to build-fuzz.
 # Exits non-zero when a target crashes, leaks, hangs or runs out of memory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,11 +39,11 @@ fi
 seconds=$1
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scene_json gltf mesh texture exr sdf)
+[ ${#targets[@]} -eq 0 ] && targets=(scene_json gltf mesh texture exr sdf bpt)
 for target in "${targets[@]}"; do
   case $target in
-    scene_json | gltf | mesh | texture | exr | sdf) ;;
-    *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, mesh, texture, exr, sdf)" >&2; exit 2 ;;
+    scene_json | gltf | mesh | texture | exr | sdf | bpt) ;;
+    *) echo "fuzz-long: unknown target '$target' (scene_json, gltf, mesh, texture, exr, sdf, bpt)" >&2; exit 2 ;;
   esac
 done
 if [ $do_build -eq 1 ]; then
