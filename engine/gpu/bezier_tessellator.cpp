@@ -10,8 +10,22 @@
 
 namespace lantern::gpu {
 
+BezierTessellator::BezierTessellator(vk::Context& ctx)
+    : ctx_(ctx), pipeline_(std::make_unique<vk::ComputePipeline>(
+                     ctx, lantern_spv_bezier_tessellate, sizeof(lantern_spv_bezier_tessellate),
+                     TESS_BINDING_COUNT, sizeof(shader::TessParams), "bezier_tessellate")) {}
+
+BezierTessellator::~BezierTessellator() = default;
+
 TriangleMesh tessellate_on_gpu(vk::Context& ctx, const BezierPatchSet& set,
                                const TessellationPlan& plan, double* kernel_ms) {
+    return BezierTessellator(ctx).run(set, plan, kernel_ms);
+}
+
+TriangleMesh BezierTessellator::run(const BezierPatchSet& set, const TessellationPlan& plan,
+                                    double* kernel_ms) {
+    vk::Context& ctx = ctx_;
+    vk::ComputePipeline& pipeline = *pipeline_;
     if (kernel_ms) *kernel_ms = 0.0;
     if (plan.patches.empty()) return tessellated_mesh(set, {}, {});
     const VkDeviceSize vertex_bytes = plan.vertex_count * sizeof(shader::GpuTessVertex);
@@ -31,9 +45,6 @@ TriangleMesh tessellate_on_gpu(vk::Context& ctx, const BezierPatchSet& set,
     vk::Buffer vertices(ctx, vertex_bytes, "the tessellated vertices");
     vk::Buffer indices(ctx, index_bytes, "the tessellated indices");
 
-    vk::ComputePipeline pipeline(ctx, lantern_spv_bezier_tessellate,
-                                 sizeof(lantern_spv_bezier_tessellate), TESS_BINDING_COUNT,
-                                 sizeof(shader::TessParams), "bezier_tessellate");
     pipeline.bind({&patches, &control_buffer, &vertices, &indices});
     const uint64_t per_dispatch = uint64_t(vk::max_groups_per_dispatch(ctx)) * TESS_GROUP_SIZE;
     vk::GpuTimer timer(ctx);

@@ -24,7 +24,7 @@ PreparedScene::PreparedScene(const Scene& scene, Backend backend, vk::Context* c
     : scene_(&scene), backend_(backend) {
     if (backend == Backend::gpu && !ctx)
         throw std::logic_error("a GPU prepared scene needs a Vulkan context");
-    if (!scene.bezier_patches.empty()) {
+    if (has_surfaces_to_tessellate(scene)) {
         tessellated_ = std::make_unique<Scene>(scene);
         tessellate_scene(*tessellated_, backend, ctx);
         scene_ = tessellated_.get();

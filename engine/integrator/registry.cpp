@@ -110,7 +110,7 @@ void adapt_scene_to_integrator(Scene& scene) {
 RenderOutput render_scene(const Scene& scene, Backend backend, vk::Context* ctx,
                           const RenderOptions& options) {
     check_scene_integrator(scene);
-    if (!scene.bezier_patches.empty()) { // before the curvature view, which colours meshes
+    if (has_surfaces_to_tessellate(scene)) { // before the curvature view, which colours meshes
         Scene tessellated = scene;
         tessellate_scene(tessellated, backend, ctx);
         return render_scene(tessellated, backend, ctx, options);

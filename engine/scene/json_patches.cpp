@@ -1,14 +1,18 @@
-// A "bezier_patch" shape (docs/patches.md): bicubic Bezier patches given inline ("patches":
+// "bezier_patch" and "nurbs" shapes (docs/patches.md). A "bezier_patch" shape: bicubic Bezier patches given inline ("patches":
 // arrays of 16 control points) or by a .bpt file ("file"), placed by "transform" (applied
 // to the control points, which moves the surface exactly: a Bezier patch is affine
 // invariant), and cut into triangles when the scene is prepared, as "tessellation" says.
+// A "nurbs" shape: degrees, knot vectors and a grid of control points with optional
+// weights, checked as the notes define them (count + degree + 1 knots, non-decreasing).
 #include "scene/json_patches.h"
 #include "scene/json_scene.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "scene/bpt_file.h"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -49,7 +53,88 @@ bool degenerate(const std::vector<glm::vec3>& points, size_t p) {
     return true;
 }
 
+// One knot vector for `count` control points of `degree`.
+std::vector<float> read_knots(const JsonField& f, uint32_t count, uint32_t degree,
+                              const char* direction) {
+    const size_t expected = size_t(count) + degree + 1;
+    if (f.size() != expected)
+        f.fail("expected " + std::to_string(expected) + " knots (" + std::to_string(count) +
+               " control points along " + direction + " + degree " + std::to_string(degree) +
+               " + 1) but found " + std::to_string(f.size()));
+    std::vector<float> knots;
+    for (size_t i = 0; i < expected; ++i) {
+        const float k = f.at(i).as_float();
+        if (i > 0 && k < knots.back())
+            f.at(i).fail("knots must not decrease, but " + std::to_string(k) + " follows " +
+                         std::to_string(knots.back()));
+        knots.push_back(k);
+    }
+    if (!(knots[degree] < knots[count]))
+        f.fail("the domain [knot " + std::to_string(degree) + ", knot " + std::to_string(count) +
+               "] is empty: every knot there is " + std::to_string(knots[degree]));
+    return knots;
+}
+
 } // namespace
+
+void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene) {
+    NurbsSurface s;
+    s.name = shape.find("name") ? shape.find("name")->as_string() : shape.path();
+    s.material = material(shape.get("material"));
+    if (auto t = shape.find("tessellation")) s.tessellation = read_tessellation(*t);
+    const JsonField degree = shape.get("degree");
+    if (degree.size() != 2) degree.fail("expected [degree in u, degree in v]");
+    s.degree_u = uint32_t(degree.at(0).as_integer(1, kMaxNurbsDegree));
+    s.degree_v = uint32_t(degree.at(1).as_integer(1, kMaxNurbsDegree));
+    const JsonField rows = shape.get("control_points");
+    if (rows.size() == 0) rows.fail("expected rows of control points (along v), each a row along u");
+    s.count_v = uint32_t(std::min<size_t>(rows.size(), 1u << 20));
+    s.count_u = uint32_t(std::min<size_t>(rows.at(0).size(), 1u << 20));
+    if (s.count_v <= s.degree_v)
+        rows.fail("degree " + std::to_string(s.degree_v) + " in v needs at least " +
+                  std::to_string(s.degree_v + 1) + " rows of control points, but there are " +
+                  std::to_string(s.count_v));
+    if (s.count_u <= s.degree_u)
+        rows.at(0).fail("degree " + std::to_string(s.degree_u) + " in u needs at least " +
+                        std::to_string(s.degree_u + 1) + " control points per row, but there are " +
+                        std::to_string(s.count_u));
+    check_memory_budget(uint64_t(s.count_u) * s.count_v * sizeof(glm::vec4), "the control points",
+                        rows.source(), rows.path(), rows.line(), rows.column());
+    for (uint32_t j = 0; j < s.count_v; ++j) {
+        const JsonField row = rows.at(j);
+        if (row.size() != s.count_u)
+            row.fail("expected " + std::to_string(s.count_u) + " control points (as in row 0) but found " +
+                     std::to_string(row.size()));
+        for (uint32_t i = 0; i < s.count_u; ++i) {
+            const JsonField point = row.at(i);
+            if (point.size() != 3 && point.size() != 4)
+                point.fail("expected [x, y, z] or [x, y, z, weight]");
+            glm::vec3 p(point.at(0).as_float(), point.at(1).as_float(), point.at(2).as_float());
+            const float w = point.size() == 4 ? point.at(3).as_float_min(0.0f, false) : 1.0f;
+            s.control_points.push_back(glm::vec4(w * p, w));
+        }
+    }
+    s.knots_u = read_knots(shape.get("knots_u"), s.count_u, s.degree_u, "u");
+    s.knots_v = read_knots(shape.get("knots_v"), s.count_v, s.degree_v, "v");
+    if (auto t = shape.find("transform")) {
+        // Affine, so it applies to the homogeneous points as they are: M (w p, w) = (w M p, w).
+        const glm::mat4 m = read_transform(*t);
+        for (glm::vec4& c : s.control_points) {
+            c = m * c;
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+                t->fail("transformed control points are not finite");
+        }
+    }
+    for (const glm::vec4& c : s.control_points)
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+            rows.fail("weighted control points are not finite");
+    glm::vec3 first = glm::vec3(s.control_points[0]) / s.control_points[0].w;
+    bool all_same = true;
+    for (const glm::vec4& c : s.control_points)
+        all_same = all_same && glm::vec3(c) / c.w == first;
+    if (all_same) rows.fail("degenerate control net: every point is the same");
+    scene.nurbs_surfaces.push_back(std::move(s));
+}
 
 void read_bezier_patch(const JsonField& shape, const MaterialLookup& material,
                        const std::string& base_dir, Scene& scene) {

@@ -1,4 +1,5 @@
-// The scene file's "bezier_patch" shapes (docs/patches.md), read by json_shapes.cpp.
+// The scene file's "bezier_patch" and "nurbs" shapes (docs/patches.md), read by
+// json_shapes.cpp.
 #pragma once
 
 #include "scene/json_csg.h"
@@ -9,5 +10,8 @@ namespace lantern::scene_json {
 // a "file" is resolved against `base_dir`.
 void read_bezier_patch(const JsonField& shape, const MaterialLookup& material,
                        const std::string& base_dir, Scene& scene);
+
+// Appends the shape at `shape` ({"type": "nurbs", ...}) to scene.nurbs_surfaces.
+void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene);
 
 } // namespace lantern::scene_json

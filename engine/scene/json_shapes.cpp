@@ -19,7 +19,7 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch";
+constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch, nurbs";
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -57,6 +57,10 @@ class ShapeReader {
                                "tessellation"});
             read_bezier_patch(shape, [this](const JsonField& f) { return material(f); },
                               base_dir_, scene_);
+        } else if (t == "nurbs") {
+            shape.expect_keys({"type", "name", "material", "transform", "degree", "knots_u",
+                               "knots_v", "control_points", "tessellation"});
+            read_nurbs(shape, [this](const JsonField& f) { return material(f); }, scene_);
         } else {
             type.fail("unknown shape type '" + t + "' (expected one of: " + shape_types + ")");
         }

@@ -73,6 +73,8 @@ bool Scene::has_emitters() const {
             if (node.kind < shader::CSG_UNION && emits(node.material)) return true; // its solids
     for (const BezierPatchSet& patches : bezier_patches)
         if (patches.patch_count() > 0 && emits(patches.material)) return true;
+    for (const NurbsSurface& surface : nurbs_surfaces)
+        if (emits(surface.material)) return true;
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

@@ -248,6 +248,22 @@ struct BezierPatchSet {
     size_t patch_count() const { return control_points.size() / 16; }
 };
 
+// A NURBS surface (scene files' "nurbs" shapes, docs/patches.md): degrees, knot vectors
+// (count + degree + 1 knots each, non-decreasing) and a count_u × count_v grid of weighted
+// control points, stored homogeneous as (w x, w y, w z, w), world space, u fastest.
+// Tessellated like the patches (tessellate_scene): the GPU by kernels/nurbs_tessellate.comp,
+// Embree's by the same code in C++.
+constexpr uint32_t kMaxNurbsDegree = 7;
+struct NurbsSurface {
+    std::string name;
+    uint32_t degree_u = 3, degree_v = 3;
+    uint32_t count_u = 0, count_v = 0;
+    std::vector<float> knots_u, knots_v;
+    std::vector<glm::vec4> control_points;
+    uint32_t material = 0;
+    Tessellation tessellation;
+};
+
 // Triangles in world space (transforms are applied on load), or, for a mesh that
 // `instanced` marks, in its own space, drawn only where Scene::instances place it.
 // `triangle_materials` is either empty (every triangle uses `material`) or holds one index
@@ -377,6 +393,7 @@ struct Scene {
     // Patch shapes not yet tessellated (docs/patches.md): tessellate_scene turns each into a
     // mesh; the backends draw only triangles.
     std::vector<BezierPatchSet> bezier_patches;
+    std::vector<NurbsSurface> nurbs_surfaces; // likewise
     SdfRenderSettings sdf_render;
     // Set when adapt_scene_to_integrator has made the scene the curvature view
     // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².

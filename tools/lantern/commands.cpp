@@ -211,12 +211,14 @@ int run_render(const RenderArgs& a) {
     }
     // Patches become meshes on the backend that renders them, before the integrator adapts
     // the scene (the curvature view colours meshes).
-    if (!scene.bezier_patches.empty()) {
+    if (has_surfaces_to_tessellate(scene)) {
         const TessellationReport t = tessellate_scene(scene, backend, ctx.get());
         if (!a.quiet)
-            std::fprintf(stderr, "lantern: tessellated %zu patches into %llu triangles (%s) in %.0f ms\n",
-                         t.patches, (unsigned long long)t.triangles, backend_name(backend),
-                         t.milliseconds);
+            std::fprintf(stderr,
+                         "lantern: tessellated %zu Bezier patches and %zu NURBS surfaces into "
+                         "%llu triangles (%s) in %.0f ms\n",
+                         t.patches, t.surfaces, (unsigned long long)t.triangles,
+                         backend_name(backend), t.milliseconds);
     }
     adapt_scene_to_integrator(scene);
     if (scene.curvature_view_scale > 0.0f && !a.quiet)

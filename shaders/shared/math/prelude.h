@@ -18,6 +18,7 @@ typedef unsigned int uint;
 #define INLINE inline
 #define OUT(T) T&
 #define INOUT(T) T&
+#define OUT_ARRAY(T) T // an array parameter the function fills (C++ passes a pointer)
 #define SHARED_BEGIN namespace lantern::shader {
 #define SHARED_END }
 #define STATIC_ASSERT_SIZE(T, n) static_assert(sizeof(T) == (n), #T " must be " #n " bytes")
@@ -25,6 +26,7 @@ typedef unsigned int uint;
 #define INLINE
 #define OUT(T) out T
 #define INOUT(T) inout T
+#define OUT_ARRAY(T) out T
 #define SHARED_BEGIN
 #define SHARED_END
 #define STATIC_ASSERT_SIZE(T, n)
