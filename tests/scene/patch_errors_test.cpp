@@ -101,3 +101,38 @@ TEST_CASE("patch errors: bad .bpt files name their line", "[patch][errors]") {
     check_bpt_error("1\n" + bad_number, 4, "(a finite number) but found 'nan'");
     check_bpt_error("1\n" + bpt_patch() + "3 3\n", 19, "unexpected text after the last of the 1 patches");
 }
+
+TEST_CASE("patch errors: bad nurbs shapes name their JSON path", "[nurbs][errors]") {
+    // A bilinear 2 × 2 patch, then one thing wrong at a time.
+    auto nurbs = [](const std::string& degree, const std::string& knots_u, const std::string& knots_v,
+                    const std::string& points) {
+        return R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "nurbs", "material": "m", )" +
+               std::string("\"degree\": ") + degree + ", \"knots_u\": " + knots_u +
+               ", \"knots_v\": " + knots_v + ", \"control_points\": " + points + "}]}";
+    };
+    const std::string grid = "[[[0, 0, 0], [1, 0, 0]], [[0, 1, 0], [1, 1, 0.5, 2]]]";
+    Scene ok = load_scene_json(nurbs("[1, 1]", "[0, 0, 1, 1]", "[0, 0, 1, 1]", grid), "ok.json", "");
+    REQUIRE(ok.nurbs_surfaces.size() == 1);
+    CHECK(ok.nurbs_surfaces[0].control_points[3] == glm::vec4(2, 2, 1, 2)); // (w x, w y, w z, w)
+
+    check_scene_error_at(nurbs("[2, 1]", "[0, 0, 0, 1, 1]", "[0, 0, 1, 1]", grid),
+                         "shapes[0].control_points[0]", "[[0, 0, 0], [1, 0, 0]]",
+                         "degree 2 in u needs at least 3 control points per row, but there are 2");
+    check_scene_error_at(nurbs("[1, 8]", "[0, 0, 1, 1]", "[0, 0, 1, 1]", grid),
+                         "shapes[0].degree[1]", "8]", "expected an integer");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 0, 1]", "[0, 0, 1, 1]", grid), "shapes[0].knots_u",
+                         "[0, 0, 1]", "expected 4 knots (2 control points along u + degree 1 + 1) but found 3");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 0, 1, 1]", "[0, 1, 0.5, 1]", grid),
+                         "shapes[0].knots_v[2]", "0.5", "knots must not decrease");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 1, 1, 2]", "[0, 0, 1, 1]", grid), "shapes[0].knots_u",
+                         "[0, 1, 1, 2]", "the domain [knot 1, knot 2] is empty");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 0, 1, 1]", "[0, 0, 1, 1]",
+                               "[[[0, 0, 0], [1, 0, 0, 0]], [[0, 1, 0], [1, 1, 0]]]"),
+                         "shapes[0].control_points[0][1][3]", "0]]", "expected a number > 0");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 0, 1, 1]", "[0, 0, 1, 1]",
+                               "[[[0, 0, 0], [1, 0, 0]], [[0, 1, 0]]]"),
+                         "shapes[0].control_points[1]", "[[0, 1, 0]]]", "expected 2 control points (as in row 0)");
+    check_scene_error_at(nurbs("[1, 1]", "[0, 0, 1, 1]", "[0, 0, 1, 1]",
+                               "[[[1, 1, 1], [1, 1, 1]], [[1, 1, 1], [1, 1, 1]]]"),
+                         "shapes[0].control_points", "[[[1, 1, 1]", "degenerate control net");
+}
