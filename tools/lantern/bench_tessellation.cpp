@@ -1,7 +1,9 @@
 #include "bench_tessellation.h"
 
 #include "geometry/bezier_tessellation.h"
+#include "geometry/nurbs_tessellation.h"
 #include "gpu/bezier_tessellator.h"
+#include "gpu/nurbs_tessellator.h"
 #include "scene/loader.h"
 
 #include <glm/geometric.hpp>
@@ -31,6 +33,49 @@ bool meshes_agree(BenchEnv& env, const std::string& label, const TriangleMesh& g
             return false;
         }
     return true;
+}
+
+// The NURBS demo's torus (4 knot spans each way) at 180 segments per span: 1,036,800
+// triangles (--quick: 8).
+void bench_nurbs(BenchEnv& env) {
+    const std::string path = std::string(LANTERN_SCENES_DIR) + "/geometry/nurbs-vase.json";
+    const Scene scene = load_scene_file(path);
+    NurbsSurface torus = scene.nurbs_surfaces.at(1);
+    torus.tessellation.mode = TessellationMode::segments;
+    torus.tessellation.segments = env.options.quick ? 8 : 180;
+    const NurbsPlan probe = plan_nurbs(torus, scene.camera, scene.film, path);
+    gpu::NurbsTessellator tessellator(env.ctx);
+    const TriangleMesh cpu = tessellate_nurbs_on_cpu(torus, probe);
+    const TriangleMesh gpu = tessellator.run(torus, probe);
+    const std::string label = "nurbs torus " + std::to_string(torus.tessellation.segments) +
+                              " per span (" + std::to_string(cpu.triangle_count()) + " triangles)";
+    if (!meshes_agree(env, label, gpu, cpu)) return;
+    const Runs cpu_s = median_of_runs(env.options, [&] {
+        const auto start = std::chrono::steady_clock::now();
+        tessellate_nurbs_on_cpu(torus, plan_nurbs(torus, scene.camera, scene.film, path));
+        return seconds_since(start);
+    });
+    const Runs gpu_s = median_of_runs(env.options, [&] {
+        const auto start = std::chrono::steady_clock::now();
+        tessellator.run(torus, plan_nurbs(torus, scene.camera, scene.film, path));
+        return seconds_since(start);
+    });
+    const Runs kernel_s = median_of_runs(env.options, [&] {
+        double ms = 0.0;
+        tessellator.run(torus, probe, &ms);
+        return ms * 1e-3;
+    });
+    const double mtri = double(cpu.triangle_count()) * 1e-6;
+    env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)",
+                    cpu_s.median * 1e3, "ms", cpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)",
+                    gpu_s.median * 1e3, "ms", gpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
+                    kernel_s.spread});
+    env.report.add({"tessellation", label, "Mtriangles/s", "c++", mtri / cpu_s.median, "Mtri/s",
+                    cpu_s.spread});
+    env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)",
+                    mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
 }
 
 } // namespace
@@ -84,6 +129,7 @@ void bench_tessellation(BenchEnv& env) {
         env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)",
                         mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
     }
+    bench_nurbs(env);
 }
 
 } // namespace lantern::cli
