@@ -16,20 +16,23 @@ class Tokens {
   public:
     Tokens(const std::string& text, const std::string& path) : text_(text), path_(path) {}
 
-    // The next token, or "" at the end; line() is then the line it starts on.
+    // The next token, or "" at the end; line() and column() are then where it starts.
     std::string next() {
         skip_space();
         const size_t begin = pos_;
+        column_ = int(begin - line_start_) + 1;
         while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
         return text_.substr(begin, pos_ - begin);
     }
     bool at_end() {
         skip_space();
+        column_ = int(pos_ - line_start_) + 1;
         return pos_ >= text_.size();
     }
     int line() const { return line_; }
+    int column() const { return column_; }
     [[noreturn]] void fail(const std::string& message) const {
-        throw InputError(path_, "", line_, 0, message);
+        throw InputError(path_, "", line_, column_, message);
     }
 
     uint64_t integer(const char* what) {
@@ -60,6 +63,7 @@ class Tokens {
             if (c == '\n') {
                 ++line_;
                 ++pos_;
+                line_start_ = pos_;
             } else if (is_space(c)) {
                 ++pos_;
             } else if (c == '#' && (pos_ == 0 || text_[pos_ - 1] == '\n')) {
@@ -72,7 +76,9 @@ class Tokens {
     const std::string& text_;
     const std::string& path_;
     size_t pos_ = 0;
+    size_t line_start_ = 0;
     int line_ = 1;
+    int column_ = 1;
 };
 
 } // namespace
@@ -80,16 +86,16 @@ class Tokens {
 std::vector<glm::vec3> parse_bpt(const std::string& text, const std::string& path) {
     Tokens tokens(text, path);
     const uint64_t count = tokens.integer("the number of patches");
-    const int count_line = tokens.line();
+    const int count_line = tokens.line(), count_column = tokens.column();
     if (count == 0) tokens.fail("expected at least one patch but the file declares 0");
     // Each patch takes at least 16 lines of three numbers: a count the text cannot hold is
     // refused before anything is allocated for it.
     if (count > text.size() / 32 + 1)
-        throw InputError(path, "", count_line, 0,
+        throw InputError(path, "", count_line, count_column,
                          "the file declares " + std::to_string(count) +
                              " patches but is too short to hold them");
     check_memory_budget(count * 16 * sizeof(glm::vec3), "the control points", path, "",
-                        count_line);
+                        count_line, count_column);
     std::vector<glm::vec3> points;
     points.reserve(count * 16);
     for (uint64_t p = 0; p < count; ++p) {

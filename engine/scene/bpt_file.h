@@ -12,7 +12,7 @@
 namespace lantern {
 
 // The control points, 16 per patch in file order (the scene's BezierPatchSet layout).
-// InputError naming the file and line for anything else: a count that is not a positive
+// InputError naming the file, line and column for anything else: a count that is not a positive
 // integer, degrees other than 3 3, a missing or non-finite coordinate, text after the last
 // patch, a count beyond the memory budget.
 std::vector<glm::vec3> read_bpt_file(const std::string& path);

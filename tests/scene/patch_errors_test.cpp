@@ -35,12 +35,13 @@ std::string bpt_patch(const std::string& degrees = "3 3") {
     return s;
 }
 
-void check_bpt_error(const std::string& text, int line, const std::string& message) {
+void check_bpt_error(const std::string& text, int line, int column, const std::string& message) {
     INFO("file:\n" << text);
     InputError e = test::expect_input_error([&] { parse_bpt(text, "bad.bpt"); });
     INFO("error: " << e.what());
     CHECK(e.file == "bad.bpt");
     CHECK(e.line == line);
+    CHECK(e.column == column);
     CHECK_THAT(e.what_is_wrong, Catch::Contains(message));
 }
 
@@ -87,19 +88,19 @@ TEST_CASE("patch errors: bad bezier_patch shapes name their JSON path", "[patch]
 
 TEST_CASE("patch errors: bad .bpt files name their line", "[patch][errors]") {
     CHECK(parse_bpt("# a comment\n1\n" + bpt_patch(), "ok.bpt").size() == 16);
-    check_bpt_error("", 1, "expected the number of patches but the file ends");
-    check_bpt_error("two\n", 1, "expected the number of patches (a whole number) but found 'two'");
-    check_bpt_error("-1\n", 1, "a whole number");
-    check_bpt_error("0\n", 1, "expected at least one patch");
-    check_bpt_error("1000000000\n3 3\n", 1, "too short to hold them");
-    check_bpt_error("1\n" + bpt_patch("3 2"), 2, "only bicubic patches (3 3) are read");
+    check_bpt_error("", 1, 1, "expected the number of patches but the file ends");
+    check_bpt_error("two\n", 1, 1, "expected the number of patches (a whole number) but found 'two'");
+    check_bpt_error("-1\n", 1, 1, "a whole number");
+    check_bpt_error("0\n", 1, 1, "expected at least one patch");
+    check_bpt_error("1000000000\n3 3\n", 1, 1, "too short to hold them");
+    check_bpt_error("1\n" + bpt_patch("3 2"), 2, 3, "only bicubic patches (3 3) are read");
     std::string short_patch = bpt_patch();
     short_patch.resize(short_patch.size() - 6); // the last point loses its y and z
-    check_bpt_error("1\n" + short_patch, 18, "but the file ends");
+    check_bpt_error("1\n" + short_patch, 18, 1, "but the file ends");
     std::string bad_number = bpt_patch();
     bad_number.replace(bad_number.find("1 0 0"), 5, "1 nan 0");
-    check_bpt_error("1\n" + bad_number, 4, "(a finite number) but found 'nan'");
-    check_bpt_error("1\n" + bpt_patch() + "3 3\n", 19, "unexpected text after the last of the 1 patches");
+    check_bpt_error("1\n" + bad_number, 4, 3, "(a finite number) but found 'nan'");
+    check_bpt_error("1\n" + bpt_patch() + "3 3\n", 19, 1, "unexpected text after the last of the 1 patches");
 }
 
 TEST_CASE("patch errors: bad nurbs shapes name their JSON path", "[nurbs][errors]") {

@@ -1,0 +1,66 @@
+// Bezier patches and NURBS surfaces from the command line (docs/patches.md): the demos
+// render on both backends and say what they tessellated; a bad .bpt file or NURBS shape
+// is exit 2 with its place, and writes nothing.
+#include "cli_support.h"
+#include "support.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+using lantern::test::quoted;
+using lantern::test::run_lantern;
+using lantern::test::RunResult;
+
+TEST_CASE("cli: the teapot and NURBS demos tessellate and render on both backends") {
+    fs::path dir = lantern::test::temp_dir("cli-patches");
+    for (const char* demo : {"teapot", "nurbs-vase"}) {
+        const std::string scene = quoted(
+            fs::path(lantern::test::source_path(std::string("scenes/geometry/") + demo + ".json")));
+        for (const char* backend : {"gpu", "embree"}) {
+            const fs::path out = dir / (std::string(demo) + "-" + backend + ".exr");
+            RunResult r = run_lantern("render " + scene + " --backend " + backend +
+                                      " --res 32x24 --spp 1 -o " + quoted(out));
+            INFO(r.output);
+            CHECK(r.exit_code == 0);
+            CHECK_THAT(r.output, Catch::Contains(std::string(demo) == "teapot"
+                                                     ? "tessellated 32 Bezier patches and 0 NURBS"
+                                                     : "tessellated 0 Bezier patches and 2 NURBS"));
+            CHECK_THAT(r.output, Catch::Contains(std::string("triangles (") + backend + ")"));
+            CHECK(fs::exists(out));
+        }
+    }
+    // The curvature view of the tessellated teapot (patches become meshes first).
+    RunResult c = run_lantern("render " +
+                              quoted(fs::path(lantern::test::source_path("scenes/geometry/teapot.json"))) +
+                              " --integrator curvature --backend embree --res 16x12 --spp 1 -o " +
+                              quoted(dir / "curvature.exr"));
+    INFO(c.output);
+    CHECK(c.exit_code == 0);
+    CHECK_THAT(c.output, Catch::Contains("curvature view: blue K <= -"));
+}
+
+TEST_CASE("cli: a bad patch file or NURBS shape is exit 2 with its place, and nothing written") {
+    fs::path dir = lantern::test::temp_dir("cli-patches-bad");
+    lantern::test::write_file(dir / "bad.bpt", "1\n3 3\n0 0 0\n1 0 zero\n");
+    lantern::test::write_file(dir / "patch.json",
+                              R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [
+  {"type": "bezier_patch", "material": "m", "file": "bad.bpt"}]})");
+    RunResult r = run_lantern("render " + quoted(dir / "patch.json") + " -o " + quoted(dir / "a.exr"));
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("patch.json:2:53: at shapes[0].file: cannot read patch file: "));
+    CHECK_THAT(r.output, Catch::Contains("bad.bpt:4:5: expected a control point coordinate (a finite number) but found 'zero'"));
+    CHECK_FALSE(fs::exists(dir / "a.exr"));
+    lantern::test::write_file(dir / "nurbs.json",
+                              R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [
+  {"type": "nurbs", "material": "m", "degree": [1, 1], "knots_u": [0, 0, 1, 1], "knots_v": [0, 0, 1],
+   "control_points": [[[0, 0, 0], [1, 0, 0]], [[0, 1, 0], [1, 1, 0]]]}]})");
+    r = run_lantern("render " + quoted(dir / "nurbs.json") + " -o " + quoted(dir / "b.exr"));
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("nurbs.json:2:92: at shapes[0].knots_v: expected 4 knots"));
+    CHECK_FALSE(fs::exists(dir / "b.exr"));
+}
