@@ -1,6 +1,7 @@
 // The "textures" section, the image of "environment", and decoding the image files once
 // the materials have said what each image is for.
 #include "scene/json_scene.h"
+#include "shared/math/voronoi.h"
 
 #include "core/error.h"
 #include "scene/image_texture.h"
@@ -13,7 +14,7 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* texture_types = "image, brick, checker, perlin, wood";
+constexpr const char* texture_types = "image, brick, checker, perlin, wood, voronoi";
 
 // Checks that an image file exists and is of a type we read; decoding waits for
 // load_images.
@@ -164,6 +165,25 @@ std::vector<PendingImage> read_textures(const JsonField& field, const std::strin
             texture.param = wood ? 1.0f : 4.0f;
             read_pattern_colors(t, texture);
             if (auto f = t.find("octaves")) texture.param = float(f->as_integer(1, 8));
+        } else if (kind == "voronoi") {
+            t.expect_keys({"type", "color_a", "color_b", "scale", "pattern"});
+            texture.kind = TextureKind::voronoi;
+            texture.color_a = glm::vec3(0.05f);
+            texture.color_b = glm::vec3(0.95f);
+            texture.scale = 4.0f;
+            texture.param = float(shader::VORONOI_F1);
+            if (auto f = t.find("pattern")) {
+                const std::string& pattern = f->as_string();
+                if (pattern == "f1")
+                    texture.param = float(shader::VORONOI_F1);
+                else if (pattern == "borders")
+                    texture.param = float(shader::VORONOI_BORDERS);
+                else if (pattern == "cells")
+                    texture.param = float(shader::VORONOI_CELLS);
+                else
+                    f->fail("unknown Voronoi pattern '" + pattern + "' (expected f1, borders or cells)");
+            }
+            read_pattern_colors(t, texture);
         } else {
             type.fail("unknown texture type '" + kind + "' (expected one of: " + texture_types +
                       ")");

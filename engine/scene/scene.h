@@ -156,7 +156,7 @@ struct Material {
     }
 };
 
-enum class TextureKind : uint32_t { image = 0, brick = 1, perlin = 2, wood = 3, checker = 4 };
+enum class TextureKind : uint32_t { image = 0, brick = 1, perlin = 2, wood = 3, checker = 4, voronoi = 5 };
 
 // How an image texture is read outside [0, 1) (glTF's sampler wrap modes; the numbers are the
 // GPU's TEXTURE_WRAP_*).
@@ -186,10 +186,13 @@ struct Texture {
     uint32_t uv_set = 0;       // 0: the mesh's uvs; 1: its uvs1 (glTF TEXCOORD_1)
     glm::mat2 uv_matrix{1.0f}; // column-major, as glm
     glm::vec2 uv_offset{0.0f};
-    glm::vec3 color_a{1.0f}; // brick, checker: first colour; perlin: at noise -1; wood: early
-    glm::vec3 color_b{0.0f}; // brick: mortar; checker: second; perlin: at +1; wood: late
+    glm::vec3 color_a{1.0f}; // brick, checker: first colour; perlin: at noise -1; wood: early;
+                             // voronoi: at distance 0 (cells: each cell mixes a and b)
+    glm::vec3 color_b{0.0f}; // brick: mortar; checker: second; perlin: at +1; wood: late;
+                             // voronoi: at distance 1 and beyond
     float scale = 1.0f;      // frequency: repetitions per unit of uv or of world space
-    float param = 0.0f;      // brick: mortar width (fraction of a brick); perlin, wood: octaves
+    float param = 0.0f;      // brick: mortar width (fraction of a brick); perlin, wood: octaves;
+                             // voronoi: the pattern (shader::VORONOI_*: F1, borders, cells)
 };
 
 // Sets texture.uv_matrix and uv_offset to glTF's KHR_texture_transform

@@ -115,6 +115,7 @@ const uint TEXTURE_BRICK = 1u;   // the notes' brick pattern on (u, v)
 const uint TEXTURE_PERLIN = 2u;  // Perlin gradient noise of the world position, octaves
 const uint TEXTURE_WOOD = 3u;    // the notes' wood rings (x² + z² + noise) mod 1
 const uint TEXTURE_CHECKER = 4u; // checkerboard on (u, v)
+const uint TEXTURE_VORONOI = 5u; // cellular noise of the world position (shared/math/voronoi.h)
 
 // Image samplers: wrap modes per axis (bits 0-1 u, 2-3 v), the filter bit, the uv set bit
 // and the mip level count, in GpuTexture.color_b.z (uint bits) of an image.

@@ -17,6 +17,7 @@
 #ifndef __cplusplus
 #define LANTERN_TEXTURE_EVAL_GLSL
 #include "shared/math/noise.h"
+#include "shared/math/voronoi.h"
 #include "shared/math/rng.h"
 #include "shared/math/sampling.h"
 #include "shared/data/scene_data.h"
@@ -127,7 +128,7 @@ INLINE vec4 image_sample_filtered(GpuTexture t, vec2 uv, float footprint) {
 INLINE vec4 image_sample(GpuTexture t, vec2 uv) { return image_sample_filtered(t, uv, 0.0f); }
 
 // Texture `id` at texture coordinates uv and world position p (the volumetric patterns,
-// Perlin noise and wood, read p; the others uv); images filtered for a footprint that many
+// Perlin noise, wood and Voronoi cells, read p; the others uv); images filtered for a footprint that many
 // uv units wide (image_sample_filtered), the patterns unfiltered.
 INLINE vec4 eval_texture_footprint(uint id, vec2 uv, vec3 p, float footprint) {
     GpuTexture t = textures[id];
@@ -144,6 +145,8 @@ INLINE vec4 eval_texture_footprint(uint id, vec2 uv, vec3 p, float footprint) {
         return vec4(mix(a, b, clamp(0.5f + 0.5f * n, 0.0f, 1.0f)), 1.0f);
     }
     if (SCENE_HAS_TEXTURE_KIND(TEXTURE_WOOD) && kind == TEXTURE_WOOD) return vec4(mix(a, b, wood_rings(p * scale, param)), 1.0f);
+    if (SCENE_HAS_TEXTURE_KIND(TEXTURE_VORONOI) && kind == TEXTURE_VORONOI)
+        return vec4(voronoi_texture(p * scale, uint(param), a, b), 1.0f);
     return vec4(1.0f);
 }
 

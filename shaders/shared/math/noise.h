@@ -101,4 +101,8 @@ INLINE float checker(vec2 uv, float scale) {
 }
 
 SHARED_END
+
+// The Voronoi (cellular) texture, with the other patterns wherever they are included (the
+// C++ contexts include this file before their bodies).
+#include "shared/math/voronoi.h"
 #endif
