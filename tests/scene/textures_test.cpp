@@ -81,7 +81,12 @@ TEST_CASE("textures: bad procedural textures", "[textures][errors]") {
     check_scene_error_at(R"({"textures": {"t": {"type": "marble"}}})", "textures.t.type",
                          "\"marble\"",
                          "unknown texture type 'marble' (expected one of: image, brick, checker, "
-                         "perlin, wood)");
+                         "perlin, wood, voronoi)");
+    check_scene_error_at(R"({"textures": {"t": {"type": "voronoi", "pattern": "f3"}}})",
+                         "textures.t.pattern", "\"f3\"",
+                         "unknown Voronoi pattern 'f3' (expected f1, borders or cells)");
+    check_scene_error_at(R"({"textures": {"t": {"type": "voronoi", "octaves": 2}}})",
+                         "textures.t.octaves", "\"octaves\"", "unknown key 'octaves'");
     check_scene_error_at(R"({"textures": {"t": {"type": "checker", "mortar": 0.1}}})",
                          "textures.t.mortar", "\"mortar\"", "unknown key 'mortar'");
     check_scene_error_at(R"({"textures": {"t": {"type": "perlin", "octaves": 9}}})",
