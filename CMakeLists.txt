@@ -20,6 +20,14 @@ find_package(TinyGLTF REQUIRED)
 find_path(TINYOBJLOADER_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
 find_package(Qhull REQUIRED) # convex hulls for `lantern mesh-info` (engine/geometry/mesh_analysis.h)
+# Subdivision surfaces (engine/scene/subdivision.h): OpenSubdiv's Far library. Debian 12's
+# OpenSubdivConfig.cmake names static libraries the package does not ship, so the shared
+# one is found directly.
+find_library(OPENSUBDIV_CPU osdCPU REQUIRED)
+find_path(OPENSUBDIV_INCLUDE opensubdiv/far/topologyRefiner.h REQUIRED)
+add_library(OpenSubdiv::osdCPU SHARED IMPORTED)
+set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION "${OPENSUBDIV_CPU}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE}")
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -20,7 +20,7 @@ add_custom_command(
   VERBATIM)
 
 lantern_module(core DEPS glm::glm Threads::Threads lantern_shaders)
-lantern_module(scene "${cornell_cpp}" DEPS lantern_core lantern_io TinyGLTF::TinyGLTF)
+lantern_module(scene "${cornell_cpp}" DEPS lantern_core lantern_io TinyGLTF::TinyGLTF OpenSubdiv::osdCPU)
 target_include_directories(lantern_scene PRIVATE /usr/include/stb)
 # stb_image (libstb-dev) decodes textures; tinygltf links it too, but only for itself.
 target_link_libraries(lantern_scene PRIVATE stb)

@@ -6,6 +6,7 @@
 #include "scene/file.h"
 #include "scene/gltf.h"
 #include "scene/mesh_file.h"
+#include "scene/subdivision.h"
 #include "scene/transform.h"
 
 #include <cmath>
@@ -47,7 +48,8 @@ class ShapeReader {
             add_polygon(shape, shape.get("vertices"), 3, {0, 1, 2},
                         {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}});
         } else if (t == "mesh") {
-            shape.expect_keys({"type", "name", "material", "transform", "instances", "file"});
+            shape.expect_keys({"type", "name", "material", "transform", "instances", "file",
+                               "subdivision"});
             read_mesh(shape);
         } else if (t == "csg") {
             shape.expect_keys({"type", "name", "material", "transform", "root"});
@@ -170,6 +172,58 @@ class ShapeReader {
         scene_.meshes.push_back(std::move(mesh));
     }
 
+    static SourcePlace place_of(const JsonField& f) { return {f.path(), f.line(), f.column()}; }
+
+    // A mesh shape's "subdivision" block (docs/scene-format.md); `loop_chosen` is left empty
+    // when no scheme is given (each mesh then gets the one its faces suit).
+    static SubdivisionSettings read_subdivision(const JsonField& f, std::optional<bool>& loop_chosen) {
+        f.require_object();
+        f.expect_keys({"scheme", "levels", "limit", "creases", "corners"});
+        SubdivisionSettings s;
+        s.place = place_of(f);
+        if (auto scheme = f.find("scheme")) {
+            const std::string& name = scheme->as_string();
+            if (name == "catmull-clark")
+                s.scheme = SubdivisionScheme::catmull_clark;
+            else if (name == "loop")
+                s.scheme = SubdivisionScheme::loop;
+            else
+                scheme->fail("unknown subdivision scheme '" + name + "' (expected catmull-clark or loop)");
+            loop_chosen = s.scheme == SubdivisionScheme::loop;
+        }
+        if (auto levels = f.find("levels")) s.levels = uint32_t(levels->as_integer(1, kMaxSubdivisionLevels));
+        if (auto limit = f.find("limit")) s.limit = limit->as_bool();
+        auto sharpness = [](const JsonField& e) {
+            return e.find("sharpness") ? e.get("sharpness").as_float_range(0.0f, 10.0f) : 10.0f;
+        };
+        if (auto creases = f.find("creases"))
+            for (size_t i = 0; i < creases->size(); ++i) {
+                const JsonField c = creases->at(i);
+                c.require_object();
+                c.expect_keys({"edge", "sharpness"});
+                const JsonField edge = c.get("edge");
+                if (edge.size() != 2) edge.fail("expected the edge's two end points [[x, y, z], [x, y, z]]");
+                SubdivisionCrease crease;
+                crease.a = edge.at(0).as_vec3();
+                crease.b = edge.at(1).as_vec3();
+                crease.sharpness = sharpness(c);
+                crease.place = place_of(c);
+                s.creases.push_back(crease);
+            }
+        if (auto corners = f.find("corners"))
+            for (size_t i = 0; i < corners->size(); ++i) {
+                const JsonField c = corners->at(i);
+                c.require_object();
+                c.expect_keys({"vertex", "sharpness"});
+                SubdivisionCorner corner;
+                corner.vertex = c.get("vertex").as_vec3();
+                corner.sharpness = sharpness(c);
+                corner.place = place_of(c);
+                s.corners.push_back(corner);
+            }
+        return s;
+    }
+
     void read_mesh(const JsonField& shape) {
         // Read everything that can fail before touching the file system or the scene.
         std::optional<uint32_t> override_material;
@@ -178,6 +232,9 @@ class ShapeReader {
         auto transform = shape.find("transform");
         if (transform) m = read_transform(*transform);
         const std::optional<std::vector<glm::mat4>> instances = read_instances(shape);
+        std::optional<SubdivisionSettings> subdivision;
+        std::optional<bool> loop_chosen;
+        if (auto f = shape.find("subdivision")) subdivision = read_subdivision(*f, loop_chosen);
 
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
@@ -228,6 +285,16 @@ class ShapeReader {
         for (size_t k = 0; k < model.meshes.size(); ++k) {
             const TriangleMesh& source = model.meshes[k];
             TriangleMesh mesh = source;
+            if (subdivision) {
+                // Without a scheme: Loop for a mesh of triangles, Catmull–Clark otherwise.
+                SubdivisionSettings settings = *subdivision;
+                if (!loop_chosen) {
+                    bool triangles = true;
+                    for (uint32_t n : mesh.face_sizes) triangles = triangles && n == 3;
+                    settings.scheme = triangles ? SubdivisionScheme::loop : SubdivisionScheme::catmull_clark;
+                }
+                mesh = subdivide_surface(mesh, settings, shape.source());
+            }
             mesh.name = prefix + source.name;
             if (override_material) {
                 mesh.material = *override_material;

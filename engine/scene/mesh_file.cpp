@@ -313,6 +313,9 @@ class MeshImporter {
             PolygonTriangulation t = triangulate_polygon(mesh.positions, corners);
             if (t.fan_corners) ++fan_faces_;
             mesh.indices.insert(mesh.indices.end(), t.indices.begin(), t.indices.end());
+            // The face itself, for subdivision surfaces (scene/subdivision.h).
+            mesh.face_sizes.push_back(uint32_t(n));
+            mesh.face_corners.insert(mesh.face_corners.end(), corners.begin(), corners.end());
         }
         if (mesh.indices.empty()) return;
         mesh.material = material;

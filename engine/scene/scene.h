@@ -284,6 +284,11 @@ struct TriangleMesh {
     std::vector<glm::vec4> colors; // linear RGBA (glTF COLOR_0): multiplies the base colour
     uint32_t material = 0;
     std::vector<uint32_t> triangle_materials;
+    // The polygons the triangles were cut from, as a mesh file gave them (OBJ and PLY faces
+    // of any size: their sizes and their corners, indices into positions), for subdivision
+    // surfaces; empty when the triangles are the faces (glTF, scene quads).
+    std::vector<uint32_t> face_sizes;
+    std::vector<uint32_t> face_corners;
     size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -1,0 +1,281 @@
+// Subdivision surfaces through OpenSubdiv (scene/subdivision.h): Catmull–Clark limit points
+// against the closed forms — a regular quad mesh's limit is the uniform bicubic B-spline
+// surface, whose points at the vertices are (16 v + 4 Σ edge neighbours + Σ diagonal
+// neighbours) / 36, and an extraordinary vertex of valence n has the limit
+// (n² v + 4 Σ e + Σ f) / (n (n + 5)) — for valences 3 (a cube's corners) and 5 (a pentagon's
+// centre after one step); infinitely sharp creases keep an edge straight; Loop's first level
+// equals the hand-written scheme of scene/subdivide.h; limit normals face out; and bad
+// meshes and creases are refused with their place.
+#include "scene_test_util.h"
+
+#include "scene/subdivide.h"
+#include "scene/subdivision.h"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace lantern;
+
+namespace {
+
+TriangleMesh polygons(std::vector<glm::vec3> positions, std::vector<std::vector<uint32_t>> faces) {
+    TriangleMesh m;
+    m.name = "test";
+    m.positions = std::move(positions);
+    for (const auto& f : faces) {
+        m.face_sizes.push_back(uint32_t(f.size()));
+        m.face_corners.insert(m.face_corners.end(), f.begin(), f.end());
+        for (size_t k = 1; k + 1 < f.size(); ++k) m.indices.insert(m.indices.end(), {f[0], f[k], f[k + 1]});
+    }
+    return m;
+}
+
+TriangleMesh cube() {
+    std::vector<glm::vec3> p;
+    for (int i = 0; i < 8; ++i) p.push_back(glm::vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1) - 0.5f);
+    return polygons(p, {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}});
+}
+
+// A torus of n × m quads, every vertex of valence 4, with a bump so no symmetry helps.
+TriangleMesh quad_torus(uint32_t n, uint32_t m) {
+    std::vector<glm::vec3> p;
+    for (uint32_t i = 0; i < n; ++i)
+        for (uint32_t j = 0; j < m; ++j) {
+            const float u = 6.2831853f * float(i) / float(n), v = 6.2831853f * float(j) / float(m);
+            const float r = 0.5f + 0.1f * std::sin(3.0f * u + float(j));
+            p.push_back({(2.0f + r * std::cos(v)) * std::cos(u), r * std::sin(v), (2.0f + r * std::cos(v)) * std::sin(u)});
+        }
+    std::vector<std::vector<uint32_t>> faces;
+    for (uint32_t i = 0; i < n; ++i)
+        for (uint32_t j = 0; j < m; ++j) {
+            const uint32_t i1 = (i + 1) % n, j1 = (j + 1) % m;
+            faces.push_back({i * m + j, i * m + j1, i1 * m + j1, i1 * m + j});
+        }
+    return polygons(p, faces);
+}
+
+// The closed-form limit position of vertex v of a quad mesh: (n² v + 4 Σ e + Σ f) / (n (n + 5)),
+// e its edge neighbours, f the corners of its faces opposite it.
+glm::dvec3 quad_limit(const SubdivisionResult& q, uint32_t v, uint32_t* valence) {
+    std::set<uint32_t> edge_neighbours;
+    glm::dvec3 diagonal(0.0);
+    uint32_t faces = 0;
+    size_t at = 0;
+    for (uint32_t size : q.face_sizes) {
+        REQUIRE(size == 4);
+        for (uint32_t k = 0; k < 4; ++k)
+            if (q.face_corners[at + k] == v) {
+                ++faces;
+                edge_neighbours.insert(q.face_corners[at + (k + 1) % 4]);
+                edge_neighbours.insert(q.face_corners[at + (k + 3) % 4]);
+                diagonal += glm::dvec3(q.positions[q.face_corners[at + (k + 2) % 4]]);
+            }
+        at += 4;
+    }
+    const double n = faces;
+    *valence = faces;
+    glm::dvec3 e(0.0);
+    for (uint32_t w : edge_neighbours) e += glm::dvec3(q.positions[w]);
+    return (n * n * glm::dvec3(q.positions[v]) + 4.0 * e + diagonal) / (n * (n + 5.0));
+}
+
+SubdivisionSettings settings(uint32_t levels, bool limit, SubdivisionScheme scheme = SubdivisionScheme::catmull_clark) {
+    SubdivisionSettings s;
+    s.levels = levels;
+    s.limit = limit;
+    s.scheme = scheme;
+    return s;
+}
+
+// Each limit normal against the faces around its vertex: none points against them.
+size_t normals_against_faces(const SubdivisionResult& r) {
+    std::vector<glm::vec3> sum(r.positions.size(), glm::vec3(0.0f));
+    size_t at = 0;
+    for (uint32_t n : r.face_sizes) {
+        const glm::vec3 a = r.positions[r.face_corners[at]], b = r.positions[r.face_corners[at + 1]],
+                        c = r.positions[r.face_corners[at + 2]];
+        for (uint32_t k = 0; k < n; ++k) sum[r.face_corners[at + k]] += glm::cross(b - a, c - a);
+        at += n;
+    }
+    size_t against = 0;
+    for (size_t v = 0; v < r.positions.size(); ++v) against += glm::dot(sum[v], r.normals[v]) <= 0.0f;
+    return against;
+}
+
+} // namespace
+
+TEST_CASE("subdivision: a regular quad mesh's limit is the bicubic B-spline's", "[subdivision]") {
+    const TriangleMesh torus = quad_torus(12, 8);
+    // The B-spline limit of each control vertex, from the control mesh itself.
+    const SubdivisionResult control = subdivide_polygons(torus, settings(1, false), "t");
+    for (uint32_t levels : {1u, 3u}) {
+        const SubdivisionResult r = subdivide_polygons(torus, settings(levels, true), "t");
+        double worst = 0.0;
+        for (uint32_t i = 0; i < 12; ++i)
+            for (uint32_t j = 0; j < 8; ++j) {
+                // The closed form over the control vertex's 3 × 3 neighbourhood.
+                glm::dvec3 expected(0.0);
+                const double w[3] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};
+                for (int a = -1; a <= 1; ++a)
+                    for (int b = -1; b <= 1; ++b)
+                        expected += w[a + 1] * w[b + 1] *
+                                    glm::dvec3(torus.positions[((i + 12 + a) % 12) * 8 + (j + 8 + b) % 8]);
+                // Each welded input vertex's first descendant is the first-level child of itself.
+                const uint32_t v = r.welded[i * 8 + j];
+                worst = std::max(worst, glm::length(glm::dvec3(r.positions[v]) - expected));
+            }
+        INFO(levels << " levels");
+        CHECK(worst < 2e-6);
+        CHECK(normals_against_faces(r) == 0);
+    }
+    CHECK(control.base_vertices == 96);
+}
+
+TEST_CASE("subdivision: extraordinary vertices of valence 3 and 5 reach their closed-form limits",
+          "[subdivision]") {
+    // A pentagonal prism: after one Catmull–Clark step every face is a quad, the pentagons'
+    // centres have valence 5 and the prism's corners valence 3.
+    std::vector<glm::vec3> p;
+    for (int k = 0; k < 5; ++k) {
+        const float a = 6.2831853f * float(k) / 5.0f;
+        p.push_back({std::cos(a), -0.6f, std::sin(a)});
+    }
+    for (int k = 0; k < 5; ++k) p.push_back(p[size_t(k)] + glm::vec3(0.0f, 1.2f, 0.0f));
+    std::vector<std::vector<uint32_t>> faces = {{4, 3, 2, 1, 0}, {5, 6, 7, 8, 9}};
+    for (uint32_t k = 0; k < 5; ++k) faces.push_back({k, (k + 1) % 5, 5 + (k + 1) % 5, 5 + k});
+    TriangleMesh prism = polygons(p, faces);
+    for (const TriangleMesh& mesh : {prism, cube()}) {
+        const SubdivisionResult once = subdivide_polygons(mesh, settings(1, false), "t");
+        // The limit of the once-refined mesh's vertices, by OpenSubdiv from the input with one
+        // level: the same vertices (OpenSubdiv's limit is of the last level's).
+        const SubdivisionResult limit = subdivide_polygons(mesh, settings(1, true), "t");
+        std::map<uint32_t, double> worst_by_valence;
+        for (uint32_t v = 0; v < once.positions.size(); ++v) {
+            uint32_t valence = 0;
+            const glm::dvec3 expected = quad_limit(once, v, &valence);
+            double& worst = worst_by_valence[valence];
+            worst = std::max(worst, glm::length(glm::dvec3(limit.positions[v]) - expected));
+        }
+        for (const auto& [valence, worst] : worst_by_valence) {
+            INFO("valence " << valence);
+            CHECK(worst < 2e-6);
+        }
+        CHECK(worst_by_valence.count(3) == 1);
+        if (&mesh == &prism) CHECK(worst_by_valence.count(5) == 1);
+        CHECK(normals_against_faces(limit) == 0);
+    }
+}
+
+TEST_CASE("subdivision: infinitely sharp creases keep an edge, and corners a vertex", "[subdivision]") {
+    const TriangleMesh box = cube();
+    SubdivisionSettings s = settings(3, true);
+    // The four edges of the top face (y = 0.5).
+    const glm::vec3 top[4] = {{-0.5f, 0.5f, -0.5f}, {0.5f, 0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, {-0.5f, 0.5f, 0.5f}};
+    for (int k = 0; k < 4; ++k) {
+        SubdivisionCrease c;
+        c.a = top[k];
+        c.b = top[(k + 1) % 4];
+        c.sharpness = 10.0f;
+        s.creases.push_back(c);
+    }
+    const SubdivisionResult creased = subdivide_polygons(box, s, "t");
+    const SubdivisionResult smooth = subdivide_polygons(box, settings(3, true), "t");
+    // Every vertex of the creased top is in the plane y = 0.5 (the crease loop is a flat
+    // curve and the face inside it stays flat); the smooth limit sags far below it.
+    double top_creased = -1, top_smooth = -1;
+    for (const glm::vec3& q : creased.positions) top_creased = std::max(top_creased, double(q.y));
+    for (const glm::vec3& q : smooth.positions) top_smooth = std::max(top_smooth, double(q.y));
+    CHECK(top_creased == Approx(0.5).margin(1e-6));
+    CHECK(top_smooth < 0.45); // 0.42 measured
+    std::set<std::tuple<float, float, float>> on_top;
+    for (const glm::vec3& q : creased.positions)
+        if (std::abs(q.y - 0.5f) < 1e-6f) {
+            on_top.insert({q.x, q.y, q.z});
+            // The crease loop is the cubic B-spline of the square's corners: within it.
+            CHECK(std::abs(q.x) <= 0.5f + 1e-6f);
+            CHECK(std::abs(q.z) <= 0.5f + 1e-6f);
+        }
+    CHECK(on_top.size() == 81); // the top face's 9 × 9 vertices after 3 levels
+    // Every face of the flat top is shaded as flat: its corners' normals point up, those
+    // on the crease too (their copy on the top's side), while the crease's copies on the
+    // sides' side point sideways.
+    size_t at = 0, top_faces = 0, sideways = 0;
+    for (uint32_t n : creased.face_sizes) {
+        bool top = true;
+        for (uint32_t k = 0; k < n; ++k) top = top && std::abs(creased.positions[creased.face_corners[at + k]].y - 0.5f) < 1e-6f;
+        if (top) {
+            ++top_faces;
+            for (uint32_t k = 0; k < n; ++k) CHECK(creased.normals[creased.face_corners[at + k]].y > 0.999f);
+        } else {
+            for (uint32_t k = 0; k < n; ++k) {
+                const uint32_t c = creased.face_corners[at + k];
+                if (std::abs(creased.positions[c].y - 0.5f) < 1e-6f && creased.normals[c].y < 0.5f) ++sideways;
+            }
+        }
+        at += n;
+    }
+    CHECK(top_faces == 64);
+    CHECK(sideways > 0);
+    CHECK(normals_against_faces(creased) == 0);
+}
+
+TEST_CASE("subdivision: Loop's first level is the hand-written scheme's", "[subdivision]") {
+    // An octahedron: closed, every vertex of valence 4.
+    TriangleMesh octa;
+    octa.name = "octahedron";
+    octa.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    octa.indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    const SubdivisionResult osd = subdivide_polygons(octa, settings(1, false, SubdivisionScheme::loop), "t");
+    const TriangleMesh ours = loop_subdivide(octa, 1);
+    // The same set of positions (the two number their vertices differently).
+    std::set<std::tuple<float, float, float>> a, b;
+    auto rounded = [](glm::vec3 p) {
+        return std::make_tuple(std::round(p.x * 1e5f), std::round(p.y * 1e5f), std::round(p.z * 1e5f));
+    };
+    for (const glm::vec3& q : osd.positions) a.insert(rounded(q));
+    for (const glm::vec3& q : ours.positions) b.insert(rounded(q));
+    CHECK(osd.positions.size() == 18); // 6 + 12 edge points
+    CHECK(a == b);
+}
+
+TEST_CASE("subdivision: bad meshes and creases are refused with their place", "[subdivision][errors]") {
+    const std::string obj_path = test::temp_dir("subdivision-errors") + "/bad.obj";
+    // Two quads sharing an edge the same way round, and a third on the same edge.
+    test::write_file(obj_path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 0.5 0.5 -1\n"
+                               "f 1 2 3 4\nf 1 2 6 5\n");
+    const std::string dir = std::filesystem::path(obj_path).parent_path().string();
+    auto scene = [](const std::string& file, const std::string& subdivision) {
+        return R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "mesh", "material": "m", "file": ")" +
+               file + R"(", "subdivision": )" + subdivision + "}]}";
+    };
+    auto error = [&](const std::string& text) {
+        return test::expect_input_error([&] { load_scene_json(text, "bad.json", dir); });
+    };
+    InputError e = error(scene("bad.obj", "{}"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("is not consistently oriented"));
+    CHECK(e.json_path == "shapes[0].subdivision");
+    const std::string cube_obj = test::source_path("scenes/geometry/cube.obj");
+    e = error(scene(cube_obj, R"({"creases": [{"edge": [[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]}]})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("no edge of mesh"));
+    CHECK(e.json_path == "shapes[0].subdivision.creases[0]");
+    e = error(scene(cube_obj, R"({"corners": [{"vertex": [2, 2, 2]}]})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("no vertex of mesh"));
+    CHECK(e.json_path == "shapes[0].subdivision.corners[0]");
+    e = error(scene(cube_obj, R"({"scheme": "loop"})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("Loop subdivision takes triangles only"));
+    e = error(scene(cube_obj, R"({"scheme": "doo-sabin"})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("unknown subdivision scheme 'doo-sabin'"));
+    e = error(scene(cube_obj, R"({"levels": 9})"));
+    CHECK(e.json_path == "shapes[0].subdivision.levels");
+    e = error(scene(cube_obj, R"({"creases": [{"edge": [[-0.5, -0.5, -0.5], [0.5, -0.5, -0.5]], "sharpness": 11}]})"));
+    CHECK(e.json_path == "shapes[0].subdivision.creases[0].sharpness");
+    test::write_file(obj_path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 0 -1 1\n"
+                               "f 1 2 3\nf 2 1 5\nf 1 2 6\n");
+    e = error(scene("bad.obj", "{}"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("is not manifold"));
+}
