@@ -49,7 +49,7 @@ class ShapeReader {
                         {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}});
         } else if (t == "mesh") {
             shape.expect_keys({"type", "name", "material", "transform", "instances", "file",
-                               "subdivision"});
+                               "normals", "subdivision"});
             read_mesh(shape);
         } else if (t == "csg") {
             shape.expect_keys({"type", "name", "material", "transform", "root"});
@@ -235,6 +235,10 @@ class ShapeReader {
         std::optional<SubdivisionSettings> subdivision;
         std::optional<bool> loop_chosen;
         if (auto f = shape.find("subdivision")) subdivision = read_subdivision(*f, loop_chosen);
+        MeshNormals normals = MeshNormals::angle;
+        if (auto f = shape.find("normals"))
+            if (!parse_mesh_normals(f->as_string(), normals))
+                f->fail("expected \"angle\", \"area\" or \"faces\" but found '" + f->as_string() + "'");
 
         JsonField file = shape.get("file");
         const std::string& name = file.as_string();
@@ -251,10 +255,11 @@ class ShapeReader {
 
         std::string key = fs::weakly_canonical(resolved, ec).string();
         if (ec) key = resolved_str;
+        if (normals != MeshNormals::angle) key += normals == MeshNormals::area ? "#area" : "#faces";
         auto it = models_.find(key);
         if (it == models_.end()) {
             try {
-                it = models_.emplace(key, import_model(resolved_str)).first;
+                it = models_.emplace(key, import_model(resolved_str, nullptr, normals)).first;
             } catch (const InputError& e) {
                 // Keep both places: where the scene refers to the model, and what is wrong in it.
                 file.fail(std::string("cannot import model: ") + e.what());

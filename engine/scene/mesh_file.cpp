@@ -14,6 +14,9 @@
 #include <tiny_obj_loader.h>
 #pragma GCC diagnostic pop
 
+#include <glm/geometric.hpp>
+
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -84,8 +87,8 @@ class MtlReader : public tinyobj::MaterialReader {
 
 class MeshImporter {
   public:
-    MeshImporter(const std::string& path, std::vector<std::string>* warnings)
-        : path_(path), warnings_(warnings), prefix_(fs::path(path).filename().string()) {}
+    MeshImporter(const std::string& path, std::vector<std::string>* warnings, MeshNormals normals)
+        : path_(path), warnings_(warnings), prefix_(fs::path(path).filename().string()), normals_(normals) {}
 
     GltfContent run() {
         std::error_code ec;
@@ -116,6 +119,7 @@ class MeshImporter {
     const std::string& path_;
     std::vector<std::string>* warnings_;
     std::string prefix_;
+    MeshNormals normals_;
     GltfContent content_;
     std::vector<tinyobj::material_t> obj_materials_;
     std::set<std::string> with_kd_;        // OBJ materials that give a Kd
@@ -318,6 +322,10 @@ class MeshImporter {
             mesh.face_corners.insert(mesh.face_corners.end(), corners.begin(), corners.end());
         }
         if (mesh.indices.empty()) return;
+        // STL stores facets (its normals are theirs); OBJ and PLY without normals get the
+        // notes' vertex normals unless asked for the faces' own.
+        if (mesh.normals.empty() && normals_ != MeshNormals::faces && lowercase_extension(path_) != ".stl")
+            mesh.normals = vertex_normals(mesh.positions, mesh.indices, normals_);
         mesh.material = material;
         content_.meshes.push_back(std::move(mesh));
     }
@@ -379,12 +387,57 @@ const char* model_file_types() {
     return ".gltf, .glb, .obj, .ply or .stl";
 }
 
-GltfContent import_mesh_file(const std::string& path, std::vector<std::string>* warnings) {
-    return MeshImporter(path, warnings).run();
+bool parse_mesh_normals(const std::string& text, MeshNormals& out) {
+    if (text == "angle") out = MeshNormals::angle;
+    else if (text == "area") out = MeshNormals::area;
+    else if (text == "faces") out = MeshNormals::faces;
+    else return false;
+    return true;
 }
 
-GltfContent import_model(const std::string& path, std::vector<std::string>* warnings) {
-    return is_mesh_file_name(path) ? import_mesh_file(path, warnings) : import_gltf(path, warnings);
+std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
+                                      MeshNormals weighting) {
+    // Corners at one position share a normal: number the distinct positions.
+    std::map<std::array<float, 3>, uint32_t> ids;
+    std::vector<uint32_t> id_of(positions.size());
+    for (size_t v = 0; v < positions.size(); ++v)
+        id_of[v] = ids.emplace(std::array<float, 3>{positions[v].x + 0.0f, positions[v].y + 0.0f,
+                                                    positions[v].z + 0.0f},
+                               uint32_t(ids.size()))
+                       .first->second;
+    std::vector<glm::dvec3> sum(ids.size(), glm::dvec3(0.0));
+    std::vector<glm::dvec3> fallback(ids.size(), glm::dvec3(0.0));
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const glm::dvec3 p[3] = {positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]};
+        const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]); // |cross| = twice the area
+        const double length = glm::length(cross);
+        if (!(length > 0.0)) continue;
+        const glm::dvec3 unit = cross / length;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+            const double angle = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+            const uint32_t id = id_of[indices[t + size_t(k)]];
+            sum[id] += weighting == MeshNormals::area ? cross : angle * unit;
+            if (fallback[id] == glm::dvec3(0.0)) fallback[id] = unit;
+        }
+    }
+    std::vector<glm::vec3> normals(positions.size());
+    for (size_t v = 0; v < positions.size(); ++v) {
+        const glm::dvec3 s = sum[id_of[v]];
+        const double length = glm::length(s);
+        glm::dvec3 n = length > 1e-12 ? s / length : fallback[id_of[v]];
+        if (n == glm::dvec3(0.0)) n = glm::dvec3(0.0, 0.0, 1.0); // a vertex of degenerate faces only
+        normals[v] = glm::vec3(n);
+    }
+    return normals;
+}
+
+GltfContent import_mesh_file(const std::string& path, std::vector<std::string>* warnings, MeshNormals normals) {
+    return MeshImporter(path, warnings, normals).run();
+}
+
+GltfContent import_model(const std::string& path, std::vector<std::string>* warnings, MeshNormals normals) {
+    return is_mesh_file_name(path) ? import_mesh_file(path, warnings, normals) : import_gltf(path, warnings);
 }
 
 } // namespace lantern

@@ -216,6 +216,13 @@ TEST_CASE("instances: 10^4 Stanford bunnies fit as instances and render, and fla
     REQUIRE(scene.meshes.size() == 1);
     const size_t bunny = scene.meshes[0].triangle_count();
     scene.meshes[0].instanced = true;
+    // The faces' own normals, as the PLY file has none. With the vertex normals the import
+    // now gives it, the backends differ by a relative MSE of 1.3e-3 here (1.5e-16 with
+    // max_depth 1, 0 with 16 bunnies): the diffuse bounces leave these pixel-sized
+    // instances at grazing angles to their triangles, where Embree's rounding of the ray
+    // into each instance decides more of them differently. Not a question of memory, which
+    // is what this test is for.
+    scene.meshes[0].normals.clear();
     bool placed = true;
     for (int i = 0; i < 100; ++i)
         for (int j = 0; j < 100; ++j)

@@ -425,3 +425,55 @@ TEST_CASE("mesh files: PLY's other property names and types, elements read past,
     CHECK(solids.meshes[0].positions[4] == glm::vec3(10.0f, 0.0f, 1.0f));
     CHECK(solids.meshes[0].normals.empty()); // facet normals are not kept
 }
+
+TEST_CASE("mesh files: OBJ and PLY without normals get the notes' angle-weighted vertex normals", "[mesh]") {
+    // A unit cube of 8 shared corners, each face split by a diagonal. Weighted by angle,
+    // every face adds π/2 at each of its corners whichever way its diagonal runs, so every
+    // corner's normal points along the diagonal of the cube; weighted by area it depends on
+    // the diagonals.
+    std::vector<glm::vec3> p;
+    for (int i = 0; i < 8; ++i) p.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+    const std::vector<uint32_t> tris = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                        2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    const std::vector<glm::vec3> angle = vertex_normals(p, tris, MeshNormals::angle);
+    const std::vector<glm::vec3> area = vertex_normals(p, tris, MeshNormals::area);
+    double worst_area = 0.0;
+    for (size_t v = 0; v < 8; ++v) {
+        const glm::vec3 diagonal = glm::normalize(p[v] - glm::vec3(0.5f));
+        CHECK(glm::dot(angle[v], diagonal) == Approx(1.0).epsilon(1e-6));
+        worst_area = std::max(worst_area, 1.0 - double(glm::dot(area[v], diagonal)));
+    }
+    CHECK(worst_area > 1e-3);
+    // In a file: a PLY square gets +z normals; "faces" leaves them out; corners split by a
+    // uv seam in an OBJ share theirs.
+    const std::string dir = temp_dir("mesh-normals");
+    write_file(dir + "/square.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                    "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+    GltfContent c = import_mesh_file(dir + "/square.ply");
+    REQUIRE(c.meshes[0].normals.size() == 4);
+    CHECK(c.meshes[0].normals[2] == glm::vec3(0.0f, 0.0f, 1.0f));
+    CHECK(import_mesh_file(dir + "/square.ply", nullptr, MeshNormals::faces).meshes[0].normals.empty());
+    write_file(dir + "/seam.obj", "v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 1\nv 2 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                  "f 1/1 2/2 3/3 4/1\nf 2/3 5/2 3/1\n");
+    c = import_mesh_file(dir + "/seam.obj");
+    const TriangleMesh& m = c.meshes[0];
+    REQUIRE(m.normals.size() == m.positions.size());
+    for (size_t a = 0; a < m.positions.size(); ++a)
+        for (size_t b = 0; b < m.positions.size(); ++b)
+            if (m.positions[a] == m.positions[b]) CHECK(m.normals[a] == m.normals[b]);
+    CHECK(m.positions.size() > 5); // the seam split some corners
+    // A JSON mesh shape picks the weighting; a wrong name is refused at its key.
+    write_file(dir + "/bad.json", R"({"materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}},
+  "shapes": [{"type": "mesh", "file": "square.ply", "material": "m", "normals": "smooth"}]})");
+    InputError e = expect_input_error([&] { load_scene_file(dir + "/bad.json"); });
+    CHECK(e.json_path == "shapes[0].normals");
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("\"angle\", \"area\" or \"faces\""));
+    write_file(dir + "/flat.json", R"({"materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}},
+  "shapes": [{"type": "mesh", "file": "square.ply", "material": "m", "normals": "faces"},
+             {"type": "mesh", "file": "square.ply", "material": "m"}]})");
+    const Scene s = load_scene_file(dir + "/flat.json");
+    REQUIRE(s.meshes.size() == 2);
+    CHECK(s.meshes[0].normals.empty());
+    CHECK(s.meshes[1].normals.size() == 4);
+}
