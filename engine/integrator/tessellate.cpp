@@ -6,6 +6,8 @@
 #include "geometry/nurbs_tessellation.h"
 #include "gpu/bezier_tessellator.h"
 #include "gpu/nurbs_tessellator.h"
+#include "geometry/implicit_polygonise.h"
+#include "gpu/implicit_polygoniser.h"
 
 #include <chrono>
 #include <memory>
@@ -14,7 +16,8 @@
 namespace lantern {
 
 bool has_surfaces_to_tessellate(const Scene& scene) {
-    return !scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty();
+    return !scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty() ||
+           !scene.implicit_surfaces.empty();
 }
 
 TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* ctx) {
@@ -25,6 +28,7 @@ TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* 
     // Each kernel is compiled once for the scene, when it is first needed.
     std::unique_ptr<gpu::BezierTessellator> bezier;
     std::unique_ptr<gpu::NurbsTessellator> nurbs;
+    std::unique_ptr<gpu::ImplicitPolygoniser> implicit;
     for (const BezierPatchSet& set : scene.bezier_patches) {
         const TessellationPlan plan = plan_tessellation(set, scene.camera, scene.film, scene.source);
         if (backend == Backend::gpu && !bezier) bezier = std::make_unique<gpu::BezierTessellator>(*ctx);
@@ -43,8 +47,18 @@ TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* 
         report.triangles += mesh.triangle_count();
         scene.meshes.push_back(std::move(mesh));
     }
+    for (const ImplicitSurface& surface : scene.implicit_surfaces) {
+        const ImplicitPlan plan = plan_implicit(surface);
+        if (backend == Backend::gpu && !implicit) implicit = std::make_unique<gpu::ImplicitPolygoniser>(*ctx);
+        TriangleMesh mesh = backend == Backend::gpu ? implicit->run(surface, plan, scene.source)
+                                                    : polygonise_on_cpu(surface, plan, scene.source);
+        report.implicit += 1;
+        report.triangles += mesh.triangle_count();
+        if (mesh.triangle_count() > 0) scene.meshes.push_back(std::move(mesh));
+    }
     scene.bezier_patches.clear();
     scene.nurbs_surfaces.clear();
+    scene.implicit_surfaces.clear();
     report.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return report;

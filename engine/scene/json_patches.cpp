@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "scene/bpt_file.h"
+#include "scene/transform.h"
+#include "shared/geometry/implicit_data.h"
 
 #include <cmath>
 #include <algorithm>
@@ -76,6 +78,61 @@ std::vector<float> read_knots(const JsonField& f, uint32_t count, uint32_t degre
 }
 
 } // namespace
+
+void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene& scene) {
+    ImplicitSurface s;
+    s.name = shape.find("name") ? shape.find("name")->as_string() : shape.path();
+    s.material = material(shape.get("material"));
+    if (auto f = shape.find("field")) {
+        const std::string& name = f->as_string();
+        if (name == "blobby")
+            s.field = shader::IMPLICIT_BLOBBY;
+        else if (name == "metaballs")
+            s.field = shader::IMPLICIT_METABALLS;
+        else if (name == "soft_objects")
+            s.field = shader::IMPLICIT_SOFT_OBJECTS;
+        else
+            f->fail("unknown implicit field '" + name + "' (expected blobby, metaballs or soft_objects)");
+    }
+    const JsonField threshold = shape.get("threshold");
+    s.threshold = threshold.as_float_min(0.0f, false);
+    if (auto f = shape.find("resolution")) {
+        s.resolution = uint32_t(f->as_integer(8, 1024));
+        if (s.resolution & (s.resolution - 1)) f->fail("expected a power of two (8, 16, ... 1024)");
+    }
+    glm::mat4 m(1.0f);
+    float scale = 1.0f;
+    const auto transform = shape.find("transform");
+    if (transform) {
+        m = read_transform(*transform);
+        if (!is_similarity(m, &scale))
+            transform->fail("implicit shapes accept only a uniform scale, rotation and translation");
+    }
+    const JsonField balls = shape.get("balls");
+    if (balls.size() == 0) balls.fail("expected at least one ball");
+    if (balls.size() > 4096) balls.fail("more than 4096 balls in one implicit shape");
+    double most = 0.0;
+    for (size_t i = 0; i < balls.size(); ++i) {
+        const JsonField b = balls.at(i);
+        b.require_object();
+        b.expect_keys({"center", "strength", "radius"});
+        ImplicitBall ball;
+        ball.center = glm::vec3(m * glm::vec4(b.get("center").as_vec3(), 1.0f));
+        if (auto f = b.find("strength")) ball.strength = f->as_float_min(0.0f, false);
+        ball.radius = b.get("radius").as_float_min(0.0f, false) * scale;
+        if (!std::isfinite(ball.center.x) || !std::isfinite(ball.center.y) ||
+            !std::isfinite(ball.center.z) || !std::isfinite(ball.radius) || !(ball.radius > 0.0f))
+            (transform ? *transform : b).fail("the transformed ball is not finite");
+        most += ball.strength;
+        s.balls.push_back(ball);
+    }
+    // Every field peaks at its centre with its strength: the sum can never reach a threshold
+    // above the strengths' sum.
+    if (most < double(s.threshold))
+        threshold.fail("no surface: the field is at most " + std::to_string(most) +
+                       " (the balls' strengths added), below this threshold");
+    scene.implicit_surfaces.push_back(std::move(s));
+}
 
 void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene) {
     NurbsSurface s;

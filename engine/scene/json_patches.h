@@ -11,6 +11,9 @@ namespace lantern::scene_json {
 void read_bezier_patch(const JsonField& shape, const MaterialLookup& material,
                        const std::string& base_dir, Scene& scene);
 
+// Appends the shape at `shape` ({"type": "implicit", ...}) to scene.implicit_surfaces.
+void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene& scene);
+
 // Appends the shape at `shape` ({"type": "nurbs", ...}) to scene.nurbs_surfaces.
 void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene);
 

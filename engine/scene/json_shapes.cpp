@@ -20,7 +20,7 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch, nurbs";
+constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch, nurbs, implicit";
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -59,6 +59,10 @@ class ShapeReader {
                                "tessellation"});
             read_bezier_patch(shape, [this](const JsonField& f) { return material(f); },
                               base_dir_, scene_);
+        } else if (t == "implicit") {
+            shape.expect_keys({"type", "name", "material", "transform", "field", "threshold",
+                               "balls", "resolution"});
+            read_implicit(shape, [this](const JsonField& f) { return material(f); }, scene_);
         } else if (t == "nurbs") {
             shape.expect_keys({"type", "name", "material", "transform", "degree", "knots_u",
                                "knots_v", "control_points", "tessellation"});

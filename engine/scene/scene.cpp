@@ -75,6 +75,8 @@ bool Scene::has_emitters() const {
         if (patches.patch_count() > 0 && emits(patches.material)) return true;
     for (const NurbsSurface& surface : nurbs_surfaces)
         if (emits(surface.material)) return true;
+    for (const ImplicitSurface& surface : implicit_surfaces)
+        if (emits(surface.material)) return true;
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

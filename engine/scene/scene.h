@@ -267,6 +267,24 @@ struct NurbsSurface {
     Tessellation tessellation;
 };
 
+// An implicit surface (scene files' "implicit" shapes, docs/patches.md): the notes'
+// Appendix D force fields around control points, summed; the surface is where the sum is
+// `threshold`. `field` is a shader::IMPLICIT_* value. Polygonised like the patches
+// (tessellate_scene) by the notes' octree, to `resolution` cells across the cube around it.
+struct ImplicitBall {
+    glm::vec3 center{0.0f};
+    float strength = 1.0f; // a
+    float radius = 1.0f;   // b (for blobby molecules, the length 1 / sqrt(b))
+};
+struct ImplicitSurface {
+    std::string name;
+    uint32_t field = 1;
+    float threshold = 0.5f;
+    std::vector<ImplicitBall> balls;
+    uint32_t resolution = 128; // a power of two, 8 to 1024
+    uint32_t material = 0;
+};
+
 // Triangles in world space (transforms are applied on load), or, for a mesh that
 // `instanced` marks, in its own space, drawn only where Scene::instances place it.
 // `triangle_materials` is either empty (every triangle uses `material`) or holds one index
@@ -402,6 +420,7 @@ struct Scene {
     // mesh; the backends draw only triangles.
     std::vector<BezierPatchSet> bezier_patches;
     std::vector<NurbsSurface> nurbs_surfaces; // likewise
+    std::vector<ImplicitSurface> implicit_surfaces; // likewise (polygonised)
     SdfRenderSettings sdf_render;
     // Set when adapt_scene_to_integrator has made the scene the curvature view
     // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².

@@ -26,8 +26,8 @@ TEST_CASE("cli: the teapot and NURBS demos tessellate and render on both backend
             INFO(r.output);
             CHECK(r.exit_code == 0);
             CHECK_THAT(r.output, Catch::Contains(std::string(demo) == "teapot"
-                                                     ? "tessellated 32 Bezier patches and 0 NURBS"
-                                                     : "tessellated 0 Bezier patches and 2 NURBS"));
+                                                     ? "tessellated 32 Bezier patches, 0 NURBS"
+                                                     : "tessellated 0 Bezier patches, 2 NURBS"));
             CHECK_THAT(r.output, Catch::Contains(std::string("triangles (") + backend + ")"));
             CHECK(fs::exists(out));
         }
