@@ -137,3 +137,26 @@ TEST_CASE("patch errors: bad nurbs shapes name their JSON path", "[nurbs][errors
                                "[[[1, 1, 1], [1, 1, 1]], [[1, 1, 1], [1, 1, 1]]]"),
                          "shapes[0].control_points", "[[[1, 1, 1]", "degenerate control net");
 }
+
+TEST_CASE("patch errors: bad implicit shapes name their JSON path", "[implicit][errors]") {
+    auto implicit = [](const std::string& body) {
+        return R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "implicit", "material": "m", )" +
+               body + "}]}";
+    };
+    const std::string ball = R"("balls": [{"center": [0, 0, 0], "radius": 1}])";
+    Scene ok = load_scene_json(implicit(R"("threshold": 0.5, )" + ball), "ok.json", "");
+    REQUIRE(ok.implicit_surfaces.size() == 1);
+    CHECK(ok.implicit_surfaces[0].resolution == 128);
+    check_scene_error_at(implicit(R"("threshold": 1.5, )" + ball), "shapes[0].threshold", "1.5",
+                         "no surface: the field is at most 1.000000");
+    check_scene_error_at(implicit(R"("threshold": 0.5, "field": "wyvill", )" + ball), "shapes[0].field",
+                         "\"wyvill\"", "unknown implicit field 'wyvill'");
+    check_scene_error_at(implicit(R"("threshold": 0.5, "resolution": 100, )" + ball),
+                         "shapes[0].resolution", "100", "expected a power of two");
+    check_scene_error_at(implicit(R"("threshold": 0.5, "balls": [])"), "shapes[0].balls", "[]",
+                         "expected at least one ball");
+    check_scene_error_at(implicit(R"("threshold": 0.5, "balls": [{"center": [0, 0, 0], "radius": 0}])"),
+                         "shapes[0].balls[0].radius", "0}", "expected a number > 0");
+    check_scene_error_at(implicit(R"("threshold": 0.5, "transform": {"scale": [1, 2, 1]}, )" + ball),
+                         "shapes[0].transform", "{\"scale\"", "only a uniform scale");
+}

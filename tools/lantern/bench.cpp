@@ -113,9 +113,9 @@ const std::vector<BenchSection>& bench_sections() {
         {"csg", "CSG demo: ms per frame GPU vs Embree, and against the same trees sphere traced "
                 "as SDF objects (time and image difference)",
          bench_csg},
-        {"tessellation", "the Bezier teapot and a NURBS torus cut into ~10^6 triangles: ms and "
-                         "Mtriangles/s, GPU kernels vs the same code in C++, and the teapot "
-                         "demo's adaptive cut",
+        {"tessellation", "the Bezier teapot and a NURBS torus cut into ~10^6 triangles, and 64 "
+                         "metaballs polygonised at 256^3: ms and Mtriangles/s, GPU kernels vs "
+                         "the same code in C++, and the teapot demo's adaptive cut",
          bench_tessellation},
     };
     return table;

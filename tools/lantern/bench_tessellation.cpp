@@ -1,7 +1,9 @@
 #include "bench_tessellation.h"
 
 #include "geometry/bezier_tessellation.h"
+#include "geometry/implicit_polygonise.h"
 #include "geometry/nurbs_tessellation.h"
+#include "gpu/implicit_polygoniser.h"
 #include "gpu/bezier_tessellator.h"
 #include "gpu/nurbs_tessellator.h"
 #include "scene/loader.h"
@@ -9,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <chrono>
+#include <random>
 
 namespace lantern::cli {
 
@@ -78,6 +81,56 @@ void bench_nurbs(BenchEnv& env) {
                     mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
 }
 
+// 64 metaballs (radii 0.3 to 0.6, in a box 3 across; a fixed seed) polygonised at 256
+// cells across (--quick: 32), GPU and C++, the GPU's triangles checked against the C++
+// ones first.
+void bench_implicit(BenchEnv& env) {
+    ImplicitSurface s;
+    s.name = "64 metaballs";
+    s.field = shader::IMPLICIT_METABALLS;
+    s.threshold = 0.5f;
+    s.resolution = env.options.quick ? 32 : 256;
+    std::mt19937 rng(64);
+    std::uniform_real_distribution<float> place(-1.5f, 1.5f), size(0.3f, 0.6f);
+    for (int k = 0; k < 64; ++k) s.balls.push_back({glm::vec3(place(rng), place(rng), place(rng)), 1.0f, size(rng)});
+    const ImplicitPlan plan = plan_implicit(s);
+    gpu::ImplicitPolygoniser polygoniser(env.ctx);
+    const TriangleMesh cpu = polygonise_on_cpu(s, plan, "bench");
+    const TriangleMesh gpu = polygoniser.run(s, plan, "bench");
+    const std::string label = "64 metaballs at " + std::to_string(s.resolution) + "^3 (" +
+                              std::to_string(cpu.triangle_count()) + " triangles)";
+    if (gpu.positions.size() != cpu.positions.size()) {
+        env.report.fail("tessellation", label + ": the GPU's triangles differ from the C++ ones");
+        return;
+    }
+    for (size_t i = 0; i < cpu.positions.size(); ++i)
+        if (glm::length(gpu.positions[i] - cpu.positions[i]) > 1e-5f) {
+            env.report.fail("tessellation", label + ": GPU vertex " + std::to_string(i) + " differs");
+            return;
+        }
+    const Runs cpu_s = median_of_runs(env.options, [&] {
+        const auto start = std::chrono::steady_clock::now();
+        polygonise_on_cpu(s, plan_implicit(s), "bench");
+        return seconds_since(start);
+    });
+    const Runs gpu_s = median_of_runs(env.options, [&] {
+        const auto start = std::chrono::steady_clock::now();
+        polygoniser.run(s, plan_implicit(s), "bench");
+        return seconds_since(start);
+    });
+    const Runs kernel_s = median_of_runs(env.options, [&] {
+        double ms = 0.0;
+        polygoniser.run(s, plan, "bench", &ms);
+        return ms * 1e-3;
+    });
+    env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)", cpu_s.median * 1e3, "ms",
+                    cpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)", gpu_s.median * 1e3,
+                    "ms", gpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
+                    kernel_s.spread});
+}
+
 } // namespace
 
 void bench_tessellation(BenchEnv& env) {
@@ -130,6 +183,7 @@ void bench_tessellation(BenchEnv& env) {
                         mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
     }
     bench_nurbs(env);
+    bench_implicit(env);
 }
 
 } // namespace lantern::cli

@@ -12,7 +12,8 @@ namespace lantern::cli {
 // (wall clock: plan, pipeline, upload, kernels, read-back; and the kernels alone); then the
 // demo's adaptive cut (half a pixel at its 256x192 camera): triangles and ms on both; then
 // the NURBS demo's torus at 180 segments per knot span (1,036,800 triangles) likewise (the
-// GPU's pipeline made once, outside the timings).
+// GPU's pipeline made once, outside the timings); and 64 metaballs polygonised at 256
+// cells across by the notes' octree.
 void bench_tessellation(BenchEnv& env);
 
 } // namespace lantern::cli
