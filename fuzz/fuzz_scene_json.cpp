@@ -1,16 +1,20 @@
 // Fuzzes the JSON scene parser and schema readers: any input must give a Scene or an
 // InputError — never a crash, a hang, an out-of-bounds access or another exception.
 // Accepted scenes are flattened too, since a value that passes validation but breaks the
-// arrays the renderers trace is a bug of the same kind, and their Bezier patches are
-// tessellated (in C++, as for Embree).
+// arrays the renderers trace is a bug of the same kind, and their Bezier patches, NURBS and
+// implicit surfaces are tessellated (in C++, as for Embree; implicit ones cut down to 16
+// balls and 32 cells across, to keep each execution short).
 #include "core/error.h"
 #include "geometry/bezier_tessellation.h"
+#include "geometry/implicit_polygonise.h"
+#include "geometry/nurbs_tessellation.h"
 #include "render/flat_scene.h"
 #include "scene/loader.h"
 
 #include "fuzz_support.h"
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -24,6 +28,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         for (const lantern::BezierPatchSet& set : scene.bezier_patches)
             lantern::tessellate_on_cpu(
                 set, lantern::plan_tessellation(set, scene.camera, scene.film, scene.source));
+        for (const lantern::NurbsSurface& surface : scene.nurbs_surfaces)
+            lantern::tessellate_nurbs_on_cpu(
+                surface, lantern::plan_nurbs(surface, scene.camera, scene.film, scene.source));
+        // Implicit shapes cost balls × cells: only small ones, so that every execution stays
+        // well inside the time limit (a legitimate large one takes seconds).
+        for (lantern::ImplicitSurface surface : scene.implicit_surfaces) {
+            if (surface.balls.size() > 16) surface.balls.resize(16);
+            surface.resolution = std::min(surface.resolution, 32u);
+            lantern::polygonise_on_cpu(surface, lantern::plan_implicit(surface), scene.source);
+        }
     } catch (const lantern::InputError&) {
         // The expected way to refuse bad input.
     }
