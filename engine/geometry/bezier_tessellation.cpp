@@ -13,18 +13,6 @@ namespace lantern {
 
 namespace {
 
-// The notes' distance from C to the segment AB: the foot of the perpendicular at
-// t = AB·AC / |AB|², or the nearer end when t falls outside [0, 1].
-float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    const glm::vec3 ab = b - a;
-    const float len2 = glm::dot(ab, ab);
-    if (len2 <= 0.0f) return glm::length(c - a);
-    const float t = glm::dot(ab, c - a) / len2;
-    if (t < 0.0f) return glm::length(c - a);
-    if (t > 1.0f) return glm::length(c - b);
-    return glm::length(c - (a + t * ab));
-}
-
 uint32_t depth_needed(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, float tolerance,
                       uint32_t depth, uint32_t max_depth) {
     if (depth >= max_depth || bezier_flat(p0, p1, p2, p3, tolerance)) return depth;
@@ -68,6 +56,17 @@ float world_tolerance(const Tessellation& t, const Box& box, const Camera& camer
 }
 
 } // namespace
+
+// The foot of the perpendicular at t = AB·AC / |AB|² (the notes' formula).
+float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 ab = b - a;
+    const float len2 = glm::dot(ab, ab);
+    if (len2 <= 0.0f) return glm::length(c - a);
+    const float t = glm::dot(ab, c - a) / len2;
+    if (t < 0.0f) return glm::length(c - a);
+    if (t > 1.0f) return glm::length(c - b);
+    return glm::length(c - (a + t * ab));
+}
 
 bool bezier_flat(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, float tolerance) {
     return distance_to_chord(p0, p3, p1) <= tolerance && distance_to_chord(p0, p3, p2) <= tolerance;
@@ -167,12 +166,12 @@ TessellationPlan plan_tessellation(const BezierPatchSet& set, const Camera& came
     return plan;
 }
 
-TriangleMesh tessellated_mesh(const BezierPatchSet& set,
+TriangleMesh tessellated_mesh(const std::string& name, uint32_t material,
                               const std::vector<shader::GpuTessVertex>& vertices,
                               std::vector<uint32_t> indices) {
     TriangleMesh mesh;
-    mesh.name = set.name;
-    mesh.material = set.material;
+    mesh.name = name;
+    mesh.material = material;
     mesh.positions.resize(vertices.size());
     mesh.normals.resize(vertices.size());
     mesh.uvs.resize(vertices.size());

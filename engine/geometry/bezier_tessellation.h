@@ -43,9 +43,19 @@ void patch_control_points(const BezierPatchSet& set, size_t p, glm::vec3 cp[16])
 // The plan carried out in C++ (all cores): the mesh with positions, normals and (u, v).
 TriangleMesh tessellate_on_cpu(const BezierPatchSet& set, const TessellationPlan& plan);
 
-// A mesh from the shared code's output (the GPU's, read back).
-TriangleMesh tessellated_mesh(const BezierPatchSet& set,
+// A mesh from the shared code's output (the GPU's, read back): positions, normals and
+// (u, v) from each GpuTessVertex. The NURBS and implicit tessellators use it too.
+TriangleMesh tessellated_mesh(const std::string& name, uint32_t material,
                               const std::vector<shader::GpuTessVertex>& vertices,
                               std::vector<uint32_t> indices);
+inline TriangleMesh tessellated_mesh(const BezierPatchSet& set,
+                                     const std::vector<shader::GpuTessVertex>& vertices,
+                                     std::vector<uint32_t> indices) {
+    return tessellated_mesh(set.name, set.material, vertices, std::move(indices));
+}
+
+// The notes' distance from C to the chord AB: to the foot of the perpendicular, or to the
+// nearer end when the foot falls outside AB.
+float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c);
 
 } // namespace lantern

@@ -1,5 +1,7 @@
 #include "geometry/implicit_polygonise.h"
 
+#include "geometry/bezier_tessellation.h"
+
 #include "core/error.h"
 #include "core/memory_budget.h"
 
@@ -67,17 +69,10 @@ std::vector<glm::uvec4> sort_cells(std::vector<glm::uvec4> cells) {
 }
 
 TriangleMesh implicit_mesh(const ImplicitSurface& surface, std::vector<shader::GpuTessVertex> vertices) {
-    TriangleMesh mesh;
-    mesh.name = surface.name;
-    mesh.material = surface.material;
-    mesh.positions.resize(vertices.size());
-    mesh.normals.resize(vertices.size());
-    for (size_t i = 0; i < vertices.size(); ++i) {
-        mesh.positions[i] = glm::vec3(vertices[i].position_u);
-        mesh.normals[i] = glm::vec3(vertices[i].normal_v);
-    }
-    mesh.indices.resize(vertices.size());
-    for (size_t i = 0; i < vertices.size(); ++i) mesh.indices[i] = uint32_t(i);
+    std::vector<uint32_t> indices(vertices.size());
+    for (size_t i = 0; i < vertices.size(); ++i) indices[i] = uint32_t(i);
+    TriangleMesh mesh = tessellated_mesh(surface.name, surface.material, vertices, std::move(indices));
+    mesh.uvs.clear(); // an implicit surface has no (u, v)
     return mesh;
 }
 

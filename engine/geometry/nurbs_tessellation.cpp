@@ -1,5 +1,7 @@
 #include "geometry/nurbs_tessellation.h"
 
+#include "geometry/bezier_tessellation.h"
+
 #include "core/error.h"
 #include "core/memory_budget.h"
 
@@ -58,13 +60,6 @@ std::vector<float> breaks(const std::vector<float>& knots, uint32_t count, uint3
 
 glm::vec3 euclidean(glm::vec4 c) { return glm::vec3(c) / c.w; }
 
-float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    const glm::vec3 ab = b - a;
-    const float len2 = glm::dot(ab, ab);
-    if (len2 <= 0.0f) return glm::length(c - a);
-    const float t = glm::clamp(glm::dot(ab, c - a) / len2, 0.0f, 1.0f);
-    return glm::length(c - (a + t * ab));
-}
 
 bool clamped(const std::vector<float>& knots, uint32_t count, uint32_t degree) {
     for (uint32_t i = 0; i < degree; ++i)
@@ -203,24 +198,14 @@ NurbsPlan plan_nurbs(const NurbsSurface& s, const Camera& camera, const Film& fi
 TriangleMesh nurbs_mesh(const NurbsSurface& surface,
                         const std::vector<shader::GpuTessVertex>& vertices,
                         const std::vector<uint32_t>& indices) {
-    TriangleMesh mesh;
-    mesh.name = surface.name;
-    mesh.material = surface.material;
-    mesh.positions.resize(vertices.size());
-    mesh.normals.resize(vertices.size());
-    mesh.uvs.resize(vertices.size());
-    for (size_t i = 0; i < vertices.size(); ++i) {
-        mesh.positions[i] = glm::vec3(vertices[i].position_u);
-        mesh.normals[i] = glm::vec3(vertices[i].normal_v);
-        mesh.uvs[i] = glm::vec2(vertices[i].position_u.w, vertices[i].normal_v.w);
-    }
-    mesh.indices.reserve(indices.size());
+    std::vector<uint32_t> kept;
+    kept.reserve(indices.size());
     for (size_t t = 0; t + 2 < indices.size(); t += 3) {
         const uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
         if (a == b || b == c || a == c) continue; // welded at a seam or pole
-        mesh.indices.insert(mesh.indices.end(), {a, b, c});
+        kept.insert(kept.end(), {a, b, c});
     }
-    return mesh;
+    return tessellated_mesh(surface.name, surface.material, vertices, std::move(kept));
 }
 
 TriangleMesh tessellate_nurbs_on_cpu(const NurbsSurface& surface, const NurbsPlan& plan) {

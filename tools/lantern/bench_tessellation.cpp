@@ -38,6 +38,23 @@ bool meshes_agree(BenchEnv& env, const std::string& label, const TriangleMesh& g
     return true;
 }
 
+// The rows of one tessellation: C++ and GPU wall clock, GPU kernels, and (with a triangle
+// count, in millions) triangles a second.
+void add_rows(BenchEnv& env, const std::string& label, const Runs& cpu_s, const Runs& gpu_s,
+              const Runs& kernel_s, double mtri) {
+    env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)", cpu_s.median * 1e3,
+                    "ms", cpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)",
+                    gpu_s.median * 1e3, "ms", gpu_s.spread});
+    env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
+                    kernel_s.spread});
+    if (mtri <= 0.0) return;
+    env.report.add({"tessellation", label, "Mtriangles/s", "c++", mtri / cpu_s.median, "Mtri/s",
+                    cpu_s.spread});
+    env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)", mtri / gpu_s.median,
+                    "Mtri/s", gpu_s.spread});
+}
+
 // The NURBS demo's torus (4 knot spans each way) at 180 segments per span: 1,036,800
 // triangles (--quick: 8).
 void bench_nurbs(BenchEnv& env) {
@@ -69,16 +86,7 @@ void bench_nurbs(BenchEnv& env) {
         return ms * 1e-3;
     });
     const double mtri = double(cpu.triangle_count()) * 1e-6;
-    env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)",
-                    cpu_s.median * 1e3, "ms", cpu_s.spread});
-    env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)",
-                    gpu_s.median * 1e3, "ms", gpu_s.spread});
-    env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
-                    kernel_s.spread});
-    env.report.add({"tessellation", label, "Mtriangles/s", "c++", mtri / cpu_s.median, "Mtri/s",
-                    cpu_s.spread});
-    env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)",
-                    mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
+    add_rows(env, label, cpu_s, gpu_s, kernel_s, mtri);
 }
 
 // 64 metaballs (radii 0.3 to 0.6, in a box 3 across; a fixed seed) polygonised at 256
@@ -123,12 +131,7 @@ void bench_implicit(BenchEnv& env) {
         polygoniser.run(s, plan, "bench", &ms);
         return ms * 1e-3;
     });
-    env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)", cpu_s.median * 1e3, "ms",
-                    cpu_s.spread});
-    env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)", gpu_s.median * 1e3,
-                    "ms", gpu_s.spread});
-    env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
-                    kernel_s.spread});
+    add_rows(env, label, cpu_s, gpu_s, kernel_s, 0.0);
 }
 
 } // namespace
@@ -171,16 +174,7 @@ void bench_tessellation(BenchEnv& env) {
             return ms * 1e-3;
         });
         const double mtri = double(probe.triangle_count) * 1e-6;
-        env.report.add({"tessellation", label, "ms", "c++ (wall clock, all threads)",
-                        cpu_s.median * 1e3, "ms", cpu_s.spread});
-        env.report.add({"tessellation", label, "ms", "gpu (wall clock, with read-back)",
-                        gpu_s.median * 1e3, "ms", gpu_s.spread});
-        env.report.add({"tessellation", label, "ms", "gpu (kernels)", kernel_s.median * 1e3, "ms",
-                        kernel_s.spread});
-        env.report.add({"tessellation", label, "Mtriangles/s", "c++", mtri / cpu_s.median,
-                        "Mtri/s", cpu_s.spread});
-        env.report.add({"tessellation", label, "Mtriangles/s", "gpu (wall clock)",
-                        mtri / gpu_s.median, "Mtri/s", gpu_s.spread});
+        add_rows(env, label, cpu_s, gpu_s, kernel_s, mtri);
     }
     bench_nurbs(env);
     bench_implicit(env);
