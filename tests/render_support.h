@@ -47,6 +47,13 @@ struct Agreement {
 Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_mse = 1e-6,
                          double max_mean_rel = 1e-4);
 
+// A scene file of the source tree (`relative`) at width × height, rendered by each named
+// integrator on both backends with `spp` samples: each pair must agree within its relative
+// MSE limit (and means within 1e-6 relative), and Embree's image must not be dark (mean
+// green > 0.05). For the demos of the geometry shapes.
+void check_scene_file_agrees(const std::string& relative, uint32_t width, uint32_t height, uint32_t spp,
+                             const std::vector<std::pair<std::string, double>>& integrators);
+
 // The pixels whose camera ray met a surface: 1 where the first-hit depth layer ("Z") of a
 // path-traced render is finite and positive.
 std::vector<uint8_t> surface_mask(const RenderOutput& out);

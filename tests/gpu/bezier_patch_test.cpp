@@ -84,18 +84,7 @@ TEST_CASE("bezier patches: the GPU's tessellation of a closed model is watertigh
 }
 
 TEST_CASE("bezier patches: the teapot renders on the GPU as on Embree", "[patch]") {
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/teapot.json"));
-    scene.film.width = 48;
-    scene.film.height = 36;
-    for (const char* integrator : {"path", "whitted"}) {
-        scene.integrator = integrator;
-        const Image gpu = test::render_image(Backend::gpu, scene, 4);
-        const Image cpu = test::render_image(Backend::embree, scene, 4);
-        INFO(integrator);
-        // Measured: relative MSE 3.4e-12 (path), 1.6e-13 (whitted): the tessellations are
-        // identical, so only the traversals' rounding parts the images.
-        CHECK_BACKENDS_AGREE(gpu, cpu, 1e-10, 1e-6);
-        CHECK(mean_rgb(cpu).y > 0.05);
-    }
-    CHECK_NO_VALIDATION_MESSAGES();
+    // Measured: relative MSE 3.4e-12 (path), 1.6e-13 (whitted): the tessellations are
+    // identical, so only the traversals' rounding parts the images.
+    test::check_scene_file_agrees("scenes/geometry/teapot.json", 48, 36, 4, {{"path", 1e-10}, {"whitted", 1e-10}});
 }

@@ -40,17 +40,6 @@ TEST_CASE("implicit: the GPU polygonises the demo's shapes as the C++ code does"
 }
 
 TEST_CASE("implicit: the demo renders on the GPU as on Embree", "[implicit]") {
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs.json"));
-    scene.film.width = 48;
-    scene.film.height = 36;
-    for (const char* integrator : {"path", "whitted"}) {
-        scene.integrator = integrator;
-        const Image gpu = test::render_image(Backend::gpu, scene, 4);
-        const Image cpu = test::render_image(Backend::embree, scene, 4);
-        INFO(integrator);
-        // Measured: relative MSE 4.9e-11 (path), 1.4e-12 (whitted).
-        CHECK_BACKENDS_AGREE(gpu, cpu, 1e-9, 1e-6);
-        CHECK(mean_rgb(cpu).y > 0.05);
-    }
-    CHECK_NO_VALIDATION_MESSAGES();
+    // Measured: relative MSE 4.9e-11 (path), 1.4e-12 (whitted).
+    test::check_scene_file_agrees("scenes/geometry/metaballs.json", 48, 36, 4, {{"path", 1e-9}, {"whitted", 1e-9}});
 }

@@ -48,17 +48,6 @@ TEST_CASE("nurbs: the GPU tessellates the demo's surfaces as the C++ code does",
 }
 
 TEST_CASE("nurbs: the demo renders on the GPU as on Embree", "[nurbs]") {
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/nurbs-vase.json"));
-    scene.film.width = 48;
-    scene.film.height = 36;
-    for (const char* integrator : {"path", "whitted"}) {
-        scene.integrator = integrator;
-        const Image gpu = test::render_image(Backend::gpu, scene, 4);
-        const Image cpu = test::render_image(Backend::embree, scene, 4);
-        INFO(integrator);
-        // Measured: relative MSE 2.3e-12 (path), 2.8e-13 (whitted).
-        CHECK_BACKENDS_AGREE(gpu, cpu, 1e-10, 1e-6);
-        CHECK(mean_rgb(cpu).y > 0.05);
-    }
-    CHECK_NO_VALIDATION_MESSAGES();
+    // Measured: relative MSE 2.3e-12 (path), 2.8e-13 (whitted).
+    test::check_scene_file_agrees("scenes/geometry/nurbs-vase.json", 48, 36, 4, {{"path", 1e-10}, {"whitted", 1e-10}});
 }
