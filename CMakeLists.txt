@@ -24,6 +24,8 @@ find_package(Qhull REQUIRED) # convex hulls for `lantern mesh-info` (engine/geom
 # OpenSubdivConfig.cmake names static libraries the package does not ship, so the shared
 # one is found directly.
 find_library(OPENSUBDIV_CPU osdCPU REQUIRED)
+# JPEG textures: libjpeg-turbo's TurboJPEG API (engine/scene/image_texture.cpp).
+find_library(TURBOJPEG turbojpeg REQUIRED)
 find_path(OPENSUBDIV_INCLUDE opensubdiv/far/topologyRefiner.h REQUIRED)
 add_library(OpenSubdiv::osdCPU SHARED IMPORTED)
 set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION "${OPENSUBDIV_CPU}"

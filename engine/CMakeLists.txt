@@ -23,7 +23,7 @@ lantern_module(core DEPS glm::glm Threads::Threads lantern_shaders)
 lantern_module(scene "${cornell_cpp}" DEPS lantern_core lantern_io TinyGLTF::TinyGLTF OpenSubdiv::osdCPU)
 target_include_directories(lantern_scene PRIVATE /usr/include/stb)
 # stb_image (libstb-dev) decodes textures; tinygltf links it too, but only for itself.
-target_link_libraries(lantern_scene PRIVATE stb)
+target_link_libraries(lantern_scene PRIVATE stb ${TURBOJPEG})
 lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
 target_include_directories(lantern_io PRIVATE /usr/include/stb)
 # The scene prepared for the backends: flat arrays in the shaders' struct layouts.

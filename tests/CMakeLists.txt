@@ -49,6 +49,9 @@ endfunction()
 
 lantern_test(core lantern_core lantern_render)
 lantern_test(scene lantern_render)
+# stb_image (libstb-dev) decodes the JPEGs a second way for the texture tests.
+target_include_directories(test_scene PRIVATE /usr/include/stb)
+target_link_libraries(test_scene PRIVATE stb)
 lantern_test(io lantern_io)
 lantern_test(bvh lantern_bvh lantern_cpu lantern_experiments)
 lantern_test(gpu lantern_test_render)

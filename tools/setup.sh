@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
-  libembree-dev libtbb-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libqhull-dev libosd-dev
+  libembree-dev libtbb-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libqhull-dev libosd-dev libturbojpeg0-dev
   libopenexr-dev catch2 libcli11-dev libgsl-dev
   clang libfuzzer-14-dev libclang-rt-14-dev
   slurmctld slurmd slurm-client munge

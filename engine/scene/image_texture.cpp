@@ -5,12 +5,17 @@
 #include "io/exr.h"
 #include "scene/file.h"
 
-// tinygltf already links stb_image; its LoadImageData is the decoder glTF images go
-// through, so PNG and JPEG files in JSON scenes use the same one.
+// PNG: tinygltf already links stb_image; its LoadImageData is the decoder glTF images go
+// through, so PNG files in JSON scenes use the same one (after the chunk checks below).
+// JPEG: libjpeg-turbo's TurboJPEG API (libturbojpeg0-dev in Debian), not stb_image, whose
+// progressive-JPEG decoder read past its buffers on a 297-byte file fuzz_texture found
+// (fuzz/regressions/texture/jpeg-progressive-stb-segv.jpg); libjpeg-turbo is the decoder
+// the JPEG world fuzzes and maintains.
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <stb_image.h>
 #include <tiny_gltf.h>
+#include <turbojpeg.h>
 
 #include <cmath>
 #include <cstdint>
@@ -165,6 +170,38 @@ bool is_linear_image_file_name(const std::string& path) {
     return lowercase_extension(path) == ".exr";
 }
 
+namespace {
+
+// A JPEG decoded by libjpeg-turbo to 8-bit RGBA, its size checked from the header first.
+Texture decode_jpeg(const unsigned char* bytes, size_t size, bool srgb, const std::string& file,
+                    const std::string& where) {
+    tjhandle handle = tjInitDecompress();
+    if (!handle) throw InputError(file, where, 0, 0, "cannot decode JPEG (libjpeg-turbo failed to start)");
+    struct Release {
+        tjhandle h;
+        ~Release() { tjDestroy(h); }
+    } release{handle};
+    int w = 0, h = 0, subsampling = 0, colorspace = 0;
+    if (tjDecompressHeader3(handle, bytes, (unsigned long)size, &w, &h, &subsampling, &colorspace) != 0)
+        throw InputError(file, where, 0, 0,
+                         std::string("cannot decode JPEG (") + tjGetErrorStr2(handle) + ")");
+    check_size(w, h, file, where);
+    tinygltf::Image image;
+    image.width = w;
+    image.height = h;
+    image.component = 4;
+    image.bits = 8;
+    image.image.resize(size_t(w) * size_t(h) * 4);
+    // TJFLAG_STOPONWARNING: a corrupt stream is an error, not a partly grey image.
+    if (tjDecompress2(handle, bytes, (unsigned long)size, image.image.data(), w, 0, h, TJPF_RGBA,
+                      TJFLAG_STOPONWARNING) != 0)
+        throw InputError(file, where, 0, 0,
+                         std::string("cannot decode JPEG (") + tjGetErrorStr2(handle) + ")");
+    return texture_from_decoded(image, srgb);
+}
+
+} // namespace
+
 Texture decode_image_texture(const unsigned char* bytes, size_t size, bool srgb,
                              const std::string& file, const std::string& where) {
     if (size == 0) throw InputError(file, where, 0, 0, "image data is empty");
@@ -177,6 +214,8 @@ Texture decode_image_texture(const unsigned char* bytes, size_t size, bool srgb,
         check_size(png_w, png_h, file, where);
         check_png_chunks(bytes, size, file, where);
     }
+    if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
+        return decode_jpeg(bytes, size, srgb, file, where);
     int w = 0, h = 0, comp = 0;
     if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp))
         throw InputError(file, where, 0, 0,

@@ -6,6 +6,8 @@
 
 #include "io/exr.h"
 
+#include <stb_image.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -323,4 +325,52 @@ TEST_CASE("environment: an equirectangular image replaces the background", "[tex
     InputError negative = error_in(dir, R"({"environment": {"file": "sky.exr", "intensity": -1}})");
     CHECK(negative.json_path == "environment.intensity");
     CHECK_THAT(negative.what_is_wrong, Catch::Contains("expected a number >= 0"));
+}
+
+TEST_CASE("textures: JPEGs decode by libjpeg-turbo as stb_image decodes them, and broken ones are errors",
+          "[textures][errors]") {
+    // Every JPEG seed of the fuzz corpus (baseline, optimised, restart markers, grey,
+    // progressive), against stb_image's decode of the same bytes: two decoders, one image
+    // (their IDCTs and chroma upsampling differ a little: the mean is compared).
+    size_t compared = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(test::source_path("fuzz/corpus/texture"))) {
+        const std::string path = entry.path().string();
+        if (entry.path().extension() != ".jpg") continue;
+        const std::string bytes = test::read_file(path);
+        const Texture t = decode_image_texture(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                                               false, path, "");
+        int w = 0, h = 0, comp = 0;
+        unsigned char* ref = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                   int(bytes.size()), &w, &h, &comp, 4);
+        REQUIRE(ref != nullptr);
+        INFO(path);
+        REQUIRE(int(t.width) == w);
+        REQUIRE(int(t.height) == h);
+        double sum = 0.0;
+        for (size_t i = 0; i < t.texels.size(); ++i)
+            for (int c = 0; c < 3; ++c) sum += std::abs(t.texels[i][c] - ref[4 * i + size_t(c)] / 255.0f);
+        stbi_image_free(ref);
+        const double mean = sum / double(3 * t.texels.size());
+        INFO("mean difference " << mean * 255.0 << " / 255");
+        // Measured: 0 for grey, 0.03–0.16 / 255 for 4:4:4 and 4:2:0, 0.90 / 255 for 4:2:2
+        // (the two upsample chroma differently).
+        CHECK(mean < 1.2 / 255.0);
+        ++compared;
+    }
+    CHECK(compared == 6);
+    // The progressive JPEG that made stb_image read past its buffers, and a truncated one:
+    // errors naming the file.
+    const std::string crash = test::source_path("fuzz/regressions/texture/jpeg-progressive-stb-segv.jpg");
+    const std::string bytes = test::read_file(crash);
+    InputError e = test::expect_input_error([&] {
+        decode_image_texture(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), true, crash, "");
+    });
+    CHECK(e.file == crash);
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("cannot decode JPEG"));
+    const std::string good = test::read_file(test::source_path("fuzz/corpus/texture/jpeg-baseline-420.jpg"));
+    const std::string cut = good.substr(0, good.size() / 2);
+    e = test::expect_input_error([&] {
+        decode_image_texture(reinterpret_cast<const unsigned char*>(cut.data()), cut.size(), true, "cut.jpg", "");
+    });
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("cannot decode JPEG"));
 }
