@@ -5,6 +5,7 @@
 #include "support.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -63,4 +64,17 @@ TEST_CASE("cli: a bad patch file or NURBS shape is exit 2 with its place, and no
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains("nurbs.json:2:92: at shapes[0].knots_v: expected 4 knots"));
     CHECK_FALSE(fs::exists(dir / "b.exr"));
+}
+
+TEST_CASE("cli: mesh-info counts a scene's tessellated surfaces") {
+    // The NURBS demo: the floor and the light (two open quads), the vase (a disc: its rim is
+    // a boundary loop, its pole welded) and the torus (genus 1).
+    RunResult r = run_lantern("mesh-info --json " +
+                              quoted(fs::path(lantern::test::source_path("scenes/geometry/nurbs-vase.json"))));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    CHECK(j["components"] == 4);
+    CHECK(j["boundary_loops"] == 3);
+    CHECK(j["genus"] == 1);
 }

@@ -1,9 +1,11 @@
 // `lantern mesh-info FILE`: what the notes compute of a mesh (geometry/mesh_analysis.h), for
-// any file Lantern renders: a mesh file, a glTF model, or a JSON scene's triangle meshes.
+// any file Lantern renders: a mesh file, a glTF model, or a JSON scene's triangle meshes
+// (with its patches, NURBS and implicit surfaces tessellated).
 #include "commands.h"
 
 #include "core/error.h"
 #include "geometry/mesh_analysis.h"
+#include "integrator/integrator.h"
 #include "scene/loader.h"
 
 #include <nlohmann/json.hpp>
@@ -23,13 +25,19 @@ void add_mesh_info_command(CLI::App& app, MeshInfoArgs& a) {
         "angles), and the Gaussian curvature of interior vertices (angle deficit over a third "
         "of the area around them), the enclosed volume, and the convex hull's area and volume "
         "(qhull)");
-    m->add_option("file", a.input, "A mesh file (.obj, .ply, .stl), a glTF model or a JSON scene")->required();
+    m->add_option("file", a.input,
+                  "A mesh file (.obj, .ply, .stl), a glTF model or a JSON scene (its patch, NURBS "
+                  "and implicit shapes tessellated as for Embree)")
+        ->required();
     m->add_flag("--json", a.json, "Print the figures as one JSON object instead");
 }
 
 int run_mesh_info(const MeshInfoArgs& a) {
     std::vector<std::string> warnings;
-    const Scene scene = load_scene_file(a.input);
+    Scene scene = load_scene_file(a.input);
+    // A JSON scene's Bezier patches, NURBS and implicit surfaces count as the meshes they
+    // become (cut by the C++ tessellators, as for Embree).
+    tessellate_scene(scene, Backend::embree, nullptr);
     if (scene.meshes.empty())
         throw InputError(a.input, "", 0, 0, "the file has no triangle meshes to analyse");
     const MeshAnalysis m = analyse_scene_meshes(scene);
