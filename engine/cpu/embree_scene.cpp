@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "sdf/marcher.h"
 #include "shared/data/sdf_hit.h"
+#include "shared/geometry/implicit_field.h"
 #include "shared/math/intersect.h"
 #include "shared/math/noise.h"
 #include "shared/math/rng.h"
@@ -88,8 +89,9 @@ struct SdfGeometry {
     const FlatScene* flat;
 };
 
-// CSG shapes: user geometry whose box is the shape's and whose test is the interval walk
-// of shared/integrators/csg.h over the flattened scene's node records.
+// CSG shapes and directly traced implicit surfaces: user geometry whose box is the shape's
+// and whose test is the interval walk of shared/integrators/csg.h (or its implicit root
+// finder) over the flattened scene's records.
 struct CsgGeometry {
     const shader::GpuPrimitive* prims; // the FlatScene's PRIM_CSG primitives
     const shader::GpuTriangleShading* shading;

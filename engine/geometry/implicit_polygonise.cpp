@@ -32,16 +32,12 @@ using shader::ImplicitContext;
 
 ImplicitPlan plan_implicit(const ImplicitSurface& s) {
     ImplicitPlan plan;
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const ImplicitBall& b : s.balls) {
         plan.balls.push_back(glm::vec4(b.center, b.strength));
         plan.radii.push_back(b.radius);
-        float reach = b.radius;
-        if (s.field == shader::IMPLICIT_BLOBBY) // a e^(-r²/b²) = T / 1000
-            reach = b.radius * std::sqrt(std::max(std::log(1000.0f * b.strength / s.threshold), 0.0f));
-        lo = glm::min(lo, b.center - glm::vec3(reach));
-        hi = glm::max(hi, b.center + glm::vec3(reach));
     }
+    glm::vec3 lo, hi;
+    implicit_bounds(s, lo, hi);
     const glm::vec3 extent = hi - lo;
     const float side = std::max({extent.x, extent.y, extent.z}) * 1.01f;
     const glm::vec3 centre = 0.5f * (lo + hi);

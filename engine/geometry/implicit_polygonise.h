@@ -20,8 +20,7 @@ struct ImplicitPlan {
     std::vector<float> radii;
 };
 
-// The cube: around every ball's reach (its radius for metaballs and soft objects; for
-// blobby molecules where its field falls below a thousandth of the threshold).
+// The cube around implicit_bounds' box (scene/scene.h).
 ImplicitPlan plan_implicit(const ImplicitSurface& surface);
 
 // The field at p, for tests.

@@ -69,6 +69,7 @@ void make_curvature_view(Scene& scene) {
         c.material = 1;
         for (CsgNode& n : c.program) n.material = 1;
     }
+    for (ImplicitSurface& s : scene.implicit_surfaces) s.material = 1; // those traced
     // Only the ambient term lights it, at full strength, over a dark background.
     scene.point_lights.clear();
     scene.environment = Environment{};

@@ -109,8 +109,8 @@ void adapt_scene_to_integrator(Scene& scene);
 
 // Every Bezier patch, NURBS and implicit shape of `scene` tessellated (implicit ones
 // polygonised) by `backend` (the GPU's kernels, or the same code in C++ for Embree) into a
-// mesh appended to scene.meshes; scene.bezier_patches, nurbs_surfaces and
-// implicit_surfaces are then empty. PreparedScene does this to a copy when it is given patches; callers that
+// mesh appended to scene.meshes; scene.bezier_patches and nurbs_surfaces are then empty,
+// and implicit_surfaces holds only those traced directly ("render": "trace"). PreparedScene does this to a copy when it is given patches; callers that
 // adapt the scene first (the curvature view colours meshes) call it before
 // adapt_scene_to_integrator. InputError beyond the memory budget.
 struct TessellationReport {

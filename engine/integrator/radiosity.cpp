@@ -18,6 +18,10 @@ std::unique_ptr<Integrator> make_radiosity(const PreparedScene& scene) {
         throw InputError(scene.scene().source, "shapes", 0, 0,
                          "the radiosity integrator does not render CSG shapes (path, whitted, "
                          "photon, ao and ssao do)");
+    if (!scene.scene().implicit_surfaces.empty())
+        throw InputError(scene.scene().source, "shapes", 0, 0,
+                         "the radiosity integrator does not render implicit shapes traced "
+                         "directly (give them \"render\": \"polygonise\")");
     if (!scene.scene().instances.empty())
         throw std::logic_error("radiosity over instances: adapt_scene_to_integrator expands them");
     return make_twin<gpu::Radiosity, cpu::Radiosity>(scene, render_beauty);

@@ -16,8 +16,10 @@
 namespace lantern {
 
 bool has_surfaces_to_tessellate(const Scene& scene) {
-    return !scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty() ||
-           !scene.implicit_surfaces.empty();
+    if (!scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty()) return true;
+    for (const ImplicitSurface& surface : scene.implicit_surfaces)
+        if (!surface.traced) return true;
+    return false;
 }
 
 TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* ctx) {
@@ -47,7 +49,12 @@ TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* 
         report.triangles += mesh.triangle_count();
         scene.meshes.push_back(std::move(mesh));
     }
+    std::vector<ImplicitSurface> traced; // stay as they are, for the traversals
     for (const ImplicitSurface& surface : scene.implicit_surfaces) {
+        if (surface.traced) {
+            traced.push_back(surface);
+            continue;
+        }
         const ImplicitPlan plan = plan_implicit(surface);
         if (backend == Backend::gpu && !implicit) implicit = std::make_unique<gpu::ImplicitPolygoniser>(*ctx);
         TriangleMesh mesh = backend == Backend::gpu ? implicit->run(surface, plan, scene.source)
@@ -58,7 +65,7 @@ TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* 
     }
     scene.bezier_patches.clear();
     scene.nurbs_surfaces.clear();
-    scene.implicit_surfaces.clear();
+    scene.implicit_surfaces = std::move(traced);
     report.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return report;

@@ -3,6 +3,7 @@
 #include "render/ao_settings.h"
 #include "render/environment_cdf.h"
 #include "render/primitive_bounds.h"
+#include "shared/geometry/implicit_field.h"
 #include "shared/math/camera.h"
 #include "shared/math/surface.h"
 
@@ -285,6 +286,7 @@ FlatScene flatten_scene(const Scene& scene) {
     // The extras go after every primitive's record, whose count is known now.
     const uint64_t primitive_total = uint64_t(world_triangles) + scene.spheres.size() +
                                      scene.sdf_objects.size() + scene.csg_shapes.size() +
+                                     scene.implicit_surfaces.size() +
                                      flat.instances.size() + prototype_triangles;
     // Placed triangles carry their instance's global id + 1 above PRIM_INSTANCE_SHIFT.
     if (!flat.instances.empty() && primitive_total >= (uint64_t(1) << (32 - shader::PRIM_INSTANCE_SHIFT)))
@@ -345,7 +347,43 @@ FlatScene flatten_scene(const Scene& scene) {
             extras.push_back(r);
         }
     }
-    flat.csg_count = uint32_t(scene.csg_shapes.size());
+    // Implicit surfaces traced directly: PRIM_CSG primitives too (CSG_SHAPE_IMPLICIT), whose
+    // records are a head and the balls (shared/geometry/implicit_trace.h).
+    for (const ImplicitSurface& surface : scene.implicit_surfaces) {
+        if (!surface.traced)
+            throw std::logic_error("an implicit surface to polygonise reached the flat scene "
+                                   "(tessellate_scene first)");
+        const uint64_t first = primitive_total + extras.size();
+        const uint64_t records = surface.balls.size() + 1;
+        if (first + records >= 0x3f800000u)
+            throw std::length_error("too many shading records for the implicit surfaces");
+        glm::vec3 lo, hi;
+        implicit_bounds(surface, lo, hi);
+        // A hair of room, as for SDF objects: the surface may touch the box.
+        const glm::vec3 pad = 1e-4f * (hi - lo);
+        lo -= pad;
+        hi += pad;
+        GpuPrimitive p;
+        p.p0 = glm::vec4(lo, uint_bits(shader::PRIM_CSG));
+        p.p1 = glm::vec4(hi, uint_bits(surface.material));
+        p.p2 = glm::vec4(uint_bits(uint32_t(first) | shader::CSG_BITS),
+                         uint_bits(uint32_t(records) | shader::CSG_BITS),
+                         uint_bits(shader::CSG_SHAPE_IMPLICIT | shader::CSG_BITS),
+                         uint_bits(uint32_t(flat.primitives.size())));
+        flat.primitives.push_back(p);
+        flat.shading.push_back(shader::GpuTriangleShading{});
+        shader::GpuTriangleShading head{};
+        head.uv = glm::vec4(surface.threshold, glm::length(hi - lo) / shader::IMPLICIT_TRACE_LEAVES,
+                            uint_bits(surface.field | shader::CSG_BITS), 0.0f);
+        extras.push_back(head);
+        for (const ImplicitBall& b : surface.balls) {
+            shader::GpuTriangleShading r{};
+            r.n0_u0 = glm::vec4(b.center, b.strength);
+            r.n1_v0 = glm::vec4(b.radius, 0.0f, 0.0f, 0.0f);
+            extras.push_back(r);
+        }
+    }
+    flat.csg_count = uint32_t(scene.csg_shapes.size() + scene.implicit_surfaces.size());
 
     // Instances: a box in the world each; their records hold world-to-object, with the index
     // of an extra record that holds object-to-world (shared/integrators/instance.h).

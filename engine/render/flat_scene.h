@@ -40,7 +40,7 @@ struct FlatScene {
     uint32_t env_cdf_width = 0, env_cdf_height = 0;
     uint32_t triangle_count = 0;
     uint32_t sphere_count = 0;
-    uint32_t csg_count = 0; // PRIM_CSG primitives, after the SDF objects' boxes
+    uint32_t csg_count = 0; // PRIM_CSG primitives (CSG shapes, then traced implicit surfaces), after the SDF objects' boxes
     bool alpha_tested = false; // some primitive has PRIM_ALPHA_TESTED
     bool layered_materials = false; // some metal_rough material has layers (Material::has_layers)
     uint32_t instance_first = 0; // global id of the first PRIM_INSTANCE (after the CSG boxes)

@@ -100,6 +100,13 @@ void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene
         s.resolution = uint32_t(f->as_integer(8, 1024));
         if (s.resolution & (s.resolution - 1)) f->fail("expected a power of two (8, 16, ... 1024)");
     }
+    if (auto f = shape.find("render")) {
+        const std::string& how = f->as_string();
+        if (how == "trace")
+            s.traced = true;
+        else if (how != "polygonise")
+            f->fail("unknown implicit render '" + how + "' (expected polygonise or trace)");
+    }
     glm::mat4 m(1.0f);
     float scale = 1.0f;
     const auto transform = shape.find("transform");

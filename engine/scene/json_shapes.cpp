@@ -61,7 +61,7 @@ class ShapeReader {
                               base_dir_, scene_);
         } else if (t == "implicit") {
             shape.expect_keys({"type", "name", "material", "transform", "field", "threshold",
-                               "balls", "resolution"});
+                               "balls", "resolution", "render"});
             read_implicit(shape, [this](const JsonField& f) { return material(f); }, scene_);
         } else if (t == "nurbs") {
             shape.expect_keys({"type", "name", "material", "transform", "degree", "knots_u",

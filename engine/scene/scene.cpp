@@ -1,9 +1,12 @@
 #include "scene/scene.h"
 #include "shared/data/scene_data.h"
+#include "shared/geometry/implicit_field.h"
 
 #include "core/error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lantern {
 
@@ -56,6 +59,18 @@ size_t Scene::triangle_count() const {
     for (const MeshInstance& instance : instances)
         if (instance.mesh < meshes.size()) n += meshes[instance.mesh].triangle_count();
     return n;
+}
+
+void implicit_bounds(const ImplicitSurface& s, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(std::numeric_limits<float>::max());
+    hi = glm::vec3(-std::numeric_limits<float>::max());
+    for (const ImplicitBall& b : s.balls) {
+        float reach = b.radius;
+        if (s.field == shader::IMPLICIT_BLOBBY) // a e^(-r²/b²) = T / 1000
+            reach = b.radius * std::sqrt(std::max(std::log(1000.0f * b.strength / s.threshold), 0.0f));
+        lo = glm::min(lo, b.center - glm::vec3(reach));
+        hi = glm::max(hi, b.center + glm::vec3(reach));
+    }
 }
 
 bool Scene::has_emitters() const {

@@ -270,7 +270,9 @@ struct NurbsSurface {
 // An implicit surface (scene files' "implicit" shapes, docs/patches.md): the notes'
 // Appendix D force fields around control points, summed; the surface is where the sum is
 // `threshold`. `field` is a shader::IMPLICIT_* value. Polygonised like the patches
-// (tessellate_scene) by the notes' octree, to `resolution` cells across the cube around it.
+// (tessellate_scene) by the notes' octree, to `resolution` cells across the cube around it,
+// or, when `traced`, kept as it is and traced directly by the traversals' root finder
+// (shared/geometry/implicit_trace.h; engine/render/flat_scene.cpp writes its records).
 struct ImplicitBall {
     glm::vec3 center{0.0f};
     float strength = 1.0f; // a
@@ -283,7 +285,12 @@ struct ImplicitSurface {
     std::vector<ImplicitBall> balls;
     uint32_t resolution = 128; // a power of two, 8 to 1024
     uint32_t material = 0;
+    bool traced = false; // "render": "trace"
 };
+
+// The box around an implicit surface: every ball's reach (its radius for metaballs and soft
+// objects; for blobby molecules where its field falls below a thousandth of the threshold).
+void implicit_bounds(const ImplicitSurface& surface, glm::vec3& lo, glm::vec3& hi);
 
 // Triangles in world space (transforms are applied on load), or, for a mesh that
 // `instanced` marks, in its own space, drawn only where Scene::instances place it.

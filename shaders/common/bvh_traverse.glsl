@@ -19,6 +19,7 @@
 #include "shared/integrators/sphere_trace.h"
 #endif
 #if SCENE_CSG
+#include "shared/geometry/implicit_field.h"
 #include "shared/integrators/csg.h"
 #endif
 #if BVH_LAYOUT == BVH_LAYOUT_BVH8Q

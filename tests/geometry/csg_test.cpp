@@ -7,6 +7,7 @@
 #include "scene/scene_test_util.h"
 #include "sdf/evaluate.h"
 #include "shared/data/sdf_hit.h"
+#include "shared/geometry/implicit_field.h"
 
 #include <catch2/catch.hpp>
 

@@ -31,6 +31,10 @@ const uint CSG_MAX_MATERIAL = 2097151u; // 21 bits
 // (a small uint's bits) can be flushed to zero by whatever float code moves it, and the GPU
 // and Embree (which runs with denormals flushed) did so in different places.
 const uint CSG_BITS = 0x40000000u;
+// p2.z of a PRIM_CSG primitive (uint bits | CSG_BITS; 0.0 is a tree too): a tree of solids, or
+// an implicit surface traced directly (shared/geometry/implicit_trace.h).
+const uint CSG_SHAPE_TREE = 0u;
+const uint CSG_SHAPE_IMPLICIT = 1u;
 const uint CSG_MAX_SOLIDS = 16u; // per shape (the ray's inside bits, and its ends on the stack)
 const uint CSG_MAX_NODES = 31u;  // 2 CSG_MAX_SOLIDS - 1: binary operations over the solids
 const uint CSG_MAX_ENDS = 64u;   // 4 per solid (a torus has two intervals)

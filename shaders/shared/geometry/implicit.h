@@ -24,25 +24,7 @@
 // GLSL: kernels/implicit_polygonise.comp (storage buffers); C++: the struct in
 // engine/geometry/implicit_polygonise.cpp.
 
-// F_k and dF_k/d(r²) at squared distance r2.
-vec2 implicit_ball_field(uint field, float a, float b, float r2) {
-    float b2 = b * b;
-    if (field == IMPLICIT_BLOBBY) {
-        float e = a * exp(-r2 / b2);
-        return vec2(e, -e / b2);
-    }
-    if (r2 >= b2) return vec2(0.0f);
-    if (field == IMPLICIT_METABALLS) {
-        if (9.0f * r2 < b2) return vec2(a * (1.0f - 3.0f * r2 / b2), -3.0f * a / b2);
-        float r = sqrt(r2);
-        float s = 1.0f - r / b;
-        // d/d(r²) = (d/dr) / (2r)
-        return vec2(1.5f * a * s * s, r > 0.0f ? -1.5f * a * s / (b * r) : 0.0f);
-    }
-    float q = r2 / b2;
-    return vec2(a * (1.0f - (4.0f / 9.0f) * q * q * q + (17.0f / 9.0f) * q * q - (22.0f / 9.0f) * q),
-                a / b2 * (-(12.0f / 9.0f) * q * q + (34.0f / 9.0f) * q - 22.0f / 9.0f));
-}
+// implicit_ball_field (F_k and dF_k/d(r²)) is in shared/geometry/implicit_field.h.
 
 float implicit_field(ImplicitShape s, vec3 p) {
     float f = 0.0f;

@@ -4,6 +4,7 @@
 #ifndef LANTERN_SHARED_IMPLICIT_DATA_H
 #define LANTERN_SHARED_IMPLICIT_DATA_H
 #include "shared/geometry/bezier_patch.h"
+#include "shared/geometry/implicit_field.h"
 
 #define IMPLICIT_GROUP_SIZE 64
 #define IMPLICIT_BINDING_BALLS 0    // vec4 per ball: centre, strength
@@ -19,10 +20,6 @@
 #define IMPLICIT_MODE_EMIT 2u
 
 SHARED_BEGIN
-
-const uint IMPLICIT_BLOBBY = 0u;
-const uint IMPLICIT_METABALLS = 1u;
-const uint IMPLICIT_SOFT_OBJECTS = 2u;
 
 // 32 bytes: the field and the finest grid.
 struct ImplicitShape {

@@ -24,6 +24,10 @@
 // (| CSG_BITS) in uv.w only. A hit carries its normal and material in (u, v) as an SDF hit does
 // (shared/data/sdf_hit.h).
 //
+// A PRIM_CSG primitive whose p2.z is CSG_SHAPE_IMPLICIT | CSG_BITS is an implicit surface
+// traced directly (shared/geometry/implicit_trace.h): the traversal tests it here too, so
+// every traversal, the feature flag and the Embree user geometry serve both.
+//
 // Included INSIDE a kernel context (it reads shading[]); in GLSL by common/bvh_traverse.glsl
 // where the scene has CSG shapes (SCENE_CSG), in C++ by engine/cpu/embree_scene.cpp's
 // user geometry. No include guard in C++.
@@ -33,6 +37,9 @@
 #define LANTERN_SHARED_CSG_H
 #endif
 #endif
+
+// Implicit surfaces traced directly share the primitive kind (their p2.z says so).
+#include "shared/geometry/implicit_trace.h"
 
 // Both roots of a t^2 + 2 b t + c = 0 (a > 0), given disc = b^2 - a c >= 0: the one that
 // avoids cancellation, then the other from the product c / a.
@@ -318,6 +325,13 @@ INLINE bool csg_intersect_primitive(GpuPrimitive prim, vec3 origin, vec3 dir, fl
     box = csg_slab(box, origin.y, dir.y, bmin.y, bmax.y);
     box = csg_slab(box, origin.z, dir.z, bmin.z, bmax.z);
     if (!(box.x <= box.y)) return false;
+    if (floatBitsToUint(prim.p2.z) == (CSG_SHAPE_IMPLICIT | CSG_BITS)) {
+        vec3 n;
+        if (!implicit_trace(prim, origin, dir, box.x, box.y, t, n)) return false;
+        u = sdf_encode_normal(n);
+        v = float(prim_material(prim));
+        return true;
+    }
     uint first = floatBitsToUint(prim.p2.x) & ~CSG_BITS;
     uint count = min(floatBitsToUint(prim.p2.y) & ~CSG_BITS, CSG_MAX_NODES);
     uint ops[CSG_MAX_NODES];
