@@ -125,7 +125,7 @@ AoFrame AmbientOcclusion::rtao(const RenderOptions& options, RenderStats* stats)
     const PixelRect window = resolve_crop(options, f.width, f.height);
     ao_accum_.fill_zero();
     // A sample is settings.samples rays: the pass plan bounds rays per dispatch.
-    RenderOptions plan = options;
+    RenderOptions plan = within_loop_limit(ctx_, scene_.flat(), options);
     plan.dispatch_budget = std::max<uint64_t>(1, options.dispatch_budget / settings_.samples);
     RenderStats local;
     local.window = window;

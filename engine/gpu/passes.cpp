@@ -35,6 +35,13 @@ void run_timed_passes(vk::Context& ctx, const RenderOptions& options, uint32_t f
 
 } // namespace
 
+RenderOptions within_loop_limit(const vk::Context& ctx, const FlatScene& flat, RenderOptions options) {
+    if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && flat.csg_count > 0 &&
+        options.samples_per_pass == 0)
+        options.samples_per_pass = 1;
+    return options;
+}
+
 void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
                     uint32_t frame_height, const PixelRect& window,
                     const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record,

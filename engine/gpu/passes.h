@@ -5,6 +5,7 @@
 
 #include "core/render.h"
 #include "gpu/accumulation_image.h"
+#include "render/flat_scene.h"
 #include "vk/pipeline.h"
 
 #include <functional>
@@ -29,6 +30,14 @@ void record_tiles(VkCommandBuffer cmd, const vk::ComputePipeline& pipeline, cons
                                  group_count(tile.height, group_y), 1, &params);
     }
 }
+
+// Mesa's llvmpipe (lavapipe; Mesa 22.3 in Debian 12) keeps one loop counter per shader
+// invocation batch for all its loops together and ends every loop once 65,535 iterations
+// have run (gallivm's loop limiter), silently: a pass of many samples truncates the later
+// samples' loops. Kernels over scenes whose primitive tests loop per ray (CSG trees, implicit
+// surfaces traced directly: flat.csg_count) therefore render one sample per pass on a CPU
+// device, unless `options` asks for a number of samples per pass itself.
+RenderOptions within_loop_limit(const vk::Context& ctx, const FlatScene& flat, RenderOptions options);
 
 // run_passes for the GPU: each pass is one submission of what `record(cmd, sample_begin,
 // sample_count)` records, timed (stats.device_ms sums the passes). A DeviceError in a pass

@@ -46,7 +46,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
 
     RenderStats local;
     local.window = window;
-    run_gpu_passes(ctx, options, w, h, accumulation, [&](VkCommandBuffer cmd,
+    run_gpu_passes(ctx, within_loop_limit(ctx, scene_.flat(), options), w, h, accumulation, [&](VkCommandBuffer cmd,
                                                          const PixelRect& band, uint32_t begin,
                                                          uint32_t count) {
         record_tiles(cmd, *pipeline_, band, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y,

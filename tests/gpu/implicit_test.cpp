@@ -6,7 +6,12 @@
 #include "render_support.h"
 #include "support.h"
 
+#include "cpu/embree_scene.h"
 #include "geometry/implicit_polygonise.h"
+#include "gpu/ray_tracer.h"
+#include "render/flat_scene.h"
+#include "shared/data/sdf_hit.h"
+#include "shared/math/surface.h"
 #include "gpu/implicit_polygoniser.h"
 #include "io/compare.h"
 #include "io/flip.h"
@@ -14,6 +19,9 @@
 #include "scene/loader.h"
 
 #include <glm/geometric.hpp>
+
+#include <random>
+#include <sstream>
 
 using namespace lantern;
 
@@ -109,4 +117,110 @@ TEST_CASE("implicit: polygonised images converge on the traced one as the octree
     INFO("FLIP at 16, 32, 64, 128 cells: " << flip[0] << ", " << flip[1] << ", " << flip[2] << ", " << flip[3]);
     for (size_t i = 1; i < flip.size(); ++i) CHECK(flip[i] < 0.7 * flip[i - 1]);
     CHECK(flip.back() < 0.004);
+}
+
+TEST_CASE("implicit: rays from outside and from the traced surface hit on the GPU what they hit in Embree",
+          "[implicit]") {
+    Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs-traced.json"));
+    scene.implicit_surfaces.erase(scene.implicit_surfaces.begin()); // the traced one alone
+    REQUIRE(scene.implicit_surfaces.size() == 1);
+    REQUIRE(scene.implicit_surfaces[0].traced);
+    FlatScene flat = flatten_scene(scene);
+    const glm::vec3 centre(-1.55f, 0.95f, 0.0f);
+    std::vector<shader::GpuRay> rays;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int i = 0; i < 8192; ++i) {
+        // Half from well outside, half from points near the shape (many inside it).
+        glm::vec3 o = i % 2 ? centre + 5.0f * glm::vec3(u(rng), u(rng), u(rng))
+                            : centre + glm::vec3(1.4f * u(rng), 0.9f * u(rng), 1.2f * u(rng));
+        glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 1e-3f, 0.0f));
+        shader::GpuRay r;
+        r.origin_tmin = glm::vec4(o, 0.0f);
+        r.direction_tmax = glm::vec4(d, 1e30f);
+        rays.push_back(r);
+    }
+    const size_t outside = rays.size();
+    cpu::EmbreeScene embree(flat);
+    // And from just inside and just outside where those hit the surface, as refracted,
+    // reflected, shadow and AO rays leave it (shared/math/surface.h offset_origin).
+    {
+        std::vector<shader::GpuHit> first = embree.trace(rays, false);
+        for (size_t i = 0, n = rays.size(); i < n; ++i) {
+            if (first[i].prim == shader::INVALID_ID ||
+                shader::prim_kind(flat.primitives[first[i].prim]) != shader::PRIM_CSG)
+                continue;
+            glm::vec3 normal = shader::sdf_decode_normal(first[i].u);
+            glm::vec3 p = glm::vec3(rays[i].origin_tmin) + first[i].t * glm::vec3(rays[i].direction_tmax);
+            glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+            if (glm::dot(d, normal) > 0.0f) d = -d;
+            shader::GpuRay r;
+            r.origin_tmin = glm::vec4(shader::offset_origin(p, -normal), 0.0f);
+            r.direction_tmax = glm::vec4(d, 1e30f);
+            rays.push_back(r);
+            r.origin_tmin = glm::vec4(shader::offset_origin(p, normal), 0.0f);
+            r.direction_tmax = glm::vec4(-d, 1e30f);
+            rays.push_back(r);
+        }
+    }
+    for (size_t i = 0, n = rays.size(); i < n; ++i) {
+        shader::GpuRay r = rays[i];
+        r.direction_tmax.w = 0.05f + 0.5f * (u(rng) + 1.0f);
+        rays.push_back(r);
+    }
+    std::vector<shader::GpuHit> c = embree.trace(rays, false);
+    std::vector<shader::GpuHit> c_any = embree.trace(rays, true);
+    for (BvhLayout layout : {BvhLayout::bvh2, BvhLayout::bvh8q}) {
+        gpu::RayTracer gpu_tracer(test::gpu_context(), scene, layout);
+        std::vector<shader::GpuHit> g = gpu_tracer.trace(rays, false);
+        std::vector<shader::GpuHit> g_any = gpu_tracer.trace(rays, true);
+        size_t hits = 0, differ = 0, occlusion_differs = 0;
+        std::ostringstream mismatches;
+        double worst_t = 0.0, worst_normal = 0.0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+            if ((g_any[i].prim == shader::INVALID_ID) != (c_any[i].prim == shader::INVALID_ID))
+                ++occlusion_differs;
+            if (g[i].prim != c[i].prim) {
+                if (++differ <= 4)
+                    mismatches << "; ray " << i << (i % (rays.size() / 2) >= outside ? " (from the surface)" : "")
+                               << ": GPU " << g[i].prim << " at " << g[i].t << ", Embree "
+                               << c[i].prim << " at " << c[i].t;
+                continue;
+            }
+            if (c[i].prim == shader::INVALID_ID ||
+                shader::prim_kind(flat.primitives[c[i].prim]) != shader::PRIM_CSG)
+                continue;
+            ++hits;
+            // (Absolute below t = 1: rays leaving the surface hit it again very near.)
+            worst_t = std::max(worst_t, double(std::abs(g[i].t - c[i].t) / std::max(c[i].t, 1.0f)));
+            worst_normal = std::max(worst_normal, 1.0 - double(glm::dot(shader::sdf_decode_normal(g[i].u),
+                                                                       shader::sdf_decode_normal(c[i].u))));
+            CHECK(g[i].v == c[i].v);
+        }
+        INFO(layout_name(layout) << ": " << hits << " hits on the traced surface; " << differ
+                                 << " rays hit different primitives" << mismatches.str()
+                                 << "; largest t difference (relative above 1) " << worst_t
+                                 << ", normal 1 - cos " << worst_normal << "; "
+                                 << occlusion_differs << " shadow rays differ");
+        CHECK(hits > rays.size() / 10);
+        CHECK(differ == 0);
+        CHECK(occlusion_differs == 0);
+        CHECK(worst_t < 1e-6);
+        CHECK(worst_normal < 1e-6);
+    }
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+TEST_CASE("implicit: many samples in one render of the traced demo still agree (lavapipe's loop limit)",
+          "[implicit]") {
+    // llvmpipe ends every loop of an invocation once 65,535 iterations have run in it
+    // (engine/gpu/passes.h): at 16 samples per pass the later samples' root finders were cut
+    // short (relative MSE 8.7e-4 against Embree, measured). One sample per pass on a CPU device.
+    Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs-traced.json"));
+    scene.film.width = 48;
+    scene.film.height = 24;
+    scene.integrator = "whitted";
+    const Image gpu = test::render_image(Backend::gpu, scene, 16);
+    const Image cpu = test::render_image(Backend::embree, scene, 16);
+    CHECK_BACKENDS_AGREE(gpu, cpu, 1e-10); // 3.8e-13 measured
 }

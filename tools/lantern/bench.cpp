@@ -1,6 +1,7 @@
 #include "bench.h"
 #include "bench_ao.h"
 #include "bench_csg.h"
+#include "bench_implicit.h"
 #include "bench_tessellation.h"
 #include "bench_photon.h"
 #include "bench_radiosity.h"
@@ -113,6 +114,10 @@ const std::vector<BenchSection>& bench_sections() {
         {"csg", "CSG demo: ms per frame GPU vs Embree, and against the same trees sphere traced "
                 "as SDF objects (time and image difference)",
          bench_csg},
+        {"implicit", "an implicit surface traced directly vs polygonised at 32^3 to 256^3: ms "
+                     "per frame GPU vs Embree, ms to polygonise, and the polygonised image's "
+                     "FLIP against the traced one",
+         bench_implicit},
         {"tessellation", "the Bezier teapot and a NURBS torus cut into ~10^6 triangles, and 64 "
                          "metaballs polygonised at 256^3: ms and Mtriangles/s, GPU kernels vs "
                          "the same code in C++, and the teapot demo's adaptive cut",

@@ -220,6 +220,9 @@ int run_render(const RenderArgs& a) {
                          t.patches, t.surfaces, t.implicit, (unsigned long long)t.triangles,
                          backend_name(backend), t.milliseconds);
     }
+    if (!scene.implicit_surfaces.empty() && !a.quiet)
+        std::fprintf(stderr, "lantern: %zu implicit surfaces traced directly\n",
+                     scene.implicit_surfaces.size());
     adapt_scene_to_integrator(scene);
     if (scene.curvature_view_scale > 0.0f && !a.quiet)
         std::fprintf(stderr,

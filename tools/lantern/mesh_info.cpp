@@ -36,7 +36,9 @@ int run_mesh_info(const MeshInfoArgs& a) {
     std::vector<std::string> warnings;
     Scene scene = load_scene_file(a.input);
     // A JSON scene's Bezier patches, NURBS and implicit surfaces count as the meshes they
-    // become (cut by the C++ tessellators, as for Embree).
+    // become (cut by the C++ tessellators, as for Embree); one traced directly counts as
+    // polygonised.
+    for (ImplicitSurface& s : scene.implicit_surfaces) s.traced = false;
     tessellate_scene(scene, Backend::embree, nullptr);
     if (scene.meshes.empty())
         throw InputError(a.input, "", 0, 0, "the file has no triangle meshes to analyse");

@@ -9,7 +9,8 @@
 // (shared/geometry/implicit_field.h), so F over the segment lies between the sum of the
 // balls' values at their farthest points and the sum at their nearest: exact per ball, and
 // far tighter than a Lipschitz step near other balls. The segments are visited front to
-// back, depth first: one whose bound excludes T holds no crossing and is dropped; one that
+// back, depth first (without a stack: a segment is its level and index): one whose bound
+// excludes T holds no crossing and is dropped; one that
 // may hold one is halved until it is no longer than the shape's leaf length (its world
 // box's diagonal over IMPLICIT_TRACE_LEAVES). A leaf whose ends' fields lie on either side
 // of T holds the hit, found by IMPLICIT_TRACE_BISECTIONS halvings; a leaf whose ends agree
@@ -30,8 +31,8 @@
 // Halvings of a leaf that holds a crossing: 2^-16 of a leaf, below float spacing for any
 // leaf of a box within 10^4 of the origin.
 #define IMPLICIT_TRACE_BISECTIONS 16u
-// Levels of halving the stack holds: enough for a chord of the whole diagonal (2^13 leaves)
-// and more for rounding.
+// Levels of halving at most: enough for a chord of the whole diagonal (2^13 leaves) and more
+// for rounding.
 #define IMPLICIT_TRACE_DEPTH 20u
 // Segments visited per ray at most (a guard; a ray visits about 2 x 13 in the common case).
 #define IMPLICIT_TRACE_VISITS 4096u
@@ -50,10 +51,15 @@
 // leaf's end has the same value in both leaves that share it.
 INLINE float implicit_trace_field(uint first, uint count, uint field, vec3 o, vec3 d, float t) {
     float f = 0.0f;
-    for (uint i = 1u; i < count; ++i) {
-        GpuTriangleShading r = shading[first + i];
-        vec3 p = (o - vec3(r.n0_u0)) + t * d;
-        f += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(p, p)).x;
+    // Four balls per iteration: lavapipe counts loop iterations (engine/gpu/passes.h).
+    for (uint i = 1u; i < count; i += 4u) {
+        for (uint k = 0u; k < 4u; ++k) { // (a constant count, which the compilers unroll)
+            if (i + k < count) {
+                GpuTriangleShading r = shading[first + i + k];
+                vec3 p = (o - vec3(r.n0_u0)) + t * d;
+                f += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(p, p)).x;
+            }
+        }
     }
     return f;
 }
@@ -73,14 +79,18 @@ INLINE bool implicit_trace_may_cross(uint first, uint count, uint field, float t
                                      vec3 o, vec3 d, float dd, float ta, float tb) {
     float low = 0.0f;
     float high = 0.0f;
-    for (uint i = 1u; i < count; ++i) {
-        GpuTriangleShading r = shading[first + i];
-        vec3 oc = o - vec3(r.n0_u0);
-        float foot = -dot(oc, d) / dd; // where the squared distance is least
-        vec3 nearest = oc + clamp(foot, ta, tb) * d;
-        vec3 farthest = oc + (foot - ta > tb - foot ? ta : tb) * d;
-        high += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(nearest, nearest)).x;
-        low += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(farthest, farthest)).x;
+    for (uint i = 1u; i < count; i += 4u) {
+        for (uint k = 0u; k < 4u; ++k) {
+            if (i + k < count) {
+                GpuTriangleShading r = shading[first + i + k];
+                vec3 oc = o - vec3(r.n0_u0);
+                float foot = -dot(oc, d) / dd; // where the squared distance is least
+                vec3 nearest = oc + clamp(foot, ta, tb) * d;
+                vec3 farthest = oc + (foot - ta > tb - foot ? ta : tb) * d;
+                high += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(nearest, nearest)).x;
+                low += implicit_ball_field(field, r.n0_u0.w, r.n1_v0.x, dot(farthest, farthest)).x;
+            }
+        }
         if (low > threshold * (1.0f + IMPLICIT_TRACE_SLACK)) return false; // hot throughout already
     }
     return high >= threshold * (1.0f - IMPLICIT_TRACE_SLACK);
@@ -99,21 +109,21 @@ INLINE bool implicit_trace(GpuPrimitive prim, vec3 o, vec3 d, float t_lo, float 
     float dd = dot(d, d);
     if (!(dd > 0.0f)) return false;
     float leaf_t = leaf / sqrt(dd); // the leaf length in t
-    float ends[IMPLICIT_TRACE_DEPTH];
-    uint levels[IMPLICIT_TRACE_DEPTH];
-    uint top = 0u;
-    float ta = t_lo;
-    float tb = t_hi;
+    float span = t_hi - t_lo;
+    // The segment is index / 2^level .. (index + 1) / 2^level of [t_lo, t_hi]: the walk needs no
+    // stack, and the end two leaves share is the same float from both, as index / 2^level is
+    // exact.
     uint level = 0u;
+    uint index = 0u;
     for (uint visit = 0u; visit < IMPLICIT_TRACE_VISITS; ++visit) {
+        float scale = 1.0f / float(1u << level);
+        float ta = t_lo + span * (float(index) * scale);
+        float tb = t_lo + span * (float(index + 1u) * scale);
         if (implicit_trace_may_cross(first, count, field, threshold, o, d, dd, ta, tb)) {
             if (tb - ta > leaf_t && level + 1u < IMPLICIT_TRACE_DEPTH) {
-                // Near half first; the far half waits on the stack.
-                ends[top] = tb;
-                levels[top] = level + 1u;
-                ++top;
-                tb = 0.5f * (ta + tb);
+                // The near half first.
                 ++level;
+                index *= 2u;
                 continue;
             }
             bool hot_a = implicit_trace_field(first, count, field, o, d, ta) >= threshold;
@@ -137,15 +147,16 @@ INLINE bool implicit_trace(GpuPrimitive prim, vec3 o, vec3 d, float t_lo, float 
                 return true;
             }
         }
-        // The next segment along the ray begins where this one ended.
-        if (top == 0u) {
+        // The next segment along the ray: up past the far halves finished, then across.
+        while ((index & 1u) != 0u) {
+            index >>= 1u;
+            --level;
+        }
+        if (level == 0u) {
             IMPLICIT_TRACE_VISITED(visit + 1u);
             return false;
         }
-        --top;
-        ta = tb;
-        tb = ends[top];
-        level = levels[top];
+        ++index;
     }
     IMPLICIT_TRACE_VISITED(IMPLICIT_TRACE_VISITS);
     return false;
