@@ -57,6 +57,14 @@ float world_tolerance(const Tessellation& t, const Box& box, const Camera& camer
 
 } // namespace
 
+float world_tolerance(const Tessellation& t, glm::vec3 lo, glm::vec3 hi, const Camera& camera,
+                      const Film& film) {
+    Box box;
+    box.add(lo);
+    box.add(hi);
+    return world_tolerance(t, box, camera, film);
+}
+
 // The foot of the perpendicular at t = AB·AC / |AB|² (the notes' formula).
 float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     const glm::vec3 ab = b - a;

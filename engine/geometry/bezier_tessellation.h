@@ -54,6 +54,11 @@ inline TriangleMesh tessellated_mesh(const BezierPatchSet& set,
     return tessellated_mesh(set.name, set.material, vertices, std::move(indices));
 }
 
+// The world-space tolerance of `t` for geometry within the box lo..hi: its world tolerance,
+// or its pixels × a pixel's height at the box's nearest distance from the camera.
+float world_tolerance(const Tessellation& t, glm::vec3 lo, glm::vec3 hi, const Camera& camera,
+                      const Film& film);
+
 // The notes' distance from C to the chord AB: to the foot of the perpendicular, or to the
 // nearer end when the foot falls outside AB.
 float distance_to_chord(glm::vec3 a, glm::vec3 b, glm::vec3 c);

@@ -108,8 +108,9 @@ void check_scene_integrator(const Scene& scene);
 void adapt_scene_to_integrator(Scene& scene);
 
 // Every Bezier patch, NURBS and implicit shape of `scene` tessellated (implicit ones
-// polygonised) by `backend` (the GPU's kernels, or the same code in C++ for Embree) into a
-// mesh appended to scene.meshes; scene.bezier_patches and nurbs_surfaces are then empty,
+// polygonised; Bezier curves cut into tubes on the host for either backend) by `backend` (the GPU's kernels, or the same code in C++ for Embree) into a
+// mesh appended to scene.meshes; scene.bezier_patches, nurbs_surfaces and bezier_curves are
+// then empty,
 // and implicit_surfaces holds only those traced directly ("render": "trace"). PreparedScene does this to a copy when it is given patches; callers that
 // adapt the scene first (the curvature view colours meshes) call it before
 // adapt_scene_to_integrator. InputError beyond the memory budget.
@@ -117,6 +118,7 @@ struct TessellationReport {
     size_t patches = 0;  // Bezier patches
     size_t surfaces = 0; // NURBS surfaces
     size_t implicit = 0; // implicit surfaces (polygonised)
+    size_t curves = 0;   // Bezier curves (tubes)
     uint64_t triangles = 0;
     double milliseconds = 0.0; // wall time of the tessellation (plan, kernels, read-back)
 };

@@ -3,6 +3,7 @@
 #include "integrator/integrator.h"
 
 #include "geometry/bezier_tessellation.h"
+#include "geometry/curve_tessellation.h"
 #include "geometry/nurbs_tessellation.h"
 #include "gpu/bezier_tessellator.h"
 #include "gpu/nurbs_tessellator.h"
@@ -16,7 +17,9 @@
 namespace lantern {
 
 bool has_surfaces_to_tessellate(const Scene& scene) {
-    if (!scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty()) return true;
+    if (!scene.bezier_patches.empty() || !scene.nurbs_surfaces.empty() ||
+        !scene.bezier_curves.empty())
+        return true;
     for (const ImplicitSurface& surface : scene.implicit_surfaces)
         if (!surface.traced) return true;
     return false;
@@ -49,6 +52,14 @@ TessellationReport tessellate_scene(Scene& scene, Backend backend, vk::Context* 
         report.triangles += mesh.triangle_count();
         scene.meshes.push_back(std::move(mesh));
     }
+    for (const BezierCurveSet& set : scene.bezier_curves) {
+        // On the host for either backend (geometry/curve_tessellation.h).
+        TriangleMesh mesh = tessellate_curves(set, scene.camera, scene.film, scene.source);
+        report.curves += set.curves.size();
+        report.triangles += mesh.triangle_count();
+        scene.meshes.push_back(std::move(mesh));
+    }
+    scene.bezier_curves.clear();
     std::vector<ImplicitSurface> traced; // stay as they are, for the traversals
     for (const ImplicitSurface& surface : scene.implicit_surfaces) {
         if (surface.traced) {

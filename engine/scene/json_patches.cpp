@@ -14,6 +14,7 @@
 #include "shared/geometry/implicit_data.h"
 
 #include <cmath>
+#include <cstdio>
 #include <algorithm>
 #include <filesystem>
 
@@ -139,6 +140,82 @@ void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene
         threshold.fail("no surface: the field is at most " + std::to_string(most) +
                        " (the balls' strengths added), below this threshold");
     scene.implicit_surfaces.push_back(std::move(s));
+}
+
+void read_bezier_curve(const JsonField& shape, const MaterialLookup& material, Scene& scene) {
+    BezierCurveSet set;
+    set.name = shape.find("name") ? shape.find("name")->as_string() : shape.path();
+    set.material = material(shape.get("material"));
+    set.radius = shape.get("radius").as_float_min(0.0f, false);
+    if (auto f = shape.find("sides")) set.sides = uint32_t(f->as_integer(3, 64));
+    if (auto t = shape.find("tessellation")) set.tessellation = read_tessellation(*t);
+    if (auto f = shape.find("continuity")) {
+        const std::string& c = f->as_string();
+        if (c == "C0")
+            set.continuity = CurveContinuity::c0;
+        else if (c == "G1")
+            set.continuity = CurveContinuity::g1;
+        else if (c == "C1")
+            set.continuity = CurveContinuity::c1;
+        else
+            f->fail("unknown continuity '" + c + "' (expected C0, G1 or C1)");
+    }
+    const auto one = shape.find("control_points");
+    const auto many = shape.find("curves");
+    if (bool(one) == bool(many))
+        shape.fail("expected exactly one of \"control_points\" (one curve) and \"curves\" "
+                   "(a list of them)");
+    std::vector<JsonField> lists;
+    if (one) {
+        lists.push_back(*one);
+    } else {
+        if (many->size() == 0) many->fail("expected at least one curve");
+        if (many->size() > 1000000) many->fail("more than 10^6 curves in one shape");
+        for (size_t c = 0; c < many->size(); ++c) lists.push_back(many->at(c));
+    }
+    glm::mat4 m(1.0f);
+    float scale = 1.0f;
+    const auto transform = shape.find("transform");
+    if (transform) {
+        m = read_transform(*transform);
+        if (!is_similarity(m, &scale))
+            transform->fail("curves accept only a uniform scale, rotation and translation "
+                            "(the tube's radius scales with it)");
+    }
+    set.radius *= scale;
+    std::string broken; // "curves[2] at join 3, ..." for the warning
+    size_t broken_count = 0;
+    for (const JsonField& list : lists) {
+        const size_t n = list.size();
+        if (n < 4 || (n - 1) % 3 != 0)
+            list.fail("expected 3n + 1 control points (n cubics sharing their ends: 4, 7, 10, "
+                      "...) but found " + std::to_string(n));
+        std::vector<glm::vec3> points;
+        points.reserve(n);
+        for (size_t i = 0; i < n; ++i) {
+            const glm::vec3 p = glm::vec3(m * glm::vec4(list.at(i).as_vec3(), 1.0f));
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                (transform ? *transform : list.at(i)).fail("the transformed point is not finite");
+            points.push_back(p);
+        }
+        bool all_same = true;
+        for (const glm::vec3& p : points) all_same = all_same && p == points[0];
+        if (all_same) list.fail("degenerate curve: every control point is the same");
+        for (size_t k : curve_joins_breaking(points, set.continuity)) {
+            if (++broken_count <= 4)
+                broken += (broken.empty() ? "" : ", ") + list.path() + " at join " +
+                          std::to_string(k) + " (point " + std::to_string(3 * k) + ")";
+        }
+        set.curves.push_back(std::move(points));
+    }
+    if (!std::isfinite(set.radius) || !(set.radius > 0.0f))
+        shape.get("radius").fail("the transformed radius is not a positive number");
+    if (broken_count > 0)
+        std::fprintf(stderr, "warning: %s: %s asks for %s joins, but %zu break it: %s%s\n",
+                     shape.source().c_str(), shape.path().c_str(),
+                     set.continuity == CurveContinuity::c1 ? "C1" : "G1", broken_count,
+                     broken.c_str(), broken_count > 4 ? ", ..." : "");
+    scene.bezier_curves.push_back(std::move(set));
 }
 
 void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene) {

@@ -15,6 +15,10 @@ void read_bezier_patch(const JsonField& shape, const MaterialLookup& material,
 void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene& scene);
 
 // Appends the shape at `shape` ({"type": "nurbs", ...}) to scene.nurbs_surfaces.
+// Appends the shape at `shape` ({"type": "bezier_curve", ...}) to scene.bezier_curves;
+// prints one warning per shape whose joins break its "continuity".
+void read_bezier_curve(const JsonField& shape, const MaterialLookup& material, Scene& scene);
+
 void read_nurbs(const JsonField& shape, const MaterialLookup& material, Scene& scene);
 
 } // namespace lantern::scene_json

@@ -20,7 +20,8 @@ namespace lantern::scene_json {
 
 namespace {
 
-constexpr const char* shape_types = "sphere, quad, triangle, mesh, csg, bezier_patch, nurbs, implicit";
+constexpr const char* shape_types =
+    "sphere, quad, triangle, mesh, csg, bezier_patch, nurbs, implicit, bezier_curve";
 
 bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -59,6 +60,10 @@ class ShapeReader {
                                "tessellation"});
             read_bezier_patch(shape, [this](const JsonField& f) { return material(f); },
                               base_dir_, scene_);
+        } else if (t == "bezier_curve") {
+            shape.expect_keys({"type", "name", "material", "transform", "control_points",
+                               "curves", "radius", "sides", "continuity", "tessellation"});
+            read_bezier_curve(shape, [this](const JsonField& f) { return material(f); }, scene_);
         } else if (t == "implicit") {
             shape.expect_keys({"type", "name", "material", "transform", "field", "threshold",
                                "balls", "resolution", "render"});

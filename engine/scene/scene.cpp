@@ -73,6 +73,26 @@ void implicit_bounds(const ImplicitSurface& s, glm::vec3& lo, glm::vec3& hi) {
     }
 }
 
+std::vector<size_t> curve_joins_breaking(const std::vector<glm::vec3>& points,
+                                         CurveContinuity continuity) {
+    std::vector<size_t> breaks;
+    if (continuity == CurveContinuity::c0) return breaks;
+    for (size_t k = 1; 3 * k + 1 < points.size(); ++k) {
+        const glm::dvec3 in = glm::dvec3(points[3 * k]) - glm::dvec3(points[3 * k - 1]);
+        const glm::dvec3 out = glm::dvec3(points[3 * k + 1]) - glm::dvec3(points[3 * k]);
+        const double li = glm::length(in), lo = glm::length(out);
+        bool ok = li > 0.0 && lo > 0.0;
+        if (ok) {
+            const double cosine = glm::dot(in, out) / (li * lo);
+            ok = cosine >= std::cos(1e-3);
+        }
+        if (ok && continuity == CurveContinuity::c1)
+            ok = glm::length(in - out) <= 1e-3 * std::max(li, lo);
+        if (!ok) breaks.push_back(k);
+    }
+    return breaks;
+}
+
 bool Scene::has_emitters() const {
     if (!point_lights.empty()) return true;
     if (background != glm::vec3(0.0f)) return true;
@@ -92,6 +112,8 @@ bool Scene::has_emitters() const {
         if (emits(surface.material)) return true;
     for (const ImplicitSurface& surface : implicit_surfaces)
         if (emits(surface.material)) return true;
+    for (const BezierCurveSet& set : bezier_curves)
+        if (emits(set.material)) return true;
     for (const TriangleMesh& mesh : meshes) {
         // (An instanced mesh that no instance places draws nothing.)
         if (mesh.instanced && !has_instances(*this, mesh)) continue;

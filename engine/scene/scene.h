@@ -267,6 +267,31 @@ struct NurbsSurface {
     Tessellation tessellation;
 };
 
+// Cubic Bezier splines drawn as tubes (scene files' "bezier_curve" shapes, docs/patches.md):
+// each curve is 3n + 1 world-space control points, n cubics that share their joints (so
+// C0 by construction). `continuity` is what the scene asks of the joins; the reader warns
+// where the control points break it (curve_joins_breaking). tessellate_scene cuts each
+// curve into rings of `sides` vertices `radius` from it, on rotation-minimising frames,
+// each cubic into segments by the notes' flatness test (or a fixed count), capped at both
+// ends.
+enum class CurveContinuity { c0, g1, c1 };
+struct BezierCurveSet {
+    std::string name;
+    std::vector<std::vector<glm::vec3>> curves;
+    float radius = 0.01f;
+    uint32_t sides = 8;
+    CurveContinuity continuity = CurveContinuity::c0;
+    Tessellation tessellation;
+    uint32_t material = 0;
+};
+
+// The joins of `points` (3n + 1 control points; join k is point 3k, 1 <= k < n) where the
+// curve is not as `continuity` asks: G1, the tangents into and out of the join point the
+// same way (within 10^-3 rad); C1, they are also equal (within 10^-3 of their length).
+// A zero tangent beside a join breaks G1 (it has no direction).
+std::vector<size_t> curve_joins_breaking(const std::vector<glm::vec3>& points,
+                                         CurveContinuity continuity);
+
 // An implicit surface (scene files' "implicit" shapes, docs/patches.md): the notes'
 // Appendix D force fields around control points, summed; the surface is where the sum is
 // `threshold`. `field` is a shader::IMPLICIT_* value. Polygonised like the patches
@@ -427,7 +452,8 @@ struct Scene {
     // mesh; the backends draw only triangles.
     std::vector<BezierPatchSet> bezier_patches;
     std::vector<NurbsSurface> nurbs_surfaces; // likewise
-    std::vector<ImplicitSurface> implicit_surfaces; // likewise (polygonised)
+    std::vector<ImplicitSurface> implicit_surfaces; // likewise (polygonised; or traced)
+    std::vector<BezierCurveSet> bezier_curves;      // likewise (tubes)
     SdfRenderSettings sdf_render;
     // Set when adapt_scene_to_integrator has made the scene the curvature view
     // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².

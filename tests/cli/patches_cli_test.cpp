@@ -43,6 +43,53 @@ TEST_CASE("cli: the teapot and NURBS demos tessellate and render on both backend
     CHECK_THAT(c.output, Catch::Contains("curvature view: blue K <= -"));
 }
 
+TEST_CASE("cli: the traced metaballs demo polygonises one shape and traces the other") {
+    fs::path dir = lantern::test::temp_dir("cli-implicit");
+    const std::string scene =
+        quoted(fs::path(lantern::test::source_path("scenes/geometry/metaballs-traced.json")));
+    for (const char* backend : {"gpu", "embree"}) {
+        const fs::path out = dir / (std::string("traced-") + backend + ".exr");
+        RunResult r = run_lantern("render " + scene + " --backend " + backend +
+                                  " --res 32x16 --spp 1 -o " + quoted(out));
+        INFO(r.output);
+        CHECK(r.exit_code == 0);
+        CHECK_THAT(r.output, Catch::Contains("0 NURBS surfaces, 1 implicit surfaces and 0 Bezier curves into"));
+        CHECK_THAT(r.output, Catch::Contains("1 implicit surfaces traced directly"));
+        CHECK(fs::exists(out));
+    }
+    // Radiosity cuts patches from meshes: a traced shape is refused, naming the fix.
+    RunResult r = run_lantern("render " + scene + " --integrator radiosity --backend embree " +
+                              "--res 16x8 --spp 1 -o " + quoted(dir / "radiosity.exr"));
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("does not render implicit shapes traced directly"));
+    CHECK_FALSE(fs::exists(dir / "radiosity.exr"));
+}
+
+TEST_CASE("cli: curves render, and a scene asking for C1 joins it breaks gets one warning") {
+    fs::path dir = lantern::test::temp_dir("cli-curves");
+    const std::string demo = quoted(fs::path(lantern::test::source_path("scenes/geometry/curves.json")));
+    RunResult r = run_lantern("render " + demo + " --backend embree --res 32x24 --spp 1 -o " +
+                              quoted(dir / "demo.exr"));
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("and 41 Bezier curves into"));
+    CHECK_THAT(r.output, !Catch::Contains("warning"));
+    // Join 1 (point 3) turns a corner: G1 and C1 broken, C0 kept (the joint is shared).
+    lantern::test::write_file(dir / "corner.json", R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+  "background": [1, 1, 1], "materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+  "shapes": [{"type": "bezier_curve", "material": "m", "radius": 0.05, "continuity": "C1",
+    "control_points": [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [3, 1, 0], [3, 2, 0], [3, 3, 0]]}]})");
+    r = run_lantern("render " + quoted(dir / "corner.json") + " --backend embree --res 16x12 --spp 1 -o " +
+                    quoted(dir / "corner.exr"));
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("warning: ") &&
+                             Catch::Contains("shapes[0] asks for C1 joins, but 1 break it: "
+                                             "shapes[0].control_points at join 1 (point 3)"));
+    CHECK(fs::exists(dir / "corner.exr"));
+}
+
 TEST_CASE("cli: a bad patch file or NURBS shape is exit 2 with its place, and nothing written") {
     fs::path dir = lantern::test::temp_dir("cli-patches-bad");
     lantern::test::write_file(dir / "bad.bpt", "1\n3 3\n0 0 0\n1 0 zero\n");

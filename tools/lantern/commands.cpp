@@ -215,9 +215,10 @@ int run_render(const RenderArgs& a) {
         const TessellationReport t = tessellate_scene(scene, backend, ctx.get());
         if (!a.quiet)
             std::fprintf(stderr,
-                         "lantern: tessellated %zu Bezier patches, %zu NURBS surfaces and %zu "
-                         "implicit surfaces into %llu triangles (%s) in %.0f ms\n",
-                         t.patches, t.surfaces, t.implicit, (unsigned long long)t.triangles,
+                         "lantern: tessellated %zu Bezier patches, %zu NURBS surfaces, %zu "
+                         "implicit surfaces and %zu Bezier curves into %llu triangles (%s) in "
+                         "%.0f ms\n",
+                         t.patches, t.surfaces, t.implicit, t.curves, (unsigned long long)t.triangles,
                          backend_name(backend), t.milliseconds);
     }
     if (!scene.implicit_surfaces.empty() && !a.quiet)
