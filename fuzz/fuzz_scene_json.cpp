@@ -1,11 +1,13 @@
 // Fuzzes the JSON scene parser and schema readers: any input must give a Scene or an
 // InputError — never a crash, a hang, an out-of-bounds access or another exception.
 // Accepted scenes are flattened too, since a value that passes validation but breaks the
-// arrays the renderers trace is a bug of the same kind, and their Bezier patches, NURBS and
-// implicit surfaces are tessellated (in C++, as for Embree; implicit ones cut down to 16
-// balls and 32 cells across, to keep each execution short).
+// arrays the renderers trace is a bug of the same kind, and their Bezier patches, NURBS,
+// Bezier curves and implicit surfaces are tessellated (in C++, as for Embree; implicit ones
+// cut down to 16 balls and 32 cells across, curves to 16 per shape and 16 segments per
+// cubic, to keep each execution short).
 #include "core/error.h"
 #include "geometry/bezier_tessellation.h"
+#include "geometry/curve_tessellation.h"
 #include "geometry/implicit_polygonise.h"
 #include "geometry/nurbs_tessellation.h"
 #include "render/flat_scene.h"
@@ -33,6 +35,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 surface, lantern::plan_nurbs(surface, scene.camera, scene.film, scene.source));
         // Implicit shapes cost balls × cells: only small ones, so that every execution stays
         // well inside the time limit (a legitimate large one takes seconds).
+        // Curves likewise: at most 16 of a shape, at most 16 segments per cubic.
+        for (lantern::BezierCurveSet set : scene.bezier_curves) {
+            if (set.curves.size() > 16) set.curves.resize(16);
+            set.tessellation.segments = std::min(set.tessellation.segments, 16u);
+            set.tessellation.max_segments = std::min(set.tessellation.max_segments, 16u);
+            lantern::tessellate_curves(set, scene.camera, scene.film, scene.source);
+        }
         for (lantern::ImplicitSurface surface : scene.implicit_surfaces) {
             if (surface.balls.size() > 16) surface.balls.resize(16);
             surface.resolution = std::min(surface.resolution, 32u);

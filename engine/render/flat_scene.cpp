@@ -283,10 +283,12 @@ FlatScene flatten_scene(const Scene& scene) {
     for (const MeshInstance& instance : scene.instances)
         if (instance.mesh < scene.meshes.size() && prototype_of[instance.mesh] != UINT32_MAX)
             flat.instances.push_back(FlatInstance{prototype_of[instance.mesh], instance.transform});
+    size_t traced_implicit = 0;
+    for (const ImplicitSurface& surface : scene.implicit_surfaces) traced_implicit += surface.traced;
     // The extras go after every primitive's record, whose count is known now.
     const uint64_t primitive_total = uint64_t(world_triangles) + scene.spheres.size() +
                                      scene.sdf_objects.size() + scene.csg_shapes.size() +
-                                     scene.implicit_surfaces.size() +
+                                     traced_implicit +
                                      flat.instances.size() + prototype_triangles;
     // Placed triangles carry their instance's global id + 1 above PRIM_INSTANCE_SHIFT.
     if (!flat.instances.empty() && primitive_total >= (uint64_t(1) << (32 - shader::PRIM_INSTANCE_SHIFT)))
@@ -322,6 +324,7 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.sdf_objects = scene.sdf_objects;
     // Spheres carry nothing beyond their geometry (their uv is computed from the hit).
     flat.shading.resize(flat.primitives.size(), shader::GpuTriangleShading{});
+    const uint32_t csg_first = uint32_t(flat.primitives.size());
     // CSG shapes: a box each; their trees' node records go among the extras
     // (shared/integrators/csg.h).
     for (const CsgShape& csg : scene.csg_shapes) {
@@ -349,10 +352,9 @@ FlatScene flatten_scene(const Scene& scene) {
     }
     // Implicit surfaces traced directly: PRIM_CSG primitives too (CSG_SHAPE_IMPLICIT), whose
     // records are a head and the balls (shared/geometry/implicit_trace.h).
+    // (One to polygonise is left out, as patches are: tessellate_scene makes their meshes.)
     for (const ImplicitSurface& surface : scene.implicit_surfaces) {
-        if (!surface.traced)
-            throw std::logic_error("an implicit surface to polygonise reached the flat scene "
-                                   "(tessellate_scene first)");
+        if (!surface.traced) continue;
         const uint64_t first = primitive_total + extras.size();
         const uint64_t records = surface.balls.size() + 1;
         if (first + records >= 0x3f800000u)
@@ -383,7 +385,7 @@ FlatScene flatten_scene(const Scene& scene) {
             extras.push_back(r);
         }
     }
-    flat.csg_count = uint32_t(scene.csg_shapes.size() + scene.implicit_surfaces.size());
+    flat.csg_count = uint32_t(flat.primitives.size()) - csg_first;
 
     // Instances: a box in the world each; their records hold world-to-object, with the index
     // of an extra record that holds object-to-world (shared/integrators/instance.h).

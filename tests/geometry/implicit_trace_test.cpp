@@ -228,10 +228,8 @@ TEST_CASE("implicit trace: \"render\": \"trace\" keeps the shape for the travers
     REQUIRE(scene.implicit_surfaces.size() == 2);
     CHECK(scene.implicit_surfaces[0].traced);
     CHECK_FALSE(scene.implicit_surfaces[1].traced);
-    // A polygonised one must be tessellated before the flat scene (tests/gpu/implicit_test.cpp
-    // runs tessellate_scene over both).
-    CHECK_THROWS_AS(flatten_scene(scene), std::logic_error);
-    scene.implicit_surfaces.pop_back();
+    // One to polygonise is left out of the flat scene until tessellate_scene makes its mesh
+    // (tests/gpu/implicit_test.cpp runs it over both).
     FlatScene flat = flatten_scene(scene);
     CHECK(flat.csg_count == 1);
     const GpuPrimitive prim = traced_primitive(flat);
