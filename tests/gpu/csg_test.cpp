@@ -203,3 +203,17 @@ TEST_CASE("csg: rays from outside and from inside hit on the GPU what they hit i
     }
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("csg scenes: many samples in one render still agree (lavapipe's loop limit)", "[csg]") {
+    // llvmpipe ends every loop of an invocation once 65,535 iterations have run in it
+    // (engine/gpu/passes.h): at 16 samples per pass the later samples' interval walks were
+    // cut short (Whitted 4.5e-4 off Embree, measured). One sample per pass on a CPU device:
+    // 2.3e-5 measured (a few rays part on rounding, as in the path test above).
+    Scene scene = load_scene_file(test::source_path("scenes/geometry/csg-part.json"));
+    scene.film.width = 48;
+    scene.film.height = 24;
+    scene.integrator = "whitted";
+    const Image gpu = test::render_image(Backend::gpu, scene, 16);
+    const Image cpu = test::render_image(Backend::embree, scene, 16);
+    CHECK_BACKENDS_AGREE(gpu, cpu, 6e-5, 4e-4);
+}

@@ -214,8 +214,9 @@ TEST_CASE("implicit: rays from outside and from the traced surface hit on the GP
 TEST_CASE("implicit: many samples in one render of the traced demo still agree (lavapipe's loop limit)",
           "[implicit]") {
     // llvmpipe ends every loop of an invocation once 65,535 iterations have run in it
-    // (engine/gpu/passes.h): at 16 samples per pass the later samples' root finders were cut
-    // short (relative MSE 8.7e-4 against Embree, measured). One sample per pass on a CPU device.
+    // (engine/gpu/passes.h): at 16 samples per pass the first root finder's later samples
+    // were cut short (relative MSE 8.7e-4 against Embree, measured). One sample per pass on
+    // a CPU device now.
     Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs-traced.json"));
     scene.film.width = 48;
     scene.film.height = 24;
