@@ -97,7 +97,8 @@ double corner_angle(const glm::dvec3& v, const glm::dvec3& p, const glm::dvec3& 
 } // namespace
 
 MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
-                          std::vector<double>* vertex_curvature) {
+                          std::vector<double>* vertex_curvature,
+                          std::vector<double>* vertex_mean_curvature) {
     MeshAnalysis r;
     r.input_vertices = positions.size();
     // Weld by exact position; then keep the faces whose three corners differ.
@@ -185,14 +186,54 @@ MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::ve
         for (size_t i = 0; i < faces.size(); ++i) corner_face[fill[faces[i]]++] = uint32_t(i);
     }
     std::vector<double> angle_sum(n, 0.0), area_around(n, 0.0);
+    // The cotangent Laplacian of the positions, and the area-weighted normals.
+    std::vector<glm::dvec3> laplacian(n, glm::dvec3(0.0)), normal(n, glm::dvec3(0.0));
+    std::vector<double> mixed_area(n, 0.0); // Meyer et al.'s Voronoi area, for H
     for (size_t f = 0; f < face_count; ++f) {
         const glm::dvec3 &a = p[faces[3 * f]], &b = p[faces[3 * f + 1]], &c = p[faces[3 * f + 2]];
-        const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+        const glm::dvec3 twice = glm::cross(b - a, c - a);
+        const double area = 0.5 * glm::length(twice);
         r.area += area;
         for (int k = 0; k < 3; ++k) {
             const uint32_t v = faces[3 * f + size_t(k)];
-            angle_sum[v] += corner_angle(p[v], p[faces[3 * f + size_t((k + 1) % 3)]], p[faces[3 * f + size_t((k + 2) % 3)]]);
+            const uint32_t i = faces[3 * f + size_t((k + 1) % 3)], j = faces[3 * f + size_t((k + 2) % 3)];
+            angle_sum[v] += corner_angle(p[v], p[i], p[j]);
             area_around[v] += area;
+            normal[v] += twice;
+            // The edge i–j faces corner v: its weight is cot(angle at v).
+            const glm::dvec3 e1 = p[i] - p[v], e2 = p[j] - p[v];
+            const double s = glm::length(glm::cross(e1, e2));
+            if (s > 0.0) {
+                const double cot = glm::dot(e1, e2) / s;
+                laplacian[i] += cot * (p[i] - p[j]);
+                laplacian[j] += cot * (p[j] - p[i]);
+            }
+        }
+        // The mixed area: each corner's Voronoi region in a triangle without an obtuse
+        // angle; in one with, half the triangle to the obtuse corner and a quarter to each
+        // other.
+        if (area > 0.0) {
+            int obtuse = -1;
+            double cots[3];
+            for (int k = 0; k < 3; ++k) {
+                const glm::dvec3& o = p[faces[3 * f + size_t(k)]];
+                const glm::dvec3 e1 = p[faces[3 * f + size_t((k + 1) % 3)]] - o;
+                const glm::dvec3 e2 = p[faces[3 * f + size_t((k + 2) % 3)]] - o;
+                if (glm::dot(e1, e2) < 0.0) obtuse = k;
+                cots[k] = glm::dot(e1, e2) / glm::length(glm::cross(e1, e2));
+            }
+            for (int k = 0; k < 3; ++k) {
+                const uint32_t v = faces[3 * f + size_t(k)];
+                if (obtuse >= 0) {
+                    mixed_area[v] += obtuse == k ? 0.5 * area : 0.25 * area;
+                    continue;
+                }
+                // (1/8)(|v u|² cot(at w) + |v w|² cot(at u)), u, w the other corners.
+                const int ku = (k + 1) % 3, kw = (k + 2) % 3;
+                const glm::dvec3 vu = p[faces[3 * f + size_t(ku)]] - p[v];
+                const glm::dvec3 vw = p[faces[3 * f + size_t(kw)]] - p[v];
+                mixed_area[v] += (glm::dot(vu, vu) * cots[kw] + glm::dot(vw, vw) * cots[ku]) / 8.0;
+            }
         }
     }
     // A vertex is manifold when its faces form one fan: faces joined across the edges at v.
@@ -222,21 +263,39 @@ MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::ve
         if (twice >= 0 && twice % 2 == 0) r.genus = twice / 2;
     }
     bool first_curvature = true;
-    double curvature_sum = 0.0;
+    double curvature_sum = 0.0, mean_sum = 0.0;
     std::vector<double> curvature(vertex_curvature ? n : 0, std::nan(""));
+    std::vector<double> mean_curvature(vertex_mean_curvature ? n : 0, std::nan(""));
     for (uint32_t v = 0; v < n; ++v) {
         const double deficit = (on_boundary[v] ? M_PI : 2.0 * M_PI) - angle_sum[v];
         r.total_angle_deficit += deficit;
         if (on_boundary[v] || !(area_around[v] > 0.0)) continue;
         const double k = deficit / (area_around[v] / 3.0);
+        const double nl = glm::length(normal[v]);
+        const double h = nl > 0.0 && mixed_area[v] > 0.0
+                             ? glm::dot(laplacian[v], normal[v] / nl) / (4.0 * mixed_area[v])
+                             : 0.0;
         if (vertex_curvature) curvature[v] = k;
+        if (vertex_mean_curvature) mean_curvature[v] = h;
         ++r.interior_vertices;
         curvature_sum += k;
+        mean_sum += h;
         r.curvature_min = first_curvature ? k : std::min(r.curvature_min, k);
         r.curvature_max = first_curvature ? k : std::max(r.curvature_max, k);
+        r.mean_curvature_min = first_curvature ? h : std::min(r.mean_curvature_min, h);
+        r.mean_curvature_max = first_curvature ? h : std::max(r.mean_curvature_max, h);
         first_curvature = false;
     }
-    if (r.interior_vertices > 0) r.curvature_mean = curvature_sum / double(r.interior_vertices);
+    if (r.interior_vertices > 0) {
+        r.curvature_mean = curvature_sum / double(r.interior_vertices);
+        r.mean_curvature_mean = mean_sum / double(r.interior_vertices);
+    }
+    if (vertex_mean_curvature) {
+        vertex_mean_curvature->assign(positions.size(), std::nan(""));
+        for (size_t i = 0; i < positions.size(); ++i)
+            if (dense[weld_of[i]] != UINT32_MAX)
+                (*vertex_mean_curvature)[i] = mean_curvature[dense[weld_of[i]]];
+    }
     if (vertex_curvature) {
         vertex_curvature->assign(positions.size(), std::nan(""));
         for (size_t i = 0; i < positions.size(); ++i)
@@ -248,7 +307,7 @@ MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::ve
             six_volume += glm::dot(p[faces[3 * f]], glm::cross(p[faces[3 * f + 1]], p[faces[3 * f + 2]]));
         r.volume = std::abs(six_volume) / 6.0;
     }
-    if (!vertex_curvature) convex_hull(p, r);
+    if (!vertex_curvature && !vertex_mean_curvature) convex_hull(p, r);
     return r;
 }
 

@@ -10,6 +10,12 @@
 // Boundary vertices' deficits are π − Σα (the boundary's turning angle), so that the total
 // is 2πχ for surfaces with boundary too; the Gaussian curvature is reported for interior
 // vertices only: AD(v) / (A(v) / 3), A(v) the area of the triangles around v.
+// The mean curvature of interior vertices is the cotangent formula's (Meyer, Desbrun,
+// Schröder and Barr, 2003, over their mixed Voronoi area A_M, which keeps it accurate at
+// irregular vertices where a third of the area does not): H(v) = (Σ_j (cot α_j + cot β_j)
+// (v − v_j) · n) / (4 A_M(v)), n the area-weighted vertex normal, positive where
+// the surface bends away from its normal as a sphere's outward side does (on an oriented
+// mesh; an unoriented one's sign is its normal's, which is arbitrary).
 // The convex hull (its area and volume beside the mesh's) is qhull's (libqhull-dev in
 // Debian: Barber, Dobkin and Huhdanpaa's Quickhull), a library the notes' computational
 // geometry chapter would have us write and Debian keeps well.
@@ -47,6 +53,7 @@ struct MeshAnalysis {
     double two_pi_chi = 0.0;
     uint64_t interior_vertices = 0;
     double curvature_min = 0.0, curvature_mean = 0.0, curvature_max = 0.0; // interior vertices
+    double mean_curvature_min = 0.0, mean_curvature_mean = 0.0, mean_curvature_max = 0.0; // H
     // The volume the surface encloses: for a closed (no boundary), oriented manifold only
     // (|Σ a · (b × c)| / 6 over its triangles); -1 otherwise.
     double volume = -1.0;
@@ -58,9 +65,11 @@ struct MeshAnalysis {
 
 // One triangle list (indices three per triangle into positions). With vertex_curvature, also
 // the Gaussian curvature of every input vertex (its welded vertex's; NaN at boundary and
-// unused vertices, and where the faces around it have no area), and no convex hull.
+// unused vertices, and where the faces around it have no area), and no convex hull; with
+// vertex_mean_curvature, the mean curvature likewise.
 MeshAnalysis analyse_mesh(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices,
-                          std::vector<double>* vertex_curvature = nullptr);
+                          std::vector<double>* vertex_curvature = nullptr,
+                          std::vector<double>* vertex_mean_curvature = nullptr);
 
 // Every mesh of a scene, in the world (instanced meshes once per placement), welded together.
 MeshAnalysis analyse_scene_meshes(const Scene& scene);

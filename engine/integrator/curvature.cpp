@@ -30,7 +30,10 @@ void make_curvature_view(Scene& scene) {
     std::vector<double> magnitudes;
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const TriangleMesh& mesh = scene.meshes[m];
-        analyse_mesh(mesh.positions, mesh.indices, &curvature[m]);
+        if (scene.curvature_view_mean)
+            analyse_mesh(mesh.positions, mesh.indices, nullptr, &curvature[m]);
+        else
+            analyse_mesh(mesh.positions, mesh.indices, &curvature[m]);
         for (double k : curvature[m])
             if (std::isfinite(k)) magnitudes.push_back(std::abs(k));
     }

@@ -1,5 +1,6 @@
 // The `curvature` view: every mesh in false colour of its vertices' Gaussian curvature, the
-// notes' angle deficit over a third of the area around the vertex
+// notes' angle deficit over a third of the area around the vertex, or with
+// Scene::curvature_view_mean their mean curvature (the cotangent formula)
 // (engine/geometry/mesh_analysis.h). It is the Whitted integrator over a scene made for it:
 // each vertex gets a colour (the meshes' vertex colours, which shading interpolates and
 // both backends read alike), every surface a white diffuse material, no light but the
@@ -7,7 +8,7 @@
 // there (the scene's ao settings), which keeps the shape legible.
 //
 // The ramp: blue at -scale, white at 0, red at +scale, clamped beyond; scale is the 95th
-// percentile of |K| over the interior vertices of all meshes, so a few sharp vertices do
+// percentile of |K| (or |H|) over the interior vertices of all meshes, so a few sharp vertices do
 // not wash the rest out. Boundary and unused vertices, and surfaces that are not meshes
 // (spheres, SDF objects, CSG shapes), are grey. Instanced meshes are coloured by their
 // curvature in their own space (a placement's scale s divides it by s²).

@@ -108,7 +108,7 @@ void read_integrator(const JsonField& field, Scene& scene) {
                        "adaptive", "subdivision_levels", "gradient_threshold", "max_patches",
                        "final_gather", "ambient", "ao_radius", "ao_distance", "ao_bias",
                        "ao_samples", "ao_blur", "photons", "photon_radius", "photon_alpha",
-                       "photon_final_gather", "sdf_soft_shadows",
+                       "photon_final_gather", "sdf_soft_shadows", "curvature",
                        "sdf_penumbra", "sdf_ao_distance"});
     if (auto f = field.find("type")) read_type(*f);
     if (auto f = field.find("max_depth")) scene.max_depth = uint32_t(f->as_integer(1, 1024));
@@ -121,6 +121,12 @@ void read_integrator(const JsonField& field, Scene& scene) {
         scene.sdf_render.soft_shadow_k = f->as_float_min(0.0f, true);
     if (auto f = field.find("sdf_ao_distance"))
         scene.sdf_render.ao_distance = f->as_float_min(0.0f, true);
+    if (auto f = field.find("curvature")) {
+        const std::string& c = f->as_string();
+        if (c != "gaussian" && c != "mean")
+            f->fail("unknown curvature '" + c + "' (expected gaussian or mean)");
+        scene.curvature_view_mean = c == "mean";
+    }
     if (auto f = field.find("sdf_penumbra")) {
         const std::string& s = f->as_string();
         if (s != "plain" && s != "improved")

@@ -187,7 +187,7 @@ class ShapeReader {
     // when no scheme is given (each mesh then gets the one its faces suit).
     static SubdivisionSettings read_subdivision(const JsonField& f, std::optional<bool>& loop_chosen) {
         f.require_object();
-        f.expect_keys({"scheme", "levels", "limit", "creases", "corners"});
+        f.expect_keys({"scheme", "levels", "tolerance", "limit", "creases", "corners"});
         SubdivisionSettings s;
         s.place = place_of(f);
         if (auto scheme = f.find("scheme")) {
@@ -201,6 +201,11 @@ class ShapeReader {
             loop_chosen = s.scheme == SubdivisionScheme::loop;
         }
         if (auto levels = f.find("levels")) s.levels = uint32_t(levels->as_integer(1, kMaxSubdivisionLevels));
+        if (auto tolerance = f.find("tolerance")) {
+            if (f.has("levels"))
+                tolerance->fail("give \"levels\" or \"tolerance\" (which chooses the level), not both");
+            s.tolerance = tolerance->as_float_min(0.0f, false);
+        }
         if (auto limit = f.find("limit")) s.limit = limit->as_bool();
         auto sharpness = [](const JsonField& e) {
             return e.find("sharpness") ? e.get("sharpness").as_float_range(0.0f, 10.0f) : 10.0f;

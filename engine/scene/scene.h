@@ -458,6 +458,9 @@ struct Scene {
     // Set when adapt_scene_to_integrator has made the scene the curvature view
     // (engine/integrator/curvature.h): the colour ramp's full scale, in 1 / length².
     float curvature_view_scale = 0.0f;
+    // Which curvature the view shows (integrator.curvature, --curvature): the notes'
+    // Gaussian curvature (angle deficit), or the mean curvature (the cotangent formula).
+    bool curvature_view_mean = false;
 
     // Triangles drawn: those of the world-space meshes, and each instanced mesh's once per
     // instance.

@@ -212,15 +212,6 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
         corner_vertices.push_back(vertex_at(c.vertex, c.place));
         corner_weights.push_back(c.sharpness);
     }
-    // What the result will hold, before OpenSubdiv allocates it: each level multiplies the
-    // faces by 4 (Catmull–Clark quads an n-gon into n quads first).
-    uint64_t faces = 0;
-    for (uint32_t n : sizes) faces += settings.scheme == SubdivisionScheme::loop ? 1 : n;
-    faces <<= 2 * (settings.levels - (settings.scheme == SubdivisionScheme::loop ? 0 : 1));
-    check_memory_budget(faces * 160, name + " subdivided " + std::to_string(settings.levels) +
-                                         " times (" + std::to_string(faces) + " faces)",
-                        file, settings.place.json_path, settings.place.line, settings.place.column);
-
     std::vector<int> sizes_int(sizes.begin(), sizes.end());
     Far::TopologyDescriptor desc;
     desc.numVertices = int(base.size());
@@ -237,26 +228,71 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
     options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
     const Sdc::SchemeType type =
         settings.scheme == SubdivisionScheme::loop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK;
-    std::unique_ptr<Far::TopologyRefiner> refiner(
-        Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(
-            desc, Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Options(type, options)));
-    if (!refiner) fail(file, settings.place, "OpenSubdiv refused the topology of " + name);
-    Far::TopologyRefiner::UniformOptions uniform(int(settings.levels));
-    uniform.fullTopologyInLastLevel = true;
-    refiner->RefineUniform(uniform);
 
-    std::vector<Point> points(size_t(refiner->GetNumVerticesTotal()));
-    for (size_t v = 0; v < base.size(); ++v) points[v].p = base[v];
-    Far::PrimvarRefiner primvar(*refiner);
-    Point* src = points.data();
-    for (int level = 1; level <= int(settings.levels); ++level) {
-        Point* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
-        primvar.Interpolate(level, src, dst);
-        src = dst;
+    // Refines to `levels`: the refiner, every level's points, and the last level's first point.
+    std::unique_ptr<Far::TopologyRefiner> refiner;
+    std::vector<Point> points;
+    Point* src = nullptr;
+    auto refine = [&](uint32_t levels) {
+        // What the result will hold, before OpenSubdiv allocates it: each level multiplies
+        // the faces by 4 (Catmull–Clark quads an n-gon into n quads first).
+        uint64_t faces = 0;
+        for (uint32_t n : sizes) faces += settings.scheme == SubdivisionScheme::loop ? 1 : n;
+        faces <<= 2 * (levels - (settings.scheme == SubdivisionScheme::loop ? 0 : 1));
+        check_memory_budget(faces * 160, name + " subdivided " + std::to_string(levels) +
+                                             " times (" + std::to_string(faces) + " faces)",
+                            file, settings.place.json_path, settings.place.line, settings.place.column);
+        refiner.reset(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(
+            desc, Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Options(type, options)));
+        if (!refiner) fail(file, settings.place, "OpenSubdiv refused the topology of " + name);
+        Far::TopologyRefiner::UniformOptions uniform{int(levels)};
+        uniform.fullTopologyInLastLevel = true;
+        refiner->RefineUniform(uniform);
+        points.assign(size_t(refiner->GetNumVerticesTotal()), Point{});
+        for (size_t v = 0; v < base.size(); ++v) points[v].p = base[v];
+        Far::PrimvarRefiner primvar(*refiner);
+        src = points.data();
+        for (int level = 1; level <= int(levels); ++level) {
+            Point* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
+            primvar.Interpolate(level, src, dst);
+            src = dst;
+        }
+    };
+    // The farthest the last level's cage vertices are from their limit positions.
+    auto cage_to_limit = [&]() {
+        const size_t n = size_t(refiner->GetLevel(refiner->GetMaxLevel()).GetNumVertices());
+        std::vector<Point> limit(n);
+        Far::PrimvarRefiner(*refiner).Limit(src, limit);
+        float far = 0.0f;
+        for (size_t v = 0; v < n; ++v) far = std::max(far, glm::length(limit[v].p - src[v].p));
+        return far;
+    };
+    uint32_t levels = settings.levels;
+    float distance = 0.0f;
+    if (settings.tolerance > 0.0f) {
+        for (levels = 1;; ++levels) {
+            refine(levels);
+            distance = cage_to_limit();
+            if (distance <= settings.tolerance) break;
+            if (levels == kMaxSubdivisionLevels) {
+                std::fprintf(stderr,
+                             "warning: %s: %s: %s is still %.3g from its limit surface at level "
+                             "%u, the most (tolerance %.3g): rendered at level %u\n",
+                             file.c_str(), settings.place.json_path.c_str(), name.c_str(),
+                             double(distance), levels, double(settings.tolerance), levels);
+                break;
+            }
+        }
+    } else {
+        refine(levels);
+        distance = cage_to_limit();
     }
-    const Far::TopologyLevel& last = refiner->GetLevel(int(settings.levels));
+    Far::PrimvarRefiner primvar(*refiner);
+    const Far::TopologyLevel& last = refiner->GetLevel(int(levels));
     const size_t count = size_t(last.GetNumVertices());
     SubdivisionResult result;
+    result.levels = levels;
+    result.cage_to_limit = distance;
     result.base_vertices = uint32_t(base.size());
     result.welded = std::move(welded);
     if (settings.limit) {

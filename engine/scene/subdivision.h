@@ -34,6 +34,10 @@ struct SubdivisionCorner {
 struct SubdivisionSettings {
     SubdivisionScheme scheme = SubdivisionScheme::catmull_clark;
     uint32_t levels = 3;
+    // > 0: choose the level instead, the first (up to kMaxSubdivisionLevels) at which every
+    // vertex of the refined cage lies within this distance of its limit position, in the
+    // mesh file's units (subdivide_polygons reports the level it chose).
+    float tolerance = 0.0f;
     bool limit = true; // vertices at their limit positions, with limit normals
     std::vector<SubdivisionCrease> creases;
     std::vector<SubdivisionCorner> corners;
@@ -54,6 +58,8 @@ struct SubdivisionResult {
     uint32_t base_vertices = 0; // the welded input's: the first base_vertices of `positions`
                                 // descend from them (OpenSubdiv orders vertices' children first)
     std::vector<uint32_t> welded; // per input position, its welded vertex (UINT32_MAX: unused)
+    uint32_t levels = 0;          // the level refined to (settings.levels, or tolerance's choice)
+    float cage_to_limit = 0.0f;   // at that level: the farthest any cage vertex is from its limit
 };
 
 // The mesh's faces (its polygons when it has them, else its triangles), welded by exact

@@ -32,6 +32,9 @@ TEST_CASE("cli: mesh-info reports a cube's counts, chi, genus and angle deficit"
     CHECK(j["two_pi_chi"].get<double>() == Approx(4.0 * M_PI).epsilon(1e-12));
     CHECK(j["volume"].get<double>() == Approx(1.0).epsilon(1e-9));
     CHECK(j["convex_hull"]["volume"].get<double>() == Approx(1.0).epsilon(1e-9));
+    // Mean curvature: every corner of a convex solid bends away from its normal.
+    CHECK(j["mean_curvature"]["min"].get<double>() > 0.0);
+    CHECK_THAT(r.output, !Catch::Contains("error"));
     // Bad input: a missing file, and a scene with no meshes.
     r = run_lantern("mesh-info " + quoted(dir / "missing.ply"));
     CHECK(r.exit_code == 2);

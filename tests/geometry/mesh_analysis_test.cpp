@@ -250,3 +250,57 @@ TEST_CASE("mesh analysis: each vertex's curvature approaches the torus's closed 
     REQUIRE(flat.size() == 4);
     for (double v : flat) CHECK(std::isnan(v));
 }
+
+TEST_CASE("mesh analysis: mean curvature by the cotangent formula, against the sphere and torus", "[geometry]") {
+    // A sphere of radius 2: H = 1/2 at every vertex, positive (it bends away from its
+    // outward normals).
+    const Mesh s = sphere(4, 2.0f);
+    std::vector<double> h;
+    const MeshAnalysis a = analyse_mesh(s.positions, s.indices, nullptr, &h);
+    REQUIRE(h.size() == s.positions.size());
+    double worst = 0.0;
+    for (double v : h) worst = std::max(worst, std::abs(v - 0.5) / 0.5);
+    INFO("sphere: H from " << a.mean_curvature_min << " to " << a.mean_curvature_max << ", worst "
+                           << worst << " relative");
+    // Measured: 4.9e-5 over the mixed Voronoi area; 0.145 (at the icosahedron's valence-5
+    // vertices) over a third of the area around each vertex, which was tried first.
+    CHECK(worst < 1e-4);
+    CHECK(a.mean_curvature_mean == Approx(0.5).epsilon(1e-4));
+    // Turned inside out, the same magnitude with the sign flipped.
+    Mesh inside = s;
+    for (size_t t = 0; t < inside.indices.size(); t += 3) std::swap(inside.indices[t + 1], inside.indices[t + 2]);
+    const MeshAnalysis b = analyse_mesh(inside.positions, inside.indices, nullptr, &h);
+    CHECK(b.mean_curvature_mean == Approx(-a.mean_curvature_mean).epsilon(1e-9));
+
+    // The torus (R = 2, r = 0.5): H = (1/r + cos v / (R + r cos v)) / 2 at tube angle v, from
+    // 1.2 on the outer equator to 2/3 on the inner; second order in the edge length.
+    double err[2] = {0.0, 0.0};
+    const uint32_t sizes[2][2] = {{48, 24}, {96, 48}};
+    for (int k = 0; k < 2; ++k) {
+        const uint32_t n = sizes[k][0], m = sizes[k][1];
+        const Mesh t = torus(n, m);
+        analyse_mesh(t.positions, t.indices, nullptr, &h);
+        // The grid's quads wind inward here: compare magnitudes' signs consistently.
+        const double sign = h[0] < 0.0 ? -1.0 : 1.0;
+        for (uint32_t i = 0; i < n; ++i)
+            for (uint32_t j = 0; j < m; ++j) {
+                const double v = 2.0 * M_PI * j / m;
+                const double exact = 0.5 * (1.0 / 0.5 + std::cos(v) / (2.0 + 0.5 * std::cos(v)));
+                err[k] = std::max(err[k], std::abs(sign * h[i * m + j] - exact) / 1.2);
+            }
+    }
+    INFO("torus: worst error over max H: " << err[0] << " (48 x 24), " << err[1] << " (96 x 48)");
+    CHECK(err[0] < 0.003); // 0.0022 measured, and 0.00056 at 96 x 48
+    CHECK(err[1] < 0.3 * err[0]);
+
+    // A flat grid's interior vertices: 0.
+    Mesh grid;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) grid.positions.emplace_back(float(x), float(y) * 0.7f, 0.0f);
+    for (uint32_t y = 0; y < 3; ++y)
+        for (uint32_t x = 0; x < 3; ++x) grid.quad(4 * y + x, 4 * y + x + 1, 4 * (y + 1) + x + 1, 4 * (y + 1) + x);
+    const MeshAnalysis g = analyse_mesh(grid.positions, grid.indices, nullptr, &h);
+    CHECK(g.interior_vertices == 4);
+    CHECK(std::abs(g.mean_curvature_max) < 1e-9);
+    CHECK(std::abs(g.mean_curvature_min) < 1e-9);
+}

@@ -61,3 +61,29 @@ TEST_CASE("curvature view: the torus demo agrees on both backends, red outside, 
     CHECK(grey > cpu.pixel_count() / 10);
     CHECK_NO_VALIDATION_MESSAGES();
 }
+
+TEST_CASE("curvature view: mean curvature colours the whole torus red, on both backends") {
+    // H = (1/r + cos v / (R + r cos v)) / 2 on the torus (R 1, r 0.4) runs from 1.79 outside
+    // to 0.42 in the hole: positive everywhere, where K is negative in the hole. The scale is
+    // the 95th percentile of |H|, so between the two.
+    Scene scene = load_scene_file(test::source_path("scenes/geometry/curvature.json"));
+    scene.film.width = 64;
+    scene.film.height = 48;
+    scene.curvature_view_mean = true;
+    Scene adapted = scene;
+    adapt_scene_to_integrator(adapted);
+    CHECK(adapted.curvature_view_scale > 0.42f);
+    CHECK(adapted.curvature_view_scale < 1.79f);
+    const Image gpu = test::render_image(Backend::gpu, scene, 2);
+    const Image cpu = test::render_image(Backend::embree, scene, 2);
+    CHECK_BACKENDS_AGREE(gpu, cpu);
+    size_t red = 0, blue = 0;
+    for (size_t i = 0; i < cpu.pixel_count(); ++i) {
+        const glm::vec3 c(cpu.rgb[3 * i], cpu.rgb[3 * i + 1], cpu.rgb[3 * i + 2]);
+        if (c.r > c.b + 0.1f) ++red;
+        if (c.b > c.r + 0.1f) ++blue;
+    }
+    INFO(red << " red, " << blue << " blue pixels of " << cpu.pixel_count());
+    CHECK(blue == 0);
+    CHECK(red > cpu.pixel_count() / 20);
+}

@@ -88,7 +88,7 @@ TEST_CASE("errors: shapes", "[errors]") {
         "shapes[0].material", "\"x\"", "unknown material 'x' (no materials are defined)");
     check_scene_error_at(
         with_shape(R"({"type": "cube", "material": "white"})"), "shapes[0].type", "\"cube\"",
-        "unknown shape type 'cube' (expected one of: sphere, quad, triangle, mesh, csg, bezier_patch, nurbs, implicit)");
+        "unknown shape type 'cube' (expected one of: sphere, quad, triangle, mesh, csg, bezier_patch, nurbs, implicit, bezier_curve)");
     check_scene_error_at(with_shape(R"({"material": "white"})"), "shapes[0]", "{\"material\"",
                          "missing required key 'type'");
     check_scene_error_at(with_shape(R"({"type": "quad", )" + quad_corners + "}"), "shapes[0]",

@@ -279,3 +279,40 @@ TEST_CASE("subdivision: bad meshes and creases are refused with their place", "[
     e = error(scene("bad.obj", "{}"));
     CHECK_THAT(e.what_is_wrong, Catch::Contains("is not manifold"));
 }
+
+TEST_CASE("subdivision: a tolerance chooses the first level whose cage is that near its limit",
+          "[subdivision]") {
+    // The cage of a subdivided cube approaches its limit surface by about a quarter per level
+    // (Catmull–Clark converges quadratically in the edge length).
+    std::vector<float> distance;
+    for (uint32_t levels = 1; levels <= 5; ++levels)
+        distance.push_back(subdivide_polygons(cube(), settings(levels, true), "t").cage_to_limit);
+    for (size_t i = 1; i < distance.size(); ++i) {
+        INFO("level " << i + 1 << ": " << distance[i] << " after " << distance[i - 1]);
+        CHECK(distance[i] < 0.35f * distance[i - 1]);
+        CHECK(distance[i] > 0.15f * distance[i - 1]);
+    }
+    for (size_t want = 1; want <= 5; ++want) {
+        // Halfway (in log) between this level's distance and the one before.
+        SubdivisionSettings s = settings(3, true);
+        s.tolerance = want == 1 ? 2.0f * distance[0] : std::sqrt(distance[want - 1] * distance[want - 2]);
+        const SubdivisionResult r = subdivide_polygons(cube(), s, "t");
+        INFO("tolerance " << s.tolerance);
+        CHECK(r.levels == want);
+        CHECK(r.cage_to_limit <= s.tolerance);
+        CHECK(r.positions.size() == subdivide_polygons(cube(), settings(uint32_t(want), true), "t").positions.size());
+    }
+    // From a scene file, with its JSON place; and not with "levels" too.
+    const Scene scene = load_scene_json(
+        R"({"materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+            "shapes": [{"type": "mesh", "file": ")" + test::source_path("scenes/geometry/cube.obj") +
+            R"(", "material": "m", "subdivision": {"tolerance": 0.001}}]})",
+        "sub.json", ".");
+    REQUIRE(scene.meshes.size() == 1);
+    CHECK(scene.meshes[0].face_sizes.size() > 6u * 4u * 4u * 4u); // beyond level 3
+    test::check_scene_error_at(
+        R"({"materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+            "shapes": [{"type": "mesh", "file": ")" + test::source_path("scenes/geometry/cube.obj") +
+            R"(", "material": "m", "subdivision": {"levels": 2, "tolerance": 0.01}}]})",
+        "shapes[0].subdivision.tolerance", "0.01}", "not both");
+}

@@ -71,6 +71,7 @@ void apply_overrides(const RenderArgs& a, Scene& scene) {
     if (a.ao_blur >= 0) scene.ao.blur = uint32_t(a.ao_blur);
     if (a.photons > 0) scene.photon.photons = a.photons;
     if (a.photon_radius >= 0.0f) scene.photon.radius = a.photon_radius;
+    if (!a.curvature.empty()) scene.curvature_view_mean = a.curvature == "mean";
 }
 
 // --crop X,Y,W,H or --tile I/N (the I-th of N bands of whole rows, from the top).
@@ -227,8 +228,11 @@ int run_render(const RenderArgs& a) {
     adapt_scene_to_integrator(scene);
     if (scene.curvature_view_scale > 0.0f && !a.quiet)
         std::fprintf(stderr,
-                     "lantern: curvature view: blue K <= %.4g, white K = 0, red K >= %.4g "
-                     "(per unit area; the 95th percentile of |K|)\n",
+                     scene.curvature_view_mean
+                         ? "lantern: curvature view (mean): blue H <= %.4g, white H = 0, red H >= "
+                           "%.4g (per unit length; the 95th percentile of |H|)\n"
+                         : "lantern: curvature view: blue K <= %.4g, white K = 0, red K >= %.4g "
+                           "(per unit area; the 95th percentile of |K|)\n",
                      -double(scene.curvature_view_scale), double(scene.curvature_view_scale));
     ProgressBar bar(a.backend, options.crop.pixel_count(), progress_mode, time_limit);
     options.progress = [&](uint32_t done, uint32_t total) { bar.update(done, total); };
@@ -417,6 +421,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "Photon mapping: gather radius of the first pass in scene units, shrinking "
                   "with the passes; 0 = automatic [default: the scene's integrator.photon_radius]")
         ->check(CLI::NonNegativeNumber);
+    r->add_option("--curvature", a.curvature,
+                  "The curvature view's curvature: gaussian (the notes' angle deficit) or mean "
+                  "(the cotangent formula) [default: the scene's integrator.curvature, gaussian]")
+        ->check(CLI::IsMember({"gaussian", "mean"}));
     r->add_option("--exposure", a.exposure, "PNG exposure in stops [default: 0]");
     r->add_option("--tonemap", a.tonemap,
                   "PNG tone mapping before sRGB encoding: clamp or filmic (ACES fit) [default: clamp]")

@@ -31,6 +31,7 @@ struct RenderArgs {
     int32_t ao_blur = -1;      // < 0 → the scene's integrator.ao_blur
     uint32_t photons = 0;       // 0 → the scene's integrator.photons
     float photon_radius = -1.0f; // < 0 → the scene's integrator.photon_radius
+    std::string curvature;        // "" → the scene's integrator.curvature
     float exposure = 0.0f;
     std::string tonemap = "clamp";
     std::string progress = "auto";

@@ -22,8 +22,9 @@ void add_mesh_info_command(CLI::App& app, MeshInfoArgs& a) {
         "position), edges, faces (triangles), boundary loops, non-manifold edges and vertices, "
         "connected components, Euler characteristic V - E + F and genus, the total angle "
         "deficit beside 2 pi chi (Descartes' theorem; boundary vertices count pi minus their "
-        "angles), and the Gaussian curvature of interior vertices (angle deficit over a third "
-        "of the area around them), the enclosed volume, and the convex hull's area and volume "
+        "angles), the Gaussian curvature of interior vertices (angle deficit over a third "
+        "of the area around them) and their mean curvature (the cotangent formula), the "
+        "enclosed volume, and the convex hull's area and volume "
         "(qhull)");
     m->add_option("file", a.input,
                   "A mesh file (.obj, .ply, .stl), a glTF model or a JSON scene (its patch, NURBS "
@@ -66,6 +67,7 @@ int run_mesh_info(const MeshInfoArgs& a) {
             {"two_pi_chi", m.two_pi_chi},
             {"interior_vertices", m.interior_vertices},
             {"gaussian_curvature", {{"min", m.curvature_min}, {"mean", m.curvature_mean}, {"max", m.curvature_max}}},
+            {"mean_curvature", {{"min", m.mean_curvature_min}, {"mean", m.mean_curvature_mean}, {"max", m.mean_curvature_max}}},
             {"volume", m.volume >= 0.0 ? nlohmann::json(m.volume) : nlohmann::json(nullptr)},
             {"convex_hull", m.has_hull ? nlohmann::json{{"area", m.hull_area}, {"volume", m.hull_volume}}
                                        : nlohmann::json{{"error", m.hull_error}}}};
@@ -95,6 +97,8 @@ int run_mesh_info(const MeshInfoArgs& a) {
     if (m.interior_vertices)
         std::printf("  Gaussian curvature  min %.6g, mean %.6g, max %.6g (%llu interior vertices)\n", m.curvature_min,
                     m.curvature_mean, m.curvature_max, (unsigned long long)m.interior_vertices);
+        std::printf("  mean curvature      min %.6g, mean %.6g, max %.6g (cotangent formula)\n",
+                    m.mean_curvature_min, m.mean_curvature_mean, m.mean_curvature_max);
     std::printf("  area        %.9g\n", m.area);
     if (m.volume >= 0.0)
         std::printf("  volume      %.9g\n", m.volume);
