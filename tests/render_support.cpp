@@ -56,20 +56,25 @@ Image render_image(Backend backend, const Scene& scene, uint32_t spp, uint32_t s
     return render(backend, scene, spp, sample_offset).beauty;
 }
 
-void check_scene_file_agrees(const std::string& relative, uint32_t width, uint32_t height, uint32_t spp,
-                             const std::vector<std::pair<std::string, double>>& integrators) {
+void check_scene_file_agrees_within(const std::string& relative, uint32_t width, uint32_t height,
+                                    uint32_t spp, const std::string& integrator,
+                                    double max_rel_mse, double max_mean_rel) {
     Scene scene = load_scene_file(source_path(relative));
     scene.film.width = width;
     scene.film.height = height;
-    for (const auto& [integrator, limit] : integrators) {
-        scene.integrator = integrator;
-        const Image gpu = render_image(Backend::gpu, scene, spp);
-        const Image cpu = render_image(Backend::embree, scene, spp);
-        INFO(relative << ", " << integrator);
-        CHECK_BACKENDS_AGREE(gpu, cpu, limit, 1e-6);
-        CHECK(mean_rgb(cpu).y > 0.05);
-    }
+    scene.integrator = integrator;
+    const Image gpu = render_image(Backend::gpu, scene, spp);
+    const Image cpu = render_image(Backend::embree, scene, spp);
+    INFO(relative << ", " << integrator << ", " << spp << " spp");
+    CHECK_BACKENDS_AGREE(gpu, cpu, max_rel_mse, max_mean_rel);
+    CHECK(mean_rgb(cpu).y > 0.05);
     CHECK_NO_VALIDATION_MESSAGES();
+}
+
+void check_scene_file_agrees(const std::string& relative, uint32_t width, uint32_t height, uint32_t spp,
+                             const std::vector<std::pair<std::string, double>>& integrators) {
+    for (const auto& [integrator, limit] : integrators)
+        check_scene_file_agrees_within(relative, width, height, spp, integrator, limit, 1e-6);
 }
 
 Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_mse,

@@ -53,6 +53,11 @@ Agreement backends_agree(const Image& gpu, const Image& embree, double max_rel_m
 // green > 0.05). For the demos of the geometry shapes.
 void check_scene_file_agrees(const std::string& relative, uint32_t width, uint32_t height, uint32_t spp,
                              const std::vector<std::pair<std::string, double>>& integrators);
+// One integrator, with its own limits on the relative MSE and on the means' relative
+// difference (for images whose paths part on rounding); Embree's image must not be dark.
+void check_scene_file_agrees_within(const std::string& relative, uint32_t width, uint32_t height,
+                                    uint32_t spp, const std::string& integrator,
+                                    double max_rel_mse, double max_mean_rel);
 
 // The pixels whose camera ray met a surface: 1 where the first-hit depth layer ("Z") of a
 // path-traced render is finite and positive.

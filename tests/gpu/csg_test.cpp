@@ -8,6 +8,7 @@
 #include "cpu/embree_scene.h"
 #include "gpu/ray_tracer.h"
 #include "io/compare.h"
+#include "csg_rays.h"
 #include "render/flat_scene.h"
 #include "scene/loader.h"
 #include "shared/data/sdf_hit.h"
@@ -110,49 +111,12 @@ TEST_CASE("csg: rays from outside and from inside hit on the GPU what they hit i
           "[csg]") {
     Scene scene = load_scene_file(test::source_path("scenes/geometry/csg-part.json"));
     FlatScene flat = flatten_scene(scene);
-    std::vector<shader::GpuRay> rays;
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    for (int i = 0; i < 16384; ++i) {
-        // Half from well outside, half from points near the shapes (many inside them).
-        glm::vec3 o = i % 2 ? 5.0f * glm::vec3(u(rng), u(rng), u(rng))
-                            : glm::vec3(2.2f * u(rng), 0.2f + 0.9f * u(rng), 2.0f * u(rng));
-        glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 1e-3f, 0.0f));
-        shader::GpuRay r;
-        r.origin_tmin = glm::vec4(o, 0.0f);
-        r.direction_tmax = glm::vec4(d, 1e30f);
-        rays.push_back(r);
-    }
-    const size_t outside = rays.size();
     cpu::EmbreeScene embree(flat);
-    // And from just inside where those hit a CSG shape, as a refracted ray leaves a surface
-    // (shared/math/surface.h offset_origin), into the shape (even indices from `outside`).
-    {
-        std::vector<shader::GpuHit> first = embree.trace(rays, false);
-        for (size_t i = 0, n = rays.size(); i < n; ++i) {
-            if (first[i].prim == shader::INVALID_ID ||
-                shader::prim_kind(flat.primitives[first[i].prim]) != shader::PRIM_CSG)
-                continue;
-            glm::vec3 normal = shader::sdf_decode_normal(first[i].u);
-            glm::vec3 p = glm::vec3(rays[i].origin_tmin) + first[i].t * glm::vec3(rays[i].direction_tmax);
-            glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
-            if (glm::dot(d, normal) > 0.0f) d = -d;
-            shader::GpuRay r;
-            r.origin_tmin = glm::vec4(shader::offset_origin(p, -normal), 0.0f);
-            r.direction_tmax = glm::vec4(d, 1e30f);
-            rays.push_back(r);
-            // And from just outside, away from it, as a reflected, shadow or AO ray leaves.
-            r.origin_tmin = glm::vec4(shader::offset_origin(p, normal), 0.0f);
-            r.direction_tmax = glm::vec4(-d, 1e30f);
-            rays.push_back(r);
-        }
-    }
-    // And all of them again with a short reach, as AO and shadow rays have.
-    for (size_t i = 0, n = rays.size(); i < n; ++i) {
-        shader::GpuRay r = rays[i];
-        r.direction_tmax.w = 0.05f + 0.5f * (u(rng) + 1.0f);
-        rays.push_back(r);
-    }
+    // Centred on (0, 0.2, 0): from well outside (5 across each way) and near the shapes.
+    const test::CsgRays set = test::csg_rays(flat, embree, glm::vec3(0.0f, 0.2f, 0.0f), 5.0f,
+                                             glm::vec3(2.2f, 0.9f, 2.0f), 16384, 3);
+    const std::vector<shader::GpuRay>& rays = set.rays;
+    const size_t outside = set.outside;
     const size_t full_reach = rays.size() / 2;
     std::vector<shader::GpuHit> c = embree.trace(rays, false);
     std::vector<shader::GpuHit> c_any = embree.trace(rays, true);
@@ -209,11 +173,6 @@ TEST_CASE("csg scenes: many samples in one render still agree (lavapipe's loop l
     // (engine/gpu/passes.h): at 16 samples per pass the later samples' interval walks were
     // cut short (Whitted 4.5e-4 off Embree, measured). One sample per pass on a CPU device:
     // 2.3e-5 measured (a few rays part on rounding, as in the path test above).
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/csg-part.json"));
-    scene.film.width = 48;
-    scene.film.height = 24;
-    scene.integrator = "whitted";
-    const Image gpu = test::render_image(Backend::gpu, scene, 16);
-    const Image cpu = test::render_image(Backend::embree, scene, 16);
-    CHECK_BACKENDS_AGREE(gpu, cpu, 6e-5, 4e-4);
+    test::check_scene_file_agrees_within("scenes/geometry/csg-part.json", 48, 24, 16, "whitted",
+                                         6e-5, 4e-4);
 }

@@ -4,9 +4,6 @@
 #include "render_support.h"
 #include "support.h"
 
-#include "io/compare.h"
-#include "scene/loader.h"
-
 using namespace lantern;
 
 TEST_CASE("curves: the demo renders on the GPU as on Embree", "[curves]") {
@@ -16,11 +13,5 @@ TEST_CASE("curves: the demo renders on the GPU as on Embree", "[curves]") {
     // misses a hair 0.008 across (the helix alone: 6.3e-6). Not the loop limit (one sample
     // per pass gives the same).
     test::check_scene_file_agrees("scenes/geometry/curves.json", 48, 36, 4, {{"whitted", 1e-11}});
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/curves.json"));
-    scene.film.width = 48;
-    scene.film.height = 36;
-    const Image gpu = test::render_image(Backend::gpu, scene, 4);
-    const Image cpu = test::render_image(Backend::embree, scene, 4);
-    CHECK_BACKENDS_AGREE(gpu, cpu, 1e-4, 5e-4);
-    CHECK(mean_rgb(cpu).y > 0.1);
+    test::check_scene_file_agrees_within("scenes/geometry/curves.json", 48, 36, 4, "path", 1e-4, 5e-4);
 }

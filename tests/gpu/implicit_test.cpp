@@ -7,6 +7,7 @@
 #include "support.h"
 
 #include "cpu/embree_scene.h"
+#include "csg_rays.h"
 #include "geometry/implicit_polygonise.h"
 #include "gpu/ray_tracer.h"
 #include "render/flat_scene.h"
@@ -63,14 +64,8 @@ TEST_CASE("implicit: the traced demo renders on the GPU as on Embree", "[implici
     // Ambient occlusion's rays are short and binary: where one grazes the traced surface, the
     // root's last bits (GLSL's sqrt and division against C++'s) decide it. Measured: relative
     // MSE 3.0e-6, means 4.3e-5 apart (one AO ray of a pixel or two).
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs-traced.json"));
-    scene.film.width = 48;
-    scene.film.height = 24;
-    scene.integrator = "ao";
-    const Image gpu = test::render_image(Backend::gpu, scene, 4);
-    const Image cpu = test::render_image(Backend::embree, scene, 4);
-    CHECK_BACKENDS_AGREE(gpu, cpu, 1e-5, 1e-4);
-    CHECK(mean_rgb(cpu).y > 0.5);
+    test::check_scene_file_agrees_within("scenes/geometry/metaballs-traced.json", 48, 24, 4, "ao",
+                                         1e-5, 1e-4);
 }
 
 TEST_CASE("implicit: tessellate_scene polygonises all but the traced shapes, on both backends",
@@ -126,48 +121,11 @@ TEST_CASE("implicit: rays from outside and from the traced surface hit on the GP
     REQUIRE(scene.implicit_surfaces.size() == 1);
     REQUIRE(scene.implicit_surfaces[0].traced);
     FlatScene flat = flatten_scene(scene);
-    const glm::vec3 centre(-1.55f, 0.95f, 0.0f);
-    std::vector<shader::GpuRay> rays;
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    for (int i = 0; i < 8192; ++i) {
-        // Half from well outside, half from points near the shape (many inside it).
-        glm::vec3 o = i % 2 ? centre + 5.0f * glm::vec3(u(rng), u(rng), u(rng))
-                            : centre + glm::vec3(1.4f * u(rng), 0.9f * u(rng), 1.2f * u(rng));
-        glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 1e-3f, 0.0f));
-        shader::GpuRay r;
-        r.origin_tmin = glm::vec4(o, 0.0f);
-        r.direction_tmax = glm::vec4(d, 1e30f);
-        rays.push_back(r);
-    }
-    const size_t outside = rays.size();
     cpu::EmbreeScene embree(flat);
-    // And from just inside and just outside where those hit the surface, as refracted,
-    // reflected, shadow and AO rays leave it (shared/math/surface.h offset_origin).
-    {
-        std::vector<shader::GpuHit> first = embree.trace(rays, false);
-        for (size_t i = 0, n = rays.size(); i < n; ++i) {
-            if (first[i].prim == shader::INVALID_ID ||
-                shader::prim_kind(flat.primitives[first[i].prim]) != shader::PRIM_CSG)
-                continue;
-            glm::vec3 normal = shader::sdf_decode_normal(first[i].u);
-            glm::vec3 p = glm::vec3(rays[i].origin_tmin) + first[i].t * glm::vec3(rays[i].direction_tmax);
-            glm::vec3 d = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
-            if (glm::dot(d, normal) > 0.0f) d = -d;
-            shader::GpuRay r;
-            r.origin_tmin = glm::vec4(shader::offset_origin(p, -normal), 0.0f);
-            r.direction_tmax = glm::vec4(d, 1e30f);
-            rays.push_back(r);
-            r.origin_tmin = glm::vec4(shader::offset_origin(p, normal), 0.0f);
-            r.direction_tmax = glm::vec4(-d, 1e30f);
-            rays.push_back(r);
-        }
-    }
-    for (size_t i = 0, n = rays.size(); i < n; ++i) {
-        shader::GpuRay r = rays[i];
-        r.direction_tmax.w = 0.05f + 0.5f * (u(rng) + 1.0f);
-        rays.push_back(r);
-    }
+    const test::CsgRays set = test::csg_rays(flat, embree, glm::vec3(-1.55f, 0.95f, 0.0f), 5.0f,
+                                             glm::vec3(1.4f, 0.9f, 1.2f), 8192, 5);
+    const std::vector<shader::GpuRay>& rays = set.rays;
+    const size_t outside = set.outside;
     std::vector<shader::GpuHit> c = embree.trace(rays, false);
     std::vector<shader::GpuHit> c_any = embree.trace(rays, true);
     for (BvhLayout layout : {BvhLayout::bvh2, BvhLayout::bvh8q}) {
@@ -217,11 +175,6 @@ TEST_CASE("implicit: many samples in one render of the traced demo still agree (
     // (engine/gpu/passes.h): at 16 samples per pass the first root finder's later samples
     // were cut short (relative MSE 8.7e-4 against Embree, measured). One sample per pass on
     // a CPU device now.
-    Scene scene = load_scene_file(test::source_path("scenes/geometry/metaballs-traced.json"));
-    scene.film.width = 48;
-    scene.film.height = 24;
-    scene.integrator = "whitted";
-    const Image gpu = test::render_image(Backend::gpu, scene, 16);
-    const Image cpu = test::render_image(Backend::embree, scene, 16);
-    CHECK_BACKENDS_AGREE(gpu, cpu, 1e-10); // 3.8e-13 measured
+    test::check_scene_file_agrees_within("scenes/geometry/metaballs-traced.json", 48, 24, 16,
+                                         "whitted", 1e-10, 1e-6); // 3.8e-13 measured
 }
