@@ -27,7 +27,7 @@ target_link_libraries(lantern_scene PRIVATE stb ${TURBOJPEG})
 lantern_module(io DEPS lantern_core OpenEXR::OpenEXR)
 target_include_directories(lantern_io PRIVATE /usr/include/stb)
 # The scene prepared for the backends: flat arrays in the shaders' struct layouts.
-lantern_module(render DEPS lantern_scene)
+lantern_module(render DEPS lantern_scene Qhull::qhull_r)
 # Film: accumulation of samples into images and layers (AOVs), the same on both backends.
 lantern_module(film DEPS lantern_io lantern_core)
 lantern_module(bvh DEPS lantern_render TBB::tbb)

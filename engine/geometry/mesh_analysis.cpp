@@ -1,11 +1,9 @@
 #include "geometry/mesh_analysis.h"
+#include "render/convex_hull.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
 
 #include <algorithm>
 #include <cstdio>
@@ -54,39 +52,13 @@ struct EdgeUse {
     int32_t direction = 0; // +1 for each use from the smaller vertex to the larger, -1 back
 };
 
-// qhull's convex hull of the points: area and volume ('FA'), or why it has none.
+// The convex hull's area and volume (render/convex_hull.h), or why it has none.
 void convex_hull(const std::vector<glm::dvec3>& points, MeshAnalysis& r) {
-    if (points.size() < 4) {
-        r.hull_error = "fewer than four vertices";
-        return;
-    }
-    std::vector<coordT> coords;
-    coords.reserve(points.size() * 3);
-    for (const glm::dvec3& q : points) coords.insert(coords.end(), {q.x, q.y, q.z});
-    char* text = nullptr;
-    size_t text_size = 0;
-    FILE* errors = open_memstream(&text, &text_size);
-    qhT qh_storage;
-    qhT* qh = &qh_storage;
-    qh_zero(qh, errors);
-    char options[] = "qhull Qt FA";
-    const int status = qh_new_qhull(qh, 3, int(points.size()), coords.data(), False, options, nullptr, errors);
-    if (status == 0 && qh->hasAreaVolume) {
-        r.has_hull = true;
-        r.hull_area = qh->totarea;
-        r.hull_volume = qh->totvol;
-    }
-    qh_freeqhull(qh, !qh_ALL);
-    int curlong = 0, totlong = 0;
-    qh_memfreeshort(qh, &curlong, &totlong);
-    std::fclose(errors);
-    if (!r.has_hull) {
-        const std::string message = text ? std::string(text) : std::string();
-        r.hull_error = message.find("flat") != std::string::npos || message.find("coplanar") != std::string::npos
-                           ? "the vertices are coplanar"
-                           : "qhull failed: " + message.substr(0, message.find('\n'));
-    }
-    std::free(text);
+    const ConvexHull h = lantern::convex_hull(points);
+    r.has_hull = h.ok;
+    r.hull_area = h.area;
+    r.hull_volume = h.volume;
+    r.hull_error = h.error;
 }
 
 double corner_angle(const glm::dvec3& v, const glm::dvec3& p, const glm::dvec3& q) {

@@ -16,9 +16,8 @@
 // (v − v_j) · n) / (4 A_M(v)), n the area-weighted vertex normal, positive where
 // the surface bends away from its normal as a sphere's outward side does (on an oriented
 // mesh; an unoriented one's sign is its normal's, which is arbitrary).
-// The convex hull (its area and volume beside the mesh's) is qhull's (libqhull-dev in
-// Debian: Barber, Dobkin and Huhdanpaa's Quickhull), a library the notes' computational
-// geometry chapter would have us write and Debian keeps well.
+// The convex hull (its area and volume beside the mesh's) is qhull's, through
+// render/convex_hull.h.
 #pragma once
 
 #include "scene/scene.h"

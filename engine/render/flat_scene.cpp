@@ -1,6 +1,7 @@
 #include "render/flat_scene.h"
 
 #include "render/ao_settings.h"
+#include "render/convex_hull.h"
 #include "render/environment_cdf.h"
 #include "render/primitive_bounds.h"
 #include "shared/geometry/implicit_field.h"
@@ -274,8 +275,21 @@ FlatScene flatten_scene(const Scene& scene) {
             prototype_of[m] = uint32_t(flat.prototypes.size());
             FlatPrototype proto;
             proto.count = uint32_t(mesh.triangle_count());
-            for (const glm::vec3& p : mesh.positions)
+            std::vector<glm::dvec3> points;
+            points.reserve(mesh.positions.size());
+            for (const glm::vec3& p : mesh.positions) {
                 proto.bounds.grow(p);
+                points.emplace_back(p);
+            }
+            const ConvexHull hull = convex_hull(points);
+            if (hull.ok) {
+                for (const glm::dvec3& v : hull.vertices) proto.hull.emplace_back(v);
+            } else {
+                for (int c = 0; c < 8; ++c)
+                    proto.hull.emplace_back((c & 1) ? proto.bounds.max.x : proto.bounds.min.x,
+                                            (c & 2) ? proto.bounds.max.y : proto.bounds.min.y,
+                                            (c & 4) ? proto.bounds.max.z : proto.bounds.min.z);
+            }
             flat.prototypes.push_back(proto);
             prototype_triangles += mesh.triangle_count();
         }
@@ -392,13 +406,17 @@ FlatScene flatten_scene(const Scene& scene) {
     flat.instance_first = uint32_t(flat.primitives.size());
     for (const FlatInstance& instance : flat.instances) {
         const FlatPrototype& proto = flat.prototypes[instance.prototype];
+        // The placed hull's box: as tight as the placed mesh's own (its extremes are hull
+        // vertices), where the placed corners of the mesh's box are not once it is rotated.
         Aabb box;
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 corner((c & 1) ? proto.bounds.max.x : proto.bounds.min.x,
-                             (c & 2) ? proto.bounds.max.y : proto.bounds.min.y,
-                             (c & 4) ? proto.bounds.max.z : proto.bounds.min.z);
-            box.grow(glm::vec3(instance.object_to_world * glm::vec4(corner, 1.0f)));
-        }
+        for (const glm::vec3& v : proto.hull)
+            box.grow(glm::vec3(instance.object_to_world * glm::vec4(v, 1.0f)));
+        // A hair of room for the transform's rounding (the rays are placed, not the mesh).
+        const glm::vec3 reach = glm::max(glm::abs(box.min), glm::abs(box.max));
+        const glm::vec3 pad = 1e-6f * (box.max - box.min) +
+                              glm::vec3(1e-7f * std::max(reach.x, std::max(reach.y, reach.z)));
+        box.min -= pad;
+        box.max += pad;
         GpuPrimitive p;
         p.p0 = glm::vec4(0.0f, uint_bits(instance.prototype), 0.0f, uint_bits(shader::PRIM_INSTANCE));
         p.p1 = glm::vec4(box.min, uint_bits(0u));

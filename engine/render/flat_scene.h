@@ -20,6 +20,9 @@ struct FlatPrototype {
     uint32_t first = 0;
     uint32_t count = 0;
     Aabb bounds; // in its own space
+    // The mesh's convex hull vertices (render/convex_hull.h), whose placed images bound an
+    // instance tightly; the eight corners of `bounds` where the mesh has no hull (flat).
+    std::vector<glm::vec3> hull;
 };
 
 // An instance: primitive instance_first + its index, placing prototype `prototype`.

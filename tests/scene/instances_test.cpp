@@ -1,6 +1,7 @@
 // Instances in the loaders: glTF meshes that several nodes draw, EXT_mesh_gpu_instancing, the
 // "instances" of JSON shapes (over models that instance meshes themselves), mirroring
 // placements, the flattened scene, and the errors.
+#include "render/flat_scene.h"
 #include "scene/loader.h"
 #include "scene/transform.h"
 
@@ -82,4 +83,38 @@ TEST_CASE("instances: bad \"instances\" are refused with their place") {
     check_scene_error(json_with_shape(R"({"type": "sphere", "material": "m", "center": [0,0,0],
         "radius": 1, "instances": [{}]})"),
                       "shapes[0].instances", 2, 22, "unknown key");
+}
+
+TEST_CASE("instances: a placed mesh is bounded by its placed convex hull, not its rotated box") {
+    // An octahedron stretched to 4 x 0.5 x 0.5 (radii 2.4, 0.3, 0.3), turned 45 degrees about z:
+    // its own box's rotated corners reach x = (2.4 + 0.3) / sqrt 2 = 1.91, the mesh only
+    // 2.4 / sqrt 2 = 1.70, which the hull's vertices give.
+    Scene s = load_scene_json(json_with_shape(R"({"type": "mesh", "material": "m", "file": ")" +
+                                              test::source_path("scenes/geometry/octahedron.obj") +
+                                              R"(", "transform": {"scale": [4, 0.5, 0.5]},
+        "instances": [{"rotate": [0, 0, 45]}, {"translate": [5, 0, 0]}]})"),
+                              "s.json", "");
+    REQUIRE(s.instances.size() == 2);
+    const FlatScene flat = flatten_scene(s);
+    REQUIRE(flat.instances.size() == 2);
+    REQUIRE(flat.prototypes.size() == 1);
+    CHECK(flat.prototypes[0].hull.size() == 6);
+    for (size_t k = 0; k < 2; ++k) {
+        const shader::GpuPrimitive& p = flat.primitives[flat.instance_first + k];
+        REQUIRE(shader::prim_kind(p) == shader::PRIM_INSTANCE);
+        // The exact box of the placed mesh's vertices.
+        const TriangleMesh& mesh = s.meshes[s.instances[k].mesh];
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const glm::vec3& v : mesh.positions) {
+            const glm::vec3 w(s.instances[k].transform * glm::vec4(v, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+        INFO("instance " << k);
+        test::check_near(glm::vec3(p.p1), lo, 2e-5f);
+        test::check_near(glm::vec3(p.p2), hi, 2e-5f);
+        CHECK(glm::all(glm::lessThanEqual(glm::vec3(p.p1), lo)));
+        CHECK(glm::all(glm::greaterThanEqual(glm::vec3(p.p2), hi)));
+    }
+    CHECK(flat.primitives[flat.instance_first].p2.x == Approx(2.4f / std::sqrt(2.0f)).margin(2e-5));
 }
