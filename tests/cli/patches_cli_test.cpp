@@ -41,6 +41,19 @@ TEST_CASE("cli: the teapot and NURBS demos tessellate and render on both backend
     INFO(c.output);
     CHECK(c.exit_code == 0);
     CHECK_THAT(c.output, Catch::Contains("curvature view: blue K <= -"));
+    // The mean curvature instead, from the command line; and a curvature it does not know.
+    RunResult h = run_lantern("render " +
+                              quoted(fs::path(lantern::test::source_path("scenes/geometry/curvature.json"))) +
+                              " --curvature mean --backend embree --res 16x12 --spp 1 -o " +
+                              quoted(dir / "mean.exr"));
+    INFO(h.output);
+    CHECK(h.exit_code == 0);
+    CHECK_THAT(h.output, Catch::Contains("curvature view (mean): blue H <= -"));
+    RunResult bad = run_lantern("render " +
+                                quoted(fs::path(lantern::test::source_path("scenes/geometry/curvature.json"))) +
+                                " --curvature sectional --backend embree -o " + quoted(dir / "bad.exr"));
+    CHECK(bad.exit_code == 2);
+    CHECK_FALSE(fs::exists(dir / "bad.exr"));
 }
 
 TEST_CASE("cli: the traced metaballs demo polygonises one shape and traces the other") {
