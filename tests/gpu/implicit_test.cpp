@@ -155,7 +155,7 @@ TEST_CASE("implicit: rays from outside and from the traced surface hit on the GP
                                                                        shader::sdf_decode_normal(c[i].u))));
             CHECK(g[i].v == c[i].v);
         }
-        INFO(layout_name(layout) << ": " << hits << " hits on the traced surface; " << differ
+        INFO(layout_name(layout) << ": " << rays.size() << " rays, " << hits << " hits on the traced surface; " << differ
                                  << " rays hit different primitives" << mismatches.str()
                                  << "; largest t difference (relative above 1) " << worst_t
                                  << ", normal 1 - cos " << worst_normal << "; "
