@@ -111,11 +111,7 @@ void read_implicit(const JsonField& shape, const MaterialLookup& material, Scene
     glm::mat4 m(1.0f);
     float scale = 1.0f;
     const auto transform = shape.find("transform");
-    if (transform) {
-        m = read_transform(*transform);
-        if (!is_similarity(m, &scale))
-            transform->fail("implicit shapes accept only a uniform scale, rotation and translation");
-    }
+    if (transform) m = read_similarity(*transform, "implicit shapes", scale);
     const JsonField balls = shape.get("balls");
     if (balls.size() == 0) balls.fail("expected at least one ball");
     if (balls.size() > 4096) balls.fail("more than 4096 balls in one implicit shape");
@@ -176,12 +172,7 @@ void read_bezier_curve(const JsonField& shape, const MaterialLookup& material, S
     glm::mat4 m(1.0f);
     float scale = 1.0f;
     const auto transform = shape.find("transform");
-    if (transform) {
-        m = read_transform(*transform);
-        if (!is_similarity(m, &scale))
-            transform->fail("curves accept only a uniform scale, rotation and translation "
-                            "(the tube's radius scales with it)");
-    }
+    if (transform) m = read_similarity(*transform, "curves", scale, " (the tube's radius scales with it)");
     set.radius *= scale;
     std::string broken; // "curves[2] at join 3, ..." for the warning
     size_t broken_count = 0;

@@ -48,5 +48,10 @@ void read_lights(const JsonField& field, Scene& scene);
 void read_sdf(const JsonField& field, Scene& scene);
 // An affine matrix from {"matrix"} or {"translate", "rotate", "scale"}.
 glm::mat4 read_transform(const JsonField& field);
+// read_transform for shapes whose radii scale with it: a uniform scale, rotation and
+// translation, its scale in `scale`; else "<what> accept only a uniform scale, rotation and
+// translation<why>" at the field.
+glm::mat4 read_similarity(const JsonField& field, const std::string& what, float& scale,
+                          const std::string& why = "");
 
 } // namespace lantern::scene_json

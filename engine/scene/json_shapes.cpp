@@ -124,10 +124,8 @@ class ShapeReader {
         sphere.center = shape.get("center").as_vec3();
         sphere.radius = shape.get("radius").as_float_min(0.0f, false);
         if (auto f = shape.find("transform")) {
-            glm::mat4 m = read_transform(*f);
             float scale = 1.0f;
-            if (!is_similarity(m, &scale))
-                f->fail("spheres accept only a uniform scale, rotation and translation");
+            const glm::mat4 m = read_similarity(*f, "spheres", scale);
             sphere.center = glm::vec3(m * glm::vec4(sphere.center, 1.0f));
             sphere.radius *= scale;
             if (!finite(sphere.center) || !std::isfinite(sphere.radius))

@@ -42,4 +42,13 @@ glm::mat4 read_transform(const JsonField& field) {
     return m;
 }
 
+glm::mat4 read_similarity(const JsonField& field, const std::string& what, float& scale,
+                          const std::string& why) {
+    const glm::mat4 m = read_transform(field);
+    scale = 1.0f;
+    if (!is_similarity(m, &scale))
+        field.fail(what + " accept only a uniform scale, rotation and translation" + why);
+    return m;
+}
+
 } // namespace lantern::scene_json

@@ -42,11 +42,6 @@
 // within it is tested by its ends' signs instead).
 #define IMPLICIT_TRACE_SLACK 1e-5f
 
-// A context may count the segments each ray visits (the bench does, in C++).
-#ifndef IMPLICIT_TRACE_VISITED
-#define IMPLICIT_TRACE_VISITED(n)
-#endif
-
 // F at o + t d, each ball's offset written as the bound writes it ((o - c) + t d), so that a
 // leaf's end has the same value in both leaves that share it.
 INLINE float implicit_trace_field(uint first, uint count, uint field, vec3 o, vec3 d, float t) {
@@ -139,7 +134,6 @@ INLINE bool implicit_trace(GpuPrimitive prim, vec3 o, vec3 d, float t_lo, float 
                     else
                         b = m;
                 }
-                IMPLICIT_TRACE_VISITED(visit + 1u);
                 t = 0.5f * (a + b);
                 vec3 g = implicit_trace_gradient(first, count, field, o + t * d);
                 float len = length(g);
@@ -152,12 +146,8 @@ INLINE bool implicit_trace(GpuPrimitive prim, vec3 o, vec3 d, float t_lo, float 
             index >>= 1u;
             --level;
         }
-        if (level == 0u) {
-            IMPLICIT_TRACE_VISITED(visit + 1u);
-            return false;
-        }
+        if (level == 0u) return false;
         ++index;
     }
-    IMPLICIT_TRACE_VISITED(IMPLICIT_TRACE_VISITS);
     return false;
 }
