@@ -8,6 +8,21 @@
 
 namespace lantern {
 
+PathKernel parse_path_kernel(const std::string& name, const std::string& what) {
+    if (name == "mega") return PathKernel::mega;
+    if (name == "wavefront") return PathKernel::wavefront;
+    if (name == "auto") return PathKernel::automatic;
+    throw InputError(what + " '" + name + "' is not a kernel: mega, wavefront or auto");
+}
+
+const char* path_kernel_name(PathKernel kernel) {
+    switch (kernel) {
+    case PathKernel::mega: return "mega";
+    case PathKernel::wavefront: return "wavefront";
+    default: return "auto";
+    }
+}
+
 uint32_t samples_per_pass(uint32_t width, uint32_t height, uint32_t spp, uint64_t budget) {
     uint64_t tile_pixels = uint64_t(std::min(width, kTileSize)) * std::min(height, kTileSize);
     return uint32_t(

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace lantern {
@@ -31,8 +32,19 @@ struct PixelRect {
 constexpr uint32_t kTileSize = 512;
 constexpr uint64_t kDefaultDispatchBudget = uint64_t(1) << 20;
 
+// The GPU path tracer's kernels (--kernel): the megakernel (kernels/pathtrace.comp: a whole
+// path per invocation) or the wavefront (engine/gpu/wavefront.h: one stage per kernel, over
+// queues); automatic takes the faster on the device (docs/performance.md). Only the path
+// integrator has a wavefront form; the Embree backend ignores it.
+enum class PathKernel { automatic, mega, wavefront };
+
+// "mega", "wavefront", "auto"; InputError naming `what` otherwise.
+PathKernel parse_path_kernel(const std::string& name, const std::string& what = "--kernel");
+const char* path_kernel_name(PathKernel kernel);
+
 struct RenderOptions {
     uint32_t spp = 16;
+    PathKernel path_kernel = PathKernel::automatic;
     uint32_t sample_offset = 0; // first sample index (runs merge exactly)
     // The part of the frame to render; a zero width or height means the whole frame. The
     // image returned is crop-sized and its pixels equal those of a full render exactly.

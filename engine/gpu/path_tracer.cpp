@@ -8,6 +8,7 @@
 
 #include "shaders/pathtrace.spv.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace lantern::gpu {
@@ -16,21 +17,36 @@ static_assert(kTileSize % PATHTRACE_GROUP_X == 0 && kTileSize % PATHTRACE_GROUP_
               "tiles are whole work groups");
 
 PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
-    : scene_(scene), frame_(scene.frame()) {
+    : scene_(scene), mode_(mode), frame_(scene.frame()) {
     frame_.integrator = mode;
     frame_buffer_ = vk::make_buffer(scene.ctx(), std::vector<shader::FrameParams>{frame_},
                                     "the frame");
-    pipeline_ = make_scene_kernel(scene.ctx(), scene.flat(),
-                                  {"kernels/pathtrace.comp", lantern_spv_pathtrace,
-                                   sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
-                                   sizeof(shader::PassParams), "pathtrace"},
-                                  mode);
 }
 
 PathTracer::~PathTracer() = default;
 
+bool PathTracer::use_wavefront(const RenderOptions& options) {
+    // Measured on lavapipe: docs/performance.md, "Wavefront path tracing".
+    const bool wavefront = options.path_kernel == PathKernel::wavefront;
+    if (wavefront && mode_ != shader::INTEGRATOR_PATH)
+        throw InputError("--kernel wavefront renders the path integrator only; the " +
+                         std::string(mode_ == shader::INTEGRATOR_WHITTED ? "whitted" : "sdf-steps") +
+                         " integrator runs in the megakernel (--kernel mega)");
+    if (wavefront && !wavefront_) wavefront_ = std::make_unique<Wavefront>(scene_, frame_buffer_);
+    if (!wavefront && !pipeline_)
+        pipeline_ = make_scene_kernel(scene_.ctx(), scene_.flat(),
+                                      {"kernels/pathtrace.comp", lantern_spv_pathtrace,
+                                       sizeof(lantern_spv_pathtrace), PATHTRACE_BINDING_COUNT,
+                                       sizeof(shader::PassParams), "pathtrace"},
+                                      mode_);
+    return wavefront;
+}
+
 Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                          std::vector<ImageLayer>* aovs, ExactFilm* film) {
+    // The kernels are compiled on first use, before the clock starts (as the megakernel was
+    // compiled with the tracer before there was a choice).
+    const bool wavefront = use_wavefront(options);
     auto t0 = std::chrono::steady_clock::now();
     vk::Context& ctx = scene_.ctx();
     const uint32_t w = frame_.width, h = frame_.height;
@@ -38,20 +54,35 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
     WindowAccumulation accumulation(ctx, window,
                                     {PATH_SUM_BEAUTY, PATH_SUM_CHANNELS - PATH_SUM_BEAUTY},
                                     options.band_pixels);
-    auto bindings = scene_.buffers().bindings();
-    bindings[BINDING_FRAME] = &frame_buffer_;
-    bindings.push_back(&accumulation.image(0));
-    bindings.push_back(&accumulation.image(1));
-    pipeline_->bind(bindings);
-
     RenderStats local;
     local.window = window;
-    run_gpu_passes(ctx, within_loop_limit(ctx, scene_.flat(), options), w, h, accumulation, [&](VkCommandBuffer cmd,
-                                                         const PixelRect& band, uint32_t begin,
-                                                         uint32_t count) {
-        record_tiles(cmd, *pipeline_, band, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y,
-                     shader::PassParams{0, 0, begin, count, accum_window(band)});
-    }, local);
+    if (wavefront) {
+        // Paths per pass: the largest band's pixels times the planned samples per pass.
+        uint64_t band_pixels = 0;
+        for (const PixelRect& band : accumulation.bands())
+            band_pixels = std::max(band_pixels, band.pixel_count());
+        const uint32_t spp_pass = options.samples_per_pass
+                                      ? options.samples_per_pass
+                                      : samples_per_pass(w, h, options.spp, options.dispatch_budget);
+        wavefront_->prepare(band_pixels * std::min(spp_pass, std::max(options.spp, 1u)),
+                            accumulation.image(0), accumulation.image(1));
+        run_gpu_passes(ctx, options, w, h, accumulation,
+                       [&](VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
+                           uint32_t count) { wavefront_->record(cmd, band, begin, count); },
+                       local);
+    } else {
+        auto bindings = scene_.buffers().bindings();
+        bindings[BINDING_FRAME] = &frame_buffer_;
+        bindings.push_back(&accumulation.image(0));
+        bindings.push_back(&accumulation.image(1));
+        pipeline_->bind(bindings);
+        run_gpu_passes(ctx, within_loop_limit(ctx, scene_.flat(), options), w, h, accumulation,
+                       [&](VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
+                           uint32_t count) {
+            record_tiles(cmd, *pipeline_, band, PATHTRACE_GROUP_X, PATHTRACE_GROUP_Y,
+                         shader::PassParams{0, 0, begin, count, accum_window(band)});
+        }, local);
+    }
 
     const bool steps = !scene_.flat().sdf_objects.empty();
     ExactFilm sums = window.pixel_count() == 0

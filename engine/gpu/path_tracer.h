@@ -1,11 +1,13 @@
 // Host driver of kernels/pathtrace.comp: progressive accumulation over sample passes, each
 // pass split into tiles so that no dispatch exceeds a bounded amount of work. The kernel runs
 // path tracing, the notes' Whitted ray tracer or the SDF step-count view, as `mode` says
-// (shader::INTEGRATOR_*). Its Embree twin is cpu::PathTracer.
+// (shader::INTEGRATOR_*); path tracing also runs as a wavefront of kernels (gpu/wavefront.h,
+// RenderOptions::path_kernel). Its Embree twin is cpu::PathTracer.
 #pragma once
 
 #include "core/render.h"
 #include "gpu/prepared_scene.h"
+#include "gpu/wavefront.h"
 #include "io/exact_film.h"
 #include "io/image.h"
 #include "vk/pipeline.h"
@@ -27,10 +29,15 @@ class PathTracer {
                  std::vector<ImageLayer>* aovs = nullptr, ExactFilm* film = nullptr);
 
   private:
+    // The kernels `options` ask for, compiled on first use.
+    bool use_wavefront(const RenderOptions& options);
+
     const PreparedScene& scene_;
+    uint32_t mode_;
     shader::FrameParams frame_;
     vk::Buffer frame_buffer_; // the scene's frame parameters with this mode
-    std::unique_ptr<vk::ComputePipeline> pipeline_;
+    std::unique_ptr<vk::ComputePipeline> pipeline_; // the megakernel
+    std::unique_ptr<Wavefront> wavefront_;
 };
 
 // RenderOptions::dispatch_budget suited to the device (path samples per dispatch): bounded

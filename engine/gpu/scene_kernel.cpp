@@ -54,7 +54,8 @@ std::string scene_features_glsl(const SceneFeatures& f) {
            "#endif\n";
 }
 
-std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf, uint32_t integrator) {
+std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf, uint32_t integrator,
+                                               std::optional<uint32_t> material_types) {
     std::vector<vk::ShaderFile> files;
     if (with_sdf && !flat.sdf_objects.empty())
         files.push_back({sdf::kGeneratedInclude, sdf::scene_glsl(flat.sdf_objects)});
@@ -67,6 +68,7 @@ std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_
         f.spheres = f.punctual_lights = f.environment_map = true;
         f.integrator = all.integrator;
     }
+    if (material_types) f.material_types = *material_types;
     if (!(f == SceneFeatures{})) files.push_back({kSceneFeaturesInclude, scene_features_glsl(f)});
     return files;
 }

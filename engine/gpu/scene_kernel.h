@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,8 +65,11 @@ void set_generic_kernels(bool generic);
 
 // The generated files a scene's kernels compile with (none: the build-time SPIR-V serves);
 // without `with_sdf`, its features only (the ray-batch kernels leave SDF objects as boxes).
+// `material_types`, when given, replaces the scene's (the wavefront's kernels of one bin),
+// generic kernels or not.
 std::vector<vk::ShaderFile> scene_kernel_files(const FlatScene& flat, bool with_sdf = true,
-                                               uint32_t integrator = kAnyIntegrator);
+                                               uint32_t integrator = kAnyIntegrator,
+                                               std::optional<uint32_t> material_types = {});
 
 // DeviceError when the generated code does not compile.
 std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx, const FlatScene& flat,

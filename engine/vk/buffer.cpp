@@ -86,7 +86,8 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, const char* label) : ctx_(&ctx) 
     RawBuffer raw = create_raw(ctx, size_,
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                                   VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                   VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, label);
     buffer_ = raw.buffer;
     memory_ = raw.memory;

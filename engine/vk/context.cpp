@@ -307,6 +307,17 @@ Context::Context(const ContextOptions& options) {
                               "exactly (64-bit integers); choose another with --device");
         VkPhysicalDeviceFeatures enabled{};
         enabled.shaderInt64 = VK_TRUE;
+        // 64-bit atomic adds to storage buffers, where the device has them (the wavefront
+        // path tracer's sums, kernels/wavefront.glsl).
+        VkPhysicalDeviceShaderAtomicInt64Features atomics{
+            VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_INT64_FEATURES};
+        if (properties_.apiVersion >= VK_API_VERSION_1_2) {
+            VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+            f2.pNext = &atomics;
+            vkGetPhysicalDeviceFeatures2(physical_, &f2);
+        }
+        int64_atomics_ = atomics.shaderBufferInt64Atomics == VK_TRUE;
+        atomics.shaderSharedInt64Atomics = VK_FALSE;
 
         float priority = 1.0f;
         VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -317,6 +328,7 @@ Context::Context(const ContextOptions& options) {
         di.queueCreateInfoCount = 1;
         di.pQueueCreateInfos = &qi;
         di.pEnabledFeatures = &enabled;
+        if (int64_atomics_) di.pNext = &atomics;
         check(vkCreateDevice(physical_, &di, nullptr, &device_), "vkCreateDevice");
         vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

@@ -51,6 +51,8 @@ class Context {
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
     const DeviceInfo& info() const { return info_; }
+    // shaderBufferInt64Atomics is on (the device has it).
+    bool int64_atomics() const { return int64_atomics_; }
     bool validation_enabled() const { return validation_; }
 
     uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted,
@@ -87,6 +89,7 @@ class Context {
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     DeviceInfo info_;
+    bool int64_atomics_ = false;
     bool validation_ = false;
     InjectedFault fault_ = InjectedFault::none;
     uint32_t fault_skip_ = 0;

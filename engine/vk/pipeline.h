@@ -29,6 +29,11 @@ class ComputePipeline {
     void record_dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y,
                          uint32_t groups_z, const void* push_constants) const;
 
+    // The same with the group counts read by the device from `args` at `offset` (a
+    // VkDispatchIndirectCommand that an earlier dispatch wrote; within the device's limits).
+    void record_dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset,
+                                  const void* push_constants) const;
+
     const char* name() const { return name_; }
 
   private:

@@ -6,6 +6,7 @@
 #include "bench_photon.h"
 #include "bench_radiosity.h"
 #include "bench_sdf.h"
+#include "bench_scenes.h"
 #include "bench_traversal.h"
 
 #include "core/error.h"
@@ -20,66 +21,146 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 
 namespace lantern::cli {
 
 namespace {
 
-// Path-traced samples per second, GPU vs the Embree backend, after checking that the two
-// render the same image: the Cornell box (--quick: it alone, small), its glass variant, the
-// materials showcase and the caustic scene. The GPU is timed twice: with its kernel
-// specialised for the scene (what `lantern render` runs) and with the generic kernel
-// (LANTERN_GENERIC_KERNELS), so that what specialising gains stays measured.
+// The bunny of ../shared/data on the short block of the Cornell box (written beside the
+// system's temporary files, since the mesh's path is absolute); "" when the data is absent.
+std::string cornell_bunny_scene(const BenchOptions& options) {
+    const std::string bunny = bench_data_dir(options) + "/meshes/bunny.glb";
+    if (!std::filesystem::exists(bunny)) return "";
+    nlohmann::json j = nlohmann::json::parse(
+        std::ifstream(std::string(LANTERN_SCENES_DIR) + "/cornell-box.json"));
+    j["shapes"].push_back({{"type", "mesh"},
+                           {"name", "bunny"},
+                           {"file", bunny},
+                           {"material", "white"},
+                           {"transform", {{"scale", 1500}, {"translate", {211, 115.5, 170}}}}});
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "lantern-bench-cornell-bunny.json").string();
+    std::ofstream(path) << j.dump(1);
+    return path;
+}
+
+// Path-traced samples per second on the GPU, by the megakernel and by the wavefront, and on
+// the Embree backend, each GPU image first checked against Embree's; the megakernel also
+// with the generic kernel (LANTERN_GENERIC_KERNELS), so that what specialising gains stays
+// measured; and the time to the first pixel of each (a 16x16 frame at 1 spp, from the
+// scene to the image: BVH build and upload, kernels from the warm caches, render).
+// --quick: the Cornell box alone, small.
 void bench_pathtrace(BenchEnv& env) {
     struct Case {
-        const char* name;
-        const char* file; // under scenes/, "" for the built-in Cornell box
-        double max_rel_mse; // GPU against Embree, just above what they achieve
+        std::string name;
+        std::function<Scene()> load; // an empty function: skipped (its data is absent)
+        double max_rel_mse;          // GPU against Embree, just above what they achieve
+        uint32_t size;
     };
-    std::vector<Case> cases = {{"cornell-box", "", 1e-6},
-                               {"cornell-box-glass", "cornell-box-glass.json", 1e-4},
-                               // (1.5e-4: a few paths through its rough glass part ways)
-                               {"materials-showcase", "materials-showcase.json", 2e-4},
-                               {"caustic", "caustic.json", 1e-4}};
+    auto file = [](const char* f) {
+        return [f] { return load_scene_file(std::string(LANTERN_SCENES_DIR) + "/" + f); };
+    };
+    auto bench_scene = [&](const char* name) -> std::function<Scene()> {
+        for (const auto& s : bench_scenes(env.options))
+            if (s->name == name) return [scene = &s->scene] { return *scene; };
+        std::fprintf(stderr, "bench: pathtrace: %s skipped: its mesh is absent\n", name);
+        return {};
+    };
+    const std::string cornell_bunny = cornell_bunny_scene(env.options);
+    std::vector<Case> cases = {
+        {"cornell-box", [] { return builtin_cornell_box(); }, 1e-6, 256},
+        {"cornell-box-glass", file("cornell-box-glass.json"), 1e-4, 128},
+        // (1.5e-4: a few paths through its rough glass part ways)
+        {"materials-showcase", file("materials-showcase.json"), 2e-4, 128},
+        {"caustic", file("caustic.json"), 1e-4, 128},
+        {"sdf smooth-blend", file("sdf/smooth-blend.json"), 1e-4, 128},
+        {"cornell-bunny", cornell_bunny.empty() ? std::function<Scene()>()
+                                                : [cornell_bunny] { return load_scene_file(cornell_bunny); },
+         1e-6, 128},
+        {"bunny", bench_scene("bunny"), 1e-6, 128},
+        {"bunny-loop2", bench_scene("bunny-loop2"), 1e-6, 128}};
     if (env.options.quick) cases.resize(1);
+    const std::pair<PathKernel, const char*> kernels[] = {{PathKernel::mega, "megakernel"},
+                                                          {PathKernel::wavefront, "wavefront"}};
     for (const Case& c : cases) {
-        Scene scene = *c.file ? load_scene_file(std::string(LANTERN_SCENES_DIR) + "/" + c.file)
-                              : builtin_cornell_box();
-        const uint32_t size = env.options.quick ? 32 : c.file[0] ? 128 : 256;
+        if (!c.load) continue;
+        Scene scene = c.load();
+        const uint32_t size = env.options.quick ? 32 : c.size;
         scene.film.width = scene.film.height = size;
         RenderOptions ro;
         ro.spp = env.options.quick ? 2 : 16;
         const double samples = double(size) * size * ro.spp;
-        const std::string name = std::string(c.name) + " " + std::to_string(size) + "x" + std::to_string(size) +
+        const std::string name = c.name + " " + std::to_string(size) + "x" + std::to_string(size) +
                                  " " + std::to_string(ro.spp) + " spp";
         IntegratorPair pair(env.ctx, scene, "path");
-        const Image gpu_image = pair.gpu->render(ro).beauty, embree_image = pair.embree->render(ro).beauty;
-        env.report.add({"pathtrace", name, "relative MSE", "gpu vs embree",
-                        compare_images(gpu_image, embree_image).relative_mse, ""});
-        if (!images_agree(env, "pathtrace", name, gpu_image, embree_image, c.max_rel_mse)) continue;
-        const Runs gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
-        const Runs gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
+        const Image embree_image = pair.embree->render(ro).beauty;
         const Runs cpu_wall = median_render_seconds(env.options, *pair.embree, ro);
-        env.report.add({"pathtrace", name, "Msamples/s", "gpu (wall clock, with transfers)",
-                        samples / gpu_wall.median * 1e-6, "Msamples/s", gpu_wall.spread});
-        if (gpu_kernel.median > 0.0)
-            env.report.add({"pathtrace", name, "Msamples/s", "gpu (kernel timestamps)",
-                            samples / gpu_kernel.median * 1e-6, "Msamples/s", gpu_kernel.spread});
         env.report.add({"pathtrace", name, "Msamples/s", "embree (wall clock, all threads)",
                         samples / cpu_wall.median * 1e-6, "Msamples/s", cpu_wall.spread});
-        env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu wall / embree wall",
-                        cpu_wall.median / gpu_wall.median, "×", cpu_wall.spread + gpu_wall.spread});
+        double mega_seconds = 0.0, mega_spread = 0.0;
+        for (const auto& [kernel, kernel_name] : kernels) {
+            ro.path_kernel = kernel;
+            const std::string k = kernel_name;
+            const Image gpu_image = pair.gpu->render(ro).beauty;
+            env.report.add({"pathtrace", name, "relative MSE", "gpu " + k + " vs embree",
+                            compare_images(gpu_image, embree_image).relative_mse, ""});
+            if (!images_agree(env, "pathtrace", name + " (" + k + ")", gpu_image, embree_image,
+                              c.max_rel_mse))
+                continue;
+            const Runs gpu_wall = median_render_seconds(env.options, *pair.gpu, ro);
+            const Runs gpu_kernel = median_kernel_seconds(env.options, *pair.gpu, ro);
+            env.report.add({"pathtrace", name, "Msamples/s", "gpu " + k + " (wall clock, with transfers)",
+                            samples / gpu_wall.median * 1e-6, "Msamples/s", gpu_wall.spread});
+            if (gpu_kernel.median > 0.0)
+                env.report.add({"pathtrace", name, "Msamples/s", "gpu " + k + " (kernel timestamps)",
+                                samples / gpu_kernel.median * 1e-6, "Msamples/s", gpu_kernel.spread});
+            env.report.add({"pathtrace", name, "ratio gpu/embree", "gpu " + k + " wall / embree wall",
+                            cpu_wall.median / gpu_wall.median, "×", cpu_wall.spread + gpu_wall.spread});
+            if (kernel == PathKernel::mega) {
+                mega_seconds = gpu_wall.median;
+                mega_spread = gpu_wall.spread;
+            } else if (mega_seconds > 0.0) {
+                env.report.add({"pathtrace", name, "ratio wavefront/megakernel", "gpu wall",
+                                mega_seconds / gpu_wall.median, "×", mega_spread + gpu_wall.spread});
+            }
+        }
         if (env.options.quick) continue;
+        ro.path_kernel = PathKernel::mega;
         gpu::set_generic_kernels(true);
         auto generic = make_integrator("path", pair.gpu_scene);
         gpu::set_generic_kernels(false);
         const Runs generic_wall = median_render_seconds(env.options, *generic, ro);
-        env.report.add({"pathtrace", name, "Msamples/s", "gpu generic kernel (wall clock)",
+        env.report.add({"pathtrace", name, "Msamples/s", "gpu generic megakernel (wall clock)",
                         samples / generic_wall.median * 1e-6, "Msamples/s", generic_wall.spread});
-        env.report.add({"pathtrace", name, "ratio specialised/generic", "gpu wall",
-                        generic_wall.median / gpu_wall.median, "×", generic_wall.spread + gpu_wall.spread});
+        if (mega_seconds > 0.0)
+            env.report.add({"pathtrace", name, "ratio specialised/generic", "gpu megakernel wall",
+                            generic_wall.median / mega_seconds, "×", generic_wall.spread + mega_spread});
+        // The first pixel, from a fresh copy of the scene.
+        Scene tiny = c.load();
+        tiny.film.width = tiny.film.height = 16;
+        RenderOptions first;
+        first.spp = 1;
+        auto first_pixel = [&](Backend backend, PathKernel kernel) {
+            first.path_kernel = kernel;
+            return median_of_runs(env.options, [&] {
+                auto t0 = std::chrono::steady_clock::now();
+                PreparedScene prepared(tiny, backend, backend == Backend::gpu ? &env.ctx : nullptr);
+                make_integrator("path", prepared)->render(first);
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            });
+        };
+        for (const auto& [kernel, kernel_name] : kernels) {
+            const Runs r = first_pixel(Backend::gpu, kernel);
+            env.report.add({"pathtrace", name, "ms to first pixel (16x16, 1 spp)",
+                            std::string("gpu ") + kernel_name, r.median * 1e3, "ms", r.spread});
+        }
+        const Runs r = first_pixel(Backend::embree, PathKernel::mega);
+        env.report.add({"pathtrace", name, "ms to first pixel (16x16, 1 spp)", "embree",
+                        r.median * 1e3, "ms", r.spread});
     }
 }
 
@@ -94,9 +175,10 @@ std::string today() {
 
 const std::vector<BenchSection>& bench_sections() {
     static const std::vector<BenchSection> table = {
-        {"pathtrace", "path-traced samples per second, GPU (kernel specialised for the scene, and "
-                      "generic) vs Embree backend: Cornell box, its glass variant, materials "
-                      "showcase, caustic",
+        {"pathtrace", "path-traced samples per second, GPU (megakernel specialised for the scene "
+                      "and generic; wavefront) vs Embree backend, and ms to the first pixel: "
+                      "Cornell box, its glass variant, materials showcase, caustic, an SDF demo, "
+                      "the bunny in the Cornell box, the bunny, the 1.1 M-triangle bunny",
          bench_pathtrace},
         {"bvh", "BVH build time, SAH cost, nodes and bytes per triangle: ours vs Embree",
          bench_bvh},

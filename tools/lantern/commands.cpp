@@ -197,6 +197,7 @@ int run_render(const RenderArgs& a) {
                          std::to_string(std::numeric_limits<uint32_t>::max()));
     options.crop = parse_region(a, w, h);
     options.samples_per_pass = a.samples_per_pass;
+    options.path_kernel = parse_path_kernel(a.kernel);
     options.time_limit_s = time_limit;
     options.cancel = &g_interrupted;
 
@@ -391,6 +392,12 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "LANTERN_DEVICE [default: discrete > integrated > CPU]");
     r->add_option("--backend", a.backend, "gpu (Vulkan compute) or embree (CPU reference)")
         ->check(CLI::IsMember({"gpu", "embree"}));
+    r->add_option("--kernel", a.kernel,
+                  "The GPU path tracer's kernels: mega (one kernel runs each whole path), "
+                  "wavefront (a kernel per stage: camera rays, closest hits, shading per "
+                  "material type, over queues in device memory; the path integrator only) or "
+                  "auto (the faster on the device: mega on lavapipe) [default: auto]")
+        ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     std::string integrator_help = "Integrator [default: the scene's]:";
     for (const IntegratorInfo& e : integrators())
         integrator_help += std::string("\n  ") + e.name + ": " + e.description;

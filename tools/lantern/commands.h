@@ -23,6 +23,7 @@ struct RenderArgs {
     uint32_t max_depth = 0;
     std::string device;
     std::string backend = "gpu";
+    std::string kernel = "auto"; // the GPU path tracer's: mega, wavefront or auto
     std::string integrator;
     float ao_radius = -1.0f;   // < 0 → the scene's integrator.ao_radius
     float ao_distance = -1.0f; // < 0 → the scene's integrator.ao_distance

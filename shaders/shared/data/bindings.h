@@ -27,5 +27,12 @@
 #define BINDING_HITS 11
 #define TRACE_BINDING_COUNT 12
 #define TRACE_GROUP_SIZE 64
+// Wavefront path tracer (shared/data/wavefront.h): the path tracer's, then its stages' state
+#define BINDING_WF_RAYS 12
+#define BINDING_WF_STATE 13
+#define BINDING_WF_HITS 14
+#define BINDING_WF_QUEUES 15
+#define BINDING_WF_COUNTS 16
+#define WAVEFRONT_BINDING_COUNT 17
 
 #endif

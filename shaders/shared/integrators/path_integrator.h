@@ -292,90 +292,133 @@ INLINE float pixel_spread_angle() {
 
 // ---- path tracing ----
 
-INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
-    clear_aov(aov);
-    vec3 radiance = vec3(0.0f);
-    vec3 throughput = vec3(1.0f);
-    float prev_pdf = 0.0f;
-    bool prev_delta = true;
+// A path between its vertices: what path_radiance carries from one bounce to the next, and
+// what the wavefront kernels (kernels/wavefront_*.comp) keep in device memory between their
+// stages. path_radiance is path_begin, then per bounce one closest-hit query followed by
+// path_missed (the path ends) or path_hit; the wavefront runs the same three functions, the
+// query in its own kernel, so both give the same paths.
+struct PathState {
+    vec3 radiance;
+    vec3 throughput;
+    float prev_pdf;
+    bool prev_delta;
     // The ray cone that filters textures: on the camera ray and after specular bounces
     // (which keep its spread: flat mirrors); a rough or diffuse bounce integrates over
     // its lobe anyway, and turns the filtering off (spread < 0).
-    float cone_width = 0.0f;
-    float cone_spread = pixel_spread_angle();
+    float cone_width;
+    float cone_spread;
     // The attenuation coefficient of the medium the ray travels through: a glass object's
     // volume (KHR_materials_volume) after the path refracted into it, else none (nested
     // objects are not tracked: leaving one leaves every medium).
-    vec3 sigma = vec3(0.0f);
-    // Vertex `bounce` scatters for bounce < max_depth. The ray leaving the last one is still
-    // traced, for the emission it finds: next-event estimation there is weighted by MIS
-    // against exactly that BSDF-sampled ray, and a uniform background is reached by it
-    // alone, so stopping before it lost light at the depth limit (a fifth of a glossy
-    // highlight's direct light at max_depth 1; found against Mitsuba 3, tests/reference/).
+    vec3 sigma;
+};
+
+INLINE void path_begin(OUT(PathState) st) {
+    st.radiance = vec3(0.0f);
+    st.throughput = vec3(1.0f);
+    st.prev_pdf = 0.0f;
+    st.prev_delta = true;
+    st.cone_width = 0.0f;
+    st.cone_spread = pixel_spread_angle();
+    st.sigma = vec3(0.0f);
+}
+
+INLINE bool path_in_medium(PathState st) {
+    return st.sigma.x > 0.0f || st.sigma.y > 0.0f || st.sigma.z > 0.0f;
+}
+
+// The ray along dir found nothing: the environment's light, and the path ends. A ray that
+// leaves a medium it never exits (an open mesh) travels through it for ever: nothing.
+INLINE void path_missed(INOUT(PathState) st, vec3 dir) {
+    if (path_in_medium(st)) return;
+    float w = 1.0f;
+    if (!st.prev_delta && environment_has_map())
+        w = power_heuristic(st.prev_pdf, environment_selection_probability() * environment_pdf(dir));
+    st.radiance += st.throughput * environment_radiance(dir) * w;
+}
+
+// Vertex `bounce`, where the ray (origin, dir) hit prim at t (barycentrics u, v): its
+// emission, next-event estimation and the BSDF-sampled continuation. False when the path
+// ends there; else origin and dir are the next ray. Vertex `bounce` scatters for bounce <
+// max_depth. The ray leaving the last one is still traced, for the emission it finds:
+// next-event estimation there is weighted by MIS against exactly that BSDF-sampled ray, and
+// a uniform background is reached by it alone, so stopping before it lost light at the
+// depth limit (a fifth of a glossy highlight's direct light at max_depth 1; found against
+// Mitsuba 3, tests/reference/).
+INLINE bool path_hit(INOUT(PathState) st, uint bounce, float t, GpuPrimitive prim, float u,
+                     float v, INOUT(vec3) origin, INOUT(vec3) dir, SampleKey key,
+                     INOUT(FirstHit) aov) {
+    // Beer-Lambert along the segment.
+    if (path_in_medium(st)) st.throughput *= exp(-st.sigma * t);
+    SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
+    float width = st.cone_spread >= 0.0f ? st.cone_width + st.cone_spread * t : 0.0f;
+    ShadingPoint sp = shading_point_filtered(prim, s, dir, width);
+    vec3 wo = -dir;
+    if (bounce == 0u) {
+        aov.albedo = material_albedo(sp.material);
+        aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+        aov.depth = t;
+    }
+    vec3 le = emitted_radiance(sp.material, s.normal, wo);
+    if (!is_black(le)) {
+        float w = 1.0f;
+        if (!st.prev_delta)
+            w = power_heuristic(st.prev_pdf, emitter_solid_angle_pdf(prim, t, abs(dot(s.normal, dir))));
+        st.radiance += st.throughput * le * w;
+    }
+    if (bounce == frame.max_depth) return false;
+    uint type = material_type(sp.material);
+    if (material_is(type, MATERIAL_GOOCH)) {
+        st.radiance += st.throughput * gooch_shade(sp.material, sp.normal, wo,
+                                                   gooch_light_direction(sp.position, wo));
+        return false;
+    }
+    if (!material_is_delta(sp.material))
+        st.radiance += st.throughput * direct_light(sp, wo, key, bounce);
+
+    BsdfSample bs;
+    vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
+    if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) return false;
+    st.throughput *= bs.weight;
+    st.prev_pdf = bs.pdf;
+    st.prev_delta = (bs.flags & BSDF_DELTA) != 0u;
+    st.cone_width = width;
+    if (!st.prev_delta) st.cone_spread = -1.0f;
+    if ((bs.flags & BSDF_TRANSMISSION) != 0u && material_is(material_type(sp.material), MATERIAL_GLASS))
+        st.sigma = dot(bs.wi, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
+    origin = spawn_origin(sp, bs.wi);
+    dir = bs.wi;
+    if (bounce >= 3u) {
+        float q = min(max(st.throughput.x, max(st.throughput.y, st.throughput.z)), 0.95f);
+        if (sample_1d(key, bounce, DIM_ROULETTE) >= q) return false;
+        st.throughput /= q;
+    }
+    return true;
+}
+
+// The material type a hit is shaded as (the wavefront bins hits by it): an SDF hit names
+// its node's material in v (shared/data/sdf_hit.h).
+INLINE uint hit_material_type(GpuPrimitive prim, float v) {
+    uint material = prim_hit_carries_surface(prim) ? uint(v) : prim_material(prim);
+    return material_type(materials[material]);
+}
+
+INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
+    clear_aov(aov);
+    PathState st;
+    path_begin(st);
     for (uint bounce = 0u; bounce <= frame.max_depth; ++bounce) {
         float t;
         GpuPrimitive prim;
         float u;
         float v;
-        bool hit = trace_counted(bounce == 0u, origin, dir, t, prim, u, v, aov);
-        if (sigma.x > 0.0f || sigma.y > 0.0f || sigma.z > 0.0f) {
-            // Beer-Lambert along the segment; a ray that leaves a medium it never exits
-            // (an open mesh) travels through it for ever.
-            if (!hit) break;
-            throughput *= exp(-sigma * t);
-        }
-        if (!hit) {
-            float w = 1.0f;
-            if (!prev_delta && environment_has_map())
-                w = power_heuristic(prev_pdf, environment_selection_probability() * environment_pdf(dir));
-            radiance += throughput * environment_radiance(dir) * w;
+        if (!trace_counted(bounce == 0u, origin, dir, t, prim, u, v, aov)) {
+            path_missed(st, dir);
             break;
         }
-        SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
-        float width = cone_spread >= 0.0f ? cone_width + cone_spread * t : 0.0f;
-        ShadingPoint sp = shading_point_filtered(prim, s, dir, width);
-        vec3 wo = -dir;
-        if (bounce == 0u) {
-            aov.albedo = material_albedo(sp.material);
-            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
-            aov.depth = t;
-        }
-        vec3 le = emitted_radiance(sp.material, s.normal, wo);
-        if (!is_black(le)) {
-            float w = 1.0f;
-            if (!prev_delta)
-                w = power_heuristic(prev_pdf, emitter_solid_angle_pdf(prim, t, abs(dot(s.normal, dir))));
-            radiance += throughput * le * w;
-        }
-        if (bounce == frame.max_depth) break;
-        uint type = material_type(sp.material);
-        if (material_is(type, MATERIAL_GOOCH)) {
-            radiance += throughput * gooch_shade(sp.material, sp.normal, wo,
-                                                 gooch_light_direction(sp.position, wo));
-            break;
-        }
-        if (!material_is_delta(sp.material))
-            radiance += throughput * direct_light(sp, wo, key, bounce);
-
-        BsdfSample bs;
-        vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
-        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) break;
-        throughput *= bs.weight;
-        prev_pdf = bs.pdf;
-        prev_delta = (bs.flags & BSDF_DELTA) != 0u;
-        cone_width = width;
-        if (!prev_delta) cone_spread = -1.0f;
-        if ((bs.flags & BSDF_TRANSMISSION) != 0u && material_is(material_type(sp.material), MATERIAL_GLASS))
-            sigma = dot(bs.wi, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
-        origin = spawn_origin(sp, bs.wi);
-        dir = bs.wi;
-        if (bounce >= 3u) {
-            float q = min(max(throughput.x, max(throughput.y, throughput.z)), 0.95f);
-            if (sample_1d(key, bounce, DIM_ROULETTE) >= q) break;
-            throughput /= q;
-        }
+        if (!path_hit(st, bounce, t, prim, u, v, origin, dir, key, aov)) break;
     }
-    return radiance;
+    return st.radiance;
 }
 
 // ---- Whitted ray tracing ----

@@ -1,0 +1,110 @@
+// What the wavefront kernels share (shared/data/wavefront.h): the path tracer's bindings
+// and the stages' state buffers, with the loads and stores of a slot's state, and how an
+// ended path adds its sample to the pixel's exact sums (64-bit atomics: paths of one
+// pixel may end at the same time in one batch). Included by kernels/wavefront_*.comp after
+// their #version and extensions.
+#include "shared/data/bindings.h"
+#include "shared/data/wavefront.h"
+#include "shared/math/camera.h"
+#include "shared/math/rng.h"
+#include "shared/math/pixel_sample.h"
+#include "shared/math/sobol.h"
+#include "shared/math/surface.h"
+
+layout(local_size_x = WAVEFRONT_GROUP) in;
+
+#include "kernels/scene_bindings.glsl"
+layout(std430, binding = BINDING_ACCUM) buffer AccumBuffer { int64_t accum_words[]; };
+layout(std430, binding = BINDING_AOV) buffer AovBuffer { int64_t aov_words[]; };
+layout(std430, binding = BINDING_WF_RAYS) buffer WfRayBuffer { vec4 wf_rays[]; };
+layout(std430, binding = BINDING_WF_STATE) buffer WfStateBuffer { vec4 wf_state[]; };
+layout(std430, binding = BINDING_WF_HITS) buffer WfHitBuffer { vec4 wf_hits[]; };
+layout(std430, binding = BINDING_WF_QUEUES) buffer WfQueueBuffer { uint wf_queue[]; };
+layout(std430, binding = BINDING_WF_COUNTS) buffer WfCountBuffer { uint wf_counts[]; };
+layout(push_constant) uniform PushConstants { WavefrontParams wf; };
+
+#ifndef WAVEFRONT_NO_SCENE
+#include "common/bvh_traverse.glsl"
+#include "shared/math/bsdf.h"
+#include "shared/math/noise.h"
+#include "shared/integrators/texture_eval.h"
+#include "shared/integrators/environment.h"
+#include "shared/integrators/path_integrator.h"
+
+// A slot's path: its state, sample key and the accumulation index of its pixel.
+struct WavefrontPath {
+    PathState st;
+    SampleKey key;
+    uint pixel; // accum_index of its pixel in the band
+};
+
+void store_path(uint slot, WavefrontPath p) {
+    wf_state[WF_STATE_VEC4S * slot + 0u] = vec4(p.st.radiance, p.st.prev_pdf);
+    wf_state[WF_STATE_VEC4S * slot + 1u] = vec4(p.st.throughput, p.st.cone_width);
+    wf_state[WF_STATE_VEC4S * slot + 2u] = vec4(p.st.sigma, p.st.cone_spread);
+    wf_state[WF_STATE_VEC4S * slot + 3u] =
+        uintBitsToFloat(uvec4(p.key.pixel, p.key.sample_index, p.st.prev_delta ? 1u : 0u, p.pixel));
+}
+
+WavefrontPath load_path(uint slot) {
+    WavefrontPath p;
+    vec4 a = wf_state[WF_STATE_VEC4S * slot + 0u];
+    vec4 b = wf_state[WF_STATE_VEC4S * slot + 1u];
+    vec4 c = wf_state[WF_STATE_VEC4S * slot + 2u];
+    uvec4 d = floatBitsToUint(wf_state[WF_STATE_VEC4S * slot + 3u]);
+    p.st.radiance = a.xyz;
+    p.st.prev_pdf = a.w;
+    p.st.throughput = b.xyz;
+    p.st.cone_width = b.w;
+    p.st.sigma = c.xyz;
+    p.st.cone_spread = c.w;
+    p.st.prev_delta = d.z != 0u;
+    p.key.pixel = d.x;
+    p.key.sample_index = d.y;
+    p.key.seed = frame.seed;
+    p.key.pad = 0u;
+    p.pixel = d.w;
+    return p;
+}
+
+void store_ray(uint slot, vec3 origin, vec3 dir) {
+    wf_rays[WF_RAY_VEC4S * slot + 0u] = vec4(origin, 0.0f);
+    wf_rays[WF_RAY_VEC4S * slot + 1u] = vec4(dir, 0.0f);
+}
+
+void load_ray(uint slot, out vec3 origin, out vec3 dir) {
+    origin = wf_rays[WF_RAY_VEC4S * slot + 0u].xyz;
+    dir = wf_rays[WF_RAY_VEC4S * slot + 1u].xyz;
+}
+
+void add_exact(uint word, float x) {
+    i64vec2 e = exact_from_float(x);
+    atomicAdd(accum_words[word], e.x);
+    atomicAdd(accum_words[word + 1u], e.y);
+}
+
+// An ended path's sample: its radiance (black when not finite) and one more sample.
+void finish_path(WavefrontPath p) {
+    vec3 c = finite_or_black(p.st.radiance);
+    uint base = 2u * PATH_SUM_BEAUTY * p.pixel;
+    for (uint k = 0u; k < 3u; ++k) add_exact(base + 2u * k, c[k]);
+    atomicAdd(accum_words[base + 2u * PATH_SUM_COUNT], int64_t(1));
+}
+
+// The camera ray's AOVs (bounce 0), as the megakernel adds them.
+void add_aovs(uint pixel, FirstHit aov) {
+    const uint aovs = PATH_SUM_CHANNELS - PATH_SUM_BEAUTY;
+    for (uint k = 0u; k < aovs; ++k) {
+        i64vec2 e = exact_from_float(aov_channel(aov, PATH_SUM_BEAUTY + k));
+        uint word = 2u * (aovs * pixel + k);
+        atomicAdd(aov_words[word], e.x);
+        atomicAdd(aov_words[word + 1u], e.y);
+    }
+}
+
+// Appends slot to queue `queue` (0, 1: active; 2 + b: bin b).
+void enqueue(uint queue, uint slot) {
+    uint i = atomicAdd(wf_counts[queue], 1u);
+    wf_queue[queue * wf.capacity + i] = slot;
+}
+#endif

@@ -1,0 +1,43 @@
+// wavefront_extend: the closest hit of every active path's ray (active queue wf.queue).
+// A path whose ray missed takes the environment's light and ends; the others go into the
+// bin of their hit's material type, with the hit in their slot.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+
+#include "kernels/wavefront.glsl"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= wf_counts[WF_COUNT_ACTIVE + wf.queue]) return;
+    uint slot = wf_queue[wf.queue * wf.capacity + i];
+    vec3 origin;
+    vec3 dir;
+    load_ray(slot, origin, dir);
+    float t;
+    uint prim_index;
+    uint instance;
+    float u;
+    float v;
+    FirstHit aov;
+    clear_aov(aov);
+#ifdef SDF_CONTEXT
+    if (wf.bounce == 0u) sdf_steps_reset();
+#endif
+    bool hit = trace_hit(origin, dir, FLOAT_MAX, t, prim_index, instance, u, v);
+#ifdef SDF_CONTEXT
+    if (wf.bounce == 0u) aov.steps = float(sdf_steps_read());
+#endif
+    if (!hit) {
+        WavefrontPath path = load_path(slot);
+        path_missed(path.st, dir);
+        finish_path(path);
+        if (wf.bounce == 0u) add_aovs(path.pixel, aov);
+        return;
+    }
+    wf_hits[WF_HIT_VEC4S * slot + 0u] = vec4(t, u, v, aov.steps);
+    wf_hits[WF_HIT_VEC4S * slot + 1u] = uintBitsToFloat(uvec4(prim_index, instance, 0u, 0u));
+    GpuPrimitive prim = hit_primitive(prim_index, instance);
+    enqueue(WF_COUNT_BIN + min(hit_material_type(prim, v), WAVEFRONT_BINS - 1u), slot);
+}

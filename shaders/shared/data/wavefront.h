@@ -1,0 +1,58 @@
+// The wavefront path tracer's layout (kernels/wavefront_*.comp, engine/gpu/wavefront.cpp):
+// its push constants, and where its queues and counters sit in device memory.
+//
+// A pass renders P pixels (the band's) × S samples as paths numbered j = 0 .. P·S - 1
+// (pixel j mod P, sample sample_begin + j / P), in batches of at most `capacity` paths. A
+// batch's path i lives in slot i of the state buffers. Each bounce: the extension kernel
+// reads the slots of the active queue, finds each ray's closest hit, ends the paths that
+// missed and appends the others to the bin of their hit's material type; one shading kernel
+// per bin, compiled for that type alone, runs path_hit and appends the paths that go on to
+// the other active queue. Ended paths add their sample to the pixel's exact sums with
+// 64-bit atomics, so neither the order of the paths nor the batches change a bit.
+#ifndef LANTERN_SHARED_WAVEFRONT_H
+#define LANTERN_SHARED_WAVEFRONT_H
+#include "shared/data/accum_window.h"
+
+SHARED_BEGIN
+
+// Bins: one per material type (MATERIAL_* of shared/data/scene_data.h).
+const uint WAVEFRONT_BINS = 6u;
+const uint WAVEFRONT_GROUP = 64u;
+
+// The counters buffer (uints): the two active queues' lengths, then the bins'.
+const uint WF_COUNT_ACTIVE = 0u;           // + queue (0 or 1)
+const uint WF_COUNT_BIN = 2u;              // + bin
+const uint WF_ARGS = 8u;                   // VkDispatchIndirectCommand of the extension
+const uint WF_ARGS_BIN = WF_ARGS + 3u;     // + 3 · bin: of each bin's shading
+const uint WF_COUNTER_WORDS = WF_ARGS_BIN + 3u * WAVEFRONT_BINS;
+
+// The queues buffer (uints): active queue q at q · capacity, bin b at (2 + b) · capacity.
+const uint WF_QUEUE_WORDS_PER_SLOT = 2u + WAVEFRONT_BINS;
+
+// Per slot, in vec4s.
+const uint WF_RAY_VEC4S = 2u;   // origin, direction
+const uint WF_STATE_VEC4S = 4u; // (radiance, prev_pdf), (throughput, cone_width),
+                                // (sigma, cone_spread), (key.pixel, key.sample_index,
+                                // prev_delta, accumulation index) as bits
+const uint WF_HIT_VEC4S = 2u;   // (t, u, v, camera-ray steps), (primitive, instance) bits
+
+// Args kernel modes.
+const uint WF_MODE_BEFORE_EXTEND = 0u; // extension's dispatch from the active count; bins emptied
+const uint WF_MODE_BEFORE_SHADE = 1u;  // each bin's dispatch; the next active queue emptied
+
+// 48 bytes of push constants, shared by the wavefront kernels.
+struct WavefrontParams {
+    uint first;        // the batch's first path of the pass
+    uint count;        // paths in the batch
+    uint capacity;     // slots (queue length)
+    uint bounce;       // the vertex the extension and shading kernels work on
+    uint queue;        // the active queue the extension reads (0 or 1)
+    uint sample_begin; // the pass's first sample
+    uint mode;         // args kernel: WF_MODE_*; shading kernel: its bin
+    uint pad;
+    AccumWindow accum; // the band: its pixels are the pass's P
+};
+STATIC_ASSERT_SIZE(WavefrontParams, 48);
+
+SHARED_END
+#endif
