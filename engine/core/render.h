@@ -60,6 +60,9 @@ struct RenderOptions {
     // device allows); a window beyond it renders in bands (engine/gpu/accumulation_image.h)
     // to the same pixels.
     uint64_t band_pixels = 0;
+    // The most paths the wavefront keeps in flight (0: the device's default); a pass runs
+    // its paths in batches of this many.
+    uint32_t wavefront_paths = 0;
     ProgressFn progress;                       // may be empty
     const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
 };

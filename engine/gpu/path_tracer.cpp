@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 
 namespace lantern::gpu {
 
@@ -21,13 +22,31 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
     frame_.integrator = mode;
     frame_buffer_ = vk::make_buffer(scene.ctx(), std::vector<shader::FrameParams>{frame_},
                                     "the frame");
+    // The kernels of `auto` now, with the kernel settings of now (generic or specialised);
+    // the other kernel's on first use.
+    use_wavefront(RenderOptions{});
 }
 
 PathTracer::~PathTracer() = default;
 
-bool PathTracer::use_wavefront(const RenderOptions& options) {
+PathKernel default_path_kernel(const vk::Context& ctx) {
+    // LANTERN_PATH_KERNEL=mega|wavefront: what `auto` means (to run a test suite on either).
+    if (const char* v = std::getenv("LANTERN_PATH_KERNEL"); v && *v)
+        return parse_path_kernel(v, "LANTERN_PATH_KERNEL");
     // Measured on lavapipe: docs/performance.md, "Wavefront path tracing".
-    const bool wavefront = options.path_kernel == PathKernel::wavefront;
+    (void)ctx;
+    return PathKernel::mega;
+}
+
+bool PathTracer::use_wavefront(const RenderOptions& options) {
+    PathKernel kernel = options.path_kernel;
+    if (kernel == PathKernel::automatic) {
+        kernel = default_path_kernel(scene_.ctx());
+        // Only the path integrator has a wavefront form: `auto` means the megakernel for
+        // the others.
+        if (mode_ != shader::INTEGRATOR_PATH) kernel = PathKernel::mega;
+    }
+    const bool wavefront = kernel == PathKernel::wavefront;
     if (wavefront && mode_ != shader::INTEGRATOR_PATH)
         throw InputError("--kernel wavefront renders the path integrator only; the " +
                          std::string(mode_ == shader::INTEGRATOR_WHITTED ? "whitted" : "sdf-steps") +
@@ -65,7 +84,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                                       ? options.samples_per_pass
                                       : samples_per_pass(w, h, options.spp, options.dispatch_budget);
         wavefront_->prepare(band_pixels * std::min(spp_pass, std::max(options.spp, 1u)),
-                            accumulation.image(0), accumulation.image(1));
+                            options.wavefront_paths, accumulation.image(0), accumulation.image(1));
         run_gpu_passes(ctx, options, w, h, accumulation,
                        [&](VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
                            uint32_t count) { wavefront_->record(cmd, band, begin, count); },

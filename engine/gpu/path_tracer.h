@@ -40,6 +40,10 @@ class PathTracer {
     std::unique_ptr<Wavefront> wavefront_;
 };
 
+// What PathKernel::automatic runs on `ctx`'s device: the faster kernel there as measured,
+// or LANTERN_PATH_KERNEL (mega, wavefront) when set.
+PathKernel default_path_kernel(const vk::Context& ctx);
+
 // RenderOptions::dispatch_budget suited to the device (path samples per dispatch): bounded
 // everywhere so that no pass trips a driver watchdog, larger on discrete GPUs.
 uint64_t dispatch_budget_for(const vk::Context& ctx);

@@ -67,21 +67,25 @@ uint64_t Wavefront::state_bytes() const {
     return rays_.size() + state_.size() + hits_.size() + queues_.size() + counts_.size();
 }
 
-void Wavefront::prepare(uint64_t paths, const vk::Buffer& accum, const vk::Buffer& aov) {
+void Wavefront::prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum,
+                        const vk::Buffer& aov) {
     vk::Context& ctx = scene_.ctx();
-    uint64_t want = std::min<uint64_t>(std::max<uint64_t>(paths, 1), wavefront_batch_limit(ctx));
-    want = (want + shader::WAVEFRONT_GROUP - 1) / shader::WAVEFRONT_GROUP * shader::WAVEFRONT_GROUP;
-    if (want > capacity_) {
-        capacity_ = uint32_t(want);
-        rays_ = vk::Buffer(ctx, uint64_t(capacity_) * shader::WF_RAY_VEC4S * 16, "the wavefront's rays");
-        state_ = vk::Buffer(ctx, uint64_t(capacity_) * shader::WF_STATE_VEC4S * 16,
-                            "the wavefront's path states");
-        hits_ = vk::Buffer(ctx, uint64_t(capacity_) * shader::WF_HIT_VEC4S * 16, "the wavefront's hits");
-        queues_ = vk::Buffer(ctx, uint64_t(capacity_) * shader::WF_QUEUE_WORDS_PER_SLOT * 4,
+    if (limit == 0) limit = wavefront_batch_limit(ctx);
+    uint64_t want = std::min<uint64_t>(std::max<uint64_t>(paths, 1), limit);
+    if (want > allocated_) {
+        allocated_ = uint32_t(
+            (want + shader::WAVEFRONT_GROUP - 1) / shader::WAVEFRONT_GROUP * shader::WAVEFRONT_GROUP);
+        const uint64_t slots = allocated_;
+        rays_ = vk::Buffer(ctx, slots * shader::WF_RAY_VEC4S * 16, "the wavefront's rays");
+        state_ = vk::Buffer(ctx, slots * shader::WF_STATE_VEC4S * 16, "the wavefront's path states");
+        hits_ = vk::Buffer(ctx, slots * shader::WF_HIT_VEC4S * 16, "the wavefront's hits");
+        queues_ = vk::Buffer(ctx, slots * shader::WF_QUEUE_WORDS_PER_SLOT * 4,
                              "the wavefront's queues");
         counts_ = vk::Buffer(ctx, shader::WF_COUNTER_WORDS * 4, "the wavefront's counters");
         counts_.fill_zero();
     }
+    // The queues are laid out by capacity: any capacity up to the allocation will do.
+    capacity_ = uint32_t(want);
     auto bindings = scene_.buffers().bindings();
     bindings[BINDING_FRAME] = &frame_;
     bindings.push_back(&accum);

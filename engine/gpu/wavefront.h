@@ -26,9 +26,10 @@ class Wavefront {
     Wavefront(const PreparedScene& scene, const vk::Buffer& frame);
     ~Wavefront();
 
-    // Slots for passes of up to `paths` paths (band pixels × samples per pass), at most the
-    // device's batch; allocates on first use or growth. Then binds the accumulation buffers.
-    void prepare(uint64_t paths, const vk::Buffer& accum, const vk::Buffer& aov);
+    // Slots for passes of up to `paths` paths (band pixels × samples per pass), at most
+    // `limit` (0: wavefront_batch_limit); allocates on first use or growth, keeps fewer slots
+    // when the limit shrinks. Then binds the accumulation buffers.
+    void prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum, const vk::Buffer& aov);
 
     // Records one pass over `band` (the accumulation buffers' window): samples
     // [begin, begin + count) of each of its pixels.
@@ -44,7 +45,8 @@ class Wavefront {
     std::unique_ptr<vk::ComputePipeline> generate_, extend_, args_;
     std::vector<uint32_t> bins_; // material types the scene has
     std::vector<std::unique_ptr<vk::ComputePipeline>> shade_; // per entry of bins_
-    uint32_t capacity_ = 0;
+    uint32_t capacity_ = 0;  // slots a batch uses
+    uint32_t allocated_ = 0; // slots the buffers hold
     vk::Buffer rays_, state_, hits_, queues_, counts_;
 };
 

@@ -1,5 +1,7 @@
 #include "vk/context.h"
 
+#include "vk/shader_compiler.h"
+
 #include "core/error.h"
 #include "vk/check.h"
 
@@ -7,6 +9,8 @@
 #include <array>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 namespace lantern::vk {
 
@@ -332,6 +336,8 @@ Context::Context(const ContextOptions& options) {
         check(vkCreateDevice(physical_, &di, nullptr, &device_), "vkCreateDevice");
         vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
+        open_pipeline_cache();
+
         VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
         pi.queueFamilyIndex = queue_family_;
@@ -349,6 +355,9 @@ Context::~Context() { release(); }
 void Context::release() {
     if (device_) {
         vkDeviceWaitIdle(device_);
+        save_pipeline_cache();
+        if (pipeline_cache_) vkDestroyPipelineCache(device_, pipeline_cache_, nullptr);
+        pipeline_cache_ = VK_NULL_HANDLE;
         if (fence_) vkDestroyFence(device_, fence_, nullptr);
         if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
         vkDestroyDevice(device_, nullptr);
@@ -366,6 +375,58 @@ void Context::release() {
         vkDestroyInstance(instance_, nullptr);
         instance_ = VK_NULL_HANDLE;
     }
+}
+
+// The pipeline cache lives in a file per device and driver (the data's header names them
+// too; a driver refuses data of another, and so does this reader before it).
+void Context::open_pipeline_cache() {
+    const std::string dir = cache_directory("pipelines");
+    std::vector<char> data;
+    if (!dir.empty()) {
+        char name[96];
+        std::snprintf(name, sizeof name, "%08x-%08x-%08x.bin", properties_.vendorID,
+                      properties_.deviceID, properties_.driverVersion);
+        pipeline_cache_file_ = dir + "/" + name;
+        std::ifstream in(pipeline_cache_file_, std::ios::binary);
+        data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        VkPipelineCacheHeaderVersionOne header{};
+        if (data.size() < sizeof header) {
+            data.clear();
+        } else {
+            std::memcpy(&header, data.data(), sizeof header);
+            if (header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE ||
+                header.vendorID != properties_.vendorID || header.deviceID != properties_.deviceID ||
+                std::memcmp(header.pipelineCacheUUID, properties_.pipelineCacheUUID, VK_UUID_SIZE) != 0)
+                data.clear();
+        }
+    }
+    VkPipelineCacheCreateInfo ci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    ci.initialDataSize = data.size();
+    ci.pInitialData = data.empty() ? nullptr : data.data();
+    if (vkCreatePipelineCache(device_, &ci, nullptr, &pipeline_cache_) != VK_SUCCESS) {
+        // Data a driver refuses is no reason to fail: start empty.
+        ci.initialDataSize = 0;
+        ci.pInitialData = nullptr;
+        check(vkCreatePipelineCache(device_, &ci, nullptr, &pipeline_cache_), "vkCreatePipelineCache");
+    }
+    pipeline_cache_size_ = data.size();
+}
+
+void Context::save_pipeline_cache() {
+    if (!pipeline_cache_ || pipeline_cache_file_.empty() || pipelines_created_ == 0) return;
+    size_t size = 0;
+    if (vkGetPipelineCacheData(device_, pipeline_cache_, &size, nullptr) != VK_SUCCESS || size == 0 ||
+        size == pipeline_cache_size_)
+        return; // nothing new (or a driver that keeps nothing)
+    std::vector<char> data(size);
+    if (vkGetPipelineCacheData(device_, pipeline_cache_, &size, data.data()) != VK_SUCCESS) return;
+    const std::string dir = pipeline_cache_file_.substr(0, pipeline_cache_file_.rfind('/'));
+    write_cache_file(dir, pipeline_cache_file_, data.data(), size);
+}
+
+VkPipelineCache Context::pipeline_cache() {
+    ++pipelines_created_;
+    return pipeline_cache_;
 }
 
 uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted,

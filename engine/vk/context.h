@@ -55,6 +55,11 @@ class Context {
     bool int64_atomics() const { return int64_atomics_; }
     bool validation_enabled() const { return validation_; }
 
+    // The pipeline cache every pipeline is created with: read at creation from
+    // cache_directory("pipelines") (a file per device and driver), written back at
+    // destruction when pipelines were added.
+    VkPipelineCache pipeline_cache();
+
     uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted,
                               VkMemoryPropertyFlags fallback) const;
 
@@ -77,6 +82,8 @@ class Context {
 
   private:
     void release();
+    void open_pipeline_cache();
+    void save_pipeline_cache();
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -90,6 +97,10 @@ class Context {
     VkPhysicalDeviceMemoryProperties memory_{};
     DeviceInfo info_;
     bool int64_atomics_ = false;
+    VkPipelineCache pipeline_cache_ = VK_NULL_HANDLE;
+    std::string pipeline_cache_file_; // "" when caching is off
+    size_t pipeline_cache_size_ = 0;  // bytes read at creation
+    uint32_t pipelines_created_ = 0;
     bool validation_ = false;
     InjectedFault fault_ = InjectedFault::none;
     uint32_t fault_skip_ = 0;

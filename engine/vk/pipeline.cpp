@@ -61,7 +61,7 @@ ComputePipeline::ComputePipeline(Context& ctx, const uint32_t* spirv, size_t spi
     ci.stage.module = module_;
     ci.stage.pName = "main";
     ci.layout = layout_;
-    check(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_),
+    check(vkCreateComputePipelines(dev, ctx.pipeline_cache(), 1, &ci, nullptr, &pipeline_),
           "vkCreateComputePipelines");
 
     std::vector<VkDescriptorPoolSize> ps;

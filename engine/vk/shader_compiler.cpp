@@ -164,26 +164,9 @@ std::vector<uint32_t> read_cached(const std::string& file) {
     return words;
 }
 
-// Written beside its final name and renamed over it, so that a reader never sees half a file.
 void write_cached(const std::string& dir, const std::string& file,
                   const std::vector<uint32_t>& words) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) return;
-    std::string tmp = file + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return;
-        out.write(reinterpret_cast<const char*>(words.data()),
-                  static_cast<std::streamsize>(words.size() * 4));
-        if (!out) {
-            out.close();
-            std::filesystem::remove(tmp, ec);
-            return;
-        }
-    }
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) std::filesystem::remove(tmp, ec);
+    write_cache_file(dir, file, words.data(), words.size() * 4);
 }
 
 std::mutex compiler_mutex;
@@ -205,18 +188,45 @@ void remember(const std::string& key, const std::vector<uint32_t>& words) {
 
 } // namespace
 
-std::string shader_cache_directory() {
+bool write_cache_file(const std::string& dir, const std::string& file, const void* data,
+                      size_t bytes) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return false;
+    std::string tmp = file + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) return false;
+        out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+        if (!out) {
+            out.close();
+            std::filesystem::remove(tmp, ec);
+            return false;
+        }
+    }
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        return false;
+    }
+    return true;
+}
+
+std::string cache_directory(const std::string& kind) {
     const char* explicit_dir = std::getenv("LANTERN_SHADER_CACHE");
     if (explicit_dir && *explicit_dir) {
         std::string d = explicit_dir;
-        return d == "off" ? std::string() : d;
+        if (d == "off") return {};
+        return kind == "spirv" ? d : d + "/" + kind;
     }
     const char* xdg = std::getenv("XDG_CACHE_HOME");
-    if (xdg && *xdg) return std::string(xdg) + "/lantern/spirv";
+    if (xdg && *xdg) return std::string(xdg) + "/lantern/" + kind;
     const char* home = std::getenv("HOME");
-    if (home && *home) return std::string(home) + "/.cache/lantern/spirv";
+    if (home && *home) return std::string(home) + "/.cache/lantern/" + kind;
     return {};
 }
+
+std::string shader_cache_directory() { return cache_directory("spirv"); }
 
 std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
                                      const std::vector<ShaderFile>& files) {

@@ -38,4 +38,15 @@ ShaderCompilerStats shader_compiler_stats();
 // The on-disk cache directory compile_kernel uses now ("" when disabled).
 std::string shader_cache_directory();
 
+// Lantern's cache directory for `kind` ("spirv": compile_kernel's; "pipelines": the
+// Vulkan pipeline caches of vk::Context): $LANTERN_SHADER_CACHE (off: none; a directory:
+// the SPIR-V there, the rest below it), else $XDG_CACHE_HOME/lantern/KIND, else
+// ~/.cache/lantern/KIND; "" when disabled.
+std::string cache_directory(const std::string& kind);
+
+// Writes `bytes` to `file` in `dir` (created) beside its final name and renames it over
+// that, so that a reader never sees half a file; false when it could not.
+bool write_cache_file(const std::string& dir, const std::string& file, const void* data,
+                      size_t bytes);
+
 } // namespace lantern::vk

@@ -132,6 +132,7 @@ void bench_pathtrace(BenchEnv& env) {
         ro.path_kernel = PathKernel::mega;
         gpu::set_generic_kernels(true);
         auto generic = make_integrator("path", pair.gpu_scene);
+        generic->render(ro); // compiles the megakernel (when `auto` is not it) while generic
         gpu::set_generic_kernels(false);
         const Runs generic_wall = median_render_seconds(env.options, *generic, ro);
         env.report.add({"pathtrace", name, "Msamples/s", "gpu generic megakernel (wall clock)",

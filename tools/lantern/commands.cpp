@@ -198,6 +198,7 @@ int run_render(const RenderArgs& a) {
     options.crop = parse_region(a, w, h);
     options.samples_per_pass = a.samples_per_pass;
     options.path_kernel = parse_path_kernel(a.kernel);
+    options.wavefront_paths = a.wavefront_paths;
     options.time_limit_s = time_limit;
     options.cancel = &g_interrupted;
 
@@ -398,6 +399,11 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "material type, over queues in device memory; the path integrator only) or "
                   "auto (the faster on the device: mega on lavapipe) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
+    r->add_option("--wavefront-paths", a.wavefront_paths,
+                  "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
+                  "many, each slot about 160 bytes of device memory [default: 65536 on a CPU "
+                  "device, 1048576 on a GPU]")
+        ->check(CLI::Range(64u, 1u << 24));
     std::string integrator_help = "Integrator [default: the scene's]:";
     for (const IntegratorInfo& e : integrators())
         integrator_help += std::string("\n  ") + e.name + ": " + e.description;

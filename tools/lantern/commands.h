@@ -24,6 +24,7 @@ struct RenderArgs {
     std::string device;
     std::string backend = "gpu";
     std::string kernel = "auto"; // the GPU path tracer's: mega, wavefront or auto
+    uint32_t wavefront_paths = 0; // 0 → the device's
     std::string integrator;
     float ao_radius = -1.0f;   // < 0 → the scene's integrator.ao_radius
     float ao_distance = -1.0f; // < 0 → the scene's integrator.ao_distance

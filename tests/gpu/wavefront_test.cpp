@@ -1,0 +1,189 @@
+// The wavefront path tracer (gpu/wavefront.h, kernels/wavefront_*.comp) against the
+// megakernel (kernels/pathtrace.comp) and Embree. Both GPU kernels run the same integrator
+// functions (shared/integrators/path_integrator.h: path_begin, path_missed, path_hit) with
+// the same random-number dimensions, and both add samples as exact integer sums, so the
+// wavefront must give the megakernel's sums bit for bit on every scene, whatever order its
+// paths end in: that is what these tests ask (and the megakernel's agreement with Embree is
+// asked by the other tests of this directory). One test asks Embree directly.
+#include "gpu_support.h"
+#include "render_support.h"
+#include "support.h"
+
+#include "integrator/integrator.h"
+#include "scene/loader.h"
+#include "scene/sdf_tree.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace lantern;
+
+namespace {
+
+struct KernelPair {
+    RenderOutput mega, wavefront;
+};
+
+// `scene` (path integrator) rendered by both kernels from one prepared scene.
+KernelPair render_both(Scene scene, uint32_t spp, RenderOptions options = {}) {
+    scene.integrator = "path";
+    vk::Context& ctx = test::gpu_context();
+    if (has_surfaces_to_tessellate(scene)) tessellate_scene(scene, Backend::gpu, &ctx);
+    PreparedScene prepared(scene, Backend::gpu, &ctx);
+    auto integrator = make_integrator("path", prepared);
+    options.spp = spp;
+    KernelPair out;
+    options.path_kernel = PathKernel::mega;
+    out.mega = integrator->render(options);
+    options.path_kernel = PathKernel::wavefront;
+    out.wavefront = integrator->render(options);
+    return out;
+}
+
+void check_identical(const KernelPair& k) {
+    REQUIRE(k.mega.film.has_value());
+    REQUIRE(k.wavefront.film.has_value());
+    CHECK(k.wavefront.film->sums == k.mega.film->sums);
+    CHECK(k.wavefront.beauty.rgb == k.mega.beauty.rgb);
+    REQUIRE(k.wavefront.layers.size() == k.mega.layers.size());
+    for (size_t i = 0; i < k.mega.layers.size(); ++i) {
+        INFO("layer " << k.mega.layers[i].name);
+        CHECK(k.wavefront.layers[i].data == k.mega.layers[i].data);
+    }
+}
+
+} // namespace
+
+TEST_CASE("wavefront: every path-traced scene gives the megakernel's sums bit for bit", "[gpu][wavefront]") {
+    // Each scene brings something else through the stages: several material types (bins),
+    // textures, glass media, punctual and area lights, an environment map, spheres, SDF
+    // objects, CSG shapes, implicit surfaces traced directly, tessellated patches and
+    // curves, alpha-tested and blended triangles, instances, vertex colours.
+    const char* files[] = {"scenes/cornell-box.json",
+                           "scenes/cornell-box-glass.json",
+                           "scenes/materials-showcase.json",
+                           "scenes/caustic.json",
+                           "scenes/furnace/white-furnace.json",
+                           "scenes/furnace/point-light-sphere.json",
+                           "scenes/sdf/smooth-blend.json",
+                           "scenes/geometry/csg-part.json",
+                           "scenes/geometry/metaballs-traced.json",
+                           "scenes/geometry/curves.json",
+                           "scenes/geometry/teapot.json",
+                           "tests/data/scenes/open-box-sky.json",
+                           "tests/reference/gltf/alpha-mask.gltf",
+                           "tests/reference/gltf/alpha-blend.gltf",
+                           "tests/reference/gltf/textured.gltf",
+                           "tests/reference/gltf/instanced.gltf"};
+    for (const char* file : files) {
+        INFO(file);
+        Scene scene = load_scene_file(test::source_path(file));
+        scene.film.width = 20;
+        scene.film.height = 16;
+        const KernelPair k = render_both(scene, 3);
+        check_identical(k);
+        // Not trivially: the image has light in it.
+        double sum = 0.0;
+        for (float c : k.wavefront.beauty.rgb) sum += c;
+        CHECK(sum > 0.0);
+    }
+}
+
+TEST_CASE("wavefront: SDF and CSG hits are shaded by the kernel of their node's material type", "[gpu][wavefront]") {
+    // The materials showcase with every sphere an SDF sphere, then a CSG shape whose one
+    // solid is the sphere, of the sphere's material (the shape's own is the first material):
+    // such a hit names its material in v, not in its primitive, and a hit binned by its
+    // primitive's material is shaded by a kernel compiled without its type (tried: the CSG
+    // scene's sums then differ).
+    auto sdf = test::showcase_with_spheres_replaced(20, [](Scene& s, const Sphere& sp) {
+        SdfObject o;
+        SdfNode n;
+        n.kind = SdfKind::sphere;
+        n.a.x = sp.radius;
+        n.material = sp.material;
+        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), sp.center));
+        o.nodes.push_back(n);
+        sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
+        s.sdf_objects.push_back(o);
+    });
+    auto csg = test::showcase_with_spheres_replaced(20, [](Scene& s, const Sphere& sp) {
+        CsgShape c;
+        CsgNode n;
+        n.kind = shader::CSG_SPHERE;
+        n.params.x = sp.radius;
+        n.material = sp.material;
+        n.world_to_local = glm::translate(glm::mat4(1.0f), -sp.center);
+        c.program.push_back(n);
+        c.material = 0; // the shape's own; its one solid names the sphere's
+        c.bounds_min = sp.center - glm::vec3(1.001f * sp.radius);
+        c.bounds_max = sp.center + glm::vec3(1.001f * sp.radius);
+        s.csg_shapes.push_back(c);
+    });
+    for (Scene* scene : {&sdf, &csg}) {
+        scene->film.height = 16;
+        check_identical(render_both(*scene, 2));
+    }
+}
+
+TEST_CASE("wavefront: the path-traced Cornell box agrees with Embree (same seed, 64x64, 16 spp)", "[gpu][wavefront]") {
+    Scene scene = builtin_cornell_box();
+    scene.film.width = scene.film.height = 64;
+    RenderOptions options;
+    options.spp = 16;
+    options.path_kernel = PathKernel::wavefront;
+    const Image gpu = render_scene(scene, Backend::gpu, &test::gpu_context(), options).beauty;
+    const Image embree = test::render_image(Backend::embree, scene, 16);
+    const test::Agreement a = test::backends_agree(gpu, embree);
+    INFO(a.why);
+    CHECK(a.ok);
+}
+
+TEST_CASE("wavefront: batches, bands, crops and passes do not change a bit", "[gpu][wavefront]") {
+    Scene scene = load_scene_file(test::source_path("scenes/materials-showcase.json"));
+    scene.film.width = 24;
+    scene.film.height = 18;
+    const KernelPair whole = render_both(scene, 4);
+    check_identical(whole);
+    // 64 slots: the 1,728 paths of the pass run as 27 batches; bands of 100 pixels; one
+    // sample per pass.
+    RenderOptions small;
+    small.wavefront_paths = 64;
+    small.band_pixels = 100;
+    small.samples_per_pass = 1;
+    const KernelPair split = render_both(scene, 4, small);
+    CHECK(split.wavefront.stats.bands > 1);
+    CHECK(split.wavefront.stats.passes == 4);
+    CHECK(split.wavefront.film->sums == whole.mega.film->sums);
+    // A crop's pixels are the frame's.
+    RenderOptions crop;
+    crop.crop = {5, 3, 11, 7};
+    const KernelPair part = render_both(scene, 4, crop);
+    check_identical(part);
+    for (uint32_t y = 0; y < 7; ++y)
+        for (uint32_t x = 0; x < 11; ++x)
+            for (uint32_t c = 0; c < 3; ++c)
+                CHECK(part.wavefront.beauty.rgb[(y * 11 + x) * 3 + c] ==
+                      whole.mega.beauty.rgb[((y + 3) * 24 + x + 5) * 3 + c]);
+}
+
+TEST_CASE("wavefront: two runs give the same bits", "[gpu][wavefront]") {
+    Scene scene = load_scene_file(test::source_path("scenes/cornell-box-glass.json"));
+    scene.film.width = scene.film.height = 16;
+    const KernelPair a = render_both(scene, 2);
+    const KernelPair b = render_both(scene, 2);
+    CHECK(a.wavefront.film->sums == b.wavefront.film->sums);
+}
+
+TEST_CASE("wavefront: only the path integrator has a wavefront form", "[gpu][wavefront]") {
+    Scene scene = load_scene_file(test::source_path("scenes/sdf/smooth-blend.json"));
+    scene.film.width = scene.film.height = 8;
+    REQUIRE(scene.integrator == "whitted");
+    RenderOptions options;
+    options.spp = 1;
+    options.path_kernel = PathKernel::wavefront;
+    CHECK_THROWS_WITH(render_scene(scene, Backend::gpu, &test::gpu_context(), options),
+                      Catch::Contains("--kernel wavefront renders the path integrator only"));
+    options.path_kernel = PathKernel::automatic;
+    CHECK_NOTHROW(render_scene(scene, Backend::gpu, &test::gpu_context(), options));
+}
