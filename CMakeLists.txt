@@ -11,6 +11,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Vulkan REQUIRED)
 find_package(glslang REQUIRED)
+# SPIRV-Tools (spirv-tools): the optimiser the wavefront's shading kernels are passed through
+# (engine/vk/shader_compiler.h).
+find_package(SPIRV-Tools-opt REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)

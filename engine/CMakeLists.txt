@@ -41,7 +41,7 @@ add_custom_command(
   DEPENDS ${shader_source_files} "${CMAKE_SOURCE_DIR}/cmake/embed_shader_sources.cmake"
   VERBATIM)
 lantern_module(vk "${shader_sources_cpp}" DEPS lantern_core Vulkan::Vulkan glslang::glslang
-               glslang::SPIRV glslang::glslang-default-resource-limits)
+               glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt)
 lantern_module(radiosity DEPS lantern_render)
 lantern_module(gpu DEPS lantern_vk lantern_bvh lantern_render lantern_film lantern_io lantern_shaders lantern_radiosity lantern_geometry)
 lantern_module(cpu DEPS lantern_bvh lantern_render lantern_film lantern_io embree TBB::tbb lantern_radiosity)

@@ -22,9 +22,7 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
     frame_.integrator = mode;
     frame_buffer_ = vk::make_buffer(scene.ctx(), std::vector<shader::FrameParams>{frame_},
                                     "the frame");
-    // The kernels of `auto` now, with the kernel settings of now (generic or specialised);
-    // the other kernel's on first use.
-    use_wavefront(RenderOptions{});
+    // The kernels are compiled on first use: a render asks for one of the two.
 }
 
 PathTracer::~PathTracer() = default;

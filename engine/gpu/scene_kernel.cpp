@@ -99,7 +99,7 @@ std::unique_ptr<vk::ComputePipeline> make_scene_kernel(vk::Context& ctx,
                                                      spec.name);
     std::vector<uint32_t> spirv;
     try {
-        spirv = vk::compile_kernel(spec.source, files);
+        spirv = vk::compile_kernel(spec.source, files, spec.optimize);
     } catch (const std::runtime_error& e) {
         throw DeviceError(std::string("the scene's kernel ") + spec.name +
                           " does not compile: " + e.what());

@@ -25,6 +25,7 @@ struct KernelSpec {
     uint32_t binding_count;
     uint32_t push_bytes;
     const char* name;
+    bool optimize = false; // SPIRV-Tools' passes on the load-time SPIR-V (vk::compile_kernel)
 };
 
 inline const char* kSceneFeaturesInclude = "generated/scene_features.glsl";

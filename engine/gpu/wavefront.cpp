@@ -12,6 +12,8 @@
 #include "shaders/wavefront_shade.spv.h"
 
 #include <algorithm>
+#include <exception>
+#include <future>
 #include <string>
 
 namespace lantern::gpu {
@@ -20,13 +22,16 @@ namespace {
 
 constexpr uint32_t kPush = sizeof(shader::WavefrontParams);
 
+// The shading kernels are passed through SPIRV-Tools' optimiser (vk::compile_kernel): what
+// glslang leaves of the other material types costs lavapipe seconds per kernel to remove.
 std::unique_ptr<vk::ComputePipeline> make_stage(const PreparedScene& scene, const char* source,
                                                 const uint32_t* spirv, size_t bytes,
-                                                const char* name, uint32_t material_types) {
+                                                const char* name, uint32_t material_types,
+                                                bool optimize) {
     return make_scene_kernel(
         scene.ctx(),
         scene_kernel_files(scene.flat(), true, shader::INTEGRATOR_PATH, material_types),
-        {source, spirv, bytes, WAVEFRONT_BINDING_COUNT, kPush, name});
+        {source, spirv, bytes, WAVEFRONT_BINDING_COUNT, kPush, name, optimize});
 }
 
 } // namespace
@@ -43,22 +48,45 @@ Wavefront::Wavefront(const PreparedScene& scene, const vk::Buffer& frame)
         throw DeviceError("the Vulkan device " + scene.ctx().info().name +
                           " lacks shaderBufferInt64Atomics, which the wavefront kernels need "
                           "to add samples; --kernel mega renders without it");
-    // The stages that shade nothing are compiled without any material type.
-    generate_ = make_stage(scene, "kernels/wavefront_generate.comp", lantern_spv_wavefront_generate,
-                           sizeof(lantern_spv_wavefront_generate), "wavefront_generate", 0u);
-    extend_ = make_stage(scene, "kernels/wavefront_extend.comp", lantern_spv_wavefront_extend,
-                         sizeof(lantern_spv_wavefront_extend), "wavefront_extend", 0u);
-    args_ = std::make_unique<vk::ComputePipeline>(
-        scene.ctx(), lantern_spv_wavefront_args, sizeof(lantern_spv_wavefront_args),
-        WAVEFRONT_BINDING_COUNT, kPush, "wavefront_args");
+    // The stages that shade nothing are compiled without any material type. lavapipe
+    // compiles a pipeline on the thread that creates it: the kernels are created side by
+    // side, one thread each (the JIT is most of a small render's time).
+    auto stage = [&scene](const char* source, const uint32_t* spirv, size_t bytes,
+                          const char* name, uint32_t types, bool optimize = false) {
+        return std::async(std::launch::async, [=, &scene] {
+            return make_stage(scene, source, spirv, bytes, name, types, optimize);
+        });
+    };
+    auto generate = stage("kernels/wavefront_generate.comp", lantern_spv_wavefront_generate,
+                          sizeof(lantern_spv_wavefront_generate), "wavefront_generate", 0u);
+    auto extend = stage("kernels/wavefront_extend.comp", lantern_spv_wavefront_extend,
+                        sizeof(lantern_spv_wavefront_extend), "wavefront_extend", 0u);
+    std::vector<std::future<std::unique_ptr<vk::ComputePipeline>>> shade;
     uint32_t types = scene_features(scene.flat()).material_types;
     for (uint32_t b = 0; b < shader::WAVEFRONT_BINS; ++b) {
         if (!(types & (1u << b))) continue;
         bins_.push_back(b);
-        shade_.push_back(make_stage(scene, "kernels/wavefront_shade.comp",
-                                    lantern_spv_wavefront_shade, sizeof(lantern_spv_wavefront_shade),
-                                    "wavefront_shade", 1u << b));
+        shade.push_back(stage("kernels/wavefront_shade.comp", lantern_spv_wavefront_shade,
+                              sizeof(lantern_spv_wavefront_shade), "wavefront_shade", 1u << b,
+                              true));
     }
+    args_ = std::make_unique<vk::ComputePipeline>(
+        scene.ctx(), lantern_spv_wavefront_args, sizeof(lantern_spv_wavefront_args),
+        WAVEFRONT_BINDING_COUNT, kPush, "wavefront_args");
+    // (get() waits for every thread before the first error is rethrown.)
+    std::exception_ptr failed;
+    auto take = [&failed](auto& job) {
+        try {
+            return job.get();
+        } catch (...) {
+            if (!failed) failed = std::current_exception();
+            return std::unique_ptr<vk::ComputePipeline>();
+        }
+    };
+    generate_ = take(generate);
+    extend_ = take(extend);
+    for (auto& job : shade) shade_.push_back(take(job));
+    if (failed) std::rethrow_exception(failed);
 }
 
 Wavefront::~Wavefront() = default;

@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <atomic>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -57,7 +58,7 @@ class Context {
 
     // The pipeline cache every pipeline is created with: read at creation from
     // cache_directory("pipelines") (a file per device and driver), written back at
-    // destruction when pipelines were added.
+    // destruction when pipelines were added. Thread-safe (drivers synchronise the cache).
     VkPipelineCache pipeline_cache();
 
     uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted,
@@ -100,7 +101,7 @@ class Context {
     VkPipelineCache pipeline_cache_ = VK_NULL_HANDLE;
     std::string pipeline_cache_file_; // "" when caching is off
     size_t pipeline_cache_size_ = 0;  // bytes read at creation
-    uint32_t pipelines_created_ = 0;
+    std::atomic<uint32_t> pipelines_created_{0};
     bool validation_ = false;
     InjectedFault fault_ = InjectedFault::none;
     uint32_t fault_skip_ = 0;

@@ -5,6 +5,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <spirv-tools/optimizer.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -229,9 +230,9 @@ std::string cache_directory(const std::string& kind) {
 std::string shader_cache_directory() { return cache_directory("spirv"); }
 
 std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
-                                     const std::vector<ShaderFile>& files) {
-    std::lock_guard<std::mutex> lock(compiler_mutex);
-    std::string key = cache_key(kernel_path, files);
+                                     const std::vector<ShaderFile>& files, bool optimize) {
+    std::unique_lock<std::mutex> lock(compiler_mutex);
+    std::string key = cache_key(kernel_path, files) + (optimize ? "-opt" : "");
     auto hit = memory_cache.find(key);
     if (hit != memory_cache.end()) {
         ++stats.memory_hits;
@@ -246,6 +247,21 @@ std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
     } else {
         words = compile_with_glslang(kernel_path, files);
         ++stats.compiled;
+        if (optimize) {
+            // Outside the lock: kernels made on several threads optimise side by side.
+            lock.unlock();
+            std::vector<uint32_t> optimized;
+            spvtools::Optimizer opt(SPV_ENV_VULKAN_1_1);
+            opt.SetMessageConsumer([](spv_message_level_t, const char*, const spv_position_t&,
+                                      const char*) {});
+            opt.RegisterPerformancePasses();
+            const bool ok = opt.Run(words.data(), words.size(), &optimized) && !optimized.empty();
+            lock.lock();
+            if (ok) {
+                words = std::move(optimized);
+                ++stats.optimized;
+            }
+        }
         if (!file.empty()) write_cached(dir, file, words);
     }
     remember(key, words);

@@ -24,14 +24,21 @@ struct ShaderFile {
 
 // Compiles kernel_path (relative to shaders/, e.g. "kernels/pathtrace.comp"). Throws
 // std::runtime_error with glslang's log (file names and lines) when it does not compile.
+// With `optimize`, SPIRV-Tools' performance passes run on glslang's output (kept
+// unoptimised when they fail): glslang leaves the code behind compile-time-false branches
+// in, and lavapipe spends seconds of its pipeline creation removing it (a wavefront shading
+// kernel: 245 KB of SPIR-V, 1.4 s; optimised, 51 KB, 0.06 s). The passes take seconds
+// themselves, and the result is cached like the rest.
 std::vector<uint32_t> compile_kernel(const std::string& kernel_path,
-                                     const std::vector<ShaderFile>& files = {});
+                                     const std::vector<ShaderFile>& files = {},
+                                     bool optimize = false);
 
 // What compile_kernel did since the process started (for tests and --verbose output).
 struct ShaderCompilerStats {
     uint32_t compiled = 0;    // by glslang
     uint32_t memory_hits = 0; // from the in-process cache
     uint32_t disk_hits = 0;   // from the on-disk cache
+    uint32_t optimized = 0;   // of those compiled, optimised by SPIRV-Tools
 };
 ShaderCompilerStats shader_compiler_stats();
 

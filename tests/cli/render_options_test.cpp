@@ -1,8 +1,8 @@
 // What each `lantern render` option does to what is written or printed (the options not
 // already covered by their effect in the other CLI tests): the output names, --seed,
 // --max-depth, --exposure and --tonemap on the PNG against the sRGB and ACES formulas
-// applied to the EXR, --progress, -q, --samples-per-pass, --device (and LANTERN_DEVICE)
-// and --validate. Tiny frames and few samples: the suite runs on 2 cores.
+// applied to the EXR, --progress, -q, --samples-per-pass, --device (and LANTERN_DEVICE),
+// --validate and --kernel. Tiny frames and few samples: the suite runs on 2 cores.
 #include "cli_support.h"
 #include "support.h"
 
@@ -351,4 +351,24 @@ TEST_CASE("cli: --validate turns the Khronos validation layer on") {
                                   "env -u LANTERN_VALIDATION");
     INFO(shown.output);
     if (shown.output.find("not installed") == std::string::npos) CHECK(shown.exit_code == 0);
+}
+
+TEST_CASE("cli: --kernel wavefront writes the megakernel's image, and an unknown kernel, or the wavefront with Whitted, is exit 2 with nothing written") {
+    fs::path dir = test::temp_dir("cli-kernel");
+    const std::string common = "--res 12x10 --spp 2 --no-png";
+    render_ok(common + " --kernel mega", dir / "mega.exr");
+    render_ok(common + " --kernel wavefront --wavefront-paths 64", dir / "wavefront.exr");
+    render_ok(common, dir / "auto.exr");
+    const Image mega = read_exr((dir / "mega.exr").string()).rgb;
+    CHECK(read_exr((dir / "wavefront.exr").string()).rgb.rgb == mega.rgb);
+    CHECK(read_exr((dir / "auto.exr").string()).rgb.rgb == mega.rgb);
+    RunResult unknown = run_lantern("render " + common + " --kernel fast -o " + quoted(dir / "fast.exr"));
+    CHECK(unknown.exit_code == 2);
+    CHECK_FALSE(fs::exists(dir / "fast.exr"));
+    RunResult whitted = run_lantern("render " + common + " --integrator whitted --kernel wavefront -o " +
+                                    quoted(dir / "whitted.exr"));
+    INFO(whitted.output);
+    CHECK(whitted.exit_code == 2);
+    CHECK_THAT(whitted.output, Catch::Contains("--kernel wavefront renders the path integrator only"));
+    CHECK_FALSE(fs::exists(dir / "whitted.exr"));
 }
