@@ -9,9 +9,12 @@
 #include "io/compare.h"
 #include "render/flat_scene.h"
 #include "scene/loader.h"
+#include "scene/sdf_tree.h"
 #include "support.h"
 
 #include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
 namespace lantern::test {
@@ -43,6 +46,32 @@ Scene showcase_with_spheres_replaced(uint32_t size,
     scene.spheres.clear();
     for (const Sphere& s : spheres) replace(scene, s);
     return scene;
+}
+
+void add_sdf_sphere(Scene& scene, const Sphere& sphere) {
+    SdfObject o;
+    SdfNode n;
+    n.kind = SdfKind::sphere;
+    n.a.x = sphere.radius;
+    n.material = sphere.material;
+    sdf_set_transform(n, glm::translate(glm::mat4(1.0f), sphere.center));
+    o.nodes.push_back(n);
+    sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
+    scene.sdf_objects.push_back(o);
+}
+
+void add_csg_sphere(Scene& scene, const Sphere& sphere, int shape_material) {
+    CsgShape csg;
+    CsgNode n;
+    n.kind = shader::CSG_SPHERE;
+    n.params.x = sphere.radius;
+    n.material = sphere.material;
+    n.world_to_local = glm::translate(glm::mat4(1.0f), -sphere.center);
+    csg.program.push_back(n);
+    csg.material = shape_material < 0 ? sphere.material : uint32_t(shape_material);
+    csg.bounds_min = sphere.center - glm::vec3(1.001f * sphere.radius);
+    csg.bounds_max = sphere.center + glm::vec3(1.001f * sphere.radius);
+    scene.csg_shapes.push_back(csg);
 }
 
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset) {

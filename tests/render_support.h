@@ -30,6 +30,12 @@ Scene load_photon_scene(const std::string& relative, uint32_t photons, uint32_t 
 Scene showcase_with_spheres_replaced(uint32_t size,
                                      const std::function<void(Scene&, const Sphere&)>& replace);
 
+// What stands in for a sphere there: the same SDF sphere (an SDF object of one node), or a
+// CSG shape whose one solid is the sphere, of the sphere's material (the shape's own
+// material is `shape_material`, the sphere's when negative).
+void add_sdf_sphere(Scene& scene, const Sphere& sphere);
+void add_csg_sphere(Scene& scene, const Sphere& sphere, int shape_material = -1);
+
 // `scene` rendered by its integrator (scene.integrator) on `backend`: spp samples from
 // sample_offset, the whole frame.
 RenderOutput render(Backend backend, const Scene& scene, uint32_t spp, uint32_t sample_offset = 0);

@@ -27,19 +27,26 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 
 PathTracer::~PathTracer() = default;
 
-PathKernel default_path_kernel(const vk::Context& ctx) {
+PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat) {
     // LANTERN_PATH_KERNEL=mega|wavefront: what `auto` means (to run a test suite on either).
     if (const char* v = std::getenv("LANTERN_PATH_KERNEL"); v && *v)
         return parse_path_kernel(v, "LANTERN_PATH_KERNEL");
-    // Measured on lavapipe: docs/performance.md, "Wavefront path tracing".
-    (void)ctx;
+    // Measured on lavapipe (docs/performance.md, "Wavefront path tracing"): the megakernel
+    // is up to 2.3x faster where paths run the same code, the wavefront 1.3-1.4x faster
+    // where the megakernel's loop carries code most lanes do not need (sphere tracing of SDF
+    // objects; the materials showcase's six material types; two types were 0.9x). Real GPUs
+    // were not measured: the megakernel there.
+    if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+        (!flat.sdf_objects.empty() ||
+         __builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes))
+        return PathKernel::wavefront;
     return PathKernel::mega;
 }
 
 bool PathTracer::use_wavefront(const RenderOptions& options) {
     PathKernel kernel = options.path_kernel;
     if (kernel == PathKernel::automatic) {
-        kernel = default_path_kernel(scene_.ctx());
+        kernel = default_path_kernel(scene_.ctx(), scene_.flat());
         // Only the path integrator has a wavefront form: `auto` means the megakernel for
         // the others.
         if (mode_ != shader::INTEGRATOR_PATH) kernel = PathKernel::mega;

@@ -40,9 +40,12 @@ class PathTracer {
     std::unique_ptr<Wavefront> wavefront_;
 };
 
-// What PathKernel::automatic runs on `ctx`'s device: the faster kernel there as measured,
-// or LANTERN_PATH_KERNEL (mega, wavefront) when set.
-PathKernel default_path_kernel(const vk::Context& ctx);
+// What PathKernel::automatic runs for `flat` on `ctx`'s device: the faster kernel there as
+// measured (on a CPU device, the wavefront for scenes with SDF objects or at least
+// kWavefrontMaterialTypes material types, else the megakernel; the megakernel on GPUs), or
+// LANTERN_PATH_KERNEL (mega, wavefront) when set.
+constexpr int kWavefrontMaterialTypes = 4;
+PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat);
 
 // RenderOptions::dispatch_budget suited to the device (path samples per dispatch): bounded
 // everywhere so that no pass trips a driver watchdog, larger on discrete GPUs.

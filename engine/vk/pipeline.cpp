@@ -126,18 +126,22 @@ void ComputePipeline::bind(const std::vector<const Buffer*>& buffers) {
     vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
-void ComputePipeline::record_dispatch(VkCommandBuffer cmd, uint32_t gx, uint32_t gy, uint32_t gz,
-                                      const void* push_constants) const {
-    const auto& limits = ctx_.properties().limits;
-    if (gx > limits.maxComputeWorkGroupCount[0] || gy > limits.maxComputeWorkGroupCount[1] ||
-        gz > limits.maxComputeWorkGroupCount[2])
-        throw std::logic_error(std::string(name_) + ": dispatch exceeds the device's group limits");
+void ComputePipeline::record_bind(VkCommandBuffer cmd, const void* push_constants) const {
     full_barrier(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
     if (push_constant_bytes_)
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes_,
                            push_constants);
+}
+
+void ComputePipeline::record_dispatch(VkCommandBuffer cmd, uint32_t gx, uint32_t gy, uint32_t gz,
+                                      const void* push_constants) const {
+    const auto& limits = ctx_.properties().limits;
+    if (gx > limits.maxComputeWorkGroupCount[0] || gy > limits.maxComputeWorkGroupCount[1] ||
+        gz > limits.maxComputeWorkGroupCount[2])
+        throw std::logic_error(std::string(name_) + ": dispatch exceeds the device's group limits");
+    record_bind(cmd, push_constants);
     vkCmdDispatch(cmd, gx, gy, gz);
     full_barrier(cmd);
 }
@@ -145,12 +149,7 @@ void ComputePipeline::record_dispatch(VkCommandBuffer cmd, uint32_t gx, uint32_t
 void ComputePipeline::record_dispatch_indirect(VkCommandBuffer cmd, const Buffer& args,
                                                VkDeviceSize offset,
                                                const void* push_constants) const {
-    full_barrier(cmd);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-    if (push_constant_bytes_)
-        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes_,
-                           push_constants);
+    record_bind(cmd, push_constants);
     vkCmdDispatchIndirect(cmd, args.handle(), offset);
     full_barrier(cmd);
 }

@@ -37,6 +37,9 @@ class ComputePipeline {
     const char* name() const { return name_; }
 
   private:
+    // A barrier, then the pipeline, its descriptor set and the push constants bound.
+    void record_bind(VkCommandBuffer cmd, const void* push_constants) const;
+
     Context& ctx_;
     const char* name_;
     uint32_t binding_count_;

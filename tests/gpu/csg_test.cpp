@@ -49,19 +49,8 @@ TEST_CASE("csg scenes: every material on CSG spheres, as on analytic ones", "[cs
     const Scene analytic = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
         s.spheres.push_back(sp);
     });
-    const Scene scene = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
-        CsgShape csg;
-        CsgNode n;
-        n.kind = shader::CSG_SPHERE;
-        n.params.x = sp.radius;
-        n.material = sp.material;
-        n.world_to_local = glm::translate(glm::mat4(1.0f), -sp.center);
-        csg.program.push_back(n);
-        csg.material = sp.material;
-        csg.bounds_min = sp.center - glm::vec3(1.001f * sp.radius);
-        csg.bounds_max = sp.center + glm::vec3(1.001f * sp.radius);
-        s.csg_shapes.push_back(csg);
-    });
+    const Scene scene = test::showcase_with_spheres_replaced(
+        32, [](Scene& s, const Sphere& sp) { test::add_csg_sphere(s, sp); });
     const uint32_t spp = 4;
     Image gpu = test::render_image(Backend::gpu, scene, spp);
     Image cpu = test::render_image(Backend::embree, scene, spp);

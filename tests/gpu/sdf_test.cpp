@@ -173,17 +173,8 @@ TEST_CASE("sdf scenes: every material on SDF spheres, as on analytic ones", "[sd
     const Scene analytic = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
         s.spheres.push_back(sp);
     });
-    const Scene scene = test::showcase_with_spheres_replaced(32, [](Scene& s, const Sphere& sp) {
-        SdfObject o;
-        SdfNode n;
-        n.kind = SdfKind::sphere;
-        n.a.x = sp.radius;
-        n.material = sp.material;
-        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), sp.center));
-        o.nodes.push_back(n);
-        sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
-        s.sdf_objects.push_back(o);
-    });
+    const Scene scene = test::showcase_with_spheres_replaced(
+        32, [](Scene& s, const Sphere& sp) { test::add_sdf_sphere(s, sp); });
     check_like_analytic(scene, analytic, 4, 1e-2);
 }
 

@@ -9,11 +9,10 @@
 #include "render_support.h"
 #include "support.h"
 
+#include "gpu/path_tracer.h"
 #include "integrator/integrator.h"
+#include "render/flat_scene.h"
 #include "scene/loader.h"
-#include "scene/sdf_tree.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -96,30 +95,10 @@ TEST_CASE("wavefront: SDF and CSG hits are shaded by the kernel of their node's 
     // such a hit names its material in v, not in its primitive, and a hit binned by its
     // primitive's material is shaded by a kernel compiled without its type (tried: the CSG
     // scene's sums then differ).
-    auto sdf = test::showcase_with_spheres_replaced(20, [](Scene& s, const Sphere& sp) {
-        SdfObject o;
-        SdfNode n;
-        n.kind = SdfKind::sphere;
-        n.a.x = sp.radius;
-        n.material = sp.material;
-        sdf_set_transform(n, glm::translate(glm::mat4(1.0f), sp.center));
-        o.nodes.push_back(n);
-        sdf_node_bounds(o, 0, o.bounds_min, o.bounds_max);
-        s.sdf_objects.push_back(o);
-    });
-    auto csg = test::showcase_with_spheres_replaced(20, [](Scene& s, const Sphere& sp) {
-        CsgShape c;
-        CsgNode n;
-        n.kind = shader::CSG_SPHERE;
-        n.params.x = sp.radius;
-        n.material = sp.material;
-        n.world_to_local = glm::translate(glm::mat4(1.0f), -sp.center);
-        c.program.push_back(n);
-        c.material = 0; // the shape's own; its one solid names the sphere's
-        c.bounds_min = sp.center - glm::vec3(1.001f * sp.radius);
-        c.bounds_max = sp.center + glm::vec3(1.001f * sp.radius);
-        s.csg_shapes.push_back(c);
-    });
+    auto sdf = test::showcase_with_spheres_replaced(
+        20, [](Scene& s, const Sphere& sp) { test::add_sdf_sphere(s, sp); });
+    auto csg = test::showcase_with_spheres_replaced(
+        20, [](Scene& s, const Sphere& sp) { test::add_csg_sphere(s, sp, 0); });
     for (Scene* scene : {&sdf, &csg}) {
         scene->film.height = 16;
         check_identical(render_both(*scene, 2));
@@ -186,4 +165,22 @@ TEST_CASE("wavefront: only the path integrator has a wavefront form", "[gpu][wav
                       Catch::Contains("--kernel wavefront renders the path integrator only"));
     options.path_kernel = PathKernel::automatic;
     CHECK_NOTHROW(render_scene(scene, Backend::gpu, &test::gpu_context(), options));
+}
+
+TEST_CASE("wavefront: auto takes the wavefront on a CPU device where it measured faster", "[gpu][wavefront]") {
+    vk::Context& ctx = test::gpu_context();
+    const bool cpu = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    const PathKernel many_types = cpu ? PathKernel::wavefront : PathKernel::mega;
+    auto kernel_for = [&](const char* file) {
+        return gpu::default_path_kernel(ctx, flatten_scene(load_scene_file(test::source_path(file))));
+    };
+    CHECK(kernel_for("scenes/cornell-box.json") == PathKernel::mega);
+    CHECK(kernel_for("scenes/cornell-box-glass.json") == PathKernel::mega); // two types
+    CHECK(kernel_for("scenes/materials-showcase.json") == many_types);
+    CHECK(kernel_for("scenes/sdf/smooth-blend.json") == many_types); // SDF objects
+    setenv("LANTERN_PATH_KERNEL", "wavefront", 1);
+    CHECK(kernel_for("scenes/cornell-box.json") == PathKernel::wavefront);
+    setenv("LANTERN_PATH_KERNEL", "mega", 1);
+    CHECK(kernel_for("scenes/materials-showcase.json") == PathKernel::mega);
+    unsetenv("LANTERN_PATH_KERNEL");
 }

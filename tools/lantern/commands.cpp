@@ -397,7 +397,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "The GPU path tracer's kernels: mega (one kernel runs each whole path), "
                   "wavefront (a kernel per stage: camera rays, closest hits, shading per "
                   "material type, over queues in device memory; the path integrator only) or "
-                  "auto (the faster on the device: mega on lavapipe) [default: auto]")
+                  "auto (the faster on the device as measured: on a CPU device such as "
+                  "lavapipe, the wavefront for scenes with SDF objects or at least 4 material "
+                  "types, else mega; mega on GPUs) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
