@@ -128,6 +128,16 @@ void Wavefront::prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum,
 void Wavefront::record(VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
                        uint32_t count) const {
     if (capacity_ == 0) throw std::logic_error("Wavefront::record before prepare");
+    // The kernels number a run's paths in 32 bits: a pass of more paths runs as several
+    // runs of fewer samples.
+    const uint64_t pixels = std::max<uint64_t>(band.pixel_count(), 1);
+    const uint32_t per_run = uint32_t(std::clamp<uint64_t>((uint64_t(1) << 31) / pixels, 1, count));
+    for (uint32_t s = 0; s < count; s += per_run)
+        record_run(cmd, band, begin + s, std::min(per_run, count - s));
+}
+
+void Wavefront::record_run(VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
+                           uint32_t count) const {
     const uint64_t total = band.pixel_count() * count;
     const uint32_t max_depth = scene_.frame().max_depth;
     shader::WavefrontParams p{};

@@ -40,6 +40,9 @@ class Wavefront {
     uint64_t state_bytes() const;
 
   private:
+    // One run of at most 2^31 paths: samples [begin, begin + count) of the band's pixels.
+    void record_run(VkCommandBuffer cmd, const PixelRect& band, uint32_t begin, uint32_t count) const;
+
     const PreparedScene& scene_;
     const vk::Buffer& frame_;
     std::unique_ptr<vk::ComputePipeline> generate_, extend_, args_;
