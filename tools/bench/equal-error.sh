@@ -70,7 +70,8 @@ rmse() { "$lantern" diff "$1" "$ref" | awk '/^rmse/ {print $2}'; }
 echo "| renderer | $(for s in $spps; do printf '%s spp | ' "$s"; done)"
 echo "|---|$(for _ in $spps; do printf -- '---|'; done)"
 row() { # label, then a function of spp that renders to $out
-    local label="$1" fn="$2" line="| $label |"
+    local label="$1" fn="$2"
+    local line="| $label |"
     for s in $spps; do
         out="$work/$name-$label-$s.exr"
         out="${out// /_}"
