@@ -28,6 +28,8 @@ struct DisplayContext : EmbreeQueries {
     const GpuElementShading* element_shading;
     const vec4* vertex_radiance;
 
+    GpuPrimitive traced_primitive(uint32_t i) const { return primitives[i]; }
+
 #include "shared/integrators/patch_lookup.h"
 #include "shared/integrators/radiosity_display.h"
 };

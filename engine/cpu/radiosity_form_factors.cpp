@@ -24,6 +24,8 @@ struct FormFactorContext : EmbreeQueries {
     const uint32_t* patch_roots;
     const GpuPatchNode* patch_nodes;
 
+    GpuPrimitive traced_primitive(uint32_t i) const { return primitives[i]; }
+
 #include "shared/integrators/form_factor_visibility.h"
 #include "shared/integrators/patch_lookup.h"
 #include "shared/integrators/hemicube.h"

@@ -42,11 +42,16 @@ void SceneBuffers::upload(vk::Context& ctx, const FlatScene& flat, const SceneBv
     stats_.depth = bvh.depth();
     stats_.sah_cost = bvh.sah_cost();
 
-    if (layout == BvhLayout::bvh2)
+    // bvh8q's texel copy of the primitives is the only one on the device: the shading reads
+    // it too (traced_primitive in common/bvh8q_traverse.glsl), so the primitive array is a
+    // placeholder there.
+    if (layout == BvhLayout::bvh2) {
         nodes_ = vk::make_buffer(ctx, gpu_bvh.nodes, "the BVH nodes");
-    else
-        nodes_ = vk::make_buffer(ctx, bvh8q_texels(gpu_bvh), "the BVH nodes");
-    primitives_ = vk::make_buffer(ctx, gpu_bvh.primitives, "the primitives");
+        primitives_ = vk::make_buffer(ctx, gpu_bvh.primitives, "the primitives");
+    } else {
+        nodes_ = vk::make_buffer(ctx, bvh8q_texels(gpu_bvh), "the BVH nodes and primitives");
+        primitives_ = vk::make_buffer(ctx, std::vector<shader::GpuPrimitive>{}, "no primitives");
+    }
     materials_ = vk::make_buffer(ctx, flat.materials, "the materials");
     emitters_ = vk::make_buffer(ctx, flat.emitters, "the emitters");
     point_lights_ = vk::make_buffer(ctx, flat.point_lights, "the point lights");

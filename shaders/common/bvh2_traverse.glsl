@@ -68,4 +68,7 @@ bool bvh_trace(vec3 origin, vec3 dir, float t_max, bool any_hit, out float t,
     return bvh2_walk_scene(0u, origin, dir, t_max, any_hit, t, prim_index, u, v, instance);
 }
 
+// The primitive a hit's `prim_index` names.
+GpuPrimitive traced_primitive(uint prim_index) { return primitives[prim_index]; }
+
 #include "common/trace_queries.glsl"

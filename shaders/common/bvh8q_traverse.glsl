@@ -274,7 +274,9 @@ INLINE bool bvh_trace(vec3 origin, vec3 dir, float t_max, bool any_hit, OUT(floa
     return bvh8q_traverse(origin, dir, t_max, any_hit, t, prim_index, u, v, instance);
 }
 
-INLINE GpuPrimitive bvh_primitive(uint prim_index) {
+// The primitive a hit's `prim_index` names: the traversal's own texel copy, which is the only
+// copy of the primitives bvh8q keeps on the device (the shading reads it too).
+INLINE GpuPrimitive traced_primitive(uint prim_index) {
     return bvh8q_load_prim(bvh8q_bases(), prim_index);
 }
 

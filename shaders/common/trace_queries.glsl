@@ -27,7 +27,7 @@ INLINE bool trace_hit(vec3 origin, vec3 dir, float t_max, OUT(float) t, OUT(uint
 // A hit's primitive in world space: an instance's triangle placed by its instance
 // (shared/integrators/instance.h), any other primitive as stored.
 INLINE GpuPrimitive hit_primitive(uint prim_index, uint instance) {
-    GpuPrimitive prim = primitives[prim_index];
+    GpuPrimitive prim = traced_primitive(prim_index);
 #if SCENE_INSTANCED
     if (instance != INVALID_ID) prim = instance_world_primitive(prim, instance);
 #endif

@@ -35,7 +35,7 @@ void main() {
     bool found = bvh_trace(origin, dir, t_max, batch.any_hit != 0u, t, prim_index, u, v, instance);
     if (found && batch.any_hit == 0u) {
         hit.t = t;
-        hit.prim = prim_global_id(primitives[prim_index]);
+        hit.prim = prim_global_id(traced_primitive(prim_index));
         hit.u = u;
         hit.v = v;
     } else if (found) {

@@ -38,6 +38,7 @@ struct ShadingContext {
     const vec4* vertex_radiance;
 
     bool trace_closest(vec3, vec3, float, float&, uint&, float&, float&) const { return false; }
+    GpuPrimitive traced_primitive(uint i) const { return primitives[i]; }
 
 #include "shared/integrators/patch_lookup.h"
 #include "shared/integrators/radiosity_display.h"

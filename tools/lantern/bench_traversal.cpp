@@ -103,20 +103,23 @@ void bench_bvh(BenchEnv& env) {
             std::string l = layout_name(layout);
             row("nodes", l, double(g.node_count()), "");
             row("depth", l, double(g.depth), "");
-            // What the traversal reads, and all the device holds for it: bvh8q reads a texel
-            // copy of the primitives beside the primitive array the shading reads.
+            // What the traversal reads, which is all the device holds of the BVH and the
+            // primitives: bvh8q's texel copy of the primitives is also what the shading reads
+            // (gpu/scene_buffers.cpp uploads no other), bvh2 reads the primitive array.
             const double prim_bytes = double(g.primitives.size() * sizeof(shader::GpuPrimitive));
             const double traversal_bytes = layout == BvhLayout::bvh8q
                                                ? double(bvh8q_texels(g).size() * 16)
                                                : double(g.node_bytes()) + prim_bytes;
-            const double device_bytes =
-                layout == BvhLayout::bvh8q ? traversal_bytes + prim_bytes : traversal_bytes;
             row("bytes/triangle", l + " nodes", double(g.node_bytes()) / tris, "B");
             row("bytes/triangle", l + " read by the traversal", traversal_bytes / tris, "B");
-            row("bytes/triangle", l + " on the device (with the shading primitives)",
-                device_bytes / tris, "B");
+            row("bytes/triangle", l + " on the device (BVH and primitives, shared with shading)",
+                traversal_bytes / tris, "B");
             row("convert ms", l, convert_ms.median, "ms", convert_ms.spread);
         }
+        // Beside them, for either layout: the vertex normals and texture coordinates the
+        // shading interpolates (a record per primitive, shared/data/scene_data.h).
+        row("bytes/triangle", "shading attributes (normals, uvs; either layout)",
+            double(flat.shading.size() * sizeof(shader::GpuTriangleShading)) / tris, "B");
     }
 }
 

@@ -1,8 +1,8 @@
 // Which element a ray hit: from the hit primitive and its barycentrics down the primitive's
 // subdivision tree (GpuPatchNode) to the leaf patch, then the side the ray came from.
 //
-// Included INSIDE a kernel context, which must provide the arrays primitives[] (GpuPrimitive,
-// indexed as trace_closest reports), patch_roots[] (uint: the root node of each global
+// Included INSIDE a kernel context, which must provide traced_primitive(i) (the GpuPrimitive
+// that trace_closest's index i names), the arrays patch_roots[] (uint: the root node of each global
 // primitive id, INVALID_ID if it has no patches) and patch_nodes[] (GpuPatchNode). No
 // include guard.
 
@@ -35,7 +35,7 @@ INLINE uint patch_leaf_at(uint node, INOUT(vec3) b) {
 // (a sphere, or a side that is not an element); b receives the barycentrics in its patch.
 INLINE uint element_at_hit(uint prim_index, float u, float v, vec3 dir, OUT(vec3) b) {
     b = vec3(1.0f - u - v, u, v);
-    GpuPrimitive prim = primitives[prim_index];
+    GpuPrimitive prim = traced_primitive(prim_index);
     if (prim_kind(prim) != PRIM_TRIANGLE) return INVALID_ID;
     uint root = patch_roots[prim_global_id(prim)];
     if (root == INVALID_ID) return INVALID_ID;

@@ -5,7 +5,7 @@
 // shading normal and depth (AOVs).
 //
 // Included INSIDE a kernel context, which must provide before the include:
-//   FrameParams frame; arrays primitives[], materials[], emitters[], point_lights[],
+//   FrameParams frame; arrays materials[], emitters[], point_lights[],
 //   textures[], texels[], shading[], env_cdf[];
 //   bool trace_surface(vec3 o, vec3 d, float t_max, OUT(float) t, OUT(GpuPrimitive) prim,
 //                      OUT(float) u, OUT(float) v) (the closest hit's primitive in world

@@ -37,7 +37,7 @@ INLINE vec3 solution_radiance(vec3 origin, vec3 dir, float t, uint prim_index, f
     vec3 b;
     uint e = element_at_hit(prim_index, u, v, dir, b);
     if (e != INVALID_ID) return gouraud_radiance(e, b);
-    GpuPrimitive prim = primitives[prim_index];
+    GpuPrimitive prim = traced_primitive(prim_index);
     SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
     return emitted_radiance(materials[prim_material(prim)], s.normal, -dir);
 }
@@ -49,7 +49,7 @@ INLINE vec3 radiosity_radiance(vec3 origin, vec3 dir, SampleKey key, uint mode) 
     float v;
     if (!trace_closest(origin, dir, FLOAT_MAX, t, prim_index, u, v)) return vec3(frame.background);
     if (mode != DISPLAY_FINAL_GATHER) return solution_radiance(origin, dir, t, prim_index, u, v);
-    GpuPrimitive prim = primitives[prim_index];
+    GpuPrimitive prim = traced_primitive(prim_index);
     GpuMaterial material = materials[prim_material(prim)];
     SurfacePoint s = surface_point(prim, origin, dir, t, u, v);
     vec3 n = dot(s.normal, dir) < 0.0f ? s.normal : -s.normal;
