@@ -10,6 +10,7 @@
 #include "shaders/wavefront_extend.spv.h"
 #include "shaders/wavefront_generate.spv.h"
 #include "shaders/wavefront_shade.spv.h"
+#include "shaders/wavefront_shadow.spv.h"
 
 #include <algorithm>
 #include <exception>
@@ -43,7 +44,10 @@ uint32_t wavefront_batch_limit(const vk::Context& ctx) {
 }
 
 Wavefront::Wavefront(const PreparedScene& scene, const vk::Buffer& frame)
-    : scene_(scene), frame_(frame) {
+    : scene_(scene), frame_(frame),
+      // A vertex's next-event rays: one per punctual light, one for an emitter or the
+      // environment (shared/integrators/path_integrator.h direct_light_sample).
+      shadow_rays_(scene.frame().point_light_count + 1) {
     if (!scene.ctx().int64_atomics())
         throw DeviceError("the Vulkan device " + scene.ctx().info().name +
                           " lacks shaderBufferInt64Atomics, which the wavefront kernels need "
@@ -61,6 +65,8 @@ Wavefront::Wavefront(const PreparedScene& scene, const vk::Buffer& frame)
                           sizeof(lantern_spv_wavefront_generate), "wavefront_generate", 0u);
     auto extend = stage("kernels/wavefront_extend.comp", lantern_spv_wavefront_extend,
                         sizeof(lantern_spv_wavefront_extend), "wavefront_extend", 0u);
+    auto shadow = stage("kernels/wavefront_shadow.comp", lantern_spv_wavefront_shadow,
+                        sizeof(lantern_spv_wavefront_shadow), "wavefront_shadow", 0u);
     std::vector<std::future<std::unique_ptr<vk::ComputePipeline>>> shade;
     uint32_t types = scene_features(scene.flat()).material_types;
     for (uint32_t b = 0; b < shader::WAVEFRONT_BINS; ++b) {
@@ -85,6 +91,7 @@ Wavefront::Wavefront(const PreparedScene& scene, const vk::Buffer& frame)
     };
     generate_ = take(generate);
     extend_ = take(extend);
+    shadow_ = take(shadow);
     for (auto& job : shade) shade_.push_back(take(job));
     if (failed) std::rethrow_exception(failed);
 }
@@ -92,7 +99,8 @@ Wavefront::Wavefront(const PreparedScene& scene, const vk::Buffer& frame)
 Wavefront::~Wavefront() = default;
 
 uint64_t Wavefront::state_bytes() const {
-    return rays_.size() + state_.size() + hits_.size() + queues_.size() + counts_.size();
+    return rays_.size() + state_.size() + hits_.size() + queues_.size() + counts_.size() +
+           shadows_.size();
 }
 
 void Wavefront::prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum,
@@ -111,6 +119,9 @@ void Wavefront::prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum,
                              "the wavefront's queues");
         counts_ = vk::Buffer(ctx, shader::WF_COUNTER_WORDS * 4, "the wavefront's counters");
         counts_.fill_zero();
+        shadows_ = vk::Buffer(
+            ctx, slots * (1 + shader::WF_SHADOW_RAY_VEC4S * uint64_t(shadow_rays_)) * 16,
+            "the wavefront's shadow rays");
     }
     // The queues are laid out by capacity: any capacity up to the allocation will do.
     capacity_ = uint32_t(want);
@@ -118,9 +129,11 @@ void Wavefront::prepare(uint64_t paths, uint32_t limit, const vk::Buffer& accum,
     bindings[BINDING_FRAME] = &frame_;
     bindings.push_back(&accum);
     bindings.push_back(&aov);
-    for (const vk::Buffer* b : {&rays_, &state_, &hits_, &queues_, &counts_}) bindings.push_back(b);
+    for (const vk::Buffer* b : {&rays_, &state_, &hits_, &queues_, &counts_, &shadows_})
+        bindings.push_back(b);
     generate_->bind(bindings);
     extend_->bind(bindings);
+    shadow_->bind(bindings);
     args_->bind(bindings);
     for (auto& s : shade_) s->bind(bindings);
 }
@@ -142,6 +155,7 @@ void Wavefront::record_run(VkCommandBuffer cmd, const PixelRect& band, uint32_t 
     const uint32_t max_depth = scene_.frame().max_depth;
     shader::WavefrontParams p{};
     p.capacity = capacity_;
+    p.shadow_rays = shadow_rays_;
     p.sample_begin = begin;
     p.accum = {band.x, band.y, band.width, band.height};
     for (uint64_t first = 0; first < total; first += capacity_) {
@@ -163,6 +177,11 @@ void Wavefront::record_run(VkCommandBuffer cmd, const PixelRect& band, uint32_t 
                 shade_[k]->record_dispatch_indirect(cmd, counts_,
                                                     (shader::WF_ARGS_BIN + 3 * bins_[k]) * 4, &p);
             }
+            // (The last vertex makes no shadow rays: it only takes the emission it finds.)
+            if (bounce == max_depth) continue;
+            p.mode = shader::WF_MODE_BEFORE_SHADOW;
+            args_->record_dispatch(cmd, 1, 1, 1, &p);
+            shadow_->record_dispatch_indirect(cmd, counts_, shader::WF_ARGS_SHADOW * 4, &p);
         }
     }
 }

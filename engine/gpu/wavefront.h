@@ -2,7 +2,8 @@
 // shared/data/wavefront.h): the same path integrator as kernels/pathtrace.comp (the
 // megakernel), split into stages over queues in device memory: camera rays; closest hits;
 // shading binned by material type, one kernel per type the scene has, each compiled for that
-// type alone; the next bounce's queue. Queue lengths are counted by atomics and each stage
+// type alone; next-event estimation's shadow rays (any hit) for the vertices just shaded;
+// the next bounce's queue. Queue lengths are counted by atomics and each stage
 // is launched by an indirect dispatch, so the host records a pass once and never reads a
 // count back. Path state lives in slots of a batch whose size bounds the memory for any
 // frame; a pass runs its paths in batches. Ended paths add their samples with 64-bit
@@ -45,12 +46,13 @@ class Wavefront {
 
     const PreparedScene& scene_;
     const vk::Buffer& frame_;
-    std::unique_ptr<vk::ComputePipeline> generate_, extend_, args_;
+    std::unique_ptr<vk::ComputePipeline> generate_, extend_, shadow_, args_;
     std::vector<uint32_t> bins_; // material types the scene has
     std::vector<std::unique_ptr<vk::ComputePipeline>> shade_; // per entry of bins_
+    uint32_t shadow_rays_;   // shadow records per slot
     uint32_t capacity_ = 0;  // slots a batch uses
     uint32_t allocated_ = 0; // slots the buffers hold
-    vk::Buffer rays_, state_, hits_, queues_, counts_;
+    vk::Buffer rays_, state_, hits_, queues_, counts_, shadows_;
 };
 
 // The most paths the wavefront keeps in flight on `ctx`'s device.

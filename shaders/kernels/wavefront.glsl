@@ -21,7 +21,31 @@ layout(std430, binding = BINDING_WF_STATE) buffer WfStateBuffer { vec4 wf_state[
 layout(std430, binding = BINDING_WF_HITS) buffer WfHitBuffer { vec4 wf_hits[]; };
 layout(std430, binding = BINDING_WF_QUEUES) buffer WfQueueBuffer { uint wf_queue[]; };
 layout(std430, binding = BINDING_WF_COUNTS) buffer WfCountBuffer { uint wf_counts[]; };
+layout(std430, binding = BINDING_WF_SHADOWS) buffer WfShadowBuffer { vec4 wf_shadows[]; };
 layout(push_constant) uniform PushConstants { WavefrontParams wf; };
+
+// The first vec4 of a slot's shadow records.
+uint shadow_base(uint slot) { return slot * (1u + WF_SHADOW_RAY_VEC4S * wf.shadow_rays); }
+
+#ifdef PATH_DEFERRED_SHADOWS
+// The shading kernel's side of the deferred shadow rays (shared/integrators/path_integrator.h):
+// the slot being shaded and the rays its vertex has recorded.
+uint wf_shadow_slot;
+uint wf_shadow_count = 0u;
+
+void defer_shadows_begin(vec3 throughput) {
+    wf_shadows[shadow_base(wf_shadow_slot)] = vec4(throughput, 0.0f);
+}
+
+void defer_shadow(vec3 o, vec3 wi, float t_max, vec3 contribution) {
+    if (wf_shadow_count >= wf.shadow_rays) return; // (the host sizes the records: never)
+    uint b = shadow_base(wf_shadow_slot) + 1u + WF_SHADOW_RAY_VEC4S * wf_shadow_count;
+    wf_shadows[b] = vec4(o, t_max);
+    wf_shadows[b + 1u] = vec4(wi, 0.0f);
+    wf_shadows[b + 2u] = vec4(contribution, 0.0f);
+    wf_shadow_count += 1u;
+}
+#endif
 
 #ifndef WAVEFRONT_NO_SCENE
 #include "common/bvh_traverse.glsl"
@@ -102,7 +126,7 @@ void add_aovs(uint pixel, FirstHit aov) {
     }
 }
 
-// Appends slot to queue `queue` (0, 1: active; 2 + b: bin b).
+// Appends slot to queue `queue` (0, 1: active; WF_COUNT_BIN + b: bin b; WF_COUNT_SHADOW).
 void enqueue(uint queue, uint slot) {
     uint i = atomicAdd(wf_counts[queue], 1u);
     wf_queue[queue * wf.capacity + i] = slot;

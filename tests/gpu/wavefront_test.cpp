@@ -89,6 +89,25 @@ TEST_CASE("wavefront: every path-traced scene gives the megakernel's sums bit fo
     }
 }
 
+TEST_CASE("wavefront: a vertex's shadow rays add their light in the megakernel's order", "[gpu][wavefront]") {
+    // The shading kernels defer next-event estimation's rays to the shadow kernel, which
+    // sums what they let through in the order they were made: with three punctual lights and
+    // the area light, four terms, whose float sum depends on that order (tried: the shadow
+    // kernel summing them last to first changes the sums; with two terms it could not).
+    Scene scene = builtin_cornell_box();
+    scene.film.width = 20;
+    scene.film.height = 16;
+    // (Millimetres: the box spans 0..556 by 0..548 by 0..559.)
+    const glm::vec3 at[] = {{150.0f, 450.0f, 200.0f}, {400.0f, 300.0f, 350.0f}, {278.0f, 100.0f, 100.0f}};
+    for (int i = 0; i < 3; ++i) {
+        PointLight light;
+        light.position = at[i];
+        light.intensity = glm::vec3(3e4f + 1e4f * float(i), 2.5e4f, 2e4f);
+        scene.point_lights.push_back(light);
+    }
+    check_identical(render_both(scene, 3));
+}
+
 TEST_CASE("wavefront: SDF and CSG hits are shaded by the kernel of their node's material type", "[gpu][wavefront]") {
     // The materials showcase with every sphere an SDF sphere, then a CSG shape whose one
     // solid is the sphere, of the sphere's material (the shape's own is the first material):

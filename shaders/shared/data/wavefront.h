@@ -7,8 +7,12 @@
 // reads the slots of the active queue, finds each ray's closest hit, ends the paths that
 // missed and appends the others to the bin of their hit's material type; one shading kernel
 // per bin, compiled for that type alone, runs path_hit and appends the paths that go on to
-// the other active queue. Ended paths add their sample to the pixel's exact sums with
-// 64-bit atomics, so neither the order of the paths nor the batches change a bit.
+// the other active queue. The shading kernels trace no shadow rays: they write a vertex's
+// next-event rays and contributions into the slot's shadow records and append the slot to
+// the shadow queue; the shadow kernel tests the rays (any hit), adds what they let through
+// to the path's radiance, and ends the paths that the shading ended. Ended paths add their
+// sample to the pixel's exact sums with 64-bit atomics, so neither the order of the paths
+// nor the batches change a bit.
 #ifndef LANTERN_SHARED_WAVEFRONT_H
 #define LANTERN_SHARED_WAVEFRONT_H
 #include "shared/data/accum_window.h"
@@ -19,15 +23,19 @@ SHARED_BEGIN
 const uint WAVEFRONT_BINS = 6u;
 const uint WAVEFRONT_GROUP = 64u;
 
-// The counters buffer (uints): the two active queues' lengths, then the bins'.
-const uint WF_COUNT_ACTIVE = 0u;           // + queue (0 or 1)
-const uint WF_COUNT_BIN = 2u;              // + bin
-const uint WF_ARGS = 8u;                   // VkDispatchIndirectCommand of the extension
-const uint WF_ARGS_BIN = WF_ARGS + 3u;     // + 3 · bin: of each bin's shading
-const uint WF_COUNTER_WORDS = WF_ARGS_BIN + 3u * WAVEFRONT_BINS;
+// The counters buffer (uints): the queues' lengths (queue k's at k: the two active queues,
+// the bins, the shadow queue), then the stages' indirect dispatches.
+const uint WF_COUNT_ACTIVE = 0u;                            // + queue (0 or 1)
+const uint WF_COUNT_BIN = 2u;                               // + bin
+const uint WF_COUNT_SHADOW = WF_COUNT_BIN + WAVEFRONT_BINS; // the shadow queue
+const uint WF_QUEUES = WF_COUNT_SHADOW + 1u;
+const uint WF_ARGS = WF_QUEUES;                             // VkDispatchIndirectCommand of the extension
+const uint WF_ARGS_BIN = WF_ARGS + 3u;                      // + 3 · bin: of each bin's shading
+const uint WF_ARGS_SHADOW = WF_ARGS_BIN + 3u * WAVEFRONT_BINS; // the shadow kernel's
+const uint WF_COUNTER_WORDS = WF_ARGS_SHADOW + 3u;
 
-// The queues buffer (uints): active queue q at q · capacity, bin b at (2 + b) · capacity.
-const uint WF_QUEUE_WORDS_PER_SLOT = 2u + WAVEFRONT_BINS;
+// The queues buffer (uints): queue k at k · capacity.
+const uint WF_QUEUE_WORDS_PER_SLOT = WF_QUEUES;
 
 // Per slot, in vec4s.
 const uint WF_RAY_VEC4S = 2u;   // origin, direction
@@ -35,10 +43,18 @@ const uint WF_STATE_VEC4S = 4u; // (radiance, prev_pdf), (throughput, cone_width
                                 // (sigma, cone_spread), (key.pixel, key.sample_index,
                                 // prev_delta, accumulation index) as bits
 const uint WF_HIT_VEC4S = 2u;   // (t, u, v, camera-ray steps), (primitive, instance) bits
+// Shadow records: per slot a header (throughput at the vertex, then the ray count with
+// WF_SHADOW_ENDS set where the path ends there, as bits) and wf.shadow_rays rays of
+// WF_SHADOW_RAY_VEC4S each: (origin, t_max), (direction, 0), (contribution, 0). A vertex
+// makes at most one ray per punctual light and one for an emitter or the environment.
+const uint WF_SHADOW_RAY_VEC4S = 3u;
+const uint WF_SHADOW_ENDS = 0x80000000u;
 
 // Args kernel modes.
 const uint WF_MODE_BEFORE_EXTEND = 0u; // extension's dispatch from the active count; bins emptied
-const uint WF_MODE_BEFORE_SHADE = 1u;  // each bin's dispatch; the next active queue emptied
+const uint WF_MODE_BEFORE_SHADE = 1u;  // each bin's dispatch; the next active queue and the
+                                       // shadow queue emptied
+const uint WF_MODE_BEFORE_SHADOW = 2u; // the shadow kernel's dispatch
 
 // 48 bytes of push constants, shared by the wavefront kernels.
 struct WavefrontParams {
@@ -49,7 +65,7 @@ struct WavefrontParams {
     uint queue;        // the active queue the extension reads (0 or 1)
     uint sample_begin; // the pass's first sample
     uint mode;         // args kernel: WF_MODE_*; shading kernel: its bin
-    uint pad;
+    uint shadow_rays;  // shadow records per slot
     AccumWindow accum; // the band: its pixels are the pass's P
 };
 STATIC_ASSERT_SIZE(WavefrontParams, 48);

@@ -165,10 +165,26 @@ INLINE bool trace_shaded(vec3 origin, vec3 dir, OUT(SurfacePoint) s, OUT(Shading
 
 INLINE bool is_black(vec3 c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
 
+// Shadow rays. A context that defines PATH_DEFERRED_SHADOWS (the wavefront's shading
+// kernels) traces none: it provides
+//   void defer_shadows_begin(vec3 throughput);  (a vertex's rays follow, with its throughput)
+//   void defer_shadow(vec3 o, vec3 wi, float t_max, vec3 contribution);
+// and a later stage adds throughput * (the sum, in the order given, of the contributions of
+// the rays that nothing blocks) to the path's radiance: the same operations as here.
+#ifdef PATH_DEFERRED_SHADOWS
+INLINE bool shadow_deferred(vec3 o, vec3 wi, float t_max, vec3 contribution) {
+    defer_shadow(o, wi, t_max, contribution);
+    return true;
+}
+#else
+INLINE bool shadow_deferred(vec3 o, vec3 wi, float t_max, vec3 contribution) { return false; }
+#endif
+
 // One light sample for a non-delta surface: an emitter point or an environment direction,
 // weighted by MIS against BSDF sampling when `mis` (the path tracer, whose BSDF-sampled
 // rays also find the lights), else by 1 (the photon mapper's gather, where only this
-// sample finds them); plus every punctual light (delta: no MIS).
+// sample finds them); plus every punctual light (delta: no MIS). Each contribution is
+// formed before its shadow ray is tested (or deferred: shadow_deferred).
 INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce, bool mis) {
     vec3 result = vec3(0.0f);
     for (uint i = 0u; SCENE_PUNCTUAL_LIGHTS != 0 && i < frame.point_light_count; ++i) {
@@ -179,8 +195,10 @@ INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bo
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
         if (is_black(f)) continue;
         vec3 o = spawn_origin(sp, wi);
-        float visible =
-            punctual_visibility(o, wi, dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX);
+        float t_max = dist < FLOAT_MAX ? dist * (1.0f - 1e-4f) : FLOAT_MAX;
+        // (Deferred, the visibility is 0 or 1: f * li * 1 is f * li.)
+        if (shadow_deferred(o, wi, t_max, f * li)) continue;
+        float visible = punctual_visibility(o, wi, t_max);
         if (!(visible > 0.0f)) continue;
         result += f * li * visible;
     }
@@ -192,10 +210,14 @@ INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bo
         float pdf;
         if (!sample_environment(u, wi, pdf)) return result;
         vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
-        if (is_black(f) || trace_occluded(spawn_origin(sp, wi), wi, FLOAT_MAX)) return result;
+        if (is_black(f)) return result;
         float light_pdf = p_env * pdf;
         float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
-        return result + f * environment_radiance(wi) * (w / light_pdf);
+        vec3 contribution = f * environment_radiance(wi) * (w / light_pdf);
+        vec3 o = spawn_origin(sp, wi);
+        if (shadow_deferred(o, wi, FLOAT_MAX, contribution) || trace_occluded(o, wi, FLOAT_MAX))
+            return result;
+        return result + contribution;
     }
     GpuEmitter emitter = emitters[pick_emitter(sample_1d(key, bounce, DIM_LIGHT_PICK))];
     SurfacePoint y = sample_primitive(emitter.prim, u);
@@ -209,12 +231,14 @@ INLINE vec3 direct_light_sample(ShadingPoint sp, vec3 wo, SampleKey key, uint bo
     if (is_black(le)) return result;
     vec3 f = bsdf_eval(sp.material, sp.normal, wo, wi);
     if (is_black(f)) return result;
-    vec3 o = spawn_origin(sp, wi);
-    if (trace_occluded(o, wi, length(y.position - o) * (1.0f - 1e-4f))) return result;
     float light_pdf = emitter_solid_angle_pdf(emitter.prim, dist, abs(dot(y.normal, wi)));
     if (!(light_pdf > 0.0f)) return result;
     float w = mis ? power_heuristic(light_pdf, bsdf_pdf(sp.material, sp.normal, wo, wi)) : 1.0f;
-    return result + f * le * (w / light_pdf);
+    vec3 contribution = f * le * (w / light_pdf);
+    vec3 o = spawn_origin(sp, wi);
+    float t_max = length(y.position - o) * (1.0f - 1e-4f);
+    if (shadow_deferred(o, wi, t_max, contribution) || trace_occluded(o, wi, t_max)) return result;
+    return result + contribution;
 }
 
 INLINE vec3 direct_light(ShadingPoint sp, vec3 wo, SampleKey key, uint bounce) {
@@ -373,8 +397,14 @@ INLINE bool path_hit(INOUT(PathState) st, uint bounce, float t, GpuPrimitive pri
                                                    gooch_light_direction(sp.position, wo));
         return false;
     }
-    if (!material_is_delta(sp.material))
+    if (!material_is_delta(sp.material)) {
+#ifdef PATH_DEFERRED_SHADOWS
+        defer_shadows_begin(st.throughput);
+        direct_light(sp, wo, key, bounce); // (zero: every contribution waits for its ray)
+#else
         st.radiance += st.throughput * direct_light(sp, wo, key, bounce);
+#endif
+    }
 
     BsdfSample bs;
     vec3 ub = vec3(sample_2d(key, bounce, DIM_BSDF_U), sample_1d(key, bounce, DIM_BSDF_PICK));
