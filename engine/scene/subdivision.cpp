@@ -30,6 +30,19 @@ struct Point {
     void AddWithWeight(const Point& src, float weight) { p += weight * src.p; }
 };
 
+// A face corner's attributes (a face-varying value): both texture coordinate sets and the
+// vertex colour.
+struct Corner {
+    glm::vec2 uv{0.0f}, uv1{0.0f};
+    glm::vec4 color{0.0f};
+    void Clear(void* = nullptr) { *this = Corner{}; }
+    void AddWithWeight(const Corner& src, float weight) {
+        uv += weight * src.uv;
+        uv1 += weight * src.uv1;
+        color += weight * src.color;
+    }
+};
+
 struct Key {
     uint32_t x, y, z;
     bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
@@ -212,6 +225,14 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
         corner_vertices.push_back(vertex_at(c.vertex, c.place));
         corner_weights.push_back(c.sharpness);
     }
+    // Texture coordinates and colours refine as a face-varying channel whose values are the
+    // input's vertices (which a mesh file already splits where its uvs have seams): a
+    // welded vertex keeps one value per side of a seam.
+    const bool corner_values = !mesh.uvs.empty() || !mesh.uvs1.empty() || !mesh.colors.empty();
+    std::vector<int> corner_indices(corners.begin(), corners.end());
+    Far::TopologyDescriptor::FVarChannel channel;
+    channel.numValues = int(mesh.positions.size());
+    channel.valueIndices = corner_indices.data();
     std::vector<int> sizes_int(sizes.begin(), sizes.end());
     Far::TopologyDescriptor desc;
     desc.numVertices = int(base.size());
@@ -224,8 +245,14 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
     desc.numCorners = int(corner_weights.size());
     desc.cornerVertexIndices = corner_vertices.data();
     desc.cornerWeights = corner_weights.data();
+    if (corner_values) {
+        desc.numFVarChannels = 1;
+        desc.fvarChannels = &channel;
+    }
     Sdc::Options options;
     options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+    // Smooth texture coordinates, their charts' corners kept (Blender's default too).
+    options.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
     const Sdc::SchemeType type =
         settings.scheme == SubdivisionScheme::loop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK;
 
@@ -233,6 +260,8 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
     std::unique_ptr<Far::TopologyRefiner> refiner;
     std::vector<Point> points;
     Point* src = nullptr;
+    std::vector<Corner> corner_points;
+    Corner* corner_src = nullptr;
     auto refine = [&](uint32_t levels) {
         // What the result will hold, before OpenSubdiv allocates it: each level multiplies
         // the faces by 4 (Catmull–Clark quads an n-gon into n quads first).
@@ -256,6 +285,20 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
             Point* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
             primvar.Interpolate(level, src, dst);
             src = dst;
+        }
+        if (!corner_values) return;
+        corner_points.assign(size_t(refiner->GetNumFVarValuesTotal(0)), Corner{});
+        for (size_t v = 0; v < mesh.positions.size(); ++v) {
+            Corner& c = corner_points[v];
+            if (!mesh.uvs.empty()) c.uv = mesh.uvs[v];
+            if (!mesh.uvs1.empty()) c.uv1 = mesh.uvs1[v];
+            if (!mesh.colors.empty()) c.color = mesh.colors[v];
+        }
+        corner_src = corner_points.data();
+        for (int level = 1; level <= int(levels); ++level) {
+            Corner* dst = corner_src + refiner->GetLevel(level - 1).GetNumFVarValues(0);
+            primvar.InterpolateFaceVarying(level, corner_src, dst, 0);
+            corner_src = dst;
         }
     };
     // The farthest the last level's cage vertices are from their limit positions.
@@ -313,6 +356,20 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
         const Far::ConstIndexArray fv = last.GetFaceVertices(f);
         result.face_sizes.push_back(uint32_t(fv.size()));
         for (int k = 0; k < fv.size(); ++k) result.face_corners.push_back(uint32_t(fv[k]));
+        if (corner_values) {
+            const Far::ConstIndexArray values = last.GetFaceFVarValues(f, 0);
+            for (int k = 0; k < values.size(); ++k) result.face_values.push_back(uint32_t(values[k]));
+        }
+    }
+    if (corner_values) {
+        const size_t n = size_t(last.GetNumFVarValues(0));
+        std::vector<Corner> values(corner_src, corner_src + n);
+        if (settings.limit) primvar.LimitFaceVarying(corner_src, values, 0);
+        for (const Corner& c : values) {
+            if (!mesh.uvs.empty()) result.uvs.push_back(c.uv);
+            if (!mesh.uvs1.empty()) result.uvs1.push_back(c.uv1);
+            if (!mesh.colors.empty()) result.colors.push_back(c.color);
+        }
     }
     if (settings.limit) split_at_creases(last, result);
     return result;
@@ -324,12 +381,38 @@ TriangleMesh subdivide_surface(const TriangleMesh& mesh, const SubdivisionSettin
         fail(file, settings.place,
              "mesh '" + mesh.name + "' has a material per triangle; subdivision takes meshes of one material");
     SubdivisionResult r = subdivide_polygons(mesh, settings, file);
+    if (!r.face_values.empty()) {
+        // A vertex per (vertex, face-varying value) its corners use: a vertex on a uv seam
+        // becomes one per side.
+        std::map<std::pair<uint32_t, uint32_t>, uint32_t> vertex_of;
+        SubdivisionResult split;
+        for (size_t c = 0; c < r.face_corners.size(); ++c) {
+            const uint32_t v = r.face_corners[c], value = r.face_values[c];
+            auto [it, added] = vertex_of.emplace(std::make_pair(v, value), uint32_t(split.positions.size()));
+            if (added) {
+                split.positions.push_back(r.positions[v]);
+                if (!r.normals.empty()) split.normals.push_back(r.normals[v]);
+                if (!r.uvs.empty()) split.uvs.push_back(r.uvs[value]);
+                if (!r.uvs1.empty()) split.uvs1.push_back(r.uvs1[value]);
+                if (!r.colors.empty()) split.colors.push_back(r.colors[value]);
+            }
+            r.face_corners[c] = it->second;
+        }
+        r.positions = std::move(split.positions);
+        r.normals = std::move(split.normals);
+        r.uvs = std::move(split.uvs);
+        r.uvs1 = std::move(split.uvs1);
+        r.colors = std::move(split.colors);
+    }
     TriangleMesh out;
     out.name = mesh.name;
     out.instanced = mesh.instanced;
     out.material = mesh.material;
     out.positions = std::move(r.positions);
     out.normals = std::move(r.normals);
+    out.uvs = std::move(r.uvs);
+    out.uvs1 = std::move(r.uvs1);
+    out.colors = std::move(r.colors);
     size_t at = 0;
     for (uint32_t n : r.face_sizes) {
         for (uint32_t k = 1; k + 1 < n; ++k)

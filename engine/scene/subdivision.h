@@ -55,6 +55,12 @@ struct SubdivisionResult {
     std::vector<glm::vec3> normals;
     std::vector<uint32_t> face_sizes;
     std::vector<uint32_t> face_corners;
+    // Where the mesh has texture coordinates or colours: per face corner, its face-varying
+    // value (an index into uvs, uvs1 and colors, those the mesh has; at their limits with
+    // settings.limit), refined smoothly with the corners of their charts kept.
+    std::vector<uint32_t> face_values;
+    std::vector<glm::vec2> uvs, uvs1;
+    std::vector<glm::vec4> colors;
     uint32_t base_vertices = 0; // the welded input's: the first base_vertices of `positions`
                                 // descend from them (OpenSubdiv orders vertices' children first)
     std::vector<uint32_t> welded; // per input position, its welded vertex (UINT32_MAX: unused)
@@ -71,7 +77,8 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
                                      const std::string& file);
 
 // The same as a triangle mesh (each quad split along a diagonal) with mesh's name and
-// material; texture coordinates and vertex colours are not carried through.
+// material, its texture coordinates and vertex colours (a vertex where they have a seam
+// becomes one per side).
 TriangleMesh subdivide_surface(const TriangleMesh& mesh, const SubdivisionSettings& settings,
                                const std::string& file);
 

@@ -316,3 +316,104 @@ TEST_CASE("subdivision: a tolerance chooses the first level whose cage is that n
             R"(", "material": "m", "subdivision": {"levels": 2, "tolerance": 0.01}}]})",
         "shapes[0].subdivision.tolerance", "0.01}", "not both");
 }
+
+TEST_CASE("subdivision: texture coordinates refine with the surface", "[subdivision]") {
+    // A flat 4 × 4 grid of quads whose uvs are an affine map of its positions: refining is
+    // affine-invariant, so wherever the face-varying uvs follow the vertices' rules (smooth
+    // inside, the boundary a curve, its corners kept) they stay that map of the limit
+    // positions. (Tried: FVAR_LINEAR_ALL, uvs linear on the cage, misses it by 0.007.)
+    std::vector<glm::vec3> p;
+    std::vector<glm::vec2> uv;
+    auto map = [](glm::vec3 q) { return glm::vec2(0.1f + 0.2f * q.x, 0.3f - 0.15f * q.y + 0.05f * q.x); };
+    for (int y = 0; y <= 4; ++y)
+        for (int x = 0; x <= 4; ++x) {
+            // (uneven spacing, so the map is not the grid's own parametrisation)
+            p.push_back({float(x) + 0.1f * float(y * y), float(y) + 0.05f * float(x * x), 0.0f});
+            uv.push_back(map(p.back()));
+        }
+    std::vector<std::vector<uint32_t>> faces;
+    for (uint32_t y = 0; y < 4; ++y)
+        for (uint32_t x = 0; x < 4; ++x)
+            faces.push_back({y * 5 + x, y * 5 + x + 1, (y + 1) * 5 + x + 1, (y + 1) * 5 + x});
+    TriangleMesh grid = polygons(p, faces);
+    grid.uvs = uv;
+    const TriangleMesh out = subdivide_surface(grid, settings(3, true), "t");
+    REQUIRE(out.uvs.size() == out.positions.size());
+    CHECK(out.positions.size() == 33u * 33u); // no seam: a vertex each
+    float worst = 0.0f;
+    for (size_t v = 0; v < out.positions.size(); ++v)
+        worst = std::max(worst, glm::length(out.uvs[v] - map(out.positions[v])));
+    CHECK(worst < 2e-6f);
+
+    // A cube whose six faces each have a chart of their own, u in [k, k + 1] for face k:
+    // every vertex on a seam becomes one per side, and every triangle stays in one chart.
+    const TriangleMesh c8 = cube();
+    std::vector<glm::vec3> q;
+    std::vector<glm::vec2> st;
+    std::vector<std::vector<uint32_t>> sides;
+    const glm::vec2 corner[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (uint32_t f = 0; f < 6; ++f) {
+        std::vector<uint32_t> side;
+        for (uint32_t k = 0; k < 4; ++k) {
+            side.push_back(uint32_t(q.size()));
+            q.push_back(c8.positions[c8.face_corners[4 * f + k]]);
+            st.push_back(corner[k] + glm::vec2(float(f), 0.0f));
+        }
+        sides.push_back(side);
+    }
+    TriangleMesh charted = polygons(q, sides);
+    charted.uvs = st;
+    const TriangleMesh r = subdivide_surface(charted, settings(2, true), "t");
+    REQUIRE(r.uvs.size() == r.positions.size());
+    // 6 · 4² quads: 6 · 9 face-inner, 12 · 3 edge-inner and 8 corner vertices welded (98);
+    // with the seams split, each edge's inner vertices twice and each corner three times.
+    CHECK(r.positions.size() == 6u * 9u + 12u * 3u * 2u + 8u * 3u);
+    std::set<int> charts;
+    size_t outside = 0;
+    for (size_t t = 0; t < r.triangle_count(); ++t) {
+        const glm::vec2 a = r.uvs[r.indices[3 * t]], b = r.uvs[r.indices[3 * t + 1]], c = r.uvs[r.indices[3 * t + 2]];
+        const float centre = (a.x + b.x + c.x) / 3.0f;
+        const int k = int(std::floor(centre));
+        charts.insert(k);
+        for (glm::vec2 w : {a, b, c})
+            if (w.x < float(k) - 1e-6f || w.x > float(k + 1) + 1e-6f || w.y < -1e-6f || w.y > 1.0f + 1e-6f)
+                ++outside;
+    }
+    CHECK(outside == 0);
+    CHECK(charts.size() == 6);
+}
+
+TEST_CASE("subdivision: a textured OBJ keeps its texture coordinates through a scene file", "[subdivision]") {
+    // A unit square of four quads with vt coordinates, subdivided twice from a scene file:
+    // the mesh keeps a uv per vertex, still the OBJ's map (u = x + 0.5, and v = y + 0.5
+    // counted from the image's bottom, which Lantern's uvs count from its top; the square is
+    // flat and its uvs affine, so at the limit too).
+    const std::string dir = test::temp_dir("subdivision-uv");
+    std::string obj;
+    for (int y = 0; y <= 2; ++y)
+        for (int x = 0; x <= 2; ++x)
+            obj += "v " + std::to_string(0.5 * x - 0.5) + " " + std::to_string(0.5 * y - 0.5) + " 0\n";
+    for (int y = 0; y <= 2; ++y)
+        for (int x = 0; x <= 2; ++x) obj += "vt " + std::to_string(0.5 * x) + " " + std::to_string(0.5 * y) + "\n";
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) {
+            const int a = y * 3 + x + 1, b = a + 1, c = a + 4, d = a + 3;
+            obj += "f " + std::to_string(a) + "/" + std::to_string(a) + " " + std::to_string(b) + "/" +
+                   std::to_string(b) + " " + std::to_string(c) + "/" + std::to_string(c) + " " +
+                   std::to_string(d) + "/" + std::to_string(d) + "\n";
+        }
+    test::write_file(dir + "/square.obj", obj);
+    const Scene scene = load_scene_json(
+        R"({"materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+            "shapes": [{"type": "mesh", "file": ")" + dir + R"(/square.obj", "material": "m",
+                        "subdivision": {"levels": 2}}]})",
+        "sub.json", ".");
+    REQUIRE(scene.meshes.size() == 1);
+    const TriangleMesh& m = scene.meshes[0];
+    CHECK(m.positions.size() == 9u * 9u);
+    REQUIRE(m.uvs.size() == m.positions.size());
+    float worst = 0.0f;
+    for (size_t v = 0; v < m.positions.size(); ++v)
+        worst = std::max(worst, glm::length(m.uvs[v] - glm::vec2(m.positions[v].x + 0.5f, 0.5f - m.positions[v].y)));
+    CHECK(worst < 2e-6f);
+}
