@@ -63,6 +63,10 @@ struct RenderOptions {
     // The most paths the wavefront keeps in flight (0: the device's default); a pass runs
     // its paths in batches of this many.
     uint32_t wavefront_paths = 0;
+    // The process renders this once and ends (the CLI's render): PathKernel::automatic then
+    // weighs the kernels' creation too, which the process pays for this one render
+    // (gpu::default_path_kernel).
+    bool one_render = false;
     ProgressFn progress;                       // may be empty
     const std::atomic<bool>* cancel = nullptr; // stop after the current pass when set
 };
@@ -77,6 +81,7 @@ struct RenderStats {
     PixelRect window;              // the rectangle of the frame that was rendered
     bool cancelled = false;        // stopped by `cancel`
     bool timed_out = false;        // stopped by `time_limit_s`
+    const char* kernel = nullptr;  // the GPU path tracer's form ("megakernel", "wavefront")
 };
 
 // Samples per pixel per pass for a width×height frame: budget / min(tile, frame) pixels,

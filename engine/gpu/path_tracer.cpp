@@ -27,7 +27,8 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 
 PathTracer::~PathTracer() = default;
 
-PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat) {
+PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
+                               uint64_t one_render_samples) {
     // LANTERN_PATH_KERNEL=mega|wavefront: what `auto` means (to run a test suite on either).
     if (const char* v = std::getenv("LANTERN_PATH_KERNEL"); v && *v)
         return parse_path_kernel(v, "LANTERN_PATH_KERNEL");
@@ -36,9 +37,16 @@ PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat) {
     // where the megakernel's loop carries code most lanes do not need (sphere tracing of SDF
     // objects; the materials showcase's six material types; two types were 0.9x). Real GPUs
     // were not measured: the megakernel there.
-    if (ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
-        (!flat.sdf_objects.empty() ||
-         __builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes))
+    if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return PathKernel::mega;
+    if (!flat.sdf_objects.empty() ||
+        __builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes)
+        return PathKernel::wavefront;
+    // A process that renders once pays lavapipe's creation of the megakernel's pipeline
+    // (2-6 s warm: it keeps nothing in a pipeline cache) against the wavefront's 0.03-0.3 s.
+    // Measured whole-process on the Cornell box 256² (docs/performance.md, "At equal error"):
+    // the wavefront is sooner at 1 M and 4.2 M samples (2.25 s vs 5.80 s, 6.97 vs 9.92), the
+    // megakernel at 16.8 M (22.0 vs 28.0): they cross near 8 M.
+    if (one_render_samples > 0 && one_render_samples < kWavefrontOneRenderSamples)
         return PathKernel::wavefront;
     return PathKernel::mega;
 }
@@ -46,7 +54,9 @@ PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat) {
 bool PathTracer::use_wavefront(const RenderOptions& options) {
     PathKernel kernel = options.path_kernel;
     if (kernel == PathKernel::automatic) {
-        kernel = default_path_kernel(scene_.ctx(), scene_.flat());
+        const PixelRect window = resolve_crop(options, frame_.width, frame_.height);
+        kernel = default_path_kernel(scene_.ctx(), scene_.flat(),
+                                     options.one_render ? window.pixel_count() * options.spp : 0);
         // Only the path integrator has a wavefront form: `auto` means the megakernel for
         // the others.
         if (mode_ != shader::INTEGRATOR_PATH) kernel = PathKernel::mega;
@@ -80,6 +90,7 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
                                     options.band_pixels);
     RenderStats local;
     local.window = window;
+    local.kernel = wavefront ? "wavefront" : "megakernel";
     if (wavefront) {
         // Paths per pass: the largest band's pixels times the planned samples per pass.
         uint64_t band_pixels = 0;

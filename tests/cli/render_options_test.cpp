@@ -358,7 +358,11 @@ TEST_CASE("cli: --kernel wavefront writes the megakernel's image, and an unknown
     const std::string common = "--res 12x10 --spp 2 --no-png";
     render_ok(common + " --kernel mega", dir / "mega.exr");
     render_ok(common + " --kernel wavefront --wavefront-paths 64", dir / "wavefront.exr");
-    render_ok(common, dir / "auto.exr");
+    const RunResult automatic = render_ok(common, dir / "auto.exr");
+    // A one-off render of fewer than 8 M samples: `auto` takes the wavefront on a CPU device
+    // (the megakernel's creation would cost more than it gains), and says so.
+    const bool cpu_device = automatic.output.find("llvmpipe") != std::string::npos;
+    CHECK_THAT(automatic.output, Catch::Contains(cpu_device ? "gpu (wavefront)" : "gpu (megakernel)"));
     const Image mega = read_exr((dir / "mega.exr").string()).rgb;
     CHECK(read_exr((dir / "wavefront.exr").string()).rgb.rgb == mega.rgb);
     CHECK(read_exr((dir / "auto.exr").string()).rgb.rgb == mega.rgb);

@@ -199,6 +199,7 @@ int run_render(const RenderArgs& a) {
     options.samples_per_pass = a.samples_per_pass;
     options.path_kernel = parse_path_kernel(a.kernel);
     options.wavefront_paths = a.wavefront_paths;
+    options.one_render = true;
     options.time_limit_s = time_limit;
     options.cancel = &g_interrupted;
 
@@ -280,9 +281,11 @@ int run_render(const RenderArgs& a) {
         const char* stopped = stats.cancelled   ? ", interrupted"
                               : stats.timed_out ? ", time limit reached"
                                                 : "";
+        const std::string engine =
+            stats.kernel ? a.backend + " (" + stats.kernel + ")" : a.backend;
         std::fprintf(stderr,
                      "lantern: %ux%u%s, %u spp, %s on %s: %s (%u passes of up to %u spp%s)%s\n", w,
-                     h, region.c_str(), stats.samples_per_pixel, a.backend.c_str(),
+                     h, region.c_str(), stats.samples_per_pixel, engine.c_str(),
                      device_name.c_str(), format_seconds(stats.seconds).c_str(), stats.passes,
                      stats.samples_per_pass, bands.c_str(), stopped);
         for (const std::string* p : {&out.exr, &out.png})
@@ -399,7 +402,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "material type, over queues in device memory; the path integrator only) or "
                   "auto (the faster on the device as measured: on a CPU device such as "
                   "lavapipe, the wavefront for scenes with SDF objects or at least 4 material "
-                  "types, else mega; mega on GPUs) [default: auto]")
+                  "types and for renders of fewer than 8 M samples, whose megakernel would take "
+                  "longer to create than to pay back, else mega; mega on GPUs) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
