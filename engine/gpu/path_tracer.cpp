@@ -43,9 +43,10 @@ PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
         return PathKernel::wavefront;
     // A process that renders once pays lavapipe's creation of the megakernel's pipeline
     // (2-6 s warm: it keeps nothing in a pipeline cache) against the wavefront's 0.03-0.3 s.
-    // Measured whole-process on the Cornell box 256² (docs/performance.md, "At equal error"):
-    // the wavefront is sooner at 1 M and 4.2 M samples (2.25 s vs 5.80 s, 6.97 vs 9.92), the
-    // megakernel at 16.8 M (22.0 vs 28.0): they cross near 8 M.
+    // Measured whole-process on the Cornell box 256² (docs/performance.md, "One-off
+    // renders"): at 1 M samples the wavefront takes 2.2-2.5 s, the megakernel 5.5-6.1 s; at
+    // 4.2 M both 9.0-9.3 s. Where the two kernels' rates differ more (the bench's scenes), the
+    // crossing comes later.
     if (one_render_samples > 0 && one_render_samples < kWavefrontOneRenderSamples)
         return PathKernel::wavefront;
     return PathKernel::mega;

@@ -47,7 +47,7 @@ class PathTracer {
 // megakernel creation would cost more than its faster paths gain; else the megakernel;
 // the megakernel on GPUs), or LANTERN_PATH_KERNEL (mega, wavefront) when set.
 constexpr int kWavefrontMaterialTypes = 4;
-constexpr uint64_t kWavefrontOneRenderSamples = 8'000'000;
+constexpr uint64_t kWavefrontOneRenderSamples = 4'000'000;
 PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
                                uint64_t one_render_samples = 0);
 

@@ -359,7 +359,7 @@ TEST_CASE("cli: --kernel wavefront writes the megakernel's image, and an unknown
     render_ok(common + " --kernel mega", dir / "mega.exr");
     render_ok(common + " --kernel wavefront --wavefront-paths 64", dir / "wavefront.exr");
     const RunResult automatic = render_ok(common, dir / "auto.exr");
-    // A one-off render of fewer than 8 M samples: `auto` takes the wavefront on a CPU device
+    // A one-off render of fewer than 4 M samples: `auto` takes the wavefront on a CPU device
     // (the megakernel's creation would cost more than it gains), and says so.
     const bool cpu_device = automatic.output.find("llvmpipe") != std::string::npos;
     CHECK_THAT(automatic.output, Catch::Contains(cpu_device ? "gpu (wavefront)" : "gpu (megakernel)"));

@@ -197,11 +197,10 @@ TEST_CASE("wavefront: auto takes the wavefront on a CPU device where it measured
     CHECK(kernel_for("scenes/cornell-box-glass.json") == PathKernel::mega); // two types
     CHECK(kernel_for("scenes/materials-showcase.json") == many_types);
     CHECK(kernel_for("scenes/sdf/smooth-blend.json") == many_types); // SDF objects
-    // A process's one render (the CLI): below 8 M samples the megakernel's creation costs
-    // more than it gains on a CPU device; the default Cornell box render (256², 64 spp) is
-    // 4.2 M.
+    // A process's one render (the CLI): below 4 M samples the megakernel's creation costs
+    // more than it gains on a CPU device (256², 16 spp: 1 M).
     const FlatScene box = flatten_scene(load_scene_file(test::source_path("scenes/cornell-box.json")));
-    CHECK(gpu::default_path_kernel(ctx, box, 256u * 256u * 64u) == many_types);
+    CHECK(gpu::default_path_kernel(ctx, box, 256u * 256u * 16u) == many_types);
     CHECK(gpu::default_path_kernel(ctx, box, gpu::kWavefrontOneRenderSamples) == PathKernel::mega);
     CHECK(gpu::default_path_kernel(ctx, box, 0) == PathKernel::mega);
     setenv("LANTERN_PATH_KERNEL", "wavefront", 1);

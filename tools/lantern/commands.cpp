@@ -402,7 +402,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "material type, over queues in device memory; the path integrator only) or "
                   "auto (the faster on the device as measured: on a CPU device such as "
                   "lavapipe, the wavefront for scenes with SDF objects or at least 4 material "
-                  "types and for renders of fewer than 8 M samples, whose megakernel would take "
+                  "types and for renders of fewer than 4 M samples, whose megakernel would take "
                   "longer to create than to pay back, else mega; mega on GPUs) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
