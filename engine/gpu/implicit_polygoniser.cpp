@@ -35,8 +35,8 @@ TriangleMesh ImplicitPolygoniser::run(const ImplicitSurface& surface, const Impl
     double device_ms = 0.0;
     vk::Buffer dummy(ctx_, 16, "unused");
     auto dispatch = [&](uint32_t mode, uint64_t count, uint32_t span, vk::Buffer& cells, vk::Buffer& next,
-                        vk::Buffer& counts, vk::Buffer& vertices) {
-        pipeline_->bind({&balls, &radii, &cells, &next, &counts, &vertices, &counter});
+                        vk::Buffer& counts, vk::Buffer& vertices, vk::Buffer& values) {
+        pipeline_->bind({&balls, &radii, &cells, &next, &counts, &vertices, &counter, &values});
         ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
             timer.record_begin(cmd);
             for (uint64_t begin = 0; begin < count; begin += per_dispatch) {
@@ -63,7 +63,8 @@ TriangleMesh ImplicitPolygoniser::run(const ImplicitSurface& surface, const Impl
         check_range(capacity * sizeof(glm::uvec4), "a level of its octree");
         vk::Buffer next(ctx_, capacity * sizeof(glm::uvec4), "the octree's next level");
         counter.fill_zero();
-        dispatch(IMPLICIT_MODE_REFINE, count, 1u << (plan.depth - level), cells, next, dummy, dummy);
+        dispatch(IMPLICIT_MODE_REFINE, count, 1u << (plan.depth - level), cells, next, dummy, dummy,
+                 dummy);
         count = counter.download_vector<uint32_t>(1)[0];
         cells = std::move(next);
     }
@@ -73,7 +74,12 @@ TriangleMesh ImplicitPolygoniser::run(const ImplicitSurface& surface, const Impl
     cells = vk::make_buffer(ctx_, leaves, "the octree's leaves");
     check_range(leaves.size() * 4, "its leaf counts");
     vk::Buffer counts(ctx_, leaves.size() * 4, "the leaves' triangle counts");
-    dispatch(IMPLICIT_MODE_COUNT, leaves.size(), 1, cells, dummy, counts, dummy);
+    // Each leaf's corner values, so that EMIT does not sum the balls at them again.
+    check_memory_budget(leaves.size() * 32, "the corner values of '" + surface.name + "' (" +
+                                                std::to_string(leaves.size()) + " leaves)", source);
+    check_range(leaves.size() * 32, "its leaves' corner values");
+    vk::Buffer values(ctx_, leaves.size() * 32, "the leaves' corner values");
+    dispatch(IMPLICIT_MODE_COUNT, leaves.size(), 1, cells, dummy, counts, dummy, values);
     std::vector<uint32_t> first = counts.download_vector<uint32_t>(leaves.size());
     uint64_t triangles = 0;
     for (uint32_t& n : first) {
@@ -88,7 +94,7 @@ TriangleMesh ImplicitPolygoniser::run(const ImplicitSurface& surface, const Impl
     counts.upload_vector(first);
     vk::Buffer vertices(ctx_, std::max<uint64_t>(triangles, 1) * 3 * sizeof(shader::GpuTessVertex),
                         "the implicit surface's vertices");
-    dispatch(IMPLICIT_MODE_EMIT, leaves.size(), 1, cells, dummy, counts, vertices);
+    dispatch(IMPLICIT_MODE_EMIT, leaves.size(), 1, cells, dummy, counts, vertices, values);
     if (kernel_ms) *kernel_ms = device_ms;
     return implicit_mesh(surface, vertices.download_vector<shader::GpuTessVertex>(triangles * 3));
 }

@@ -2,10 +2,11 @@
 // shared/geometry/implicit.h), as three kinds of dispatch (ImplicitParams::mode): REFINE,
 // one invocation per cell of a level, keeps each of its eight children whose field bound
 // straddles the threshold (appended to next[] by an atomic counter; the host sorts the
-// finest level); COUNT, one per leaf, counts the triangles its six tetrahedra make; EMIT,
-// one per leaf, writes them at the offsets the host summed.
+// finest level); COUNT, one per leaf, counts the triangles its six tetrahedra make and keeps its
+// eight corner values; EMIT, one per leaf, writes them at the offsets the host summed, from
+// those values.
 // Inputs: balls[], radii[], cells[]. Outputs: next[] and next_count (REFINE), counts[]
-// (COUNT), vertices[] (EMIT). Parameters: ImplicitParams.
+// (COUNT), values[] (COUNT; EMIT reads them), vertices[] (EMIT). Parameters: ImplicitParams.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
@@ -20,6 +21,7 @@ layout(std430, binding = IMPLICIT_BINDING_NEXT) writeonly buffer NextBuffer { uv
 layout(std430, binding = IMPLICIT_BINDING_COUNTS) buffer CountBuffer { uint counts[]; };
 layout(std430, binding = IMPLICIT_BINDING_VERTICES) writeonly buffer VertexBuffer { GpuTessVertex vertices[]; };
 layout(std430, binding = IMPLICIT_BINDING_NEXT_COUNT) buffer NextCountBuffer { uint next_count[]; };
+layout(std430, binding = IMPLICIT_BINDING_VALUES) buffer ValueBuffer { float corner_values[]; };
 layout(push_constant) uniform PushConstants { ImplicitParams params; };
 
 vec4 implicit_ball(uint i) { return balls[i]; }
@@ -47,12 +49,16 @@ void main() {
     }
     ivec3 cell = ivec3(cells[item].xyz);
     float values[8];
-    for (uint k = 0u; k < 8u; ++k) values[k] = implicit_field(s, implicit_grid_point(s, implicit_corner(cell, k)));
-    uint n = implicit_cell_triangle_count(values, s.threshold);
     if (params.mode == IMPLICIT_MODE_COUNT) {
-        counts[item] = n;
+        for (uint k = 0u; k < 8u; ++k) {
+            values[k] = implicit_field(s, implicit_grid_point(s, implicit_corner(cell, k)));
+            corner_values[8u * item + k] = values[k];
+        }
+        counts[item] = implicit_cell_triangle_count(values, s.threshold);
         return;
     }
+    for (uint k = 0u; k < 8u; ++k) values[k] = corner_values[8u * item + k];
+    uint n = implicit_cell_triangle_count(values, s.threshold);
     uint first = counts[item];
     for (uint t = 0u; t < n; ++t) {
         vec3 p0;

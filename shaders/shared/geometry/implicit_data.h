@@ -14,7 +14,8 @@
 #define IMPLICIT_BINDING_COUNTS 4   // uint per leaf: its triangles (COUNT), then their first (EMIT)
 #define IMPLICIT_BINDING_VERTICES 5 // GpuTessVertex, three per triangle
 #define IMPLICIT_BINDING_NEXT_COUNT 6
-#define IMPLICIT_BINDING_COUNT 7
+#define IMPLICIT_BINDING_VALUES 7   // float per leaf corner, eight a leaf: written by COUNT, read by EMIT
+#define IMPLICIT_BINDING_COUNT 8
 #define IMPLICIT_MODE_REFINE 0u
 #define IMPLICIT_MODE_COUNT 1u
 #define IMPLICIT_MODE_EMIT 2u
