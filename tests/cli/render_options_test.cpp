@@ -277,7 +277,7 @@ TEST_CASE("cli: --samples-per-pass sets the passes, and passes do not change the
     RunResult one = render_ok(common + " --samples-per-pass 5", dir / "one.exr");
     RunResult three = render_ok(common + " --samples-per-pass 2", dir / "three.exr");
     INFO(one.output << three.output);
-    CHECK_THAT(one.output, Catch::Contains("5 spp, gpu on"));
+    CHECK_THAT(one.output, Catch::Contains("5 spp, gpu ("));
     CHECK_THAT(one.output, Catch::Contains("(1 passes of up to 5 spp)"));
     CHECK_THAT(three.output, Catch::Contains("(3 passes of up to 2 spp)")); // 2 + 2 + 1
     CHECK_THAT(three.output, Catch::Contains("lantern: pass 3: 5/5 spp"));
