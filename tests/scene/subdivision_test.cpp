@@ -335,15 +335,29 @@ TEST_CASE("subdivision: texture coordinates refine with the surface", "[subdivis
     for (uint32_t y = 0; y < 4; ++y)
         for (uint32_t x = 0; x < 4; ++x)
             faces.push_back({y * 5 + x, y * 5 + x + 1, (y + 1) * 5 + x + 1, (y + 1) * 5 + x});
+    // Vertex colours and the second uv set ride in the same channel: other affine maps.
+    auto colour = [](glm::vec3 q) { return glm::vec4(0.2f + 0.1f * q.x, 0.5f, 0.9f - 0.1f * q.y, 1.0f); };
+    auto map1 = [](glm::vec3 q) { return glm::vec2(0.5f * q.y, 1.0f - 0.25f * q.x); };
     TriangleMesh grid = polygons(p, faces);
     grid.uvs = uv;
+    for (glm::vec3 q : p) {
+        grid.colors.push_back(colour(q));
+        grid.uvs1.push_back(map1(q));
+    }
     const TriangleMesh out = subdivide_surface(grid, settings(3, true), "t");
     REQUIRE(out.uvs.size() == out.positions.size());
+    REQUIRE(out.uvs1.size() == out.positions.size());
+    REQUIRE(out.colors.size() == out.positions.size());
     CHECK(out.positions.size() == 33u * 33u); // no seam: a vertex each
-    float worst = 0.0f;
-    for (size_t v = 0; v < out.positions.size(); ++v)
+    float worst = 0.0f, worst1 = 0.0f, worst_colour = 0.0f;
+    for (size_t v = 0; v < out.positions.size(); ++v) {
         worst = std::max(worst, glm::length(out.uvs[v] - map(out.positions[v])));
+        worst1 = std::max(worst1, glm::length(out.uvs1[v] - map1(out.positions[v])));
+        worst_colour = std::max(worst_colour, glm::length(out.colors[v] - colour(out.positions[v])));
+    }
     CHECK(worst < 2e-6f);
+    CHECK(worst1 < 2e-6f);
+    CHECK(worst_colour < 2e-6f);
 
     // A cube whose six faces each have a chart of their own, u in [k, k + 1] for face k:
     // every vertex on a seam becomes one per side, and every triangle stays in one chart.

@@ -407,7 +407,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
-                  "many, each slot about 160 bytes of device memory [default: 65536 on a CPU "
+                  "many, each slot about 230 bytes of device memory, 48 more per punctual light "
+                  "[default: 65536 on a CPU "
                   "device, 1048576 on a GPU]")
         ->check(CLI::Range(64u, 1u << 24));
     std::string integrator_help = "Integrator [default: the scene's]:";
