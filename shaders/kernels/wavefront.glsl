@@ -29,13 +29,13 @@ uint shadow_base(uint slot) { return slot * (1u + WF_SHADOW_RAY_VEC4S * wf.shado
 
 #ifdef PATH_DEFERRED_SHADOWS
 // The shading kernel's side of the deferred shadow rays (shared/integrators/path_integrator.h):
-// the slot being shaded and the rays its vertex has recorded.
+// the slot being shaded, its vertex's throughput and the rays it has recorded (the kernel
+// writes the slot's header from them once it knows whether the path goes on).
 uint wf_shadow_slot;
+vec3 wf_shadow_throughput = vec3(0.0f);
 uint wf_shadow_count = 0u;
 
-void defer_shadows_begin(vec3 throughput) {
-    wf_shadows[shadow_base(wf_shadow_slot)] = vec4(throughput, 0.0f);
-}
+void defer_shadows_begin(vec3 throughput) { wf_shadow_throughput = throughput; }
 
 void defer_shadow(vec3 o, vec3 wi, float t_max, vec3 contribution) {
     if (wf_shadow_count >= wf.shadow_rays) return; // (the host sizes the records: never)

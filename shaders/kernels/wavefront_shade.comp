@@ -34,9 +34,8 @@ void main() {
         enqueue(WF_COUNT_ACTIVE + 1u - wf.queue, slot);
     }
     if (wf_shadow_count > 0u) {
-        uint header = shadow_base(slot);
-        vec4 h = wf_shadows[header];
-        wf_shadows[header] = vec4(h.xyz, uintBitsToFloat(wf_shadow_count | (more ? 0u : WF_SHADOW_ENDS)));
+        wf_shadows[shadow_base(slot)] = vec4(
+            wf_shadow_throughput, uintBitsToFloat(wf_shadow_count | (more ? 0u : WF_SHADOW_ENDS)));
         enqueue(WF_COUNT_SHADOW, slot);
     }
     if (more || wf_shadow_count > 0u)
