@@ -452,6 +452,12 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
 }
 
 // ---- Whitted ray tracing ----
+//
+// The ray tree of a sample, depth first: a stack of rays, each with the weight it carries to
+// the pixel. whitted_radiance pops a ray, traces it, and adds whitted_missed or whitted_hit,
+// which may push the reflected and refracted rays; the wavefront's Whitted stages
+// (kernels/wavefront_whitted_*.comp) keep the stack in device memory and run the same
+// functions in the same order.
 
 const uint WHITTED_STACK = 16u;
 
@@ -464,17 +470,105 @@ struct WhittedRay {
     vec3 sigma;       // attenuation coefficient of the medium it travels through
 };
 
+// The stack's entries that a sample can fill: rays of depth max_depth or more are never
+// pushed, and at most the deepest level holds two, so max_depth entries, at most
+// WHITTED_STACK (beyond which both forms drop the rays that do not fit).
+INLINE uint whitted_stack_entries() {
+    return min(WHITTED_STACK, max(frame.max_depth, 1u));
+}
+
+INLINE WhittedRay whitted_camera_ray(vec3 origin, vec3 dir) {
+    WhittedRay r;
+    r.origin = origin;
+    r.dir = dir;
+    r.weight = vec3(1.0f);
+    r.depth = 0u;
+    r.cone_width = 0.0f;
+    r.sigma = vec3(0.0f);
+    return r;
+}
+
+INLINE bool whitted_in_medium(WhittedRay r) {
+    return r.sigma.x > 0.0f || r.sigma.y > 0.0f || r.sigma.z > 0.0f;
+}
+
+// A ray that hit nothing: the environment's light, unless it travels inside a medium.
+INLINE void whitted_missed(INOUT(vec3) radiance, WhittedRay r) {
+    if (!whitted_in_medium(r)) radiance += r.weight * environment_radiance(r.dir);
+}
+
+const uint WHITTED_PUSH_REFRACTED = 1u;
+const uint WHITTED_PUSH_REFLECTED = 2u;
+
+// Ray r's hit at (t, prim, u, v): its emission and local shading (every light with hard
+// shadows, one sample of each area light, and the ambient term) added to the radiance. A
+// mirror or smooth glass returns the rays to push, WHITTED_PUSH_* in the order they are
+// pushed (refracted first, so the reflection is traced first). `first`: the camera ray's
+// hit, whose AOVs it sets.
+INLINE uint whitted_hit(INOUT(vec3) radiance, WhittedRay r, bool first, float t,
+                        GpuPrimitive prim, float u, float v, SampleKey key, INOUT(FirstHit) aov,
+                        OUT(WhittedRay) refracted, OUT(WhittedRay) reflected) {
+    if (whitted_in_medium(r)) r.weight *= exp(-r.sigma * t);
+    SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
+    float width = r.cone_width + pixel_spread_angle() * t;
+    ShadingPoint sp = shading_point_filtered(prim, s, r.dir, width);
+    vec3 wo = -r.dir;
+    if (first) {
+        aov.albedo = material_albedo(sp.material);
+        aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
+        aov.depth = t;
+    }
+    radiance += r.weight * emitted_radiance(sp.material, s.normal, wo);
+    uint type = material_type(sp.material);
+    if (material_is(type, MATERIAL_GOOCH)) {
+        radiance += r.weight * gooch_shade(sp.material, sp.normal, wo,
+                                           gooch_light_direction(sp.position, wo));
+        return 0u;
+    }
+    if (material_is(type, MATERIAL_MIRROR) || (material_is(type, MATERIAL_GLASS) && sp.material.params.x < SMOOTH_ROUGHNESS)) {
+        if (r.depth + 1u >= frame.max_depth) return 0u;
+        uint push = 0u;
+        vec3 n = sp.normal;
+        float c = dot(n, wo);
+        float fr = 1.0f;
+        vec3 tint = vec3(sp.material.base_color);
+        if (material_is(type, MATERIAL_GLASS)) {
+            float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
+            vec3 side = c > 0.0f ? n : -n;
+            fr = fresnel_dielectric(abs(c), eta);
+            vec3 wt;
+            if (fr < 1.0f && refract_direction(wo, side, eta, wt)) {
+                refracted.origin = spawn_origin(sp, wt);
+                refracted.dir = wt;
+                refracted.weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
+                refracted.depth = r.depth + 1u;
+                refracted.cone_width = width;
+                refracted.sigma =
+                    dot(wt, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
+                push = WHITTED_PUSH_REFRACTED;
+            }
+            tint = vec3(1.0f);
+        }
+        vec3 wr = reflect_direction(wo, c >= 0.0f ? n : -n);
+        reflected.origin = spawn_origin(sp, wr);
+        reflected.dir = wr;
+        reflected.weight = r.weight * tint * fr;
+        reflected.depth = r.depth + 1u;
+        reflected.cone_width = width;
+        reflected.sigma = r.sigma; // reflected: stays on its side
+        return push | WHITTED_PUSH_REFLECTED;
+    }
+    radiance += r.weight * direct_light(sp, wo, key, r.depth);
+    radiance += r.weight * material_albedo(sp.material) * frame.background.w *
+                ambient_visibility(sp, wo, key, r.depth);
+    return 0u;
+}
+
 INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) aov) {
     clear_aov(aov);
     WhittedRay stack[WHITTED_STACK];
     uint sp_count = 1u;
-    stack[0].origin = origin;
-    stack[0].dir = dir;
-    stack[0].weight = vec3(1.0f);
-    stack[0].depth = 0u;
-    stack[0].cone_width = 0.0f;
-    stack[0].sigma = vec3(0.0f);
-    float spread = pixel_spread_angle();
+    stack[0] = whitted_camera_ray(origin, dir);
     vec3 radiance = vec3(0.0f);
     bool first = true;
     while (sp_count > 0u) {
@@ -484,72 +578,23 @@ INLINE vec3 whitted_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit)
         GpuPrimitive prim;
         float u;
         float v;
-        bool hit = trace_counted(first, r.origin, r.dir, t, prim, u, v, aov);
-        bool in_medium = r.sigma.x > 0.0f || r.sigma.y > 0.0f || r.sigma.z > 0.0f;
-        if (!hit) {
-            if (!in_medium) radiance += r.weight * environment_radiance(r.dir);
+        if (!trace_counted(first, r.origin, r.dir, t, prim, u, v, aov)) {
+            whitted_missed(radiance, r);
             first = false;
             continue;
         }
-        if (in_medium) r.weight *= exp(-r.sigma * t);
-        SurfacePoint s = surface_point(prim, r.origin, r.dir, t, u, v);
-        float width = r.cone_width + spread * t;
-        ShadingPoint sp = shading_point_filtered(prim, s, r.dir, width);
-        vec3 wo = -r.dir;
-        if (first) {
-            aov.albedo = material_albedo(sp.material);
-            aov.normal = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal;
-            aov.depth = t;
-            first = false;
+        WhittedRay refracted;
+        WhittedRay reflected;
+        uint push = whitted_hit(radiance, r, first, t, prim, u, v, key, aov, refracted, reflected);
+        first = false;
+        if ((push & WHITTED_PUSH_REFRACTED) != 0u && sp_count < WHITTED_STACK) {
+            stack[sp_count] = refracted;
+            sp_count += 1u;
         }
-        radiance += r.weight * emitted_radiance(sp.material, s.normal, wo);
-        uint type = material_type(sp.material);
-        if (material_is(type, MATERIAL_GOOCH)) {
-            radiance += r.weight * gooch_shade(sp.material, sp.normal, wo,
-                                               gooch_light_direction(sp.position, wo));
-            continue;
+        if ((push & WHITTED_PUSH_REFLECTED) != 0u && sp_count < WHITTED_STACK) {
+            stack[sp_count] = reflected;
+            sp_count += 1u;
         }
-        bool more = r.depth + 1u < frame.max_depth;
-        if (material_is(type, MATERIAL_MIRROR) || (material_is(type, MATERIAL_GLASS) && sp.material.params.x < SMOOTH_ROUGHNESS)) {
-            if (!more) continue;
-            vec3 n = sp.normal;
-            float c = dot(n, wo);
-            float fr = 1.0f;
-            vec3 tint = vec3(sp.material.base_color);
-            if (material_is(type, MATERIAL_GLASS)) {
-                float eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
-                vec3 side = c > 0.0f ? n : -n;
-                fr = fresnel_dielectric(abs(c), eta);
-                vec3 wt;
-                if (fr < 1.0f && refract_direction(wo, side, eta, wt) && sp_count < WHITTED_STACK) {
-                    stack[sp_count].origin = spawn_origin(sp, wt);
-                    stack[sp_count].dir = wt;
-                    stack[sp_count].weight = r.weight * tint * ((1.0f - fr) / (eta * eta));
-                    stack[sp_count].depth = r.depth + 1u;
-                    stack[sp_count].cone_width = width;
-                    stack[sp_count].sigma =
-                        dot(wt, sp.geo_normal) < 0.0f ? vec3(sp.material.volume) : vec3(0.0f);
-                    sp_count += 1u;
-                }
-                tint = vec3(1.0f);
-            }
-            vec3 wr = reflect_direction(wo, c >= 0.0f ? n : -n);
-            if (sp_count < WHITTED_STACK) {
-                stack[sp_count].origin = spawn_origin(sp, wr);
-                stack[sp_count].dir = wr;
-                stack[sp_count].weight = r.weight * tint * fr;
-                stack[sp_count].depth = r.depth + 1u;
-                stack[sp_count].cone_width = width;
-                stack[sp_count].sigma = r.sigma; // reflected: stays on its side
-                sp_count += 1u;
-            }
-            continue;
-        }
-        // local shading: every light with hard shadows (one sample of each area light),
-        // and the ambient term
-        radiance += r.weight * direct_light(sp, wo, key, r.depth);
-        radiance += r.weight * material_albedo(sp.material) * frame.background.w *
-                    ambient_visibility(sp, wo, key, r.depth);
     }
     return radiance;
 }
