@@ -62,17 +62,31 @@ void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t fra
                     const std::function<void(VkCommandBuffer, const PixelRect&, uint32_t,
                                              uint32_t)>& record,
                     RenderStats& stats, const std::string& what_lowers_it) {
+    run_gpu_passes(ctx, options, frame_width, frame_height, accumulation,
+                   [&](const PixelRect& band, uint32_t begin, uint32_t count, const Submit& submit) {
+        submit([&](VkCommandBuffer cmd) { record(cmd, band, begin, count); });
+    }, stats, what_lowers_it);
+}
+
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, WindowAccumulation& accumulation,
+                    const std::function<void(const PixelRect&, uint32_t, uint32_t,
+                                             const Submit&)>& run,
+                    RenderStats& stats, const std::string& what_lowers_it) {
     stats.bands = uint32_t(accumulation.bands().size());
     run_timed_passes(ctx, options, frame_width, frame_height, accumulation.window(),
                      [&](uint32_t begin, uint32_t count, vk::GpuTimer& timer) {
-        for (size_t b = 0; b < accumulation.bands().size(); ++b) {
-            accumulation.begin_band(b);
+        const Submit submit = [&](const std::function<void(VkCommandBuffer)>& record) {
             ctx.submit_and_wait([&](VkCommandBuffer cmd) {
                 timer.record_begin(cmd);
-                record(cmd, accumulation.bands()[b], begin, count);
+                record(cmd);
                 timer.record_end(cmd);
             });
             stats.device_ms += timer.elapsed_ms();
+        };
+        for (size_t b = 0; b < accumulation.bands().size(); ++b) {
+            accumulation.begin_band(b);
+            run(accumulation.bands()[b], begin, count, submit);
             accumulation.end_band(b);
         }
     }, stats, what_lowers_it);

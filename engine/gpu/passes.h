@@ -59,5 +59,17 @@ void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t fra
                     RenderStats& stats,
                     const std::string& what_lowers_it = "--samples-per-pass lowers the work per "
                                                         "dispatch");
+// Submits what a function records into one command buffer, timed, and waits for it.
+using Submit = std::function<void(const std::function<void(VkCommandBuffer)>&)>;
+// The same where a band's pass may take several submissions (a stage loop whose length the
+// device decides: the wavefront's Whitted ray trees): `run(band, sample_begin,
+// sample_count, submit)` calls `submit` for each.
+void run_gpu_passes(vk::Context& ctx, const RenderOptions& options, uint32_t frame_width,
+                    uint32_t frame_height, WindowAccumulation& accumulation,
+                    const std::function<void(const PixelRect&, uint32_t, uint32_t,
+                                             const Submit&)>& run,
+                    RenderStats& stats,
+                    const std::string& what_lowers_it = "--samples-per-pass lowers the work per "
+                                                        "dispatch");
 
 } // namespace lantern::gpu

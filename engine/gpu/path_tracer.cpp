@@ -58,16 +58,10 @@ bool PathTracer::use_wavefront(const RenderOptions& options) {
         const PixelRect window = resolve_crop(options, frame_.width, frame_.height);
         kernel = default_path_kernel(scene_.ctx(), scene_.flat(),
                                      options.one_render ? window.pixel_count() * options.spp : 0);
-        // Only the path integrator has a wavefront form: `auto` means the megakernel for
-        // the others.
-        if (mode_ != shader::INTEGRATOR_PATH) kernel = PathKernel::mega;
     }
     const bool wavefront = kernel == PathKernel::wavefront;
-    if (wavefront && mode_ != shader::INTEGRATOR_PATH)
-        throw InputError("--kernel wavefront renders the path integrator only; the " +
-                         std::string(mode_ == shader::INTEGRATOR_WHITTED ? "whitted" : "sdf-steps") +
-                         " integrator runs in the megakernel (--kernel mega)");
-    if (wavefront && !wavefront_) wavefront_ = std::make_unique<Wavefront>(scene_, frame_buffer_);
+    if (wavefront && !wavefront_)
+        wavefront_ = std::make_unique<Wavefront>(scene_, frame_buffer_, mode_);
     if (!wavefront && !pipeline_)
         pipeline_ = make_scene_kernel(scene_.ctx(), scene_.flat(),
                                       {"kernels/pathtrace.comp", lantern_spv_pathtrace,
@@ -103,8 +97,8 @@ Image PathTracer::render(const RenderOptions& options, RenderStats* stats,
         wavefront_->prepare(band_pixels * std::min(spp_pass, std::max(options.spp, 1u)),
                             options.wavefront_paths, accumulation.image(0), accumulation.image(1));
         run_gpu_passes(ctx, options, w, h, accumulation,
-                       [&](VkCommandBuffer cmd, const PixelRect& band, uint32_t begin,
-                           uint32_t count) { wavefront_->record(cmd, band, begin, count); },
+                       [&](const PixelRect& band, uint32_t begin, uint32_t count,
+                           const Submit& submit) { wavefront_->run(band, begin, count, submit); },
                        local);
     } else {
         auto bindings = scene_.buffers().bindings();

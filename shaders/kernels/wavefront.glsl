@@ -21,11 +21,11 @@ layout(std430, binding = BINDING_WF_STATE) buffer WfStateBuffer { vec4 wf_state[
 layout(std430, binding = BINDING_WF_HITS) buffer WfHitBuffer { vec4 wf_hits[]; };
 layout(std430, binding = BINDING_WF_QUEUES) buffer WfQueueBuffer { uint wf_queue[]; };
 layout(std430, binding = BINDING_WF_COUNTS) buffer WfCountBuffer { uint wf_counts[]; };
-layout(std430, binding = BINDING_WF_SHADOWS) buffer WfShadowBuffer { vec4 wf_shadows[]; };
+layout(std430, binding = BINDING_WF_RECORDS) buffer WfRecordBuffer { vec4 wf_records[]; };
 layout(push_constant) uniform PushConstants { WavefrontParams wf; };
 
 // The first vec4 of a slot's shadow records.
-uint shadow_base(uint slot) { return slot * (1u + WF_SHADOW_RAY_VEC4S * wf.shadow_rays); }
+uint shadow_base(uint slot) { return slot * (1u + WF_SHADOW_RAY_VEC4S * wf.slot_records); }
 
 #ifdef PATH_DEFERRED_SHADOWS
 // The shading kernel's side of the deferred shadow rays (shared/integrators/path_integrator.h):
@@ -38,11 +38,11 @@ uint wf_shadow_count = 0u;
 void defer_shadows_begin(vec3 throughput) { wf_shadow_throughput = throughput; }
 
 void defer_shadow(vec3 o, vec3 wi, float t_max, vec3 contribution) {
-    if (wf_shadow_count >= wf.shadow_rays) return; // (the host sizes the records: never)
+    if (wf_shadow_count >= wf.slot_records) return; // (the host sizes the records: never)
     uint b = shadow_base(wf_shadow_slot) + 1u + WF_SHADOW_RAY_VEC4S * wf_shadow_count;
-    wf_shadows[b] = vec4(o, t_max);
-    wf_shadows[b + 1u] = vec4(wi, 0.0f);
-    wf_shadows[b + 2u] = vec4(contribution, 0.0f);
+    wf_records[b] = vec4(o, t_max);
+    wf_records[b + 1u] = vec4(wi, 0.0f);
+    wf_records[b + 2u] = vec4(contribution, 0.0f);
     wf_shadow_count += 1u;
 }
 #endif
@@ -107,13 +107,16 @@ void add_exact(uint word, float x) {
     atomicAdd(accum_words[word + 1u], e.y);
 }
 
-// An ended path's sample: its radiance (black when not finite) and one more sample.
-void finish_path(WavefrontPath p) {
-    vec3 c = finite_or_black(p.st.radiance);
-    uint base = 2u * PATH_SUM_BEAUTY * p.pixel;
+// An ended sample of the pixel with accumulation index `pixel`: its radiance (black when
+// not finite) and one more sample.
+void add_sample(uint pixel, vec3 radiance) {
+    vec3 c = finite_or_black(radiance);
+    uint base = 2u * PATH_SUM_BEAUTY * pixel;
     for (uint k = 0u; k < 3u; ++k) add_exact(base + 2u * k, c[k]);
     atomicAdd(accum_words[base + 2u * PATH_SUM_COUNT], int64_t(1));
 }
+
+void finish_path(WavefrontPath p) { add_sample(p.pixel, p.st.radiance); }
 
 // The camera ray's AOVs (bounce 0), as the megakernel adds them.
 void add_aovs(uint pixel, FirstHit aov) {
@@ -130,5 +133,78 @@ void add_aovs(uint pixel, FirstHit aov) {
 void enqueue(uint queue, uint slot) {
     uint i = atomicAdd(wf_counts[queue], 1u);
     wf_queue[queue * wf.capacity + i] = slot;
+}
+
+// ---- the Whitted integrator's stages (kernels/wavefront_whitted_*.comp) ----
+
+// A slot's sample: its radiance so far, its ray stack's length, its key and pixel.
+struct WhittedSample {
+    vec3 radiance;
+    uint count;
+    SampleKey key;
+    uint pixel;
+};
+
+// Whether the kernels run the Whitted integrator's stages (the generation's choice).
+bool wavefront_whitted() {
+    return SCENE_RUNS_INTEGRATOR(INTEGRATOR_WHITTED) && frame.integrator == INTEGRATOR_WHITTED;
+}
+
+void store_whitted(uint slot, WhittedSample w) {
+    wf_state[WF_STATE_VEC4S * slot + 0u] = vec4(w.radiance, uintBitsToFloat(w.count));
+    wf_state[WF_STATE_VEC4S * slot + 3u] =
+        uintBitsToFloat(uvec4(w.key.pixel, w.key.sample_index, 0u, w.pixel));
+}
+
+WhittedSample load_whitted(uint slot) {
+    WhittedSample w;
+    vec4 a = wf_state[WF_STATE_VEC4S * slot + 0u];
+    uvec4 d = floatBitsToUint(wf_state[WF_STATE_VEC4S * slot + 3u]);
+    w.radiance = a.xyz;
+    w.count = floatBitsToUint(a.w);
+    w.key.pixel = d.x;
+    w.key.sample_index = d.y;
+    w.key.seed = frame.seed;
+    w.key.pad = 0u;
+    w.pixel = d.w;
+    return w;
+}
+
+// Entry k of the slot's ray stack.
+uint whitted_ray_base(uint slot, uint k) {
+    return WF_WHITTED_RAY_VEC4S * (slot * wf.slot_records + k);
+}
+
+void store_whitted_ray(uint slot, uint k, WhittedRay r) {
+    uint b = whitted_ray_base(slot, k);
+    wf_records[b] = vec4(r.origin, uintBitsToFloat(r.depth));
+    wf_records[b + 1u] = vec4(r.dir, r.cone_width);
+    wf_records[b + 2u] = vec4(r.weight, 0.0f);
+    wf_records[b + 3u] = vec4(r.sigma, 0.0f);
+}
+
+WhittedRay load_whitted_ray(uint slot, uint k) {
+    uint b = whitted_ray_base(slot, k);
+    vec4 a = wf_records[b];
+    vec4 d = wf_records[b + 1u];
+    WhittedRay r;
+    r.origin = a.xyz;
+    r.depth = floatBitsToUint(a.w);
+    r.dir = d.xyz;
+    r.cone_width = d.w;
+    r.weight = wf_records[b + 2u].xyz;
+    r.sigma = wf_records[b + 3u].xyz;
+    return r;
+}
+
+// After a step: a sample with rays left goes into the next step's queue, else into its
+// pixel's sums.
+void whitted_step_done(uint slot, WhittedSample w) {
+    if (w.count > 0u) {
+        store_whitted(slot, w);
+        enqueue(WF_COUNT_ACTIVE + 1u - wf.queue, slot);
+    } else {
+        add_sample(w.pixel, w.radiance);
+    }
 }
 #endif

@@ -18,13 +18,14 @@ void main() {
         wf_counts[WF_ARGS + 1u] = 1u;
         wf_counts[WF_ARGS + 2u] = 1u;
         for (uint b = 0u; b < WAVEFRONT_BINS; ++b) wf_counts[WF_COUNT_BIN + b] = 0u;
+        // (The Whitted extension puts the samples whose ray missed there.)
+        wf_counts[WF_COUNT_ACTIVE + 1u - wf.queue] = 0u;
     } else if (wf.mode == WF_MODE_BEFORE_SHADE) {
         for (uint b = 0u; b < WAVEFRONT_BINS; ++b) {
             wf_counts[WF_ARGS_BIN + 3u * b] = groups(wf_counts[WF_COUNT_BIN + b]);
             wf_counts[WF_ARGS_BIN + 3u * b + 1u] = 1u;
             wf_counts[WF_ARGS_BIN + 3u * b + 2u] = 1u;
         }
-        wf_counts[WF_COUNT_ACTIVE + 1u - wf.queue] = 0u;
         wf_counts[WF_COUNT_SHADOW] = 0u;
     } else {
         wf_counts[WF_ARGS_SHADOW] = groups(wf_counts[WF_COUNT_SHADOW]);

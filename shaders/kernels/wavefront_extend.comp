@@ -1,6 +1,7 @@
 // wavefront_extend: the closest hit of every active path's ray (active queue wf.queue).
 // A path whose ray missed takes the environment's light and ends; the others go into the
-// bin of their hit's material type, with the hit in their slot.
+// bin of their hit's material type, with the hit in their slot. The sdf-steps view ends
+// every path here with its camera ray's steps.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -28,6 +29,16 @@ void main() {
     bool hit = trace_hit(origin, dir, FLOAT_MAX, t, prim_index, instance, u, v);
 #ifdef SDF_CONTEXT
     if (wf.bounce == 0u) aov.steps = float(sdf_steps_read());
+#endif
+#ifdef SDF_CONTEXT
+    if (SCENE_RUNS_INTEGRATOR(INTEGRATOR_SDF_STEPS) && frame.integrator == INTEGRATOR_SDF_STEPS) {
+        // (steps_view of shared/integrators/path_integrator.h)
+        WavefrontPath path = load_path(slot);
+        if (hit) aov.depth = t;
+        add_sample(path.pixel, steps_color(aov.steps));
+        add_aovs(path.pixel, aov);
+        return;
+    }
 #endif
     if (!hit) {
         WavefrontPath path = load_path(slot);

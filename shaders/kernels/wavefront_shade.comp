@@ -34,7 +34,7 @@ void main() {
         enqueue(WF_COUNT_ACTIVE + 1u - wf.queue, slot);
     }
     if (wf_shadow_count > 0u) {
-        wf_shadows[shadow_base(slot)] = vec4(
+        wf_records[shadow_base(slot)] = vec4(
             wf_shadow_throughput, uintBitsToFloat(wf_shadow_count | (more ? 0u : WF_SHADOW_ENDS)));
         enqueue(WF_COUNT_SHADOW, slot);
     }

@@ -15,15 +15,15 @@ void main() {
     if (i >= wf_counts[WF_COUNT_SHADOW]) return;
     uint slot = wf_queue[WF_COUNT_SHADOW * wf.capacity + i];
     uint base = shadow_base(slot);
-    vec4 header = wf_shadows[base];
+    vec4 header = wf_records[base];
     uint info = floatBitsToUint(header.w);
     uint rays = info & ~WF_SHADOW_ENDS;
     vec3 result = vec3(0.0f);
     for (uint k = 0u; k < rays; ++k) {
         uint b = base + 1u + WF_SHADOW_RAY_VEC4S * k;
-        vec4 o = wf_shadows[b];
-        vec3 wi = wf_shadows[b + 1u].xyz;
-        if (!trace_occluded(o.xyz, wi, o.w)) result += wf_shadows[b + 2u].xyz;
+        vec4 o = wf_records[b];
+        vec3 wi = wf_records[b + 1u].xyz;
+        if (!trace_occluded(o.xyz, wi, o.w)) result += wf_records[b + 2u].xyz;
     }
     WavefrontPath path = load_path(slot);
     path.st.radiance += header.xyz * result;

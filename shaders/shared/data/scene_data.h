@@ -191,6 +191,9 @@ STATIC_ASSERT_SIZE(GpuPointLight, 48);
 const uint INTEGRATOR_PATH = 0u;
 const uint INTEGRATOR_WHITTED = 1u;
 const uint INTEGRATOR_SDF_STEPS = 2u; // the notes' step-count view of the camera rays
+// The Whitted integrator's ray stack holds at most this many rays (beyond, a ray that does
+// not fit is dropped): shared/integrators/path_integrator.h.
+const uint WHITTED_STACK = 16u;
 
 // 160 bytes: what a kernel needs to know about the frame.
 struct FrameParams {

@@ -13,6 +13,13 @@
 // to the path's radiance, and ends the paths that the shading ended. Ended paths add their
 // sample to the pixel's exact sums with 64-bit atomics, so neither the order of the paths
 // nor the batches change a bit.
+//
+// The Whitted integrator runs the same way with a slot per sample and its ray tree depth
+// first (kernels/wavefront_whitted_*.comp): each step the extension traces the top ray of
+// every active sample's stack, a miss pops it, and one shading kernel per bin pops the hit
+// ray, shades it (its shadow rays traced there: they may be soft) and pushes its reflected
+// and refracted rays; samples whose stack is not empty go on to the next step. The host
+// runs steps until no sample is active. The sdf-steps view is the first extension alone.
 #ifndef LANTERN_SHARED_WAVEFRONT_H
 #define LANTERN_SHARED_WAVEFRONT_H
 #include "shared/data/accum_window.h"
@@ -43,17 +50,23 @@ const uint WF_STATE_VEC4S = 4u; // (radiance, prev_pdf), (throughput, cone_width
                                 // (sigma, cone_spread), (key.pixel, key.sample_index,
                                 // prev_delta, accumulation index) as bits
 const uint WF_HIT_VEC4S = 2u;   // (t, u, v, camera-ray steps), (primitive, instance) bits
-// Shadow records: per slot a header (throughput at the vertex, then the ray count with
-// WF_SHADOW_ENDS set where the path ends there, as bits) and wf.shadow_rays rays of
-// WF_SHADOW_RAY_VEC4S each: (origin, t_max), (direction, 0), (contribution, 0). A vertex
-// makes at most one ray per punctual light and one for an emitter or the environment.
+// A slot's records (wf.slot_records of them). The path tracer's are shadow records: a
+// header (throughput at the vertex, then the ray count with WF_SHADOW_ENDS set where the
+// path ends there, as bits) and the rays, WF_SHADOW_RAY_VEC4S each: (origin, t_max),
+// (direction, 0), (contribution, 0). A vertex makes at most one ray per punctual light and
+// one for an emitter or the environment.
 const uint WF_SHADOW_RAY_VEC4S = 3u;
 const uint WF_SHADOW_ENDS = 0x80000000u;
+// The Whitted integrator's are its sample's ray stack (shared/integrators/path_integrator.h
+// WhittedRay), WF_WHITTED_RAY_VEC4S each: (origin, depth as bits), (direction, cone width),
+// (weight, 0), (sigma, 0). Its slot state is (radiance, the stack's length as bits) in the
+// first vec4 and the path's last one; its rays buffer is unused.
+const uint WF_WHITTED_RAY_VEC4S = 4u;
 
 // Args kernel modes.
-const uint WF_MODE_BEFORE_EXTEND = 0u; // extension's dispatch from the active count; bins emptied
-const uint WF_MODE_BEFORE_SHADE = 1u;  // each bin's dispatch; the next active queue and the
-                                       // shadow queue emptied
+const uint WF_MODE_BEFORE_EXTEND = 0u; // extension's dispatch from the active count; bins and
+                                       // the next active queue emptied
+const uint WF_MODE_BEFORE_SHADE = 1u;  // each bin's dispatch; the shadow queue emptied
 const uint WF_MODE_BEFORE_SHADOW = 2u; // the shadow kernel's dispatch
 
 // 48 bytes of push constants, shared by the wavefront kernels.
@@ -65,7 +78,7 @@ struct WavefrontParams {
     uint queue;        // the active queue the extension reads (0 or 1)
     uint sample_begin; // the pass's first sample
     uint mode;         // args kernel: WF_MODE_*; shading kernel: its bin
-    uint shadow_rays;  // shadow records per slot
+    uint slot_records; // records per slot: shadow rays (path), stack entries (Whitted)
     AccumWindow accum; // the band: its pixels are the pass's P
 };
 STATIC_ASSERT_SIZE(WavefrontParams, 48);

@@ -459,8 +459,6 @@ INLINE vec3 path_radiance(vec3 origin, vec3 dir, SampleKey key, OUT(FirstHit) ao
 // (kernels/wavefront_whitted_*.comp) keep the stack in device memory and run the same
 // functions in the same order.
 
-const uint WHITTED_STACK = 16u;
-
 struct WhittedRay {
     vec3 origin;
     vec3 dir;
