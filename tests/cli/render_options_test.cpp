@@ -353,7 +353,7 @@ TEST_CASE("cli: --validate turns the Khronos validation layer on") {
     if (shown.output.find("not installed") == std::string::npos) CHECK(shown.exit_code == 0);
 }
 
-TEST_CASE("cli: --kernel wavefront writes the megakernel's image, and an unknown kernel, or the wavefront with Whitted, is exit 2 with nothing written") {
+TEST_CASE("cli: --kernel wavefront writes the megakernel's image, with the path and the Whitted integrators, and an unknown kernel is exit 2 with nothing written") {
     fs::path dir = test::temp_dir("cli-kernel");
     const std::string common = "--res 12x10 --spp 2 --no-png";
     render_ok(common + " --kernel mega", dir / "mega.exr");
@@ -369,10 +369,11 @@ TEST_CASE("cli: --kernel wavefront writes the megakernel's image, and an unknown
     RunResult unknown = run_lantern("render " + common + " --kernel fast -o " + quoted(dir / "fast.exr"));
     CHECK(unknown.exit_code == 2);
     CHECK_FALSE(fs::exists(dir / "fast.exr"));
-    RunResult whitted = run_lantern("render " + common + " --integrator whitted --kernel wavefront -o " +
-                                    quoted(dir / "whitted.exr"));
-    INFO(whitted.output);
-    CHECK(whitted.exit_code == 2);
-    CHECK_THAT(whitted.output, Catch::Contains("--kernel wavefront renders the path integrator only"));
-    CHECK_FALSE(fs::exists(dir / "whitted.exr"));
+    // The Whitted integrator has its stages too.
+    render_ok(common + " --integrator whitted --kernel mega", dir / "whitted-mega.exr");
+    const RunResult whitted =
+        render_ok(common + " --integrator whitted --kernel wavefront", dir / "whitted.exr");
+    CHECK_THAT(whitted.output, Catch::Contains("gpu (wavefront)"));
+    CHECK(read_exr((dir / "whitted.exr").string()).rgb.rgb ==
+          read_exr((dir / "whitted-mega.exr").string()).rgb.rgb);
 }

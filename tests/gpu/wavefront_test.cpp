@@ -4,7 +4,9 @@
 // the same random-number dimensions, and both add samples as exact integer sums, so the
 // wavefront must give the megakernel's sums bit for bit on every scene, whatever order its
 // paths end in: that is what these tests ask (and the megakernel's agreement with Embree is
-// asked by the other tests of this directory). One test asks Embree directly.
+// asked by the other tests of this directory). One test asks Embree directly. The same holds
+// for the Whitted integrator's stages (whitted_missed, whitted_hit over a ray stack) and the
+// sdf-steps view.
 #include "gpu_support.h"
 #include "render_support.h"
 #include "support.h"
@@ -24,13 +26,15 @@ struct KernelPair {
     RenderOutput mega, wavefront;
 };
 
-// `scene` (path integrator) rendered by both kernels from one prepared scene.
-KernelPair render_both(Scene scene, uint32_t spp, RenderOptions options = {}) {
-    scene.integrator = "path";
+// `scene` rendered by both kernels from one prepared scene, with the path integrator (or
+// `integrator_name`).
+KernelPair render_both(Scene scene, uint32_t spp, RenderOptions options = {},
+                       const std::string& integrator_name = "path") {
+    scene.integrator = integrator_name;
     vk::Context& ctx = test::gpu_context();
     if (has_surfaces_to_tessellate(scene)) tessellate_scene(scene, Backend::gpu, &ctx);
     PreparedScene prepared(scene, Backend::gpu, &ctx);
-    auto integrator = make_integrator("path", prepared);
+    auto integrator = make_integrator(integrator_name, prepared);
     options.spp = spp;
     KernelPair out;
     options.path_kernel = PathKernel::mega;
@@ -173,17 +177,97 @@ TEST_CASE("wavefront: two runs give the same bits", "[gpu][wavefront]") {
     CHECK(a.wavefront.film->sums == b.wavefront.film->sums);
 }
 
-TEST_CASE("wavefront: only the path integrator has a wavefront form", "[gpu][wavefront]") {
-    Scene scene = load_scene_file(test::source_path("scenes/sdf/smooth-blend.json"));
-    scene.film.width = scene.film.height = 8;
-    REQUIRE(scene.integrator == "whitted");
-    RenderOptions options;
-    options.spp = 1;
-    options.path_kernel = PathKernel::wavefront;
-    CHECK_THROWS_WITH(render_scene(scene, Backend::gpu, &test::gpu_context(), options),
-                      Catch::Contains("--kernel wavefront renders the path integrator only"));
-    options.path_kernel = PathKernel::automatic;
-    CHECK_NOTHROW(render_scene(scene, Backend::gpu, &test::gpu_context(), options));
+TEST_CASE("wavefront: the Whitted integrator's stages give the megakernel's sums bit for bit", "[gpu][wavefront]") {
+    // Every Whitted scene file, and the path scenes with Whitted's ray trees through glass
+    // (refraction before reflection on the stack), mirrors, Gooch shading and textures (ray
+    // cones). Tried: pushing the reflection first, and a stack one entry shorter than
+    // max_depth (whitted_stack_entries), each change the sums.
+    const char* files[] = {"scenes/sdf/csg.json",          "scenes/sdf/cube-grid.json",
+                           "scenes/sdf/smooth-blend.json", "scenes/sdf/soft-shadows.json",
+                           "scenes/sdf/twisted-box.json",  "scenes/cornell-box-glass.json",
+                           "scenes/materials-showcase.json", "scenes/caustic.json",
+                           "tests/reference/gltf/textured.gltf"};
+    for (const char* file : files) {
+        INFO(file);
+        Scene scene = load_scene_file(test::source_path(file));
+        scene.film.width = 20;
+        scene.film.height = 16;
+        const KernelPair k = render_both(scene, 2, {}, "whitted");
+        check_identical(k);
+        double sum = 0.0;
+        for (float c : k.wavefront.beauty.rgb) sum += c;
+        CHECK(sum > 0.0);
+    }
+}
+
+TEST_CASE("wavefront: Whitted trees deeper and shallower than the stack, and through a medium", "[gpu][wavefront]") {
+    // The glass Cornell box with its sphere's glass attenuating (sigma on the refracted
+    // rays), at depths whose trees need the whole stack (max_depth entries) and beyond it
+    // (the 16 entries of WHITTED_STACK, where both kernels drop the rays that do not fit).
+    Scene scene = load_scene_file(test::source_path("scenes/cornell-box-glass.json"));
+    scene.film.width = 20;
+    scene.film.height = 16;
+    for (Material& m : scene.materials)
+        if (m.type == MaterialType::glass) {
+            m.attenuation_color = glm::vec3(0.6f, 0.8f, 0.9f);
+            m.attenuation_distance = 100.0f;
+        }
+    for (uint32_t depth : {1u, 3u, 6u, 24u}) {
+        INFO("max_depth " << depth);
+        scene.max_depth = depth;
+        check_identical(render_both(scene, 2, {}, "whitted"));
+    }
+    // Between two glass spheres a reflection meets the glass again and again, each time
+    // leaving its refracted ray on the stack, until one escapes to the floor or the sky: the
+    // trees fill all max_depth entries (tried: a stack of max_depth - 1 entries changes the
+    // sums; with one sphere, where the first reflection leaves the glass, it does not).
+    Scene pair = load_scene_json(R"({
+      "camera": {"position": [0, 0.3, -6], "look_at": [0, 0, 0], "fov": 30},
+      "film": {"width": 24, "height": 16},
+      "integrator": {"type": "whitted", "max_depth": 4},
+      "background": [0.9, 0.8, 0.7],
+      "materials": {"glass": {"type": "glass", "ior": 1.5},
+                    "floor": {"type": "diffuse", "albedo": [0.7, 0.3, 0.2]}},
+      "shapes": [{"type": "sphere", "material": "glass", "center": [-1.02, 0, 0], "radius": 1},
+                 {"type": "sphere", "material": "glass", "center": [1.02, 0, 0], "radius": 1},
+                 {"type": "quad", "material": "floor",
+                  "corners": [[-9, -1, -9], [-9, -1, 9], [9, -1, 9], [9, -1, -9]]}]})",
+                                 "pair.json", "");
+    for (uint32_t depth : {3u, 4u, 5u}) {
+        INFO("two spheres, max_depth " << depth);
+        pair.max_depth = depth;
+        check_identical(render_both(pair, 2, {}, "whitted"));
+    }
+}
+
+TEST_CASE("wavefront: the sdf-steps view gives the megakernel's sums bit for bit", "[gpu][wavefront]") {
+    for (const char* file : {"scenes/sdf/smooth-blend.json", "scenes/sdf/cube-grid.json"}) {
+        INFO(file);
+        Scene scene = load_scene_file(test::source_path(file));
+        scene.film.width = 20;
+        scene.film.height = 16;
+        const KernelPair k = render_both(scene, 2, {}, "sdf-steps");
+        check_identical(k);
+        double sum = 0.0;
+        for (float c : k.wavefront.beauty.rgb) sum += c;
+        CHECK(sum > 0.0);
+    }
+}
+
+TEST_CASE("wavefront: Whitted batches, bands and passes do not change a bit", "[gpu][wavefront]") {
+    // 64 slots, so the pass runs as many batches, each its own loop of submissions.
+    Scene scene = load_scene_file(test::source_path("scenes/cornell-box-glass.json"));
+    scene.film.width = 24;
+    scene.film.height = 18;
+    const KernelPair whole = render_both(scene, 3, {}, "whitted");
+    check_identical(whole);
+    RenderOptions small;
+    small.wavefront_paths = 64;
+    small.band_pixels = 100;
+    small.samples_per_pass = 1;
+    const KernelPair split = render_both(scene, 3, small, "whitted");
+    CHECK(split.wavefront.stats.bands > 1);
+    CHECK(split.wavefront.film->sums == whole.mega.film->sums);
 }
 
 TEST_CASE("wavefront: auto takes the wavefront on a CPU device where it measured faster", "[gpu][wavefront]") {
