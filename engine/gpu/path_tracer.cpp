@@ -28,7 +28,7 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 PathTracer::~PathTracer() = default;
 
 PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
-                               uint64_t one_render_samples) {
+                               uint64_t one_render_samples, uint32_t integrator) {
     // LANTERN_PATH_KERNEL=mega|wavefront: what `auto` means (to run a test suite on either).
     if (const char* v = std::getenv("LANTERN_PATH_KERNEL"); v && *v)
         return parse_path_kernel(v, "LANTERN_PATH_KERNEL");
@@ -38,15 +38,19 @@ PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
     // objects; the materials showcase's six material types; two types were 0.9x). Real GPUs
     // were not measured: the megakernel there.
     if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return PathKernel::mega;
-    if (!flat.sdf_objects.empty() ||
-        __builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes)
+    // The Whitted integrator's stages (docs/performance.md, "Whitted as stages") measured
+    // 1.2x the megakernel's rate on the showcase but 0.8-1.4x on the SDF scenes: the
+    // material types' rule holds for them, the SDF objects' does not.
+    if (__builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes ||
+        (integrator == shader::INTEGRATOR_PATH && !flat.sdf_objects.empty()))
         return PathKernel::wavefront;
     // A process that renders once pays lavapipe's creation of the megakernel's pipeline
     // (2-6 s warm: it keeps nothing in a pipeline cache) against the wavefront's 0.03-0.3 s.
     // Measured whole-process on the Cornell box 256² (docs/performance.md, "One-off
     // renders"): at 1 M samples the wavefront takes 2.2-2.5 s, the megakernel 5.5-6.1 s; at
     // 4.2 M both 9.0-9.3 s. Where the two kernels' rates differ more (the bench's scenes), the
-    // crossing comes later.
+    // crossing comes later; for Whitted on the SDF scenes (megakernel creation 7-10 s) the
+    // rates put it beyond 50 M samples.
     if (one_render_samples > 0 && one_render_samples < kWavefrontOneRenderSamples)
         return PathKernel::wavefront;
     return PathKernel::mega;
@@ -57,7 +61,8 @@ bool PathTracer::use_wavefront(const RenderOptions& options) {
     if (kernel == PathKernel::automatic) {
         const PixelRect window = resolve_crop(options, frame_.width, frame_.height);
         kernel = default_path_kernel(scene_.ctx(), scene_.flat(),
-                                     options.one_render ? window.pixel_count() * options.spp : 0);
+                                     options.one_render ? window.pixel_count() * options.spp : 0,
+                                     mode_);
     }
     const bool wavefront = kernel == PathKernel::wavefront;
     if (wavefront && !wavefront_)

@@ -399,11 +399,13 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("--kernel", a.kernel,
                   "The GPU path tracer's kernels: mega (one kernel runs each whole path), "
                   "wavefront (a kernel per stage: camera rays, closest hits, shading per "
-                  "material type, over queues in device memory; the path integrator only) or "
+                  "material type, over queues in device memory; the path and Whitted "
+                  "integrators and the sdf-steps view) or "
                   "auto (the faster on the device as measured: on a CPU device such as "
-                  "lavapipe, the wavefront for scenes with SDF objects or at least 4 material "
-                  "types and for renders of fewer than 4 M samples, whose megakernel would take "
-                  "longer to create than to pay back, else mega; mega on GPUs) [default: auto]")
+                  "lavapipe, the wavefront for scenes of at least 4 material types, path-traced "
+                  "scenes with SDF objects, and renders of fewer than 4 M samples, whose "
+                  "megakernel would take longer to create than to pay back, else mega; mega on "
+                  "GPUs) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
