@@ -14,10 +14,16 @@
 #include "shaders/photon_scan_add.spv.h"
 #include "shaders/photon_scatter.spv.h"
 #include "shaders/photon_sort.spv.h"
+#include "shaders/photon_stage_emit.spv.h"
+#include "shaders/photon_stage_extend.spv.h"
+#include "shaders/photon_stage_scatter.spv.h"
 #include "shaders/photon_trace.spv.h"
+#include "shaders/wavefront_args.spv.h"
+#include "shared/data/wavefront.h"
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <string>
 
 namespace lantern::gpu {
@@ -65,7 +71,58 @@ void fill_zero(VkCommandBuffer cmd, const vk::Buffer& b) {
     vkCmdFillBuffer(cmd, b.handle(), 0, VK_WHOLE_SIZE, 0);
 }
 
+// The photon stages' push constants (kernels/photon_stages.glsl): the stages' part first,
+// which kernels/wavefront_args.comp reads alone.
+struct StageParams {
+    shader::WavefrontParams wf;
+    shader::PhotonParams photon;
+};
+static_assert(sizeof(StageParams) == 96, "the photon stages' push constants");
+
 } // namespace
+
+// The photon stages: their kernels (each scattering kernel compiled for one material type,
+// as the path tracer's shading kernels are) and state for a batch of kPhotonBatch photons.
+struct PhotonMapper::Stages {
+    std::unique_ptr<vk::ComputePipeline> emit, extend, args;
+    std::vector<uint32_t> bins; // material types the scene has
+    std::vector<std::unique_ptr<vk::ComputePipeline>> scatter; // per entry of bins
+    vk::Buffer state, hits, queues, counts;
+
+    explicit Stages(const PreparedScene& scene) {
+        vk::Context& ctx = scene.ctx();
+        const FlatScene& flat = scene.flat();
+        auto kernel = [&](const char* source, const uint32_t* spirv, size_t bytes,
+                          const char* name, std::optional<uint32_t> types, bool optimize) {
+            return make_scene_kernel(ctx, scene_kernel_files(flat, true, kAnyIntegrator, types),
+                                     {source, spirv, bytes, PHOTON_STAGE_BINDING_COUNT,
+                                      sizeof(StageParams), name, optimize});
+        };
+        // (Emission reads the emitters' textures: the scene's features.)
+        emit = kernel("kernels/photon_stage_emit.comp", lantern_spv_photon_stage_emit,
+                      sizeof(lantern_spv_photon_stage_emit), "photon_stage_emit", {}, false);
+        extend = kernel("kernels/photon_stage_extend.comp", lantern_spv_photon_stage_extend,
+                        sizeof(lantern_spv_photon_stage_extend), "photon_stage_extend", 0u, false);
+        const uint32_t types = scene_features(flat).material_types;
+        for (uint32_t b = 0; b < shader::WAVEFRONT_BINS; ++b) {
+            if (!(types & (1u << b))) continue;
+            bins.push_back(b);
+            scatter.push_back(kernel("kernels/photon_stage_scatter.comp",
+                                     lantern_spv_photon_stage_scatter,
+                                     sizeof(lantern_spv_photon_stage_scatter),
+                                     "photon_stage_scatter", 1u << b, true));
+        }
+        args = std::make_unique<vk::ComputePipeline>(
+            ctx, lantern_spv_wavefront_args, sizeof(lantern_spv_wavefront_args),
+            WAVEFRONT_BINDING_COUNT, uint32_t(sizeof(shader::WavefrontParams)), "wavefront_args");
+        const uint64_t slots = kPhotonBatch;
+        state = vk::Buffer(ctx, slots * PHOTON_STAGE_STATE_VEC4S * 16, "the photon stages' photons");
+        hits = vk::Buffer(ctx, slots * shader::WF_HIT_VEC4S * 16, "the photon stages' hits");
+        queues = vk::Buffer(ctx, slots * shader::WF_QUEUE_WORDS_PER_SLOT * 4,
+                            "the photon stages' queues");
+        counts = vk::Buffer(ctx, shader::WF_COUNTER_WORDS * 4, "the photon stages' counters");
+    }
+};
 
 // One map on the device: its photons as traced, and the grid built over them.
 struct PhotonMapper::DeviceMap {
@@ -134,7 +191,17 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
         bindings.push_back(&maps_[0]->photons);
         bindings.push_back(&maps_[1]->photons);
         bindings.push_back(&counters_);
-        trace_->bind(bindings);
+        if (staged_) {
+            Stages& st = stages();
+            for (const vk::Buffer* b : {&st.state, &st.queues, &st.counts, &st.hits})
+                bindings.push_back(b);
+            st.emit->bind(bindings);
+            st.extend->bind(bindings);
+            st.args->bind(bindings);
+            for (auto& k : st.scatter) k->bind(bindings);
+        } else {
+            trace_->bind(bindings);
+        }
         for (uint32_t first = 0; first < settings_.photons; first += per_submit) {
             const uint32_t last =
                 settings_.photons - first > per_submit ? first + per_submit : settings_.photons;
@@ -144,20 +211,7 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
                     fill_zero(cmd, counters_);
                     vk::full_barrier(cmd);
                 }
-                for (uint32_t begin = first; begin < last; begin += kPhotonBatch) {
-                    shader::PhotonParams p{};
-                    p.photon_begin = begin;
-                    p.photon_count = std::min(kPhotonBatch, last - begin);
-                    p.photons_per_pass = settings_.photons;
-                    p.pass = pass;
-                    p.global_capacity = maps_[0]->capacity;
-                    p.caustic_capacity = maps_[1]->capacity;
-                    p.light_count = uint32_t(setup_.lights.size());
-                    p.max_bounces = setup_.max_bounces;
-                    p.bounds = setup_.bounds;
-                    trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1,
-                                            1, &p);
-                }
+                record_trace(cmd, pass, first, last);
                 timer.record_end(cmd);
             });
             stats.trace_ms += timer.elapsed_ms();
@@ -184,6 +238,55 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
     }
     stats.photons_traced += settings_.photons;
     stats.photons_stored += uint64_t(stored_[0]) + stored_[1];
+}
+
+PhotonMapper::Stages& PhotonMapper::stages() {
+    if (!stages_) stages_ = std::make_unique<Stages>(scene_);
+    return *stages_;
+}
+
+void PhotonMapper::record_trace(VkCommandBuffer cmd, uint32_t pass, uint32_t first,
+                                uint32_t last) const {
+    for (uint32_t begin = first; begin < last; begin += kPhotonBatch) {
+        shader::PhotonParams p{};
+        p.photon_begin = begin;
+        p.photon_count = std::min(kPhotonBatch, last - begin);
+        p.photons_per_pass = settings_.photons;
+        p.pass = pass;
+        p.global_capacity = maps_[0]->capacity;
+        p.caustic_capacity = maps_[1]->capacity;
+        p.light_count = uint32_t(setup_.lights.size());
+        p.max_bounces = setup_.max_bounces;
+        p.bounds = setup_.bounds;
+        if (!staged_) {
+            trace_->record_dispatch(cmd, groups(p.photon_count, PHOTON_TRACE_GROUP_SIZE), 1, 1, &p);
+            continue;
+        }
+        // The stages: emission into active queue 0, then per bounce the extension and one
+        // scattering kernel per bin, each launched by an indirect dispatch from its queue's
+        // length (kernels/wavefront_args.comp), as the path tracer's wavefront does.
+        const Stages& st = *stages_;
+        StageParams sp{};
+        sp.photon = p;
+        sp.wf.capacity = kPhotonBatch;
+        fill_zero(cmd, st.counts);
+        vk::full_barrier(cmd);
+        st.emit->record_dispatch(cmd, groups(p.photon_count, shader::WAVEFRONT_GROUP), 1, 1, &sp);
+        for (uint32_t bounce = 0; bounce < p.max_bounces; ++bounce) {
+            sp.wf.bounce = bounce;
+            sp.wf.queue = bounce & 1u;
+            sp.wf.mode = shader::WF_MODE_BEFORE_EXTEND;
+            st.args->record_dispatch(cmd, 1, 1, 1, &sp.wf);
+            st.extend->record_dispatch_indirect(cmd, st.counts, shader::WF_ARGS * 4, &sp);
+            sp.wf.mode = shader::WF_MODE_BEFORE_SHADE;
+            st.args->record_dispatch(cmd, 1, 1, 1, &sp.wf);
+            for (size_t k = 0; k < st.bins.size(); ++k) {
+                sp.wf.mode = st.bins[k];
+                st.scatter[k]->record_dispatch_indirect(
+                    cmd, st.counts, (shader::WF_ARGS_BIN + 3 * st.bins[k]) * 4, &sp);
+            }
+        }
+    }
 }
 
 void PhotonMapper::build_map(DeviceMap& map, uint32_t count, float cell_size, VkCommandBuffer cmd) {
@@ -287,6 +390,9 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     WindowAccumulation accumulation(ctx_, window, {PATH_SUM_BEAUTY}, options.band_pixels);
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
+    // The photon stages only where asked for: they did not measure faster
+    // (docs/performance.md, "Photon tracing as stages").
+    staged_ = options.path_kernel == PathKernel::wavefront;
     RenderStats local;
     local.window = window;
     PhotonStats ps;
@@ -321,7 +427,8 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     return image;
 }
 
-PhotonMaps PhotonMapper::trace(uint32_t pass) {
+PhotonMaps PhotonMapper::trace(uint32_t pass, bool staged) {
+    staged_ = staged;
     PhotonStats ps;
     trace_pass(pass, ps);
     PhotonMaps maps;
@@ -331,7 +438,8 @@ PhotonMaps PhotonMapper::trace(uint32_t pass) {
     return maps;
 }
 
-void PhotonMapper::trace_and_build(uint32_t pass, float radius, PhotonStats& stats) {
+void PhotonMapper::trace_and_build(uint32_t pass, float radius, PhotonStats& stats, bool staged) {
+    staged_ = staged;
     trace_pass(pass, stats);
     build_maps(radius, stats);
 }

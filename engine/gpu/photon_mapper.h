@@ -1,5 +1,7 @@
 // Host driver of the photon-mapping kernels: per image pass, photon_trace (batches of
-// bounded size) fills the global and caustic maps, photon_count / photon_scan /
+// bounded size; or, with --kernel wavefront, the same tracing as stages over queues:
+// photon_stage_emit, photon_stage_extend, photon_stage_scatter per material type) fills the
+// global and caustic maps, photon_count / photon_scan /
 // photon_scan_add / photon_scatter / photon_sort build each map's hashed grid (entries in
 // photon-id order, so renders are byte-identical run to run), and photon_gather adds one
 // camera sample per pixel (tiles) with that pass's shrinking radius (progressive photon
@@ -28,15 +30,22 @@ class PhotonMapper {
     // `film`, when given, receives the exact sums the image was made from (io/exact_film.h).
     Image render(const RenderOptions& options, RenderStats* stats = nullptr,
                  PhotonStats* photon_stats = nullptr, ExactFilm* film = nullptr);
-    // The photons of pass `pass`, as the kernel stored them (tests).
-    PhotonMaps trace(uint32_t pass);
-    // Traces pass `pass` and builds both grids for `radius`; no camera pass (benchmarks).
-    void trace_and_build(uint32_t pass, float radius, PhotonStats& stats);
+    // The photons of pass `pass`, as the kernel stored them (tests); `staged`: by the
+    // photon stages.
+    PhotonMaps trace(uint32_t pass, bool staged = false);
+    // Traces pass `pass` (by the photon stages when `staged`) and builds both grids for
+    // `radius`; no camera pass (benchmarks).
+    void trace_and_build(uint32_t pass, float radius, PhotonStats& stats, bool staged = false);
     float initial_radius() const { return setup_.radius0; }
 
   private:
     struct DeviceMap;
+    struct Stages;
     void trace_pass(uint32_t pass, PhotonStats& stats);
+    // One submission's photon batches [first, last) of pass `pass`: photon_trace, or the
+    // photon stages when staged_ (kernels/photon_stage_*.comp).
+    void record_trace(VkCommandBuffer cmd, uint32_t pass, uint32_t first, uint32_t last) const;
+    Stages& stages();
     void build_map(DeviceMap& map, uint32_t count, float cell_size, VkCommandBuffer cmd);
     void build_maps(float radius, PhotonStats& stats);
     void gather(WindowAccumulation& accumulation, uint32_t sample, float radius,
@@ -50,6 +59,8 @@ class PhotonMapper {
     std::unique_ptr<DeviceMap> maps_[2];
     uint32_t stored_[2] = {0, 0};
     std::unique_ptr<vk::ComputePipeline> trace_, count_, scan_, scan_add_, scatter_, sort_, gather_;
+    std::unique_ptr<Stages> stages_; // created on first use
+    bool staged_ = false;            // trace by the stages (RenderOptions::path_kernel)
 };
 
 } // namespace lantern::gpu

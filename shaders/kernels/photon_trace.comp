@@ -20,11 +20,8 @@
 layout(local_size_x = PHOTON_TRACE_GROUP_SIZE) in;
 
 #include "kernels/scene_bindings.glsl"
-layout(std430, binding = BINDING_PHOTON_LIGHTS) readonly buffer PhotonLightBuffer { GpuPhotonLight photon_lights[]; };
-layout(std430, binding = BINDING_GLOBAL_PHOTONS) writeonly buffer GlobalBuffer { GpuPhoton global_photons[]; };
-layout(std430, binding = BINDING_CAUSTIC_PHOTONS) writeonly buffer CausticBuffer { GpuPhoton caustic_photons[]; };
-layout(std430, binding = BINDING_PHOTON_COUNTERS) buffer CounterBuffer { uint photon_counters[]; };
 layout(push_constant) uniform PushConstants { PhotonParams params; };
+#include "kernels/photon_maps.glsl"
 
 #include "common/bvh_traverse.glsl"
 #include "shared/math/bsdf.h"
@@ -32,15 +29,6 @@ layout(push_constant) uniform PushConstants { PhotonParams params; };
 #include "shared/integrators/texture_eval.h"
 #include "shared/integrators/environment.h"
 #include "shared/integrators/path_integrator.h"
-
-void store_photon(uint map, GpuPhoton p) {
-    uint i = atomicAdd(photon_counters[map], 1u);
-    if (map == PHOTON_MAP_GLOBAL) {
-        if (i < params.global_capacity) global_photons[i] = p;
-    } else if (i < params.caustic_capacity) {
-        caustic_photons[i] = p;
-    }
-}
 
 #include "shared/integrators/photon_trace.h"
 

@@ -19,10 +19,9 @@ layout(std430, binding = BINDING_AOV) buffer AovBuffer { int64_t aov_words[]; };
 layout(std430, binding = BINDING_WF_RAYS) buffer WfRayBuffer { vec4 wf_rays[]; };
 layout(std430, binding = BINDING_WF_STATE) buffer WfStateBuffer { vec4 wf_state[]; };
 layout(std430, binding = BINDING_WF_HITS) buffer WfHitBuffer { vec4 wf_hits[]; };
-layout(std430, binding = BINDING_WF_QUEUES) buffer WfQueueBuffer { uint wf_queue[]; };
-layout(std430, binding = BINDING_WF_COUNTS) buffer WfCountBuffer { uint wf_counts[]; };
 layout(std430, binding = BINDING_WF_RECORDS) buffer WfRecordBuffer { vec4 wf_records[]; };
 layout(push_constant) uniform PushConstants { WavefrontParams wf; };
+#include "kernels/wavefront_queues.glsl"
 
 // The first vec4 of a slot's shadow records.
 uint shadow_base(uint slot) { return slot * (1u + WF_SHADOW_RAY_VEC4S * wf.slot_records); }
@@ -129,11 +128,6 @@ void add_aovs(uint pixel, FirstHit aov) {
     }
 }
 
-// Appends slot to queue `queue` (0, 1: active; WF_COUNT_BIN + b: bin b; WF_COUNT_SHADOW).
-void enqueue(uint queue, uint slot) {
-    uint i = atomicAdd(wf_counts[queue], 1u);
-    wf_queue[queue * wf.capacity + i] = slot;
-}
 
 // ---- the Whitted integrator's stages (kernels/wavefront_whitted_*.comp) ----
 

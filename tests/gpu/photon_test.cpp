@@ -12,6 +12,7 @@
 #include "io/exr.h"
 #include "scene/loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -177,5 +178,58 @@ TEST_CASE("photon mapping (GPU): the same scene and seed give byte-identical EXR
     }
     REQUIRE(bytes[0].size() > 1000);
     CHECK(bytes[0] == bytes[1]);
+    CHECK_NO_VALIDATION_MESSAGES();
+}
+
+namespace {
+
+std::vector<shader::GpuPhoton> in_id_order(std::vector<shader::GpuPhoton> v) {
+    auto id = [](const shader::GpuPhoton& p) { return glm::floatBitsToUint(p.position.w); };
+    std::sort(v.begin(), v.end(), [&](const auto& a, const auto& b) { return id(a) < id(b); });
+    return v;
+}
+
+void check_same_photons(const std::vector<shader::GpuPhoton>& a,
+                        const std::vector<shader::GpuPhoton>& b) {
+    REQUIRE(a.size() == b.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+        differ += !(a[i].position == b[i].position && a[i].direction == b[i].direction &&
+                    a[i].power == b[i].power);
+    CHECK(differ == 0);
+}
+
+} // namespace
+
+// The photon stages (--kernel wavefront: photon_stage_emit, _extend, _scatter per material
+// type) run the photon tracer's own functions (photon_begin, photon_hit), so they store the
+// same photons bit for bit, in another order, which the grid's sort by id undoes: the
+// renders' sums are the same integers. Each scene brings something else through the
+// stages: glass (caustic photons), six material types with glossy and Gooch ones, SDF
+// objects, the sky as a photon light, instances. Tried: a scattering kernel passing bounce
+// + 1 to photon_hit (the random numbers of the next bounce) changes the photons.
+TEST_CASE("photon mapping (GPU): the photon stages store photon_trace's photons and give its sums bit for bit") {
+    const char* files[] = {"scenes/caustic.json", "scenes/materials-showcase.json",
+                           "scenes/sdf/csg.json", "tests/data/scenes/open-box-sky.json",
+                           "tests/reference/gltf/instanced.gltf"};
+    for (const char* file : files) {
+        INFO(file);
+        Scene scene = test::load_photon_scene(file, 20000, 16);
+        gpu::PreparedScene gs(test::gpu_context(), scene);
+        gpu::PhotonMapper mapper(gs);
+        const PhotonMaps staged = mapper.trace(1, true);
+        const PhotonMaps whole = mapper.trace(1);
+        CHECK(staged.global.size() + staged.caustic.size() > 0);
+        check_same_photons(in_id_order(staged.global), in_id_order(whole.global));
+        check_same_photons(in_id_order(staged.caustic), in_id_order(whole.caustic));
+        RenderOptions options;
+        options.spp = 2;
+        ExactFilm a, b;
+        options.path_kernel = PathKernel::wavefront;
+        mapper.render(options, nullptr, nullptr, &a);
+        options.path_kernel = PathKernel::mega;
+        mapper.render(options, nullptr, nullptr, &b);
+        CHECK(a.sums == b.sums);
+    }
     CHECK_NO_VALIDATION_MESSAGES();
 }

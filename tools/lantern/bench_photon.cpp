@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <random>
 #include <string>
@@ -66,6 +67,31 @@ template <class Mapper> Rates measure(const BenchOptions& o, Mapper& mapper) {
     return {summarize_runs(trace), summarize_runs(build), summarize_runs(gather)};
 }
 
+// The GPU's photons traced by the photon stages (--kernel wavefront) per second.
+Runs measure_stages(const BenchOptions& o, gpu::PhotonMapper& mapper) {
+    std::vector<double> trace;
+    for (uint32_t i = 0; i < o.warmup + std::max(o.runs, 1u); ++i) {
+        PhotonStats s;
+        mapper.trace_and_build(i, mapper.initial_radius(), s, true);
+        if (i >= o.warmup) trace.push_back(1e-3 * double(s.photons_traced) / s.trace_ms);
+    }
+    return summarize_runs(trace);
+}
+
+// A map's photons in id order (the order the grid keeps them in).
+std::vector<shader::GpuPhoton> by_id(std::vector<shader::GpuPhoton> v) {
+    auto id = [](const shader::GpuPhoton& p) { return glm::floatBitsToUint(p.position.w); };
+    std::sort(v.begin(), v.end(), [&](const auto& a, const auto& b) { return id(a) < id(b); });
+    return v;
+}
+
+bool same_photons(const std::vector<shader::GpuPhoton>& a, const std::vector<shader::GpuPhoton>& b) {
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) {
+               return x.position == y.position && x.direction == y.direction && x.power == y.power;
+           });
+}
+
 bool validate(BenchEnv& env, const std::string& name, Scene scene) {
     scene.photon.photons = 20000;
     scene.film.width = scene.film.height = 24;
@@ -73,7 +99,13 @@ bool validate(BenchEnv& env, const std::string& name, Scene scene) {
     gpu::PhotonMapper g(g_scene);
     cpu::PreparedScene c_scene(scene);
     cpu::PhotonMapper c(c_scene);
+    PhotonMaps gs = g.trace(0, true);
     PhotonMaps gm = g.trace(0), cm = c.trace(0);
+    if (!same_photons(by_id(gs.global), by_id(gm.global)) ||
+        !same_photons(by_id(gs.caustic), by_id(gm.caustic))) {
+        env.report.fail("photon", name + ": the photon stages stored other photons than photon_trace");
+        return false;
+    }
     for (int m = 0; m < 2; ++m) {
         double a = double(m ? gm.caustic.size() : gm.global.size());
         double b = double(m ? cm.caustic.size() : cm.global.size());
@@ -108,6 +140,7 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
     cpu::PreparedScene c_scene(scene);
     cpu::PhotonMapper c(c_scene);
     const Rates rg = measure(env.options, g), rc = measure(env.options, c);
+    const Runs staged = measure_stages(env.options, g);
     auto add = [&](const char* metric, const Runs& gpu_value, const Runs& cpu_value, const char* unit) {
         env.report.add({"photon", label, metric, "gpu", gpu_value.median, unit, gpu_value.spread});
         env.report.add({"photon", label, metric, "embree", cpu_value.median, unit, cpu_value.spread});
@@ -116,6 +149,11 @@ void bench_scene(BenchEnv& env, const std::string& name, Scene scene) {
                             gpu_value.spread + cpu_value.spread});
     };
     add("photons traced", rg.trace, rc.trace, "Mphotons/s");
+    env.report.add({"photon", label, "photons traced", "gpu stages", staged.median, "Mphotons/s",
+                    staged.spread});
+    if (rc.trace.median > 0.0)
+        env.report.add({"photon", label, "photons traced", "ratio gpu stages/embree",
+                        staged.median / rc.trace.median, "×", staged.spread + rc.trace.spread});
     add("map build", rg.build, rc.build, "Mphotons/s");
     add("gather queries", rg.gather, rc.gather, "Mqueries/s");
 }
@@ -213,6 +251,8 @@ void bench_structures(BenchEnv& env, const std::string& name, Scene scene) {
 void bench_photon(BenchEnv& env) {
     bench_scene(env, "cornell-box", builtin_cornell_box());
     bench_scene(env, "caustic", load_scene_json(kCausticScene, "caustic (bench)", ""));
+    for (const std::string& path : env.options.scenes)
+        bench_scene(env, std::filesystem::path(path).filename().string(), load_scene_file(path));
     bench_structures(env, "cornell-box", builtin_cornell_box());
 }
 

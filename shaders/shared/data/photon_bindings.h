@@ -12,6 +12,14 @@
                                    // the capacity: the driver then grows the map, retraces)
 #define PHOTON_TRACE_BINDING_COUNT 14
 #define PHOTON_TRACE_GROUP_SIZE 64
+// The photon stages (kernels/photon_stage_*.comp): photon_trace's, then the stages' state
+// (shared/data/wavefront.h's queues and counters at the path tracer's stages' numbers, so
+// kernels/wavefront_args.comp serves both).
+#define BINDING_PHOTON_STAGE_STATE 14 // vec4s per slot: PHOTON_STAGE_STATE_VEC4S
+#define BINDING_PHOTON_STAGE_HITS 17  // vec4s per slot: WF_HIT_VEC4S
+#define PHOTON_STAGE_BINDING_COUNT 18
+// (origin, photon index as bits), (direction, diffuse before: 0 or 1 as bits), (power, 0)
+#define PHOTON_STAGE_STATE_VEC4S 3
 
 // Map building (photon_count, photon_scan, photon_scan_add, photon_scatter): one map at a
 // time.

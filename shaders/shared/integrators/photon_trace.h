@@ -133,82 +133,107 @@ INLINE PhotonState emit_photon(PhotonParams params, SampleKey key) {
 
 INLINE float max_component(vec3 c) { return max(c.x, max(c.y, c.z)); }
 
+// A photon between its hits: what trace_photon carries from one bounce to the next, and
+// what the photon stages (kernels/photon_stage_*.comp) keep in device memory between theirs.
+// trace_photon is photon_begin, then per bounce one closest-hit query, after which a miss
+// ends the photon and a hit runs photon_hit.
+struct PhotonPath {
+    PhotonState ph;
+    bool diffuse_before; // a diffuse (or glossy) bounce came before: global map
+};
+
+// Photon photon_index of pass params.pass leaves its light; false when it carries nothing
+// (a textured emitter's dark texel, a failed sky sample).
+INLINE bool photon_begin(PhotonParams params, uint photon_index, uint seed, OUT(PhotonPath) path) {
+    path.ph = emit_photon(params, photon_key(photon_index, params.pass, seed));
+    path.diffuse_before = false;
+    return !is_black(path.ph.power);
+}
+
+// The photon's hit at (t, prim, u, v) of bounce `bounce`: stored where it is diffuse (not on
+// its first hit), then scattered by the notes' roulette; false where it ends (absorbed, Gooch,
+// a failed sample), else its next ray is in path.ph.
+INLINE bool photon_hit(PhotonParams params, uint photon_index, uint seed, uint bounce,
+                       INOUT(PhotonPath) path, float t, GpuPrimitive prim, float u, float v) {
+    SampleKey key = photon_key(photon_index, params.pass, seed);
+    SurfacePoint s = surface_point(prim, path.ph.origin, path.ph.dir, t, u, v);
+    ShadingPoint sp = shading_point(prim, s);
+    vec3 wo = -path.ph.dir;
+    uint type = material_type(sp.material);
+    if (type == MATERIAL_GOOCH) return false;
+    bool delta = material_is_delta(sp.material);
+    if (!delta && (path.diffuse_before || bounce > 0u)) {
+        GpuPhoton stored;
+        uint id = photon_index * PHOTON_MAX_BOUNCES + bounce;
+        stored.position = vec4(sp.position, uintBitsToFloat(id));
+        stored.direction = vec4(path.ph.dir, 0.0f);
+        stored.power = vec4(path.ph.power, 0.0f);
+        store_photon(path.diffuse_before ? PHOTON_MAP_GLOBAL : PHOTON_MAP_CAUSTIC, stored);
+    }
+    uint b = bounce + 1u;
+    vec3 n = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal; // on wo's side
+    float xi = sample_1d(key, b, DIM_ROULETTE);
+    if (!delta && type != MATERIAL_DIFFUSE) {
+        // glossy: the BSDF's own sampling, then survival by its weight
+        BsdfSample bs;
+        vec3 ub = vec3(sample_2d(key, b, DIM_BSDF_U), sample_1d(key, b, DIM_BSDF_PICK));
+        if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) return false;
+        float q = min(1.0f, max_component(bs.weight));
+        if (!(xi < q)) return false;
+        path.ph.power *= bs.weight / q;
+        path.ph.dir = bs.wi;
+        path.diffuse_before = true;
+    } else {
+        vec3 rho_d = vec3(0.0f);
+        vec3 rho_s = vec3(0.0f);
+        vec3 rho_t = vec3(0.0f);
+        float eta = 1.0f;
+        vec3 side = n;
+        vec3 base = min(vec3(sp.material.base_color), vec3(1.0f));
+        if (type == MATERIAL_DIFFUSE) {
+            rho_d = base;
+        } else if (type == MATERIAL_MIRROR) {
+            rho_s = base;
+        } else {
+            float c = dot(sp.normal, wo);
+            eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
+            float fr = fresnel_dielectric(abs(c), eta);
+            rho_s = vec3(fr);
+            rho_t = (1.0f - fr) * base;
+        }
+        float pd = max_component(rho_d);
+        float ps = max_component(rho_s);
+        float pt = max_component(rho_t);
+        if (xi < pd) {
+            path.ph.dir = to_world(sample_cosine_hemisphere(sample_2d(key, b, DIM_BSDF_U)), n);
+            path.ph.power *= rho_d / pd;
+            path.diffuse_before = true;
+        } else if (xi < pd + ps) {
+            path.ph.dir = reflect_direction(wo, n);
+            path.ph.power *= rho_s / ps;
+        } else if (xi < pd + ps + pt) {
+            vec3 wt;
+            if (!refract_direction(wo, side, eta, wt)) return false;
+            path.ph.dir = wt;
+            path.ph.power *= rho_t / pt;
+        } else {
+            return false; // absorbed
+        }
+    }
+    path.ph.origin = spawn_origin(sp, path.ph.dir);
+    return true;
+}
+
 // Traces photon `photon_index` of pass params.pass, storing it at its diffuse hits.
 INLINE void trace_photon(PhotonParams params, uint photon_index, uint seed) {
-    SampleKey key = photon_key(photon_index, params.pass, seed);
-    PhotonState ph = emit_photon(params, key);
-    if (is_black(ph.power)) return; // a textured emitter's dark texel, a failed sky sample
-    bool diffuse_before = false; // a diffuse (or glossy) bounce came before: global map
+    PhotonPath path;
+    if (!photon_begin(params, photon_index, seed, path)) return;
     for (uint bounce = 0u; bounce < params.max_bounces; ++bounce) {
         float t;
         GpuPrimitive prim;
         float u;
         float v;
-        if (!trace_surface(ph.origin, ph.dir, FLOAT_MAX, t, prim, u, v)) return;
-        SurfacePoint s = surface_point(prim, ph.origin, ph.dir, t, u, v);
-        ShadingPoint sp = shading_point(prim, s);
-        vec3 wo = -ph.dir;
-        uint type = material_type(sp.material);
-        if (type == MATERIAL_GOOCH) return;
-        bool delta = material_is_delta(sp.material);
-        if (!delta && (diffuse_before || bounce > 0u)) {
-            GpuPhoton stored;
-            uint id = photon_index * PHOTON_MAX_BOUNCES + bounce;
-            stored.position = vec4(sp.position, uintBitsToFloat(id));
-            stored.direction = vec4(ph.dir, 0.0f);
-            stored.power = vec4(ph.power, 0.0f);
-            store_photon(diffuse_before ? PHOTON_MAP_GLOBAL : PHOTON_MAP_CAUSTIC, stored);
-        }
-        uint b = bounce + 1u;
-        vec3 n = dot(sp.normal, wo) >= 0.0f ? sp.normal : -sp.normal; // on wo's side
-        float xi = sample_1d(key, b, DIM_ROULETTE);
-        if (!delta && type != MATERIAL_DIFFUSE) {
-            // glossy: the BSDF's own sampling, then survival by its weight
-            BsdfSample bs;
-            vec3 ub = vec3(sample_2d(key, b, DIM_BSDF_U), sample_1d(key, b, DIM_BSDF_PICK));
-            if (!bsdf_sample(sp.material, sp.normal, wo, ub, bs)) return;
-            float q = min(1.0f, max_component(bs.weight));
-            if (!(xi < q)) return;
-            ph.power *= bs.weight / q;
-            ph.dir = bs.wi;
-            diffuse_before = true;
-        } else {
-            vec3 rho_d = vec3(0.0f);
-            vec3 rho_s = vec3(0.0f);
-            vec3 rho_t = vec3(0.0f);
-            float eta = 1.0f;
-            vec3 side = n;
-            vec3 base = min(vec3(sp.material.base_color), vec3(1.0f));
-            if (type == MATERIAL_DIFFUSE) {
-                rho_d = base;
-            } else if (type == MATERIAL_MIRROR) {
-                rho_s = base;
-            } else {
-                float c = dot(sp.normal, wo);
-                eta = c > 0.0f ? sp.material.params.z : 1.0f / sp.material.params.z;
-                float fr = fresnel_dielectric(abs(c), eta);
-                rho_s = vec3(fr);
-                rho_t = (1.0f - fr) * base;
-            }
-            float pd = max_component(rho_d);
-            float ps = max_component(rho_s);
-            float pt = max_component(rho_t);
-            if (xi < pd) {
-                ph.dir = to_world(sample_cosine_hemisphere(sample_2d(key, b, DIM_BSDF_U)), n);
-                ph.power *= rho_d / pd;
-                diffuse_before = true;
-            } else if (xi < pd + ps) {
-                ph.dir = reflect_direction(wo, n);
-                ph.power *= rho_s / ps;
-            } else if (xi < pd + ps + pt) {
-                vec3 wt;
-                if (!refract_direction(wo, side, eta, wt)) return;
-                ph.dir = wt;
-                ph.power *= rho_t / pt;
-            } else {
-                return; // absorbed
-            }
-        }
-        ph.origin = spawn_origin(sp, ph.dir);
+        if (!trace_surface(path.ph.origin, path.ph.dir, FLOAT_MAX, t, prim, u, v)) return;
+        if (!photon_hit(params, photon_index, seed, bounce, path, t, prim, u, v)) return;
     }
 }
