@@ -28,7 +28,7 @@ PathTracer::PathTracer(const PreparedScene& scene, uint32_t mode)
 PathTracer::~PathTracer() = default;
 
 PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
-                               uint64_t one_render_samples, uint32_t integrator) {
+                               uint64_t one_render_samples, bool sdf_rule) {
     // LANTERN_PATH_KERNEL=mega|wavefront: what `auto` means (to run a test suite on either).
     if (const char* v = std::getenv("LANTERN_PATH_KERNEL"); v && *v)
         return parse_path_kernel(v, "LANTERN_PATH_KERNEL");
@@ -39,10 +39,11 @@ PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
     // were not measured: the megakernel there.
     if (ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return PathKernel::mega;
     // The Whitted integrator's stages (docs/performance.md, "Whitted as stages") measured
-    // 1.2x the megakernel's rate on the showcase but 0.8-1.4x on the SDF scenes: the
-    // material types' rule holds for them, the SDF objects' does not.
+    // 1.2x the megakernel's rate on the showcase but 0.8-1.4x on the SDF scenes, and the
+    // photon tracer's ("Photon tracing as stages") 1.2x on the showcase and 0.8-1.0x with
+    // one or two types: the material types' rule holds for them, the SDF objects' does not.
     if (__builtin_popcount(scene_features(flat).material_types) >= kWavefrontMaterialTypes ||
-        (integrator == shader::INTEGRATOR_PATH && !flat.sdf_objects.empty()))
+        (sdf_rule && !flat.sdf_objects.empty()))
         return PathKernel::wavefront;
     // A process that renders once pays lavapipe's creation of the megakernel's pipeline
     // (2-6 s warm: it keeps nothing in a pipeline cache) against the wavefront's 0.03-0.3 s.
@@ -62,7 +63,7 @@ bool PathTracer::use_wavefront(const RenderOptions& options) {
         const PixelRect window = resolve_crop(options, frame_.width, frame_.height);
         kernel = default_path_kernel(scene_.ctx(), scene_.flat(),
                                      options.one_render ? window.pixel_count() * options.spp : 0,
-                                     mode_);
+                                     mode_ == shader::INTEGRATOR_PATH);
     }
     const bool wavefront = kernel == PathKernel::wavefront;
     if (wavefront && !wavefront_)

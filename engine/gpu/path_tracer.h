@@ -40,18 +40,18 @@ class PathTracer {
     std::unique_ptr<Wavefront> wavefront_;
 };
 
-// What PathKernel::automatic runs for `flat` and `integrator` on `ctx`'s device: the faster
-// kernel there as measured (on a CPU device, the wavefront for scenes of at least
-// kWavefrontMaterialTypes material types, path-traced scenes with SDF objects, and for a
-// process's one render
-// of fewer than kWavefrontOneRenderSamples samples (`one_render_samples`, 0: not one
-// render), whose megakernel creation would cost more than its faster paths gain; else the
-// megakernel; the megakernel on GPUs), or LANTERN_PATH_KERNEL (mega, wavefront) when set.
+// What PathKernel::automatic runs for `flat` on `ctx`'s device: the faster kernel there as
+// measured (on a CPU device, the wavefront for scenes of at least kWavefrontMaterialTypes
+// material types, for scenes with SDF objects where `sdf_rule` (the path integrator's
+// stages measured faster there; Whitted's and the photon tracer's did not), and for a
+// process's one render of fewer than kWavefrontOneRenderSamples samples
+// (`one_render_samples`, 0: not one render), whose megakernel creation would cost more than
+// its faster paths gain; else the megakernel; the megakernel on GPUs), or
+// LANTERN_PATH_KERNEL (mega, wavefront) when set.
 constexpr int kWavefrontMaterialTypes = 4;
 constexpr uint64_t kWavefrontOneRenderSamples = 4'000'000;
 PathKernel default_path_kernel(const vk::Context& ctx, const FlatScene& flat,
-                               uint64_t one_render_samples = 0,
-                               uint32_t integrator = shader::INTEGRATOR_PATH);
+                               uint64_t one_render_samples = 0, bool sdf_rule = true);
 
 // RenderOptions::dispatch_budget suited to the device (path samples per dispatch): bounded
 // everywhere so that no pass trips a driver watchdog, larger on discrete GPUs.

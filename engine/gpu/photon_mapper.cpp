@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "gpu/accumulation_image.h"
 #include "gpu/passes.h"
+#include "gpu/path_tracer.h"
 #include "gpu/scene_kernel.h"
 #include "shared/data/bindings.h"
 #include "shared/data/photon_bindings.h"
@@ -390,9 +391,13 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     WindowAccumulation accumulation(ctx_, window, {PATH_SUM_BEAUTY}, options.band_pixels);
     RenderOptions plan = options;
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
-    // The photon stages only where asked for: they did not measure faster
-    // (docs/performance.md, "Photon tracing as stages").
-    staged_ = options.path_kernel == PathKernel::wavefront;
+    // The photon stages where asked for, or for `auto` where they measured faster: on a CPU
+    // device with many material types (gpu::default_path_kernel; docs/performance.md,
+    // "Photon tracing as stages"). Their kernels are compiled on first use, the megakernel's
+    // with the mapper.
+    staged_ = options.path_kernel == PathKernel::wavefront ||
+              (options.path_kernel == PathKernel::automatic &&
+               default_path_kernel(ctx_, scene_.flat(), 0, false) == PathKernel::wavefront);
     RenderStats local;
     local.window = window;
     PhotonStats ps;

@@ -287,15 +287,15 @@ TEST_CASE("wavefront: auto takes the wavefront on a CPU device where it measured
     CHECK(gpu::default_path_kernel(ctx, box, 256u * 256u * 16u) == many_types);
     CHECK(gpu::default_path_kernel(ctx, box, gpu::kWavefrontOneRenderSamples) == PathKernel::mega);
     CHECK(gpu::default_path_kernel(ctx, box, 0) == PathKernel::mega);
-    // For the Whitted stages the material types' rule holds, and the one-render rule, but
-    // an SDF scene keeps the megakernel for many renders.
+    // For the Whitted and photon stages (no SDF rule) the material types' rule holds, and
+    // the one-render rule, but an SDF scene keeps the megakernel for many renders.
     const FlatScene showcase =
         flatten_scene(load_scene_file(test::source_path("scenes/materials-showcase.json")));
-    CHECK(gpu::default_path_kernel(ctx, showcase, 0, shader::INTEGRATOR_WHITTED) == many_types);
+    CHECK(gpu::default_path_kernel(ctx, showcase, 0, false) == many_types);
     const FlatScene sdf =
         flatten_scene(load_scene_file(test::source_path("scenes/sdf/smooth-blend.json")));
-    CHECK(gpu::default_path_kernel(ctx, sdf, 0, shader::INTEGRATOR_WHITTED) == PathKernel::mega);
-    CHECK(gpu::default_path_kernel(ctx, sdf, 128u * 128u * 4u, shader::INTEGRATOR_WHITTED) ==
+    CHECK(gpu::default_path_kernel(ctx, sdf, 0, false) == PathKernel::mega);
+    CHECK(gpu::default_path_kernel(ctx, sdf, 128u * 128u * 4u, false) ==
           many_types);
     setenv("LANTERN_PATH_KERNEL", "wavefront", 1);
     CHECK(kernel_for("scenes/cornell-box.json") == PathKernel::wavefront);

@@ -400,12 +400,13 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "The GPU path tracer's kernels: mega (one kernel runs each whole path), "
                   "wavefront (a kernel per stage: camera rays, closest hits, shading per "
                   "material type, over queues in device memory; the path and Whitted "
-                  "integrators and the sdf-steps view) or "
+                  "integrators, the sdf-steps view and the photon integrator's photon tracing; "
+                  "the other integrators have one form) or "
                   "auto (the faster on the device as measured: on a CPU device such as "
                   "lavapipe, the wavefront for scenes of at least 4 material types, path-traced "
-                  "scenes with SDF objects, and renders of fewer than 4 M samples, whose "
-                  "megakernel would take longer to create than to pay back, else mega; mega on "
-                  "GPUs) [default: auto]")
+                  "scenes with SDF objects, and path or Whitted renders of fewer than 4 M "
+                  "samples, whose megakernel would take longer to create than to pay back, else "
+                  "mega; mega on GPUs) [default: auto]")
         ->check(CLI::IsMember({"mega", "wavefront", "auto"}));
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
