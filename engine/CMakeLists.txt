@@ -51,5 +51,7 @@ lantern_module(geometry DEPS lantern_scene Qhull::qhull_r TBB::tbb)
 lantern_module(sdf DEPS lantern_scene)
 target_link_libraries(lantern_gpu PUBLIC lantern_sdf)
 target_link_libraries(lantern_cpu PUBLIC lantern_sdf)
+# (geometry polygonises SDF trees through the evaluator.)
+target_link_libraries(lantern_geometry PUBLIC lantern_sdf)
 # Integrators as engine objects: one interface, one registry, one prepared scene per backend.
 lantern_module(integrator DEPS lantern_gpu lantern_cpu lantern_geometry)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "scene/sdf_tree.h"
 #include "shared/geometry/implicit_data.h"
 
 #include <cstdint>
@@ -34,6 +35,14 @@ std::vector<glm::uvec4> sort_cells(std::vector<glm::uvec4> cells);
 // `source` beyond the memory budget.
 TriangleMesh polygonise_on_cpu(const ImplicitSurface& surface, const ImplicitPlan& plan,
                                const std::string& source);
+
+// An SDF tree's surface (d = 0; CSG shapes as SDF trees, docs/csg.md) polygonised by the
+// same octree and cells, in C++: a cube of `resolution` cells a side around the object's
+// box, the octree pruned by the field's Lipschitz bound, normals from its gradient, each
+// triangle of the material of the node nearest its centre. InputError naming `source`
+// beyond the memory budget.
+TriangleMesh polygonise_sdf_on_cpu(const SdfObject& object, uint32_t resolution,
+                                   const std::string& source);
 
 // The mesh from the shared code's vertices (three per triangle).
 TriangleMesh implicit_mesh(const ImplicitSurface& surface,

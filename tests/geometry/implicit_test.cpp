@@ -13,7 +13,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 using namespace lantern;
 
@@ -121,4 +123,55 @@ TEST_CASE("implicit: the demo's shapes are closed surfaces", "[implicit]") {
         CHECK(a.oriented);
         CHECK(a.genus == (s.name == "ring" ? 1 : 0));
     }
+}
+
+// SDF trees (and so CSG shapes, which the bench compares this way) polygonised by the same
+// octree and cells over their field (polygonise_sdf_on_cpu): a sphere against its radius and
+// volume, watertight, outward; the notes' sphere-cube CSG demo closed, of genus 5 (the three
+// drilled holes), with both its materials.
+TEST_CASE("implicit: an SDF tree polygonises by its field", "[implicit]") {
+    const Scene sphere = load_scene_json(R"({
+      "camera": {"position": [0, 0, -5], "look_at": [0, 0, 0]},
+      "materials": {"m": {"type": "diffuse"}},
+      "sdf": [{"name": "ball", "material": "m",
+               "root": {"type": "sphere", "radius": 0.8, "transform": {"translate": [0.1, 0.2, -0.3]}}}]})",
+                                         "sphere.json", "");
+    REQUIRE(sphere.sdf_objects.size() == 1);
+    const glm::vec3 centre(0.1f, 0.2f, -0.3f);
+    const double radius = 0.8;
+    for (uint32_t resolution : {32u, 64u}) {
+        const TriangleMesh mesh = polygonise_sdf_on_cpu(sphere.sdf_objects[0], resolution, "test");
+        const glm::vec3 extent = sphere.sdf_objects[0].bounds_max - sphere.sdf_objects[0].bounds_min;
+        const double h = std::max({extent.x, extent.y, extent.z}) * 1.01 / resolution;
+        double worst = 0.0;
+        for (const glm::vec3& p : mesh.positions)
+            worst = std::max(worst, std::abs(glm::length(glm::dvec3(p - centre)) - radius));
+        INFO(resolution << " cells across: " << mesh.triangle_count() << " triangles, worst "
+                        << worst << " against a cell of " << h);
+        // (Measured: 0.45 h² and 0.46 h², second order as for the balls.)
+        CHECK(worst < 0.5 * h * h);
+        const MeshAnalysis a = analyse_mesh(mesh.positions, mesh.indices);
+        CHECK(a.boundary_edges == 0);
+        CHECK(a.nonmanifold_edges == 0);
+        CHECK(a.oriented);
+        CHECK(a.euler == 2);
+        const double ball = 4.0 / 3.0 * 3.14159265358979 * radius * radius * radius;
+        CHECK(a.volume == Approx(ball).epsilon(resolution == 32 ? 0.01 : 0.003));
+        size_t inward = 0;
+        for (size_t i = 0; i < mesh.positions.size(); ++i)
+            inward += glm::dot(mesh.normals[i], mesh.positions[i] - centre) <= 0.0f;
+        CHECK(inward == 0);
+    }
+    const Scene demo = load_scene_file(test::source_path("scenes/sdf/csg.json"));
+    REQUIRE(demo.sdf_objects.size() == 1);
+    const TriangleMesh part = polygonise_sdf_on_cpu(demo.sdf_objects[0], 128, "csg.json");
+    const MeshAnalysis a = analyse_mesh(part.positions, part.indices);
+    INFO(part.triangle_count() << " triangles, euler " << a.euler);
+    CHECK(a.boundary_edges == 0);
+    CHECK(a.nonmanifold_edges == 0);
+    CHECK(a.oriented);
+    CHECK(a.components == 1);
+    CHECK(a.genus == 5);
+    std::set<uint32_t> materials(part.triangle_materials.begin(), part.triangle_materials.end());
+    CHECK(materials.size() == 2);
 }

@@ -22,10 +22,14 @@
 //   vec4 implicit_ball(uint i)   ball i: xyz centre, w strength a
 //   float implicit_radius(uint i) ball i's radius b
 // GLSL: kernels/implicit_polygonise.comp (storage buffers); C++: the struct in
-// engine/geometry/implicit_polygonise.cpp.
+// engine/geometry/implicit_polygonise.cpp. A context that defines IMPLICIT_CONTEXT_FIELD
+// provides the field itself instead: implicit_field, implicit_gradient and
+// implicit_box_may_cross with the signatures below (the C++ polygonisation of SDF trees, and
+// so of CSG shapes, engine/geometry/implicit_polygonise.cpp).
 
 // implicit_ball_field (F_k and dF_k/d(r²)) is in shared/geometry/implicit_field.h.
 
+#ifndef IMPLICIT_CONTEXT_FIELD
 float implicit_field(ImplicitShape s, vec3 p) {
     float f = 0.0f;
     for (uint i = 0u; i < s.ball_count; ++i) {
@@ -61,6 +65,7 @@ bool implicit_box_may_cross(ImplicitShape s, vec3 lo, vec3 hi) {
     }
     return low <= s.threshold && high >= s.threshold;
 }
+#endif
 
 // The world position of grid point g (finest-level corners).
 vec3 implicit_grid_point(ImplicitShape s, ivec3 g) {
