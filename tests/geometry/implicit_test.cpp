@@ -41,6 +41,29 @@ double notes_field(uint32_t field, double a, double b, double r) {
                 22 * r * r / (9 * b * b));
 }
 
+// A polygonised sphere: its points within `max_error` of the sphere, watertight, oriented,
+// of Euler characteristic 2, its volume within `volume_eps` of the ball's, its (gradient)
+// normals pointing out.
+void check_sphere_mesh(const TriangleMesh& mesh, glm::vec3 centre, double radius,
+                       double max_error, double volume_eps) {
+    double worst = 0.0;
+    for (const glm::vec3& p : mesh.positions)
+        worst = std::max(worst, std::abs(glm::length(glm::dvec3(p - centre)) - radius));
+    INFO("worst " << worst << " against " << max_error);
+    CHECK(worst < max_error);
+    const MeshAnalysis a = analyse_mesh(mesh.positions, mesh.indices);
+    CHECK(a.boundary_edges == 0);
+    CHECK(a.nonmanifold_edges == 0);
+    CHECK(a.oriented);
+    CHECK(a.euler == 2);
+    const double ball = 4.0 / 3.0 * 3.14159265358979 * radius * radius * radius;
+    CHECK(a.volume == Approx(ball).epsilon(volume_eps));
+    size_t inward = 0;
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+        inward += glm::dot(mesh.normals[i], mesh.positions[i] - centre) <= 0.0f;
+    CHECK(inward == 0);
+}
+
 } // namespace
 
 TEST_CASE("implicit: the notes' three fields and their gradients", "[implicit]") {
@@ -65,26 +88,11 @@ TEST_CASE("implicit: one metaball polygonises to its sphere, watertight", "[impl
         const ImplicitPlan plan = plan_implicit(s);
         const TriangleMesh mesh = polygonise_on_cpu(s, plan, "test");
         INFO(resolution << " cells across: " << mesh.triangle_count() << " triangles");
-        double worst = 0.0;
-        for (const glm::vec3& p : mesh.positions)
-            worst = std::max(worst, std::abs(glm::length(glm::dvec3(p - s.balls[0].center)) - radius));
         // The interpolated edge points lie within 0.8 h² of the sphere, h the cell: the
         // linear interpolation's error is second order (0.77 h² at both resolutions).
         const double h = plan.shape.cell_size;
-        INFO("worst " << worst << " against a cell of " << h);
-        CHECK(worst < 0.8 * h * h);
-        const MeshAnalysis a = analyse_mesh(mesh.positions, mesh.indices);
-        CHECK(a.boundary_edges == 0);
-        CHECK(a.nonmanifold_edges == 0);
-        CHECK(a.oriented);
-        CHECK(a.euler == 2);
-        const double sphere = 4.0 / 3.0 * 3.14159265358979 * radius * radius * radius;
-        CHECK(a.volume == Approx(sphere).epsilon(resolution == 32 ? 0.02 : 0.006));
-        // The gradient normals point out.
-        size_t inward = 0;
-        for (size_t i = 0; i < mesh.positions.size(); ++i)
-            inward += glm::dot(mesh.normals[i], mesh.positions[i] - s.balls[0].center) <= 0.0f;
-        CHECK(inward == 0);
+        check_sphere_mesh(mesh, s.balls[0].center, radius, 0.8 * h * h,
+                          resolution == 32 ? 0.02 : 0.006);
     }
 }
 
@@ -143,24 +151,9 @@ TEST_CASE("implicit: an SDF tree polygonises by its field", "[implicit]") {
         const TriangleMesh mesh = polygonise_sdf_on_cpu(sphere.sdf_objects[0], resolution, "test");
         const glm::vec3 extent = sphere.sdf_objects[0].bounds_max - sphere.sdf_objects[0].bounds_min;
         const double h = std::max({extent.x, extent.y, extent.z}) * 1.01 / resolution;
-        double worst = 0.0;
-        for (const glm::vec3& p : mesh.positions)
-            worst = std::max(worst, std::abs(glm::length(glm::dvec3(p - centre)) - radius));
-        INFO(resolution << " cells across: " << mesh.triangle_count() << " triangles, worst "
-                        << worst << " against a cell of " << h);
+        INFO(resolution << " cells across: " << mesh.triangle_count() << " triangles");
         // (Measured: 0.45 h² and 0.46 h², second order as for the balls.)
-        CHECK(worst < 0.5 * h * h);
-        const MeshAnalysis a = analyse_mesh(mesh.positions, mesh.indices);
-        CHECK(a.boundary_edges == 0);
-        CHECK(a.nonmanifold_edges == 0);
-        CHECK(a.oriented);
-        CHECK(a.euler == 2);
-        const double ball = 4.0 / 3.0 * 3.14159265358979 * radius * radius * radius;
-        CHECK(a.volume == Approx(ball).epsilon(resolution == 32 ? 0.01 : 0.003));
-        size_t inward = 0;
-        for (size_t i = 0; i < mesh.positions.size(); ++i)
-            inward += glm::dot(mesh.normals[i], mesh.positions[i] - centre) <= 0.0f;
-        CHECK(inward == 0);
+        check_sphere_mesh(mesh, centre, radius, 0.5 * h * h, resolution == 32 ? 0.01 : 0.003);
     }
     const Scene demo = load_scene_file(test::source_path("scenes/sdf/csg.json"));
     REQUIRE(demo.sdf_objects.size() == 1);

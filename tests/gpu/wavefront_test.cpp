@@ -56,6 +56,22 @@ void check_identical(const KernelPair& k) {
     }
 }
 
+// Each file at 20x16 by both kernels with `integrator`: the same sums, and light in them.
+void check_files_identical(std::initializer_list<const char*> files, uint32_t spp,
+                           const std::string& integrator) {
+    for (const char* file : files) {
+        INFO(file);
+        Scene scene = load_scene_file(test::source_path(file));
+        scene.film.width = 20;
+        scene.film.height = 16;
+        const KernelPair k = render_both(scene, spp, {}, integrator);
+        check_identical(k);
+        double sum = 0.0;
+        for (float c : k.wavefront.beauty.rgb) sum += c;
+        CHECK(sum > 0.0);
+    }
+}
+
 } // namespace
 
 TEST_CASE("wavefront: every path-traced scene gives the megakernel's sums bit for bit", "[gpu][wavefront]") {
@@ -63,7 +79,7 @@ TEST_CASE("wavefront: every path-traced scene gives the megakernel's sums bit fo
     // textures, glass media, punctual and area lights, an environment map, spheres, SDF
     // objects, CSG shapes, implicit surfaces traced directly, tessellated patches and
     // curves, alpha-tested and blended triangles, instances, vertex colours.
-    const char* files[] = {"scenes/cornell-box.json",
+    check_files_identical({"scenes/cornell-box.json",
                            "scenes/cornell-box-glass.json",
                            "scenes/materials-showcase.json",
                            "scenes/caustic.json",
@@ -78,19 +94,8 @@ TEST_CASE("wavefront: every path-traced scene gives the megakernel's sums bit fo
                            "tests/reference/gltf/alpha-mask.gltf",
                            "tests/reference/gltf/alpha-blend.gltf",
                            "tests/reference/gltf/textured.gltf",
-                           "tests/reference/gltf/instanced.gltf"};
-    for (const char* file : files) {
-        INFO(file);
-        Scene scene = load_scene_file(test::source_path(file));
-        scene.film.width = 20;
-        scene.film.height = 16;
-        const KernelPair k = render_both(scene, 3);
-        check_identical(k);
-        // Not trivially: the image has light in it.
-        double sum = 0.0;
-        for (float c : k.wavefront.beauty.rgb) sum += c;
-        CHECK(sum > 0.0);
-    }
+                           "tests/reference/gltf/instanced.gltf"},
+                          3, "path");
 }
 
 TEST_CASE("wavefront: a vertex's shadow rays add their light in the megakernel's order", "[gpu][wavefront]") {
@@ -182,22 +187,12 @@ TEST_CASE("wavefront: the Whitted integrator's stages give the megakernel's sums
     // (refraction before reflection on the stack), mirrors, Gooch shading and textures (ray
     // cones). Tried: pushing the reflection first, and a stack one entry shorter than
     // max_depth (whitted_stack_entries), each change the sums.
-    const char* files[] = {"scenes/sdf/csg.json",          "scenes/sdf/cube-grid.json",
+    check_files_identical({"scenes/sdf/csg.json", "scenes/sdf/cube-grid.json",
                            "scenes/sdf/smooth-blend.json", "scenes/sdf/soft-shadows.json",
-                           "scenes/sdf/twisted-box.json",  "scenes/cornell-box-glass.json",
+                           "scenes/sdf/twisted-box.json", "scenes/cornell-box-glass.json",
                            "scenes/materials-showcase.json", "scenes/caustic.json",
-                           "tests/reference/gltf/textured.gltf"};
-    for (const char* file : files) {
-        INFO(file);
-        Scene scene = load_scene_file(test::source_path(file));
-        scene.film.width = 20;
-        scene.film.height = 16;
-        const KernelPair k = render_both(scene, 2, {}, "whitted");
-        check_identical(k);
-        double sum = 0.0;
-        for (float c : k.wavefront.beauty.rgb) sum += c;
-        CHECK(sum > 0.0);
-    }
+                           "tests/reference/gltf/textured.gltf"},
+                          2, "whitted");
 }
 
 TEST_CASE("wavefront: Whitted trees deeper and shallower than the stack, and through a medium", "[gpu][wavefront]") {
@@ -241,17 +236,8 @@ TEST_CASE("wavefront: Whitted trees deeper and shallower than the stack, and thr
 }
 
 TEST_CASE("wavefront: the sdf-steps view gives the megakernel's sums bit for bit", "[gpu][wavefront]") {
-    for (const char* file : {"scenes/sdf/smooth-blend.json", "scenes/sdf/cube-grid.json"}) {
-        INFO(file);
-        Scene scene = load_scene_file(test::source_path(file));
-        scene.film.width = 20;
-        scene.film.height = 16;
-        const KernelPair k = render_both(scene, 2, {}, "sdf-steps");
-        check_identical(k);
-        double sum = 0.0;
-        for (float c : k.wavefront.beauty.rgb) sum += c;
-        CHECK(sum > 0.0);
-    }
+    check_files_identical({"scenes/sdf/smooth-blend.json", "scenes/sdf/cube-grid.json"}, 2,
+                          "sdf-steps");
 }
 
 TEST_CASE("wavefront: Whitted batches, bands and passes do not change a bit", "[gpu][wavefront]") {
