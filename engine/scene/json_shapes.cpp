@@ -194,8 +194,11 @@ class ShapeReader {
                 s.scheme = SubdivisionScheme::catmull_clark;
             else if (name == "loop")
                 s.scheme = SubdivisionScheme::loop;
+            else if (name == "doo-sabin")
+                s.scheme = SubdivisionScheme::doo_sabin;
             else
-                scheme->fail("unknown subdivision scheme '" + name + "' (expected catmull-clark or loop)");
+                scheme->fail("unknown subdivision scheme '" + name +
+                             "' (expected catmull-clark, loop or doo-sabin)");
             loop_chosen = s.scheme == SubdivisionScheme::loop;
         }
         if (auto levels = f.find("levels")) s.levels = uint32_t(levels->as_integer(1, kMaxSubdivisionLevels));
@@ -204,7 +207,12 @@ class ShapeReader {
                 tolerance->fail("give \"levels\" or \"tolerance\" (which chooses the level), not both");
             s.tolerance = tolerance->as_float_min(0.0f, false);
         }
-        if (auto limit = f.find("limit")) s.limit = limit->as_bool();
+        if (auto limit = f.find("limit")) {
+            s.limit = limit->as_bool();
+            if (s.limit && s.scheme == SubdivisionScheme::doo_sabin)
+                limit->fail("Doo-Sabin subdivision keeps the refined cage's vertices: its limit "
+                            "surface is not evaluated (leave out \"limit\")");
+        }
         auto sharpness = [](const JsonField& e) {
             return e.find("sharpness") ? e.get("sharpness").as_float_range(0.0f, 10.0f) : 10.0f;
         };

@@ -1,5 +1,7 @@
 #include "scene/subdivision.h"
 
+#include "scene/doo_sabin.h"
+
 #include "core/error.h"
 #include "core/memory_budget.h"
 
@@ -151,6 +153,57 @@ void split_at_creases(const Far::TopologyLevel& last, SubdivisionResult& r) {
 
 } // namespace
 
+// Doo–Sabin (scene/doo_sabin.h) over the welded, checked faces: closed meshes only, no
+// creases or corners, `levels` levels, the refined cage's vertices (no limit positions).
+SubdivisionResult doo_sabin_polygons(const TriangleMesh& mesh, const SubdivisionSettings& settings,
+                                     const std::string& file, const std::string& name,
+                                     const std::vector<glm::vec3>& base,
+                                     const std::vector<uint32_t>& sizes,
+                                     const std::vector<int>& welded_corners,
+                                     const std::vector<uint32_t>& corners,
+                                     const std::map<std::pair<int, int>, int>& undirected,
+                                     std::vector<uint32_t> welded) {
+    if (!settings.creases.empty() || !settings.corners.empty())
+        fail(file, settings.place, "Doo-Sabin subdivision takes no creases or corners (use \"catmull-clark\")");
+    if (settings.tolerance > 0.0f)
+        fail(file, settings.place, "Doo-Sabin subdivision takes \"levels\", not \"tolerance\" "
+                                   "(its limit surface is not evaluated here)");
+    for (const auto& [edge, count] : undirected)
+        if (count < 2)
+            fail(file, settings.place, name + " is open: the edge " + format_point(base[size_t(edge.first)]) +
+                                           " - " + format_point(base[size_t(edge.second)]) +
+                                           " has one face; Doo-Sabin subdivision takes closed meshes");
+    DooSabinMesh m;
+    m.positions = base;
+    m.uvs = mesh.uvs;
+    m.uvs1 = mesh.uvs1;
+    m.colors = mesh.colors;
+    m.face_sizes = sizes;
+    m.face_corners.assign(welded_corners.begin(), welded_corners.end());
+    m.value_corners = corners;
+    // Each level turns every corner into about four (F, E and V faces each use it once, and
+    // the E-face twice over two corners).
+    const uint64_t corners_after = uint64_t(corners.size()) << (2 * settings.levels);
+    check_memory_budget(corners_after * 64, name + " subdivided " + std::to_string(settings.levels) +
+                                                " times (about " + std::to_string(corners_after) +
+                                                " face corners)",
+                        file, settings.place.json_path, settings.place.line, settings.place.column);
+    for (uint32_t level = 0; level < settings.levels; ++level) m = doo_sabin_level(m);
+    SubdivisionResult r;
+    r.positions = std::move(m.positions);
+    r.face_sizes = std::move(m.face_sizes);
+    r.face_corners = std::move(m.face_corners);
+    if (!m.uvs.empty() || !m.uvs1.empty() || !m.colors.empty())
+        r.face_values = r.face_corners; // one value per vertex
+    r.uvs = std::move(m.uvs);
+    r.uvs1 = std::move(m.uvs1);
+    r.colors = std::move(m.colors);
+    r.welded = std::move(welded);
+    r.levels = settings.levels;
+    r.cage_to_limit = -1.0f; // not evaluated
+    return r;
+}
+
 SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const SubdivisionSettings& settings,
                                      const std::string& file) {
     // The faces and their corners, welded by position.
@@ -204,6 +257,9 @@ SubdivisionResult subdivide_polygons(const TriangleMesh& mesh, const Subdivision
             fail(file, settings.place,
                  name + " is not consistently oriented: two faces run the same way along the edge " +
                      format_point(base[size_t(edge.first)]) + " - " + format_point(base[size_t(edge.second)]));
+    if (settings.scheme == SubdivisionScheme::doo_sabin)
+        return doo_sabin_polygons(mesh, settings, file, name, base, sizes, welded_corners, corners,
+                                  undirected, std::move(welded));
     // Creases and corners, by position.
     auto vertex_at = [&](glm::vec3 p, const SourcePlace& place) {
         auto it = welded_of.find(key_of(p));

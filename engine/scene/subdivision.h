@@ -6,7 +6,8 @@
 // the topology it is given (the mesh file's own polygons, welded by position), the checks
 // that make bad input an error rather than a surprise, and the triangles it becomes. The
 // hand-written Loop scheme of scene/subdivide.h stays as its test twin (and the bench's
-// mesh maker).
+// mesh maker). Doo–Sabin, which OpenSubdiv lacks, is scene/doo_sabin.h's, on closed meshes
+// without creases, to a number of levels, its vertices those of the refined cage.
 #pragma once
 
 #include "scene/scene.h"
@@ -16,7 +17,7 @@
 
 namespace lantern {
 
-enum class SubdivisionScheme { catmull_clark, loop };
+enum class SubdivisionScheme { catmull_clark, loop, doo_sabin };
 
 // An edge or vertex named by position, in the mesh file's own coordinates (before the
 // shape's transform), with where the scene file named it, for errors.
@@ -62,10 +63,12 @@ struct SubdivisionResult {
     std::vector<glm::vec2> uvs, uvs1;
     std::vector<glm::vec4> colors;
     uint32_t base_vertices = 0; // the welded input's: the first base_vertices of `positions`
-                                // descend from them (OpenSubdiv orders vertices' children first)
+                                // descend from them (OpenSubdiv orders vertices' children
+                                // first; 0 for Doo–Sabin, whose vertices are all new)
     std::vector<uint32_t> welded; // per input position, its welded vertex (UINT32_MAX: unused)
     uint32_t levels = 0;          // the level refined to (settings.levels, or tolerance's choice)
     float cage_to_limit = 0.0f;   // at that level: the farthest any cage vertex is from its limit
+                                  // (-1 for Doo–Sabin: not evaluated)
 };
 
 // The mesh's faces (its polygons when it has them, else its triangles), welded by exact

@@ -1,4 +1,5 @@
-// Subdivision surfaces through OpenSubdiv (scene/subdivision.h): Catmull–Clark limit points
+// Subdivision surfaces through OpenSubdiv (scene/subdivision.h), and Doo–Sabin
+// (scene/doo_sabin.h) last: Catmull–Clark limit points
 // against the closed forms — a regular quad mesh's limit is the uniform bicubic B-spline
 // surface, whose points at the vertices are (16 v + 4 Σ edge neighbours + Σ diagonal
 // neighbours) / 36, and an extraordinary vertex of valence n has the limit
@@ -268,8 +269,19 @@ TEST_CASE("subdivision: bad meshes and creases are refused with their place", "[
     CHECK(e.json_path == "shapes[0].subdivision.corners[0]");
     e = error(scene(cube_obj, R"({"scheme": "loop"})"));
     CHECK_THAT(e.what_is_wrong, Catch::Contains("Loop subdivision takes triangles only"));
-    e = error(scene(cube_obj, R"({"scheme": "doo-sabin"})"));
-    CHECK_THAT(e.what_is_wrong, Catch::Contains("unknown subdivision scheme 'doo-sabin'"));
+    e = error(scene(cube_obj, R"({"scheme": "butterfly"})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("unknown subdivision scheme 'butterfly'"));
+    // Doo-Sabin: closed meshes, no creases, levels only, the cage's own vertices.
+    e = error(scene(cube_obj, R"({"scheme": "doo-sabin", "creases": [{"edge": [[-0.5, -0.5, -0.5], [0.5, -0.5, -0.5]]}]})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("Doo-Sabin subdivision takes no creases"));
+    CHECK(e.json_path == "shapes[0].subdivision");
+    e = error(scene(cube_obj, R"({"scheme": "doo-sabin", "tolerance": 0.01})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("takes \"levels\", not \"tolerance\""));
+    e = error(scene(cube_obj, R"({"scheme": "doo-sabin", "limit": true})"));
+    CHECK(e.json_path == "shapes[0].subdivision.limit");
+    test::write_file(obj_path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    e = error(scene("bad.obj", R"({"scheme": "doo-sabin"})"));
+    CHECK_THAT(e.what_is_wrong, Catch::Contains("is open: the edge"));
     e = error(scene(cube_obj, R"({"levels": 9})"));
     CHECK(e.json_path == "shapes[0].subdivision.levels");
     e = error(scene(cube_obj, R"({"creases": [{"edge": [[-0.5, -0.5, -0.5], [0.5, -0.5, -0.5]], "sharpness": 11}]})"));
@@ -430,4 +442,95 @@ TEST_CASE("subdivision: a textured OBJ keeps its texture coordinates through a s
     for (size_t v = 0; v < m.positions.size(); ++v)
         worst = std::max(worst, glm::length(m.uvs[v] - glm::vec2(m.positions[v].x + 0.5f, 0.5f - m.positions[v].y)));
     CHECK(worst < 2e-6f);
+}
+
+// Doo–Sabin (scene/doo_sabin.h, the notes' "Making the jump to 3D"): the notes' quad weights
+// 9/16, 3/16, 3/16, 1/16; F + E + V faces per level, closed and consistently wound (each
+// directed edge once, its reverse once); and on a regular quad mesh, whose limit is the
+// biquadratic B-spline, each face's centroid and each vertex's V-face centroid at the
+// B-spline's closed forms: the face's corner mean, and (36 v + 6 Σ e + Σ d) / 64 at a vertex
+// of edge neighbours e and diagonal ones d. Tried: E-faces wound the other way fail the
+// winding check; each corner's point made with the next corner's weights fails the weights'
+// and the limits' checks.
+TEST_CASE("subdivision: Doo-Sabin's weights, faces and biquadratic limit points", "[subdivision]") {
+    const SubdivisionResult one = subdivide_polygons(cube(), settings(1, false, SubdivisionScheme::doo_sabin), "t");
+    CHECK(one.positions.size() == 24);
+    CHECK(one.face_sizes.size() == 6 + 12 + 8);
+    const TriangleMesh c = cube();
+    const glm::vec3 expect = (9.0f * c.positions[0] + 3.0f * c.positions[2] + 3.0f * c.positions[1] +
+                              c.positions[3]) / 16.0f;
+    CHECK(glm::length(one.positions[0] - expect) < 1e-6f);
+    auto check_closed = [](const SubdivisionResult& r, int64_t euler) {
+        std::map<std::pair<uint32_t, uint32_t>, int> directed;
+        size_t at = 0;
+        for (uint32_t n : r.face_sizes) {
+            for (uint32_t k = 0; k < n; ++k) ++directed[{r.face_corners[at + k], r.face_corners[at + (k + 1) % n]}];
+            at += n;
+        }
+        size_t bad = 0;
+        for (const auto& [e, count] : directed) bad += count != 1 || !directed.count({e.second, e.first});
+        CHECK(bad == 0);
+        // The Euler characteristic V - E + F kept: 2 for the cube's sphere, 0 for a torus.
+        CHECK(int64_t(r.positions.size()) - int64_t(directed.size() / 2) + int64_t(r.face_sizes.size()) == euler);
+    };
+    check_closed(one, 2);
+    const SubdivisionResult two = subdivide_polygons(cube(), settings(2, false, SubdivisionScheme::doo_sabin), "t");
+    CHECK(two.positions.size() == 96);
+    CHECK(two.face_sizes.size() == 26 + 48 + 24);
+    check_closed(two, 2);
+    // The regular torus: every vertex of valence 4.
+    const TriangleMesh torus = quad_torus(8, 6);
+    const SubdivisionResult r = subdivide_polygons(torus, settings(1, false, SubdivisionScheme::doo_sabin), "t");
+    check_closed(r, 0);
+    const size_t faces = torus.face_sizes.size(), edges = 2 * faces;
+    REQUIRE(r.face_sizes.size() == faces + edges + torus.positions.size());
+    auto centroid = [&](size_t face) {
+        size_t at = 0;
+        for (size_t f = 0; f < face; ++f) at += r.face_sizes[f];
+        glm::dvec3 m(0.0);
+        for (uint32_t k = 0; k < r.face_sizes[face]; ++k) m += glm::dvec3(r.positions[r.face_corners[at + k]]);
+        return m / double(r.face_sizes[face]);
+    };
+    double worst_face = 0.0, worst_vertex = 0.0;
+    for (size_t f = 0; f < faces; ++f) {
+        glm::dvec3 mean(0.0);
+        for (uint32_t k = 0; k < 4; ++k) mean += glm::dvec3(torus.positions[torus.face_corners[4 * f + k]]);
+        worst_face = std::max(worst_face, glm::length(centroid(f) - mean / 4.0));
+    }
+    // The V-faces follow the F- and E-faces, in the order of the vertices' first corners.
+    std::vector<uint32_t> order;
+    std::set<uint32_t> seen;
+    for (uint32_t v : torus.face_corners)
+        if (seen.insert(v).second) order.push_back(v);
+    for (size_t k = 0; k < order.size(); ++k) {
+        const uint32_t v = order[k];
+        std::set<uint32_t> edge_neighbours;
+        glm::dvec3 diagonal(0.0);
+        for (size_t f = 0; f < faces; ++f)
+            for (uint32_t j = 0; j < 4; ++j)
+                if (torus.face_corners[4 * f + j] == v) {
+                    edge_neighbours.insert(torus.face_corners[4 * f + (j + 1) % 4]);
+                    edge_neighbours.insert(torus.face_corners[4 * f + (j + 3) % 4]);
+                    diagonal += glm::dvec3(torus.positions[torus.face_corners[4 * f + (j + 2) % 4]]);
+                }
+        REQUIRE(edge_neighbours.size() == 4);
+        glm::dvec3 e(0.0);
+        for (uint32_t n : edge_neighbours) e += glm::dvec3(torus.positions[n]);
+        const glm::dvec3 limit = (36.0 * glm::dvec3(torus.positions[v]) + 6.0 * e + diagonal) / 64.0;
+        worst_vertex = std::max(worst_vertex, glm::length(centroid(faces + edges + k) - limit));
+    }
+    INFO("face centroids " << worst_face << ", vertex limits " << worst_vertex);
+    CHECK(worst_face < 1e-6);
+    CHECK(worst_vertex < 1e-6);
+}
+
+TEST_CASE("subdivision: a Doo-Sabin cube through a scene file", "[subdivision]") {
+    const Scene scene = load_scene_json(
+        R"({"materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "mesh", "material": "m", "file": ")" +
+            test::source_path("scenes/geometry/cube.obj") + R"(", "subdivision": {"scheme": "doo-sabin", "levels": 3}}]})",
+        "ds.json", "");
+    REQUIRE(scene.meshes.size() == 1);
+    // A vertex per face corner of level 2: 96 (F-faces) + 4 · 48 (E-faces) + 4 · 24 (V-faces).
+    CHECK(scene.meshes[0].positions.size() == 384);
+    CHECK(scene.meshes[0].normals.empty()); // the renderer's angle-weighted normals
 }
