@@ -1,4 +1,4 @@
-// The subdivision demo's shapes (scene/subdivision.h through OpenSubdiv) as the notes
+// The subdivision demo's shapes (scene/subdivision.h: OpenSubdiv, and Doo-Sabin) as the notes
 // analyse meshes: each a closed, consistently oriented surface with χ = 2.
 #include "support.h"
 
@@ -22,5 +22,5 @@ TEST_CASE("subdivision: the demo's shapes are closed surfaces of genus 0", "[sub
         CHECK(a.euler == 2);
         CHECK(a.degenerate_faces == 0);
     }
-    CHECK(subdivided == 4);
+    CHECK(subdivided == 5);
 }
