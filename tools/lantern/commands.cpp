@@ -411,7 +411,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     r->add_option("--wavefront-paths", a.wavefront_paths,
                   "Paths the wavefront keeps in flight: a pass runs its paths in batches of this "
                   "many, each slot about 230 bytes of device memory, 48 more per punctual light "
-                  "[default: 65536 on a CPU "
+                  "(Whitted: about 160, and 64 per entry of its ray stack, min(max_depth, 16) "
+                  "of them) [default: 65536 on a CPU "
                   "device, 1048576 on a GPU]")
         ->check(CLI::Range(64u, 1u << 24));
     std::string integrator_help = "Integrator [default: the scene's]:";
