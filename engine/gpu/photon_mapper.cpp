@@ -157,11 +157,8 @@ PhotonMapper::PhotonMapper(const PreparedScene& scene)
                     const char* name) {
         return std::make_unique<vk::ComputePipeline>(ctx, spv, bytes, bindings, push, name);
     };
-    // The two kernels that trace rays see the scene's SDF objects (gpu/scene_kernel.h).
-    trace_ = make_scene_kernel(ctx, scene.flat(),
-                               {"kernels/photon_trace.comp", lantern_spv_photon_trace,
-                                sizeof(lantern_spv_photon_trace), PHOTON_TRACE_BINDING_COUNT,
-                                sizeof(shader::PhotonParams), "photon_trace"});
+    // The kernels that trace rays see the scene's SDF objects (gpu/scene_kernel.h);
+    // photon_trace, like the photon stages, is compiled on first use: a render uses one.
     count_ = make(lantern_spv_photon_count, sizeof(lantern_spv_photon_count),
                   PHOTON_BUILD_BINDING_COUNT, sizeof(shader::GridParams), "photon_count");
     scan_ = make(lantern_spv_photon_scan, sizeof(lantern_spv_photon_scan),
@@ -201,6 +198,12 @@ void PhotonMapper::trace_pass(uint32_t pass, PhotonStats& stats) {
             st.args->bind(bindings);
             for (auto& k : st.scatter) k->bind(bindings);
         } else {
+            if (!trace_)
+                trace_ = make_scene_kernel(ctx_, scene_.flat(),
+                                           {"kernels/photon_trace.comp", lantern_spv_photon_trace,
+                                            sizeof(lantern_spv_photon_trace),
+                                            PHOTON_TRACE_BINDING_COUNT,
+                                            sizeof(shader::PhotonParams), "photon_trace"});
             trace_->bind(bindings);
         }
         for (uint32_t first = 0; first < settings_.photons; first += per_submit) {
@@ -393,8 +396,7 @@ Image PhotonMapper::render(const RenderOptions& options, RenderStats* stats,
     plan.samples_per_pass = 1; // every camera sample has its own photon pass
     // The photon stages where asked for, or for `auto` where they measured faster: on a CPU
     // device with many material types (gpu::default_path_kernel; docs/performance.md,
-    // "Photon tracing as stages"). Their kernels are compiled on first use, the megakernel's
-    // with the mapper.
+    // "Photon tracing as stages"). Either form's kernels are compiled on first use.
     staged_ = options.path_kernel == PathKernel::wavefront ||
               (options.path_kernel == PathKernel::automatic &&
                default_path_kernel(ctx_, scene_.flat(), 0, false) == PathKernel::wavefront);

@@ -129,6 +129,15 @@ void add_aovs(uint pixel, FirstHit aov) {
 }
 
 
+// An extension's hit: kept in the slot, and the slot into the bin of the hit's material
+// type (`steps`: the camera ray's sphere-tracing steps, for its AOV).
+void bin_hit(uint slot, float t, float u, float v, float steps, uint prim_index, uint instance) {
+    wf_hits[WF_HIT_VEC4S * slot + 0u] = vec4(t, u, v, steps);
+    wf_hits[WF_HIT_VEC4S * slot + 1u] = uintBitsToFloat(uvec4(prim_index, instance, 0u, 0u));
+    GpuPrimitive prim = hit_primitive(prim_index, instance);
+    enqueue(WF_COUNT_BIN + min(hit_material_type(prim, v), WAVEFRONT_BINS - 1u), slot);
+}
+
 // ---- the Whitted integrator's stages (kernels/wavefront_whitted_*.comp) ----
 
 // A slot's sample: its radiance so far, its ray stack's length, its key and pixel.

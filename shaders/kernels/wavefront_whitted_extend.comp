@@ -37,8 +37,5 @@ void main() {
         whitted_step_done(slot, w);
         return;
     }
-    wf_hits[WF_HIT_VEC4S * slot + 0u] = vec4(t, u, v, aov.steps);
-    wf_hits[WF_HIT_VEC4S * slot + 1u] = uintBitsToFloat(uvec4(prim_index, instance, 0u, 0u));
-    GpuPrimitive prim = hit_primitive(prim_index, instance);
-    enqueue(WF_COUNT_BIN + min(hit_material_type(prim, v), WAVEFRONT_BINS - 1u), slot);
+    bin_hit(slot, t, u, v, aov.steps, prim_index, instance);
 }
